@@ -1,0 +1,47 @@
+cmake_minimum_required(VERSION 3.20)
+project(gaitopt VERSION 0.1.0 LANGUAGES CXX)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(GAITOPT_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(GAITOPT_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(ODE REQUIRED IMPORTED_TARGET ode)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(NLopt REQUIRED)
+find_package(Ceres REQUIRED)
+find_package(Boost 1.70 REQUIRED COMPONENTS program_options)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(Threads REQUIRED)
+
+# Warnings for the project's own targets.
+add_library(gaitopt_warnings INTERFACE)
+target_compile_options(gaitopt_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
+
+# Build facts recorded in every run's context block.
+execute_process(COMMAND git rev-parse --short=12 HEAD WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
+  OUTPUT_VARIABLE GAITOPT_GIT_REVISION OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+if(NOT GAITOPT_GIT_REVISION)
+  set(GAITOPT_GIT_REVISION "unknown")
+endif()
+
+add_subdirectory(sim)
+add_subdirectory(objective)
+add_subdirectory(optimizers)
+add_subdirectory(results)
+add_subdirectory(app)
+
+if(GAITOPT_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(GAITOPT_BUILD_BENCHMARKS)
+  add_subdirectory(tests/bench)
+endif()
