@@ -1,0 +1,11 @@
+add_library(gaitopt_sim STATIC spec.cpp walk.cpp ode_runtime.cpp)
+add_library(gaitopt::sim ALIAS gaitopt_sim)
+target_include_directories(gaitopt_sim PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(gaitopt_sim PUBLIC PkgConfig::ODE PRIVATE gaitopt_warnings)
+# ode_runtime.cpp replaces libode's process-wide dRand stream with a thread-local one; the
+# executable must export these symbols so that libode's PLT calls resolve to them.
+target_link_options(gaitopt_sim INTERFACE
+  "LINKER:--export-dynamic-symbol=dRand"
+  "LINKER:--export-dynamic-symbol=dRandInt"
+  "LINKER:--export-dynamic-symbol=dRandGetSeed"
+  "LINKER:--export-dynamic-symbol=dRandSetSeed")

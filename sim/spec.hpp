@@ -1,0 +1,125 @@
+// Robot description and simulation settings: every physical number of the tripod in one place.
+#pragma once
+
+#include <array>
+#include <optional>
+#include <string>
+
+namespace gaitopt::sim {
+
+// Number of legs, joints per leg, servo hinges and gait keyframes.
+inline constexpr int kLegs = 3;
+inline constexpr int kJointsPerLeg = 3;
+inline constexpr int kJoints = kLegs * kJointsPerLeg;
+inline constexpr int kSteps = 16;
+
+// The fixed physical description of the robot (sections 2-3 of the paper). Lengths in metres,
+// masses in kilograms. The body is an equilateral triangle; leg L hangs straight down from vertex
+// L in the zero pose. Joint 1 of a leg is yaw (vertical axis), joints 2 and 3 are roll (axis along
+// the leg's outward radial direction, turned with the yaw link); the knee (joint 3) turns the
+// opposite way to joint 2, so that Table 1's bent knees at +-1.04 rad keep all three feet near the
+// ground. Default masses total 0.97 kg and the torso centre stands at 0.195 m.
+struct RobotSpec {
+  // Distance from the body centre to each vertex (leg attachment), m, (0.02, 0.5].
+  double body_circumradius = 0.10;
+  // Thickness of the triangular aluminium body plate, m, (0, 0.1].
+  double body_thickness = 0.01;
+  // Mass of the body plate with electronics, kg, > 0.
+  double body_mass = 0.25;
+  // Height of the yaw-servo mount below each vertex, m, (0, 0.2].
+  double mount_height = 0.03;
+  // Mass of each yaw-servo mount, kg, > 0.
+  double mount_mass = 0.06;
+  // Length of link 1 (yaw bracket carrying the first roll servo), m, (0, 0.2].
+  double link1_length = 0.048;
+  // Mass of link 1, kg, > 0.
+  double link1_mass = 0.07;
+  // Length of link 2 (thigh carrying the knee servo), m, (0, 0.3].
+  double link2_length = 0.080;
+  // Mass of link 2, kg, > 0.
+  double link2_mass = 0.07;
+  // Length of link 3 (shin), m, (0, 0.3].
+  double link3_length = 0.020;
+  // Mass of link 3, kg, > 0.
+  double link3_mass = 0.03;
+  // Sense of the knee (joint 3) axis relative to joint 2: +1 same, -1 opposite.
+  double knee_axis_sign = -1.0;
+  // Radius of the spherical rubber foot, m, (0, 0.05].
+  double foot_radius = 0.012;
+  // Mass of each foot, kg, > 0.
+  double foot_mass = 0.01;
+  // Servo stall torque (ODE motor FMax), N*m, > 0. Dynamixel AX-12A class: 1.5 N*m.
+  double servo_max_torque = 1.5;
+  // Servo no-load speed (the commanded velocity is clamped to it), rad/s, > 0. AX-12A: 6.2.
+  double servo_max_speed = 6.2;
+  // Hinge stops, symmetric, rad, (0, pi]. The paper: about pi/3.
+  double joint_limit = 1.0471975511965976;
+  // Coulomb friction coefficient foot/ground (hard rubber tip on a smooth floor), >= 0.
+  double friction = 0.5;
+  // Contact normal stiffness (a spring, independent of the time step), N/m, > 0.
+  double contact_stiffness = 5e4;
+  // Contact normal damping, N*s/m, >= 0. ERP and CFM are derived per step from these two.
+  double contact_damping = 500.0;
+  // Gravity, m/s^2 (downward), > 0.
+  double gravity = 9.81;
+
+  // First problem in words, or nullopt when valid.
+  std::optional<std::string> Validate() const;
+  // Total mass, kg.
+  double TotalMass() const;
+  // Height of the torso centre above the ground in the zero pose, m.
+  double StandingHeight() const;
+};
+
+// Which ODE stepper advances the world.
+enum class Solver {
+  // dWorldQuickStep: iterative (projected Gauss-Seidel), linear cost.
+  kQuickStep,
+  // dWorldStep: exact (Dantzig LCP), cubic cost.
+  kExact,
+};
+
+// How a walk is simulated and measured.
+struct SimSettings {
+  // Physics time step, s, (0, 0.02]. Default: the exact solver at 5 ms stays within 5 % of the
+  // same solver at 1.25 ms on the manual gait's distance and sway (tests/sim_accuracy_test.cpp).
+  double dt = 0.005;
+  // Period of the servo loop that applies eq. (1), s; a whole multiple of dt, (0, 0.05].
+  // Fixed so that the controller (and its derivative term) does not change with dt.
+  double control_period = 0.005;
+  // Stepper.
+  Solver solver = Solver::kExact;
+  // QuickStep iterations per step, [1, 1000].
+  int quickstep_iterations = 20;
+  // Duration of each of the 16 gait steps (the paper's "time constant"), s, (0, 10]. An AX-12A
+  // class servo needs 0.17 s for the largest keyframe move (1.04 rad at 6.2 rad/s); eq. (1) with
+  // the manual gains settles with time constant (1 + kd)/ks = 0.18 s.
+  double step_time = 0.25;
+  // Time spent holding the all-zero pose of step 16 before the measurement starts, s, [0, 10].
+  double settle_time = 0.2;
+  // Number of gait cycles (16 steps each) measured, [1, 100].
+  int cycles = 1;
+  // Body tilt beyond which the walk counts as flipped, rad, (0, pi].
+  double flip_tilt = 1.5707963267948966;
+
+  // First problem in words, or nullopt when valid.
+  std::optional<std::string> Validate() const;
+  // Number of physics steps per gait step (step_time / dt, rounded, at least 1).
+  int PhysicsStepsPerGaitStep() const;
+  // Number of settling physics steps.
+  int SettleSteps() const;
+  // Physics steps per servo update (control_period / dt, rounded).
+  int PhysicsStepsPerControl() const;
+};
+
+// A gait to play back: 16 keyframes of 9 target angles (rad) and the two gains of eq. (1).
+struct Gait {
+  // angles[s][j]: target of joint j (0..8) during step s (0..15).
+  std::array<std::array<double, kJoints>, kSteps> angles{};
+  // Proportional gain k_s of eq. (1), 1/s.
+  double ks = 10.0;
+  // Derivative gain k_d of eq. (1), dimensionless.
+  double kd = 0.8;
+};
+
+}  // namespace gaitopt::sim

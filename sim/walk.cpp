@@ -1,0 +1,381 @@
+#include "sim/walk.hpp"
+
+#include <ode/ode.h>
+
+#include <algorithm>
+#include <cmath>
+#include <memory>
+#include <sstream>
+
+#include "sim/ode_runtime.hpp"
+
+namespace gaitopt::sim {
+namespace {
+
+// Leg 2 lies on the +x axis, legs 1 and 3 at -120 and +120 degrees: the mirror plane of the gait
+// is x-z, the lateral axis y. With this layout and the roll axes pointing outward, the manual
+// gait of Table 1 walks toward -x, so the walking axis is -x (see kForwardSign).
+constexpr double kLegHeading[kLegs] = {-2.0943951023931957, 0.0, 2.0943951023931957};
+constexpr double kForwardSign = 1.0;
+
+// Maximum contacts per geom against the ground.
+constexpr int kMaxContacts = 4;
+// Beyond these a body has blown up.
+constexpr double kExplosionSpeed = 50.0;     // m/s
+constexpr double kExplosionDistance = 50.0;  // m
+
+struct WorldDeleter {
+  void operator()(dxWorld* w) const { dWorldDestroy(w); }
+};
+struct JointGroupDeleter {
+  void operator()(dxJointGroup* g) const { dJointGroupDestroy(g); }
+};
+struct GeomDeleter {
+  void operator()(dxGeom* g) const { dGeomDestroy(g); }
+};
+
+// One freshly built tripod in its own world (the per-evaluation state).
+class Tripod {
+ public:
+  Tripod(const RobotSpec& spec, const SimSettings& settings);
+  ~Tripod();
+  Tripod(const Tripod&) = delete;
+  Tripod& operator=(const Tripod&) = delete;
+
+  // Commands every servo toward `targets` by eq. (1) and advances the world by one step.
+  // Returns false when the stepper reports trouble.
+  bool Step(const std::array<double, kJoints>& targets, double ks, double kd, bool update_servos);
+
+  const dReal* TorsoPosition() const { return dBodyGetPosition(bodies_[0]); }
+  const dReal* TorsoRotation() const { return dBodyGetRotation(bodies_[0]); }
+  // Checks every body for non-finite or exploding state; describes the first problem.
+  Failure Check(std::string* reason) const;
+  const std::array<bool, kLegs>& FootContact() const { return foot_contact_; }
+  double JointAngle(int j) const { return dJointGetHingeAngle(hinges_[j]); }
+  dBodyID Body(int i) const { return bodies_[i]; }
+
+ private:
+  dBodyID AddBody(const dMass& mass, const double pos[3], double heading);
+  void AddGeom(dGeomID geom, dBodyID body, int foot_of_leg);
+  void AddFixed(dBodyID a, dBodyID b);
+  dJointID AddHinge(dBodyID parent, dBodyID child, const double anchor[3], const double axis[3]);
+  void Collide();
+
+  const RobotSpec& spec_;
+  const SimSettings& settings_;
+  std::unique_ptr<dxWorld, WorldDeleter> world_;
+  dThreadingImplementationID threading_ = nullptr;
+  std::unique_ptr<dxJointGroup, JointGroupDeleter> contacts_;
+  std::unique_ptr<dxGeom, GeomDeleter> ground_;
+  std::vector<dBodyID> bodies_;
+  std::vector<std::unique_ptr<dxGeom, GeomDeleter>> geoms_;
+  std::vector<int> geom_foot_;  // leg index for foot geoms, -1 otherwise
+  std::array<dJointID, kJoints> hinges_{};
+  std::array<bool, kLegs> foot_contact_{};
+  // Contact ERP/CFM equivalent to the spec's spring and damper at this time step.
+  double contact_erp_ = 0, contact_cfm_ = 0;
+};
+
+Tripod::Tripod(const RobotSpec& spec, const SimSettings& settings)
+    : spec_(spec), settings_(settings) {
+  world_.reset(dWorldCreate());
+  dWorldID w = world_.get();
+  // Each world gets its own stepping implementation: worlds stepped concurrently share the
+  // global one by default and crash (notes/ode.md).
+  threading_ = dThreadingAllocateSelfThreadedImplementation();
+  dWorldSetStepThreadingImplementation(w, dThreadingImplementationGetFunctions(threading_),
+                                       threading_);
+  dWorldSetGravity(w, 0, 0, -spec.gravity);
+  dWorldSetERP(w, 0.2);
+  dWorldSetCFM(w, 1e-5);
+  dWorldSetQuickStepNumIterations(w, settings.quickstep_iterations);
+  dWorldSetContactSurfaceLayer(w, 0.0005);
+  dWorldSetAutoDisableFlag(w, 0);
+  // A spring k and damper c act like ERP = dt k / (dt k + c), CFM = 1 / (dt k + c) (ODE manual,
+  // "How do I simulate springs"), so the contact stays the same physical spring at any dt.
+  const double dtk = settings.dt * spec.contact_stiffness;
+  contact_erp_ = dtk / (dtk + spec.contact_damping);
+  contact_cfm_ = 1.0 / (dtk + spec.contact_damping);
+  contacts_.reset(dJointGroupCreate(0));
+  ground_.reset(dCreatePlane(nullptr, 0, 0, 1, 0));
+
+  const double r = spec.body_circumradius;
+  const double z_body = spec.StandingHeight();
+  // Torso: equilateral triangle plate (side a = r*sqrt(3)); polar moment m*a^2/12 about its
+  // centroid. Collision shape: a cylinder of the triangle's inradius r/2.
+  {
+    const double a = r * std::sqrt(3.0);
+    const double m = spec.body_mass;
+    const double t = spec.body_thickness;
+    dMass mass;
+    dMassSetParameters(&mass, m, 0, 0, 0, m * a * a / 24 + m * t * t / 12,
+                       m * a * a / 24 + m * t * t / 12, m * a * a / 12, 0, 0, 0);
+    const double pos[3] = {0, 0, z_body};
+    dBodyID torso = AddBody(mass, pos, 0);
+    AddGeom(dCreateCylinder(nullptr, r / 2, t), torso, -1);
+  }
+  dBodyID torso = bodies_[0];
+
+  for (int leg = 0; leg < kLegs; ++leg) {
+    const double h = kLegHeading[leg];
+    const double radial[3] = {std::cos(h), std::sin(h), 0};
+    const double vx = r * radial[0], vy = r * radial[1];
+    const double vertical[3] = {0, 0, 1};
+    double z = z_body - spec.body_thickness / 2;
+
+    // Box body of the leg with its centre `len/2` below z, sides (radial, tangential, len).
+    auto leg_box = [&](double mass_kg, double side_r, double side_t, double len) {
+      dMass mass;
+      dMassSetBoxTotal(&mass, mass_kg, side_r, side_t, len);
+      const double pos[3] = {vx, vy, z - len / 2};
+      dBodyID body = AddBody(mass, pos, h);
+      AddGeom(dCreateBox(nullptr, side_r, side_t, len), body, -1);
+      z -= len;
+      return body;
+    };
+
+    dBodyID mount = leg_box(spec.mount_mass, 0.03, 0.04, spec.mount_height);
+    AddFixed(torso, mount);
+    const double yaw_anchor[3] = {vx, vy, z};
+    dBodyID link1 = leg_box(spec.link1_mass, 0.03, 0.03, spec.link1_length);
+    const double roll1_anchor[3] = {vx, vy, z};
+    dBodyID link2 = leg_box(spec.link2_mass, 0.025, 0.03, spec.link2_length);
+    const double roll2_anchor[3] = {vx, vy, z};
+    dBodyID link3 = leg_box(spec.link3_mass, 0.02, 0.02, spec.link3_length);
+    dMass foot_mass;
+    dMassSetSphereTotal(&foot_mass, spec.foot_mass, spec.foot_radius);
+    const double foot_pos[3] = {vx, vy, z};
+    dBodyID foot = AddBody(foot_mass, foot_pos, h);
+    AddGeom(dCreateSphere(nullptr, spec.foot_radius), foot, leg);
+    AddFixed(link3, foot);
+
+    // Hinges after every body of the leg is placed: the zero angle is the pose at axis time.
+    hinges_[leg * 3 + 0] = AddHinge(mount, link1, yaw_anchor, vertical);
+    hinges_[leg * 3 + 1] = AddHinge(link1, link2, roll1_anchor, radial);
+    const double knee_axis[3] = {spec.knee_axis_sign * radial[0], spec.knee_axis_sign * radial[1], 0};
+    hinges_[leg * 3 + 2] = AddHinge(link2, link3, roll2_anchor, knee_axis);
+  }
+}
+
+Tripod::~Tripod() {
+  // Detach the world's threading implementation before destroying either (notes/ode.md).
+  dWorldSetStepThreadingImplementation(world_.get(), nullptr, nullptr);
+  contacts_.reset();
+  geoms_.clear();
+  ground_.reset();
+  world_.reset();  // destroys bodies and joints
+  dThreadingFreeImplementation(threading_);
+}
+
+dBodyID Tripod::AddBody(const dMass& mass, const double pos[3], double heading) {
+  dBodyID body = dBodyCreate(world_.get());
+  dBodySetMass(body, &mass);
+  dBodySetPosition(body, pos[0], pos[1], pos[2]);
+  dMatrix3 rot;
+  dRFromAxisAndAngle(rot, 0, 0, 1, heading);
+  dBodySetRotation(body, rot);
+  bodies_.push_back(body);
+  return body;
+}
+
+void Tripod::AddGeom(dGeomID geom, dBodyID body, int foot_of_leg) {
+  dGeomSetBody(geom, body);
+  geoms_.emplace_back(geom);
+  geom_foot_.push_back(foot_of_leg);
+}
+
+void Tripod::AddFixed(dBodyID a, dBodyID b) {
+  dJointID j = dJointCreateFixed(world_.get(), nullptr);
+  dJointAttach(j, a, b);
+  dJointSetFixed(j);
+}
+
+dJointID Tripod::AddHinge(dBodyID parent, dBodyID child, const double anchor[3],
+                          const double axis[3]) {
+  dJointID j = dJointCreateHinge(world_.get(), nullptr);
+  dJointAttach(j, parent, child);
+  dJointSetHingeAnchor(j, anchor[0], anchor[1], anchor[2]);
+  dJointSetHingeAxis(j, axis[0], axis[1], axis[2]);
+  dJointSetHingeParam(j, dParamLoStop, -spec_.joint_limit);
+  dJointSetHingeParam(j, dParamHiStop, spec_.joint_limit);
+  dJointSetHingeParam(j, dParamFMax, spec_.servo_max_torque);
+  dJointSetHingeParam(j, dParamVel, 0);
+  return j;
+}
+
+void Tripod::Collide() {
+  dJointGroupEmpty(contacts_.get());
+  foot_contact_.fill(false);
+  dContactGeom found[kMaxContacts];
+  // Only robot-ground pairs: robot parts never collide with each other (they are one rigid
+  // assembly around each joint), so no space or broad phase is needed for 17 geoms.
+  for (size_t g = 0; g < geoms_.size(); ++g) {
+    const int n = dCollide(geoms_[g].get(), ground_.get(), kMaxContacts, found, sizeof(dContactGeom));
+    if (n > 0 && geom_foot_[g] >= 0) foot_contact_[geom_foot_[g]] = true;
+    for (int i = 0; i < n; ++i) {
+      dContact contact{};
+      contact.surface.mode = dContactApprox1 | dContactSoftERP | dContactSoftCFM;
+      contact.surface.mu = spec_.friction;
+      contact.surface.soft_erp = contact_erp_;
+      contact.surface.soft_cfm = contact_cfm_;
+      contact.geom = found[i];
+      dJointID cj = dJointCreateContact(world_.get(), contacts_.get(), &contact);
+      dJointAttach(cj, dGeomGetBody(geoms_[g].get()), nullptr);
+    }
+  }
+}
+
+bool Tripod::Step(const std::array<double, kJoints>& targets, double ks, double kd,
+                  bool update_servos) {
+  const double vmax = spec_.servo_max_speed;
+  for (int j = 0; update_servos && j < kJoints; ++j) {
+    const double angle = dJointGetHingeAngle(hinges_[j]);
+    const double rate = dJointGetHingeAngleRate(hinges_[j]);
+    // Eq. (1): V = ks (theta_d - theta) - kd dtheta/dt, limited by the servo's speed; the
+    // servo's torque limit is the motor's FMax.
+    const double v = ks * (targets[j] - angle) - kd * rate;
+    dJointSetHingeParam(hinges_[j], dParamVel, std::clamp(v, -vmax, vmax));
+  }
+  Collide();
+  const int ok = settings_.solver == Solver::kQuickStep
+                     ? dWorldQuickStep(world_.get(), settings_.dt)
+                     : dWorldStep(world_.get(), settings_.dt);
+  return ok != 0;
+}
+
+Failure Tripod::Check(std::string* reason) const {
+  for (size_t i = 0; i < bodies_.size(); ++i) {
+    const dReal* p = dBodyGetPosition(bodies_[i]);
+    const dReal* v = dBodyGetLinearVel(bodies_[i]);
+    const dReal* q = dBodyGetQuaternion(bodies_[i]);
+    bool finite = true;
+    for (int k = 0; k < 3; ++k) finite = finite && std::isfinite(p[k]) && std::isfinite(v[k]);
+    for (int k = 0; k < 4; ++k) finite = finite && std::isfinite(q[k]);
+    if (!finite) {
+      *reason = std::string("non-finite state of body ") + BodyNames()[i];
+      return Failure::kNonFinite;
+    }
+    const double speed = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+    const double dist = std::sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]);
+    if (speed > kExplosionSpeed || dist > kExplosionDistance) {
+      std::ostringstream out;
+      out << "body " << BodyNames()[i] << " exploded (speed " << speed << " m/s, distance "
+          << dist << " m)";
+      *reason = out.str();
+      return Failure::kExplosion;
+    }
+  }
+  return Failure::kNone;
+}
+
+}  // namespace
+
+const char* FailureName(Failure failure) {
+  switch (failure) {
+    case Failure::kNone: return "none";
+    case Failure::kNonFinite: return "non_finite";
+    case Failure::kExplosion: return "explosion";
+    case Failure::kSolverError: return "solver_error";
+  }
+  return "unknown";
+}
+
+const std::array<const char*, kBodies>& BodyNames() {
+  static const std::array<const char*, kBodies> names = {
+      "torso",       "leg1.mount", "leg1.link1", "leg1.link2", "leg1.link3", "leg1.foot",
+      "leg2.mount",  "leg2.link1", "leg2.link2", "leg2.link3", "leg2.foot",  "leg3.mount",
+      "leg3.link1",  "leg3.link2", "leg3.link3", "leg3.foot"};
+  return names;
+}
+
+WalkResult SimulateWalk(const RobotSpec& spec, const SimSettings& settings, const Gait& gait,
+                        const WalkRecording& recording) {
+  EnsureOdeReadyForThisThread();
+  ResetOdeRandomStream(0);  // QuickStep's constraint shuffling starts the same every walk
+  Tripod robot(spec, settings);
+  WalkResult result;
+  const int per_step = settings.PhysicsStepsPerGaitStep();
+  const int total_steps = kSteps * settings.cycles;
+  const int per_control = settings.PhysicsStepsPerControl();
+  const double cos_flip = std::cos(settings.flip_tilt);
+  long physics_step = 0;
+  double min_up_z = 1.0;
+  result.min_height_m = 1e300;
+
+  auto record = [&](int step, const std::array<double, kJoints>& targets, bool force) {
+    if (!recording.samples || (!force && physics_step % recording.every != 0)) return;
+    TrajectorySample s;
+    s.time_s = static_cast<double>(physics_step) * settings.dt;
+    s.step = step;
+    for (int b = 0; b < kBodies; ++b) {
+      const dReal* p = dBodyGetPosition(robot.Body(b));
+      const dReal* q = dBodyGetQuaternion(robot.Body(b));
+      s.bodies.push_back({p[0], p[1], p[2], q[0], q[1], q[2], q[3]});
+    }
+    s.target = targets;
+    for (int j = 0; j < kJoints; ++j) s.angle[j] = robot.JointAngle(j);
+    s.foot_contact = robot.FootContact();
+    recording.samples->push_back(std::move(s));
+  };
+
+  // Advances one physics step; false (with result.failure set) when the walk must stop.
+  auto advance = [&](const std::array<double, kJoints>& targets, int step) {
+    const bool update_servos = physics_step % per_control == 0;
+    if (!robot.Step(targets, gait.ks, gait.kd, update_servos)) {
+      result.failure = Failure::kSolverError;
+      result.failure_reason = "ODE stepper failed at t = " +
+                              std::to_string(static_cast<double>(physics_step) * settings.dt) + " s";
+      return false;
+    }
+    ++physics_step;
+    const Failure f = robot.Check(&result.failure_reason);
+    if (f != Failure::kNone) {
+      result.failure = f;
+      result.failure_reason +=
+          " at t = " + std::to_string(static_cast<double>(physics_step) * settings.dt) + " s";
+      return false;
+    }
+    record(step, targets, false);
+    return true;
+  };
+
+  // Settle in the pose of step 16 (all zeros for every encoded gait).
+  record(-1, gait.angles[kSteps - 1], true);
+  for (int i = 0; i < settings.SettleSteps(); ++i) {
+    if (!advance(gait.angles[kSteps - 1], -1)) return result;
+  }
+  const dReal* p0 = robot.TorsoPosition();
+  result.start_position = {p0[0], p0[1], p0[2]};
+
+  for (int step = 0; step < total_steps; ++step) {
+    const auto& targets = gait.angles[step % kSteps];
+    StepMeasure m;
+    double y_min = 1e300, y_max = -1e300;
+    m.min_height_m = 1e300;
+    for (int i = 0; i < per_step; ++i) {
+      if (!advance(targets, step)) return result;
+      const dReal* p = robot.TorsoPosition();
+      y_min = std::min(y_min, static_cast<double>(p[1]));
+      y_max = std::max(y_max, static_cast<double>(p[1]));
+      m.min_height_m = std::min(m.min_height_m, static_cast<double>(p[2]));
+      min_up_z = std::min(min_up_z, static_cast<double>(robot.TorsoRotation()[10]));
+      const auto& contact = robot.FootContact();
+      for (int l = 0; l < kLegs; ++l) m.foot_contact_steps[l] += contact[l] ? 1 : 0;
+    }
+    m.lateral_range_m = y_max - y_min;
+    result.sway_m += m.lateral_range_m;
+    result.min_height_m = std::min(result.min_height_m, m.min_height_m);
+    result.steps.push_back(m);
+  }
+  const dReal* p1 = robot.TorsoPosition();
+  result.end_position = {p1[0], p1[1], p1[2]};
+  if (recording.samples && physics_step % recording.every != 0) {
+    record(total_steps - 1, gait.angles[(total_steps - 1) % kSteps], true);
+  }
+  result.distance_m = kForwardSign * (result.end_position[0] - result.start_position[0]);
+  result.max_tilt_rad = std::acos(std::clamp(min_up_z, -1.0, 1.0));
+  result.flipped = min_up_z < cos_flip;
+  return result;
+}
+
+}  // namespace gaitopt::sim
