@@ -53,8 +53,6 @@ std::optional<std::string> EncodingSettings::Validate() const {
     out << "kd range [" << kd_min << ", " << kd_max << "] is invalid: expected 0 <= kd_min < kd_max";
   } else if (!(std::isfinite(angle_range) && angle_range > 0 && angle_range <= 2)) {
     out << "angle_range = " << angle_range << " rad is out of range: expected (0, 2]";
-  } else if (!(std::isfinite(joint_limit) && joint_limit > 0 && joint_limit <= M_PI)) {
-    out << "joint_limit = " << joint_limit << " rad is out of range: expected (0, pi]";
   } else {
     return std::nullopt;
   }
@@ -81,12 +79,13 @@ std::array<double, sim::kJoints> MirrorStep(const std::array<double, sim::kJoint
   return out;
 }
 
-sim::Gait Decode(const std::vector<double>& x, const EncodingSettings& settings) {
+sim::Gait Decode(const std::vector<double>& x, const EncodingSettings& settings,
+                 double joint_limit) {
   const sim::Gait& manual = ManualGait();
   sim::Gait gait;
   gait.ks = settings.ks_min + x[0] * (settings.ks_max - settings.ks_min);
   gait.kd = settings.kd_min + x[1] * (settings.kd_max - settings.kd_min);
-  const double lim = settings.joint_limit;
+  const double lim = joint_limit;
   for (int s = 0; s < kFreeSteps; ++s) {
     for (int j = 0; j < sim::kJoints; ++j) {
       const double gene = x[2 + sim::kJoints * s + j];

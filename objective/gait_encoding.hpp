@@ -23,8 +23,6 @@ struct EncodingSettings {
   double kd_min = 0.0, kd_max = 1.6;
   // Largest adjustment of a joint angle around the manual gait (x = 0 or 1), rad, (0, 2].
   double angle_range = 0.1;
-  // Angles are clamped to +-joint_limit, rad (the hinge stops, pi/3).
-  double joint_limit = 1.0471975511965976;
 
   // First problem in words, or nullopt when valid.
   std::optional<std::string> Validate() const;
@@ -40,8 +38,10 @@ int MirrorLeg(int leg);
 // Mirror image of the 9 angles of one step: angle(L, k) -> -angle(mirror(L), k).
 std::array<double, sim::kJoints> MirrorStep(const std::array<double, sim::kJoints>& angles);
 
-// Decodes x (65 values in [0,1], unchecked) into a gait.
-sim::Gait Decode(const std::vector<double>& x, const EncodingSettings& settings);
+// Decodes x (65 values in [0,1], unchecked) into a gait; angles are clamped to +-joint_limit
+// (the hinge stops, rad).
+sim::Gait Decode(const std::vector<double>& x, const EncodingSettings& settings,
+                 double joint_limit);
 // The genome whose decoding is closest to `gait` (gains and steps 1..7, clamped to [0,1]).
 std::vector<double> Encode(const sim::Gait& gait, const EncodingSettings& settings);
 // Name of gene i: "ks", "kd", "step3.joint5", ...

@@ -1,0 +1,13 @@
+add_library(gaitopt_cli STATIC cli.cpp evaluate.cpp)
+add_library(gaitopt::cli ALIAS gaitopt_cli)
+target_include_directories(gaitopt_cli PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(gaitopt_cli
+  PUBLIC gaitopt::objective Boost::program_options nlohmann_json::nlohmann_json
+  PRIVATE gaitopt_warnings)
+target_compile_definitions(gaitopt_cli PRIVATE
+  GAITOPT_VERSION="${PROJECT_VERSION}" GAITOPT_GIT_REVISION="${GAITOPT_GIT_REVISION}"
+  GAITOPT_BUILD_TYPE="${CMAKE_BUILD_TYPE}")
+
+add_executable(gaitopt main.cpp)
+target_link_libraries(gaitopt PRIVATE gaitopt::cli gaitopt_warnings)
+set_target_properties(gaitopt PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -1,0 +1,185 @@
+#include "app/cli.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+#include "objective/parse.hpp"
+
+namespace gaitopt::app {
+
+void AddSettingOptions(po::options_description& options) {
+  options.add_options()
+      ("set", po::value<std::vector<std::string>>()->composing(),
+       "KEY=VALUE: override one setting (repeatable); keys listed below")
+      ("config", po::value<std::string>(),
+       "FILE: JSON object of settings {\"KEY\": value, ...}, applied before --set");
+}
+
+std::vector<std::pair<std::string, std::string>> CollectSettings(const po::variables_map& vm) {
+  std::vector<std::pair<std::string, std::string>> out;
+  if (vm.count("config")) {
+    const std::string path = vm["config"].as<std::string>();
+    const nlohmann::json j = ParseJson(ReadFile(path), "config file " + path);
+    if (!j.is_object()) throw UsageError("config file " + path + " must hold a JSON object of KEY: value");
+    for (const auto& [key, value] : j.items()) {
+      if (value.is_string()) {
+        out.emplace_back(key, value.get<std::string>());
+      } else if (value.is_number()) {
+        out.emplace_back(key, objective::FormatNumber(value.get<double>()));
+      } else if (value.is_boolean()) {
+        out.emplace_back(key, value.get<bool>() ? "true" : "false");
+      } else {
+        throw UsageError("config file " + path + ": value of '" + key +
+                         "' must be a number, string or boolean, got " + value.dump());
+      }
+    }
+  }
+  if (vm.count("set")) {
+    for (const auto& item : vm["set"].as<std::vector<std::string>>()) {
+      const auto eq = item.find('=');
+      if (eq == std::string::npos || eq == 0) {
+        throw UsageError("--set '" + item + "' is malformed: expected KEY=VALUE");
+      }
+      out.emplace_back(item.substr(0, eq), item.substr(eq + 1));
+    }
+  }
+  return out;
+}
+
+objective::GaitSettings GaitSettingsFrom(const std::vector<std::pair<std::string, std::string>>& kv,
+                                         std::vector<std::pair<std::string, std::string>>* rest) {
+  objective::GaitSettings settings;
+  for (const auto& [key, value] : kv) {
+    const bool ours = key.rfind("sim.", 0) == 0 || key.rfind("objective.", 0) == 0;
+    if (!ours && rest) {
+      rest->emplace_back(key, value);
+      continue;
+    }
+    if (auto problem = objective::ApplySetting(settings, key, value)) throw UsageError(*problem);
+  }
+  if (auto problem = settings.Validate()) throw UsageError(*problem);
+  return settings;
+}
+
+std::string SettingsHelp() {
+  std::ostringstream out;
+  out << "Settings (--set KEY=VALUE or --config FILE):\n";
+  const objective::GaitSettings defaults;
+  for (const auto& k : objective::SettingKeys()) {
+    std::string head = "  " + k.key + " = " + k.get(defaults);
+    if (!k.unit.empty()) head += " " + k.unit;
+    out << head;
+    for (size_t pad = head.size(); pad < 44; ++pad) out << ' ';
+    out << " " << k.description << "\n";
+  }
+  return out.str();
+}
+
+bool ParseCommandLine(int argc, char** argv, const po::options_description& options,
+                      const std::string& usage, po::variables_map* vm,
+                      const po::positional_options_description* positional,
+                      const std::string& extra_help) {
+  po::options_description all(options);
+  all.add_options()("help,h", "print this help");
+  try {
+    po::command_line_parser parser(argc, argv);
+    parser.options(all);
+    if (positional) parser.positional(*positional);
+    po::store(parser.run(), *vm);
+    if (vm->count("help")) {
+      std::cout << usage << "\n\n" << all << "\n" << extra_help;
+      return false;
+    }
+    po::notify(*vm);
+  } catch (const po::error& e) {
+    throw UsageError(std::string(e.what()) + " (see --help)");
+  }
+  return true;
+}
+
+std::string ReadFile(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw UsageError("cannot read '" + path + "': no such file or not readable");
+  std::ostringstream buf;
+  buf << in.rdbuf();
+  return buf.str();
+}
+
+nlohmann::json ParseJson(const std::string& text, const std::string& what) {
+  try {
+    return nlohmann::json::parse(text);
+  } catch (const nlohmann::json::parse_error& e) {
+    throw UsageError(what + " is not valid JSON: " + e.what());
+  }
+}
+
+void CheckGenome(const std::vector<double>& x, int dim, const std::string& where) {
+  if (static_cast<int>(x.size()) != dim) {
+    throw UsageError(where + " has " + std::to_string(x.size()) + " values: expected " +
+                     std::to_string(dim));
+  }
+  for (size_t i = 0; i < x.size(); ++i) {
+    if (!std::isfinite(x[i]) || x[i] < 0.0 || x[i] > 1.0) {
+      std::ostringstream out;
+      out << where << ": x[" << i << "] = " << x[i] << " is invalid: expected a finite number in [0, 1]";
+      throw UsageError(out.str());
+    }
+  }
+}
+
+std::vector<double> ReadGenomeFile(const std::string& path, int dim) {
+  const nlohmann::json j = ParseJson(ReadFile(path), "genome file " + path);
+  if (!j.is_object() || !j.contains("x") || !j["x"].is_array()) {
+    throw UsageError("genome file " + path + " must hold {\"x\": [" + std::to_string(dim) + " numbers]}");
+  }
+  std::vector<double> x;
+  for (size_t i = 0; i < j["x"].size(); ++i) {
+    const auto& v = j["x"][i];
+    if (!v.is_number()) {
+      throw UsageError("genome file " + path + ": x[" + std::to_string(i) + "] = " + v.dump() +
+                       " is not a number: expected a finite number in [0, 1]");
+    }
+    x.push_back(v.get<double>());
+  }
+  CheckGenome(x, dim, "genome file " + path);
+  return x;
+}
+
+std::string FormatGaitTable(const sim::Gait& gait) {
+  std::ostringstream out;
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "ks = %.4f, kd = %.4f\n", gait.ks, gait.kd);
+  out << buf << "Joint";
+  for (int s = 0; s < sim::kSteps; ++s) {
+    std::snprintf(buf, sizeof buf, "%7d", s + 1);
+    out << buf;
+  }
+  out << "\n";
+  for (int j = 0; j < sim::kJoints; ++j) {
+    std::snprintf(buf, sizeof buf, "%5d", j + 1);
+    out << buf;
+    for (int s = 0; s < sim::kSteps; ++s) {
+      std::snprintf(buf, sizeof buf, "%7.2f", gait.angles[s][j] == 0 ? 0.0 : gait.angles[s][j]);
+      out << buf;
+    }
+    out << "\n";
+  }
+  return out.str();
+}
+
+nlohmann::json GaitJson(const sim::Gait& gait) {
+  nlohmann::json rows = nlohmann::json::array();
+  for (int j = 0; j < sim::kJoints; ++j) {
+    nlohmann::json row = nlohmann::json::array();
+    for (int s = 0; s < sim::kSteps; ++s) row.push_back(gait.angles[s][j]);
+    rows.push_back(row);
+  }
+  return {{"ks", gait.ks}, {"kd", gait.kd}, {"angles_rad_joint_by_step", rows}};
+}
+
+nlohmann::json Number(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(); }
+
+}  // namespace gaitopt::app

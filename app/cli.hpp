@@ -1,0 +1,56 @@
+// Shared pieces of the command line: errors, settings from --config/--set, genome files, JSON.
+#pragma once
+
+#include <boost/program_options.hpp>
+#include <nlohmann/json.hpp>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "objective/gait_problem.hpp"
+#include "objective/gait_settings.hpp"
+
+namespace gaitopt::app {
+
+namespace po = boost::program_options;
+
+// A problem with the user's input: printed as "gaitopt: error: ...", exit code 2.
+class UsageError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// Adds --set and --config to a sub-command's options.
+void AddSettingOptions(po::options_description& options);
+// The "KEY=VALUE" pairs of --config FILE (JSON object) then --set, in that order.
+std::vector<std::pair<std::string, std::string>> CollectSettings(const po::variables_map& vm);
+// Gait settings from defaults + collected pairs whose key starts with "sim." or "objective.";
+// other keys are returned in `rest` (or rejected when rest is null). Validated.
+objective::GaitSettings GaitSettingsFrom(const std::vector<std::pair<std::string, std::string>>& kv,
+                                         std::vector<std::pair<std::string, std::string>>* rest);
+// Help text listing every sim/objective setting with its default and unit.
+std::string SettingsHelp();
+
+// Parses argv for one sub-command; prints help and returns false on --help.
+bool ParseCommandLine(int argc, char** argv, const po::options_description& options,
+                      const std::string& usage, po::variables_map* vm,
+                      const po::positional_options_description* positional = nullptr,
+                      const std::string& extra_help = "");
+
+// Reads a whole file; UsageError naming the path when it cannot.
+std::string ReadFile(const std::string& path);
+// Parses JSON text; UsageError naming `what` on malformed JSON.
+nlohmann::json ParseJson(const std::string& text, const std::string& what);
+// Checks a genome: `dim` finite values in [0,1]; UsageError naming the bad value otherwise.
+void CheckGenome(const std::vector<double>& x, int dim, const std::string& where);
+// Reads {"x": [...]} from a file and checks it.
+std::vector<double> ReadGenomeFile(const std::string& path, int dim);
+
+// The decoded gait as the paper's table: rows joints 1..9, columns steps 1..16, plus gains.
+std::string FormatGaitTable(const sim::Gait& gait);
+// The decoded gait as JSON: {"ks", "kd", "angles": [[9 x 16]] (rows = joints)}.
+nlohmann::json GaitJson(const sim::Gait& gait);
+// A double for JSON: null when not finite.
+nlohmann::json Number(double v);
+
+}  // namespace gaitopt::app

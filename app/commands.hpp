@@ -1,0 +1,12 @@
+// The sub-commands of gaitopt; each returns the process exit code.
+#pragma once
+
+namespace gaitopt::app {
+
+int RunEvaluate(int argc, char** argv);
+int RunOptimize(int argc, char** argv);
+int RunList(int argc, char** argv);
+int RunCompare(int argc, char** argv);
+int RunPlot(int argc, char** argv);
+
+}  // namespace gaitopt::app

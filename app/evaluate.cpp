@@ -1,0 +1,145 @@
+// gaitopt evaluate: the gait objective as a black box.
+#include <iostream>
+#include <sstream>
+
+#include "app/cli.hpp"
+#include "app/commands.hpp"
+#include "objective/parse.hpp"
+#include "objective/thread_pool.hpp"
+
+namespace gaitopt::app {
+namespace {
+
+nlohmann::json EvaluationJson(const objective::Evaluation& e) {
+  // Metric order: f_d, f_s, distance_m, sway_m, min_height_m, ks, kd (GaitProblem::MetricNames).
+  nlohmann::json j = {{"fitness", Number(e.value)},
+                      {"penalized", e.penalized},
+                      {"feasible", e.feasible},
+                      {"violation_m", Number(e.constraints.at(0))},
+                      {"f_d", Number(e.metrics[0])},
+                      {"f_s", Number(e.metrics[1])},
+                      {"distance_m", Number(e.metrics[2])},
+                      {"sway_m", Number(e.metrics[3])},
+                      {"min_height_m", Number(e.metrics[4])},
+                      {"ks", e.metrics[5]},
+                      {"kd", e.metrics[6]}};
+  if (!e.failure.empty()) j["failure"] = e.failure;
+  if (!e.infeasible_reason.empty()) j["infeasible_reason"] = e.infeasible_reason;
+  return j;
+}
+
+std::string EvaluationText(const objective::Evaluation& e) {
+  std::ostringstream out;
+  out.precision(6);
+  out << "fitness       " << e.value << "\n"
+      << "feasible      " << (e.feasible ? "yes" : "no") << "\n"
+      << "f_d, f_s      " << e.metrics[0] << ", " << e.metrics[1] << "\n"
+      << "distance      " << e.metrics[2] << " m\n"
+      << "sway          " << e.metrics[3] << " m\n"
+      << "min height    " << e.metrics[4] << " m\n"
+      << "ks, kd        " << e.metrics[5] << ", " << e.metrics[6] << "\n";
+  if (!e.failure.empty()) out << "failure       " << e.failure << "\n";
+  if (!e.infeasible_reason.empty()) out << "infeasible    " << e.infeasible_reason << "\n";
+  return out.str();
+}
+
+// Reads every genome line of stdin (blank lines skipped), checking each; nothing is evaluated
+// before all input is known to be good.
+std::vector<std::vector<double>> ReadStdinGenomes(int dim) {
+  std::vector<std::vector<double>> genomes;
+  std::string line;
+  long number = 0;
+  while (std::getline(std::cin, line)) {
+    ++number;
+    std::istringstream fields(line);
+    std::vector<double> x;
+    std::string token;
+    while (fields >> token) {
+      const auto v = objective::ParseReal(token);
+      if (!v) {
+        throw UsageError("stdin line " + std::to_string(number) + ": value " +
+                         std::to_string(x.size() + 1) + " = '" + token +
+                         "' is not a finite number: expected a number in [0, 1]");
+      }
+      x.push_back(*v);
+    }
+    if (x.empty()) continue;
+    CheckGenome(x, dim, "stdin line " + std::to_string(number));
+    genomes.push_back(std::move(x));
+  }
+  return genomes;
+}
+
+}  // namespace
+
+int RunEvaluate(int argc, char** argv) {
+  po::options_description options("gaitopt evaluate options");
+  options.add_options()
+      ("manual", "evaluate the manual gait of Table 1 (x = 0.5 everywhere)")
+      ("paper-optimized", "evaluate the paper's GA-optimized gait (Table 2, ks 5.036, kd 0.045)")
+      ("genome", po::value<std::string>(), "FILE: JSON {\"x\": [65 numbers in [0,1]]}")
+      ("stdin", "read genomes from stdin, one per line (65 whitespace-separated numbers); "
+                "print one JSON object per line, in order")
+      ("threads", po::value<int>()->default_value(1), "N: threads for --stdin batches (>= 1)")
+      ("json", "print JSON instead of text")
+      ("print-gait", "also print the decoded 9 x 16 angle table (rad) in the paper's layout");
+  AddSettingOptions(options);
+  po::variables_map vm;
+  if (!ParseCommandLine(argc, argv, options,
+                        "Usage: gaitopt evaluate (--manual | --paper-optimized | --genome FILE | "
+                        "--stdin) [options]",
+                        &vm, nullptr, SettingsHelp())) {
+    return 0;
+  }
+  const int sources = static_cast<int>(vm.count("manual") + vm.count("paper-optimized") +
+                                       vm.count("genome") + vm.count("stdin"));
+  if (sources != 1) {
+    throw UsageError("choose exactly one of --manual, --paper-optimized, --genome FILE, --stdin (got " +
+                     std::to_string(sources) + ")");
+  }
+  const int threads = vm["threads"].as<int>();
+  if (threads < 1 || threads > 256) {
+    throw UsageError("--threads " + std::to_string(threads) + " is out of range: expected 1..256");
+  }
+  const objective::GaitSettings settings = GaitSettingsFrom(CollectSettings(vm), nullptr);
+  const int dim = objective::kGaitDimension;
+
+  std::vector<std::vector<double>> genomes;
+  if (vm.count("manual")) {
+    genomes.push_back(std::vector<double>(dim, 0.5));
+  } else if (vm.count("paper-optimized")) {
+    genomes.push_back(objective::Encode(objective::PaperOptimizedGait(), settings.encoding));
+  } else if (vm.count("genome")) {
+    genomes.push_back(ReadGenomeFile(vm["genome"].as<std::string>(), dim));
+  } else {
+    genomes = ReadStdinGenomes(dim);
+  }
+
+  objective::GaitProblem problem = [&] {
+    try {
+      return objective::GaitProblem(settings);
+    } catch (const std::invalid_argument& e) {
+      throw UsageError(e.what());
+    }
+  }();
+  std::vector<objective::Evaluation> results(genomes.size());
+  objective::ThreadPool pool(threads);
+  pool.ParallelFor(genomes.size(), [&](size_t i) { results[i] = problem.Evaluate(genomes[i]); });
+
+  const bool json = vm.count("json") || vm.count("stdin");
+  for (size_t i = 0; i < genomes.size(); ++i) {
+    const sim::Gait gait = problem.Decode(genomes[i]);
+    if (json) {
+      nlohmann::json j = EvaluationJson(results[i]);
+      if (vm.count("print-gait")) j["gait"] = GaitJson(gait);
+      std::cout << j.dump() << "\n";
+    } else {
+      std::cout << EvaluationText(results[i]);
+      if (vm.count("print-gait")) std::cout << "\n" << FormatGaitTable(gait);
+    }
+  }
+  std::cout.flush();
+  return 0;
+}
+
+}  // namespace gaitopt::app

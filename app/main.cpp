@@ -1,0 +1,48 @@
+// gaitopt: fair, reproducible optimizer comparisons on the simulated tripod gait.
+#include <cstring>
+#include <exception>
+#include <iostream>
+#include <string>
+
+#include "app/cli.hpp"
+#include "app/commands.hpp"
+
+namespace {
+
+constexpr const char* kUsage = R"(gaitopt - compare optimizers on the simulated three-legged robot's gait
+
+Usage: gaitopt <command> [options]     (gaitopt <command> --help for its options)
+
+Commands:
+  evaluate   evaluate gait genomes (manual, paper-optimized, a file, or stdin) as a black box
+  optimize   run one optimizer on the gait or a test function under an exact budget
+  compare    head-to-head campaign: optimizers x seeds under one budget, with statistics
+  list       list the optimizers with their options, defaults and ranges
+  plot       render the PNG figures of a campaign folder
+
+Exit codes: 0 success, 2 bad input (nothing written), 1 internal error.
+)";
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace gaitopt::app;
+  if (argc < 2 || !std::strcmp(argv[1], "--help") || !std::strcmp(argv[1], "-h") ||
+      !std::strcmp(argv[1], "help")) {
+    std::cout << kUsage;
+    return argc < 2 ? 2 : 0;
+  }
+  const std::string command = argv[1];
+  try {
+    if (command == "evaluate") return RunEvaluate(argc - 1, argv + 1);
+    std::cerr << "gaitopt: error: unknown command '" << command
+              << "': expected evaluate, optimize, compare, list or plot (see gaitopt --help)\n";
+    return 2;
+  } catch (const UsageError& e) {
+    std::cerr << "gaitopt: error: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "gaitopt: internal error: " << e.what() << "\n";
+    return 1;
+  }
+}

@@ -1,0 +1,61 @@
+#include "objective/budgeted_problem.hpp"
+
+#include <cmath>
+#include <string>
+
+namespace gaitopt::objective {
+
+BudgetedProblem::BudgetedProblem(const Problem& problem, long budget, ThreadPool* pool,
+                                 EvaluationSink* sink)
+    : problem_(problem), budget_(budget), pool_(pool), sink_(sink) {
+  if (budget < 1) throw std::invalid_argument("budget = " + std::to_string(budget) + ": expected >= 1");
+}
+
+void BudgetedProblem::Check(const std::vector<double>& x) const {
+  if (static_cast<int>(x.size()) != Dimension()) {
+    throw std::invalid_argument("point has " + std::to_string(x.size()) + " values, expected " +
+                                std::to_string(Dimension()));
+  }
+  for (size_t i = 0; i < x.size(); ++i) {
+    if (!(x[i] >= 0.0 && x[i] <= 1.0)) {
+      throw std::invalid_argument("x[" + std::to_string(i) + "] = " + std::to_string(x[i]) +
+                                  " is outside [0, 1]");
+    }
+  }
+}
+
+void BudgetedProblem::Account(const std::vector<double>& x, const Evaluation& e) {
+  ++used_;
+  const double cost = Cost(e);
+  if (!best_ || cost < Cost(best_->evaluation)) best_ = Scored{x, e};
+  if (e.feasible && (!best_feasible_ || ToCost(GetSense(), e.value) <
+                                            ToCost(GetSense(), best_feasible_->evaluation.value))) {
+    best_feasible_ = Scored{x, e};
+  }
+  if (sink_) sink_->OnEvaluation(used_, x, e);
+}
+
+Evaluation BudgetedProblem::Evaluate(const std::vector<double>& x) {
+  if (Remaining() <= 0) throw BudgetExhausted();
+  Check(x);
+  Evaluation e = problem_.Evaluate(x);
+  Account(x, e);
+  return e;
+}
+
+std::vector<Evaluation> BudgetedProblem::EvaluateBatch(const std::vector<std::vector<double>>& xs) {
+  const size_t n = std::min<size_t>(xs.size(), static_cast<size_t>(std::max(0L, Remaining())));
+  if (n == 0 && !xs.empty()) throw BudgetExhausted();
+  for (size_t i = 0; i < n; ++i) Check(xs[i]);
+  std::vector<Evaluation> out(n);
+  auto one = [&](size_t i) { out[i] = problem_.Evaluate(xs[i]); };
+  if (pool_) {
+    pool_->ParallelFor(n, one);
+  } else {
+    for (size_t i = 0; i < n; ++i) one(i);
+  }
+  for (size_t i = 0; i < n; ++i) Account(xs[i], out[i]);
+  return out;
+}
+
+}  // namespace gaitopt::objective

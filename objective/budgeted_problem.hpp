@@ -1,0 +1,74 @@
+// The fairness wrapper: the one place where evaluations are counted, capped and recorded.
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <stdexcept>
+#include <vector>
+
+#include "objective/problem.hpp"
+#include "objective/thread_pool.hpp"
+
+namespace gaitopt::objective {
+
+// Thrown when an evaluation is requested after the budget is spent.
+class BudgetExhausted : public std::runtime_error {
+ public:
+  BudgetExhausted() : std::runtime_error("evaluation budget exhausted") {}
+};
+
+// Receives every evaluation in the order it was counted (1-based index).
+class EvaluationSink {
+ public:
+  virtual ~EvaluationSink() = default;
+  virtual void OnEvaluation(long index, const std::vector<double>& x, const Evaluation& e) = 0;
+};
+
+// A point with its evaluation.
+struct Scored {
+  std::vector<double> x;
+  Evaluation evaluation;
+};
+
+// Wraps a Problem with a hard evaluation budget, best-so-far tracking, optional recording and
+// thread-parallel batches. Optimizers receive this, never the bare Problem.
+class BudgetedProblem {
+ public:
+  // budget >= 1; pool may be null (serial); sink may be null.
+  BudgetedProblem(const Problem& problem, long budget, ThreadPool* pool = nullptr,
+                  EvaluationSink* sink = nullptr);
+
+  const Problem& Inner() const { return problem_; }
+  int Dimension() const { return problem_.Dimension(); }
+  Sense GetSense() const { return problem_.GetSense(); }
+  int NumConstraints() const { return problem_.NumConstraints(); }
+  long Budget() const { return budget_; }
+  long Used() const { return used_; }
+  long Remaining() const { return budget_ - used_; }
+
+  // Evaluates x; throws BudgetExhausted when nothing is left and std::invalid_argument when x
+  // is not n finite values in [0,1].
+  Evaluation Evaluate(const std::vector<double>& x);
+  // Evaluates the first min(xs.size(), Remaining()) points in parallel; results in input order.
+  std::vector<Evaluation> EvaluateBatch(const std::vector<std::vector<double>>& xs);
+
+  // Cost to minimize for optimizers without constraint handling (penalized, sense folded in).
+  double Cost(const Evaluation& e) const { return ToCost(GetSense(), e.penalized); }
+  // Best point by penalized value so far (nullopt before the first evaluation).
+  const std::optional<Scored>& Best() const { return best_; }
+  // Best feasible point by value so far.
+  const std::optional<Scored>& BestFeasible() const { return best_feasible_; }
+
+ private:
+  void Check(const std::vector<double>& x) const;
+  void Account(const std::vector<double>& x, const Evaluation& e);
+
+  const Problem& problem_;
+  long budget_;
+  long used_ = 0;
+  ThreadPool* pool_;
+  EvaluationSink* sink_;
+  std::optional<Scored> best_, best_feasible_;
+};
+
+}  // namespace gaitopt::objective

@@ -1,0 +1,89 @@
+#include "objective/gait_problem.hpp"
+
+#include <cmath>
+#include <algorithm>
+#include <limits>
+#include <stdexcept>
+
+namespace gaitopt::objective {
+
+double DistanceFitness(double d_a, double d_m, const FitnessSettings& f) {
+  return (d_a - f.k_dl * d_m) / ((f.k_du - f.k_dl) * d_m);  // Eq. (3)
+}
+
+double SwayFitness(double s_a, double s_m, const FitnessSettings& f) {
+  return 1.0 - (s_a - f.k_sl * s_m) / ((f.k_su - f.k_sl) * s_m);  // Eq. (4)
+}
+
+double Fitness(double f_d, double f_s, const FitnessSettings& f) {
+  return f.distance_weight * f_d + (1.0 - f.distance_weight) * f_s;  // Eq. (2)
+}
+
+GaitProblem::GaitProblem(const GaitSettings& settings) : settings_(settings) {
+  if (auto problem = settings_.Validate()) throw std::invalid_argument(*problem);
+  manual_ = sim::SimulateWalk(settings_.robot, settings_.sim, ManualGait());
+  if (manual_.failure != sim::Failure::kNone) {
+    throw std::invalid_argument("the manual gait's simulation failed under these settings (" +
+                                manual_.failure_reason + "): no d_m, s_m to normalize by");
+  }
+  if (!(manual_.distance_m > 0) || !(manual_.sway_m > 0)) {
+    throw std::invalid_argument(
+        "the manual gait does not walk forward under these settings (d_m = " +
+        std::to_string(manual_.distance_m) + " m, s_m = " + std::to_string(manual_.sway_m) +
+        " m): eqs. (3)-(4) need d_m > 0 and s_m > 0");
+  }
+}
+
+std::vector<std::string> GaitProblem::MetricNames() const {
+  return {"f_d", "f_s", "distance_m", "sway_m", "min_height_m", "ks", "kd"};
+}
+
+sim::Gait GaitProblem::Decode(const std::vector<double>& x) const {
+  return objective::Decode(x, settings_.encoding, settings_.robot.joint_limit);
+}
+
+GaitEvaluation GaitProblem::EvaluateGait(const sim::Gait& gait) const {
+  const FitnessSettings& f = settings_.fitness;
+  GaitEvaluation e;
+  e.walk = sim::SimulateWalk(settings_.robot, settings_.sim, gait);
+  if (e.walk.failure != sim::Failure::kNone) {
+    e.f_d = e.f_s = e.fitness = std::numeric_limits<double>::quiet_NaN();
+    e.violation = 1.0;
+    e.feasible = false;
+    e.penalized = f.failure_value;
+    return e;
+  }
+  e.f_d = DistanceFitness(e.walk.distance_m, manual_.distance_m, f);
+  e.f_s = SwayFitness(e.walk.sway_m, manual_.sway_m, f);
+  e.fitness = Fitness(e.f_d, e.f_s, f);
+  e.violation = f.min_height - e.walk.min_height_m;
+  if (e.walk.flipped) e.violation = std::max(e.violation, 0.0) + 1.0;
+  e.feasible = e.violation <= 0;
+  // The one penalty rule: subtract penalty_weight per metre of violation.
+  e.penalized = e.fitness - f.penalty_weight * std::max(e.violation, 0.0);
+  return e;
+}
+
+Evaluation GaitProblem::Evaluate(const std::vector<double>& x) const {
+  const sim::Gait gait = Decode(x);
+  const GaitEvaluation g = EvaluateGait(gait);
+  Evaluation e;
+  e.value = g.fitness;
+  e.penalized = g.penalized;
+  e.constraints = {g.violation};
+  e.feasible = g.feasible;
+  if (g.walk.failure != sim::Failure::kNone) {
+    e.failure = std::string(sim::FailureName(g.walk.failure)) + ": " + g.walk.failure_reason;
+    e.infeasible_reason = "simulation failed: " + e.failure;
+  } else if (g.walk.flipped) {
+    e.infeasible_reason = "flipped (body tilt " + std::to_string(g.walk.max_tilt_rad) + " rad)";
+  } else if (!g.feasible) {
+    e.infeasible_reason = "body fell to " + std::to_string(g.walk.min_height_m) +
+                          " m, below the " + std::to_string(settings_.fitness.min_height) +
+                          " m allowed";
+  }
+  e.metrics = {g.f_d, g.f_s, g.walk.distance_m, g.walk.sway_m, g.walk.min_height_m, gait.ks, gait.kd};
+  return e;
+}
+
+}  // namespace gaitopt::objective

@@ -1,0 +1,60 @@
+// The paper's gait fitness (eqs. 2-4) with its height constraint, as a Problem on [0,1]^65.
+#pragma once
+
+#include <vector>
+
+#include "objective/gait_settings.hpp"
+#include "objective/problem.hpp"
+#include "sim/walk.hpp"
+
+namespace gaitopt::objective {
+
+// Walk and fitness of one gait.
+struct GaitEvaluation {
+  sim::WalkResult walk;
+  // Eq. (3), eq. (4) and eq. (2); NaN when the walk failed.
+  double f_d = 0, f_s = 0, fitness = 0;
+  // Constraint value, m: min_height - lowest body height (+1 when flipped, 1 when failed);
+  // feasible when <= 0.
+  double violation = 0;
+  bool feasible = true;
+  // Fitness after the penalty rule (finite).
+  double penalized = 0;
+};
+
+// Eq. (3): distance fitness.
+double DistanceFitness(double d_a, double d_m, const FitnessSettings& f);
+// Eq. (4): side-sway fitness.
+double SwayFitness(double s_a, double s_m, const FitnessSettings& f);
+// Eq. (2): f = w f_d + (1 - w) f_s (w = 0.7 in the paper).
+double Fitness(double f_d, double f_s, const FitnessSettings& f);
+
+// x -> gait -> simulated walk -> fitness, maximized. Metrics: f_d, f_s, distance_m, sway_m,
+// min_height_m, ks, kd. Constructing it simulates the manual gait once to get d_m and s_m.
+class GaitProblem : public Problem {
+ public:
+  // Throws std::invalid_argument when the settings are invalid or the manual gait does not walk
+  // forward under them (the normalization of eqs. 3-4 needs d_m > 0 and s_m > 0).
+  explicit GaitProblem(const GaitSettings& settings);
+
+  std::string Name() const override { return "gait"; }
+  int Dimension() const override { return kGaitDimension; }
+  Sense GetSense() const override { return Sense::kMaximize; }
+  int NumConstraints() const override { return 1; }
+  std::vector<std::string> MetricNames() const override;
+  std::string VariableName(int i) const override { return GeneName(i); }
+  Evaluation Evaluate(const std::vector<double>& x) const override;
+
+  // Evaluates a decoded gait directly (the manual and paper gaits need no genome).
+  GaitEvaluation EvaluateGait(const sim::Gait& gait) const;
+  sim::Gait Decode(const std::vector<double>& x) const;
+  const GaitSettings& Settings() const { return settings_; }
+  // The manual gait's walk under these settings: d_m = distance_m, s_m = sway_m.
+  const sim::WalkResult& ManualWalk() const { return manual_; }
+
+ private:
+  GaitSettings settings_;
+  sim::WalkResult manual_;
+};
+
+}  // namespace gaitopt::objective

@@ -1,0 +1,167 @@
+#include "objective/gait_settings.hpp"
+
+#include <cmath>
+#include <sstream>
+
+#include "objective/parse.hpp"
+
+namespace gaitopt::objective {
+
+std::optional<std::string> FitnessSettings::Validate() const {
+  std::ostringstream out;
+  if (!(distance_weight >= 0 && distance_weight <= 1)) {
+    out << "objective.distance_weight = " << distance_weight << " is out of range: expected [0, 1]";
+  } else if (!(std::isfinite(k_du) && std::isfinite(k_dl) && k_du > k_dl)) {
+    out << "objective.k_du = " << k_du << ", objective.k_dl = " << k_dl
+        << " are invalid: expected finite k_du > k_dl";
+  } else if (!(std::isfinite(k_su) && std::isfinite(k_sl) && k_su > k_sl)) {
+    out << "objective.k_su = " << k_su << ", objective.k_sl = " << k_sl
+        << " are invalid: expected finite k_su > k_sl";
+  } else if (!(min_height >= 0 && min_height <= 1)) {
+    out << "objective.min_height = " << min_height << " m is out of range: expected [0, 1]";
+  } else if (!(std::isfinite(penalty_weight) && penalty_weight >= 0)) {
+    out << "objective.penalty_weight = " << penalty_weight << " is out of range: expected >= 0";
+  } else if (!std::isfinite(failure_value)) {
+    out << "objective.failure_value = " << failure_value << " is invalid: expected a finite number";
+  } else {
+    return std::nullopt;
+  }
+  return out.str();
+}
+
+std::optional<std::string> GaitSettings::Validate() const {
+  if (auto p = robot.Validate()) return "sim." + *p;
+  if (auto p = sim.Validate()) return "sim." + *p;
+  if (auto p = encoding.Validate()) return "objective." + *p;
+  return fitness.Validate();
+}
+
+namespace {
+
+
+// A key bound to a double member reached by `access`.
+SettingKey Real(std::string key, std::string unit, std::string description,
+                std::function<double&(GaitSettings&)> access) {
+  SettingKey k;
+  k.key = key;
+  k.unit = std::move(unit);
+  k.description = std::move(description);
+  k.get = [access](const GaitSettings& s) {
+    return FormatNumber(access(const_cast<GaitSettings&>(s)));
+  };
+  k.set = [access, key](GaitSettings& s, const std::string& text) -> std::optional<std::string> {
+    const auto v = ParseReal(text);
+    if (!v) return key + " = '" + text + "' is not a number: expected a finite real number";
+    access(s) = *v;
+    return std::nullopt;
+  };
+  return k;
+}
+
+// A key bound to an int member.
+SettingKey Integer(std::string key, std::string unit, std::string description,
+                   std::function<int&(GaitSettings&)> access) {
+  SettingKey k;
+  k.key = key;
+  k.unit = std::move(unit);
+  k.description = std::move(description);
+  k.get = [access](const GaitSettings& s) {
+    return std::to_string(access(const_cast<GaitSettings&>(s)));
+  };
+  k.set = [access, key](GaitSettings& s, const std::string& text) -> std::optional<std::string> {
+    const auto v = ParseInteger(text);
+    if (!v) return key + " = '" + text + "' is not an integer: expected a whole number";
+    access(s) = static_cast<int>(*v);
+    return std::nullopt;
+  };
+  return k;
+}
+
+std::vector<SettingKey> BuildKeys() {
+  std::vector<SettingKey> keys;
+#define GAITOPT_REAL(prefix, group, field, unit, text) \
+  keys.push_back(Real(prefix #field, unit, text, [](GaitSettings& s) -> double& { return s.group.field; }))
+  GAITOPT_REAL("sim.", robot, body_circumradius, "m", "body centre to leg attachment");
+  GAITOPT_REAL("sim.", robot, body_thickness, "m", "body plate thickness");
+  GAITOPT_REAL("sim.", robot, body_mass, "kg", "body plate mass");
+  GAITOPT_REAL("sim.", robot, mount_height, "m", "yaw-servo mount height");
+  GAITOPT_REAL("sim.", robot, mount_mass, "kg", "yaw-servo mount mass");
+  GAITOPT_REAL("sim.", robot, link1_length, "m", "yaw link length");
+  GAITOPT_REAL("sim.", robot, link1_mass, "kg", "yaw link mass");
+  GAITOPT_REAL("sim.", robot, link2_length, "m", "thigh length");
+  GAITOPT_REAL("sim.", robot, link2_mass, "kg", "thigh mass");
+  GAITOPT_REAL("sim.", robot, link3_length, "m", "shin length");
+  GAITOPT_REAL("sim.", robot, link3_mass, "kg", "shin mass");
+  GAITOPT_REAL("sim.", robot, knee_axis_sign, "", "knee axis sense relative to joint 2 (+1 or -1)");
+  GAITOPT_REAL("sim.", robot, foot_radius, "m", "spherical foot radius");
+  GAITOPT_REAL("sim.", robot, foot_mass, "kg", "foot mass");
+  GAITOPT_REAL("sim.", robot, servo_max_torque, "N*m", "servo stall torque (motor FMax)");
+  GAITOPT_REAL("sim.", robot, servo_max_speed, "rad/s", "servo no-load speed (velocity clamp)");
+  GAITOPT_REAL("sim.", robot, joint_limit, "rad", "hinge stops +-limit");
+  GAITOPT_REAL("sim.", robot, friction, "", "Coulomb friction foot/ground");
+  GAITOPT_REAL("sim.", robot, contact_stiffness, "N/m", "contact spring");
+  GAITOPT_REAL("sim.", robot, contact_damping, "N*s/m", "contact damper");
+  GAITOPT_REAL("sim.", robot, gravity, "m/s^2", "gravity");
+  GAITOPT_REAL("sim.", sim, dt, "s", "physics time step");
+  GAITOPT_REAL("sim.", sim, control_period, "s", "servo loop period (multiple of dt)");
+  keys.push_back(Integer("sim.quickstep_iterations", "", "QuickStep iterations (solver=quickstep)",
+                         [](GaitSettings& s) -> int& { return s.sim.quickstep_iterations; }));
+  {
+    SettingKey k;
+    k.key = "sim.solver";
+    k.description = "ODE stepper: exact (dWorldStep) or quickstep (dWorldQuickStep)";
+    k.get = [](const GaitSettings& s) {
+      return std::string(s.sim.solver == sim::Solver::kExact ? "exact" : "quickstep");
+    };
+    k.set = [](GaitSettings& s, const std::string& text) -> std::optional<std::string> {
+      if (text == "exact") {
+        s.sim.solver = sim::Solver::kExact;
+      } else if (text == "quickstep") {
+        s.sim.solver = sim::Solver::kQuickStep;
+      } else {
+        return "sim.solver = '" + text + "' is unknown: expected exact or quickstep";
+      }
+      return std::nullopt;
+    };
+    keys.push_back(k);
+  }
+  GAITOPT_REAL("sim.", sim, step_time, "s", "duration of each gait step");
+  GAITOPT_REAL("sim.", sim, settle_time, "s", "settling time in the zero pose");
+  keys.push_back(Integer("sim.cycles", "", "gait cycles measured",
+                         [](GaitSettings& s) -> int& { return s.sim.cycles; }));
+  GAITOPT_REAL("sim.", sim, flip_tilt, "rad", "tilt counted as a flip");
+  GAITOPT_REAL("objective.", encoding, ks_min, "1/s", "ks at x[0] = 0");
+  GAITOPT_REAL("objective.", encoding, ks_max, "1/s", "ks at x[0] = 1");
+  GAITOPT_REAL("objective.", encoding, kd_min, "", "kd at x[1] = 0");
+  GAITOPT_REAL("objective.", encoding, kd_max, "", "kd at x[1] = 1");
+  GAITOPT_REAL("objective.", encoding, angle_range, "rad", "largest angle adjustment");
+  GAITOPT_REAL("objective.", fitness, distance_weight, "", "weight of f_d in eq. (2)");
+  GAITOPT_REAL("objective.", fitness, k_du, "", "eq. (3) upper scale");
+  GAITOPT_REAL("objective.", fitness, k_dl, "", "eq. (3) lower scale");
+  GAITOPT_REAL("objective.", fitness, k_su, "", "eq. (4) upper scale");
+  GAITOPT_REAL("objective.", fitness, k_sl, "", "eq. (4) lower scale");
+  GAITOPT_REAL("objective.", fitness, min_height, "m", "lowest allowed body height");
+  GAITOPT_REAL("objective.", fitness, penalty_weight, "1/m", "penalty per metre of violation");
+  GAITOPT_REAL("objective.", fitness, failure_value, "", "penalized value of a failed simulation");
+#undef GAITOPT_REAL
+  return keys;
+}
+
+}  // namespace
+
+const std::vector<SettingKey>& SettingKeys() {
+  static const std::vector<SettingKey> keys = BuildKeys();
+  return keys;
+}
+
+std::optional<std::string> ApplySetting(GaitSettings& settings, const std::string& key,
+                                        const std::string& value) {
+  for (const auto& k : SettingKeys()) {
+    if (k.key == key) return k.set(settings, value);
+  }
+  std::string known;
+  for (const auto& k : SettingKeys()) known += (known.empty() ? "" : ", ") + k.key;
+  return "unknown setting '" + key + "': expected one of " + known;
+}
+
+}  // namespace gaitopt::objective

@@ -1,0 +1,63 @@
+// Every setting of the gait objective (robot, simulation, encoding, fitness) and their keys.
+#pragma once
+
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "objective/gait_encoding.hpp"
+#include "sim/spec.hpp"
+
+namespace gaitopt::objective {
+
+// Eqs. (2)-(4) of the paper, the height constraint, and the penalty rule.
+struct FitnessSettings {
+  // Weight of the distance fitness f_d in eq. (2); the sway fitness gets 1 - weight. [0, 1].
+  double distance_weight = 0.7;
+  // k_du, k_dl of eq. (3): upper and lower distance scales (multiples of d_m).
+  double k_du = 4.0, k_dl = 1.0;
+  // k_su, k_sl of eq. (4): upper and lower sway scales (multiples of s_m).
+  double k_su = 2.0, k_sl = 0.5;
+  // Lowest allowed body-centre height during the walk, m (the paper's 15 cm), [0, 1].
+  double min_height = 0.15;
+  // Penalty rule for optimizers without constraint handling: penalized = f - penalty_weight *
+  // violation, violation in m (flip adds 1 m). Per metre, >= 0.
+  double penalty_weight = 100.0;
+  // Penalized value of a failed simulation (no fitness exists), finite.
+  double failure_value = -100.0;
+
+  // First problem in words, or nullopt when valid.
+  std::optional<std::string> Validate() const;
+};
+
+// Everything an evaluation of the gait objective depends on.
+struct GaitSettings {
+  sim::RobotSpec robot;
+  sim::SimSettings sim;
+  EncodingSettings encoding;
+  FitnessSettings fitness;
+
+  // First problem in words, or nullopt when valid.
+  std::optional<std::string> Validate() const;
+};
+
+// One settable key ("sim.friction", "objective.angle_range", ...).
+struct SettingKey {
+  std::string key;
+  std::string unit;
+  std::string description;
+  // Current value as text.
+  std::function<std::string(const GaitSettings&)> get;
+  // Parses text into the field; returns a problem in words on a malformed value.
+  std::function<std::optional<std::string>(GaitSettings&, const std::string&)> set;
+};
+
+// All keys, in a stable order.
+const std::vector<SettingKey>& SettingKeys();
+// Applies KEY=VALUE; returns the problem in words (unknown key, malformed value). Range checks
+// happen in GaitSettings::Validate().
+std::optional<std::string> ApplySetting(GaitSettings& settings, const std::string& key,
+                                        const std::string& value);
+
+}  // namespace gaitopt::objective

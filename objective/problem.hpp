@@ -1,0 +1,59 @@
+// The Problem contract every optimizer sees: a black box on [0,1]^n.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace gaitopt::objective {
+
+// Whether larger or smaller values are better.
+enum class Sense { kMinimize, kMaximize };
+
+// The outcome of one evaluation.
+struct Evaluation {
+  // The objective value itself (NaN when the evaluation failed).
+  double value = 0;
+  // The value for optimizers that ignore constraints: `value` with the problem's one penalty
+  // rule applied when infeasible; always finite. Same sense as `value`.
+  double penalized = 0;
+  // Inequality constraints, feasible when every entry <= 0.
+  std::vector<double> constraints;
+  // True when every constraint holds and nothing failed.
+  bool feasible = true;
+  // Why the evaluation failed ("" when it did not).
+  std::string failure;
+  // Why it is infeasible, in words ("" when feasible).
+  std::string infeasible_reason;
+  // Extra measurements, named by Problem::MetricNames().
+  std::vector<double> metrics;
+};
+
+// A black-box objective on the unit box [0,1]^n. Evaluate is a pure function of x: no state
+// carries over between calls, and it is safe to call from several threads at once.
+class Problem {
+ public:
+  virtual ~Problem() = default;
+  // Short name ("gait", "sphere", ...).
+  virtual std::string Name() const = 0;
+  // Number of variables n.
+  virtual int Dimension() const = 0;
+  // Whether the optimizer must minimize or maximize `value`.
+  virtual Sense GetSense() const = 0;
+  // Number of inequality constraints.
+  virtual int NumConstraints() const { return 0; }
+  // Names of Evaluation::metrics.
+  virtual std::vector<std::string> MetricNames() const { return {}; }
+  // Name of variable i.
+  virtual std::string VariableName(int i) const { return "x" + std::to_string(i); }
+  // A natural starting point (the manual gait for the gait, the box centre otherwise).
+  virtual std::vector<double> Centre() const { return std::vector<double>(Dimension(), 0.5); }
+  // Evaluates x (size n, entries in [0,1]; checked by the caller).
+  virtual Evaluation Evaluate(const std::vector<double>& x) const = 0;
+};
+
+// `value` turned into a cost to minimize (negated for maximized problems).
+inline double ToCost(Sense sense, double value) {
+  return sense == Sense::kMaximize ? -value : value;
+}
+
+}  // namespace gaitopt::objective

@@ -1,0 +1,62 @@
+#include "objective/test_functions.hpp"
+
+#include <cmath>
+
+namespace gaitopt::objective {
+
+std::optional<TestFunction> ParseTestFunction(const std::string& name) {
+  if (name == "sphere") return TestFunction::kSphere;
+  if (name == "ellipsoid") return TestFunction::kEllipsoid;
+  if (name == "rosenbrock") return TestFunction::kRosenbrock;
+  if (name == "rastrigin") return TestFunction::kRastrigin;
+  return std::nullopt;
+}
+
+const char* TestFunctionName(TestFunction f) {
+  switch (f) {
+    case TestFunction::kSphere: return "sphere";
+    case TestFunction::kEllipsoid: return "ellipsoid";
+    case TestFunction::kRosenbrock: return "rosenbrock";
+    case TestFunction::kRastrigin: return "rastrigin";
+  }
+  return "unknown";
+}
+
+double TestProblem::ValueAt(const std::vector<double>& x) const {
+  const int n = dim_;
+  double f = 0;
+  switch (function_) {
+    case TestFunction::kSphere:
+      for (int i = 0; i < n; ++i) f += std::pow(4 * x[i] - 3, 2);  // (z - 1)^2
+      break;
+    case TestFunction::kEllipsoid:
+      for (int i = 0; i < n; ++i) {
+        const double weight = n == 1 ? 1.0 : std::pow(1e6, static_cast<double>(i) / (n - 1));
+        f += weight * std::pow(4 * x[i] - 3, 2);
+      }
+      break;
+    case TestFunction::kRosenbrock:
+      for (int i = 0; i + 1 < n; ++i) {
+        const double z = 4 * x[i] - 2, z_next = 4 * x[i + 1] - 2;
+        f += 100 * std::pow(z_next - z * z, 2) + std::pow(1 - z, 2);
+      }
+      break;
+    case TestFunction::kRastrigin:
+      f = 10.0 * n;
+      for (int i = 0; i < n; ++i) {
+        const double u = 4 * x[i] - 3;
+        f += u * u - 10 * std::cos(2 * M_PI * u);
+      }
+      break;
+  }
+  return f;
+}
+
+Evaluation TestProblem::Evaluate(const std::vector<double>& x) const {
+  Evaluation e;
+  e.value = ValueAt(x);
+  e.penalized = e.value;
+  return e;
+}
+
+}  // namespace gaitopt::objective

@@ -1,0 +1,38 @@
+// Standard test functions under the Problem contract, with known optima, for validating optimizers.
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "objective/problem.hpp"
+
+namespace gaitopt::objective {
+
+// Which function.
+enum class TestFunction { kSphere, kEllipsoid, kRosenbrock, kRastrigin };
+
+// Parses "sphere", "ellipsoid", "rosenbrock", "rastrigin".
+std::optional<TestFunction> ParseTestFunction(const std::string& name);
+// The name of a test function.
+const char* TestFunctionName(TestFunction f);
+
+// f(z) with z = 4x - 2 on x in [0,1]^n; each has its optimum at z = 1 (x = 0.75) with f* = 0,
+// minimized. Ellipsoid: condition number 1e6. Rastrigin: shifted so its optimum is at z = 1.
+class TestProblem : public Problem {
+ public:
+  // Precondition: dim >= 1 (>= 2 for Rosenbrock).
+  TestProblem(TestFunction function, int dim) : function_(function), dim_(dim) {}
+  std::string Name() const override { return TestFunctionName(function_); }
+  int Dimension() const override { return dim_; }
+  Sense GetSense() const override { return Sense::kMinimize; }
+  Evaluation Evaluate(const std::vector<double>& x) const override;
+  // f at z = 4x - 2 (exposed for tests).
+  double ValueAt(const std::vector<double>& x) const;
+
+ private:
+  TestFunction function_;
+  int dim_;
+};
+
+}  // namespace gaitopt::objective
