@@ -1,1 +1,21 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
 
+# add_gaitopt_test(name source... LIBS lib...): one GoogleTest executable registered with CTest.
+function(add_gaitopt_test name)
+  cmake_parse_arguments(ARG "" "" "LIBS" ${ARGN})
+  add_executable(${name} ${ARG_UNPARSED_ARGUMENTS})
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest_main gaitopt_warnings)
+  target_compile_definitions(${name} PRIVATE
+    GAITOPT_SOURCE_DIR="${PROJECT_SOURCE_DIR}" GAITOPT_BINARY="$<TARGET_FILE:gaitopt>")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
+endfunction()
+
+add_gaitopt_test(encoding_test encoding_test.cpp LIBS gaitopt::objective nlohmann_json::nlohmann_json)
+add_gaitopt_test(fitness_test fitness_test.cpp LIBS gaitopt::objective)
+add_gaitopt_test(sim_test sim_test.cpp LIBS gaitopt::objective)
+add_gaitopt_test(sim_accuracy_test sim_accuracy_test.cpp LIBS gaitopt::objective)
+add_gaitopt_test(determinism_test determinism_test.cpp LIBS gaitopt::objective)
+add_gaitopt_test(budget_test budget_test.cpp LIBS gaitopt::objective)
+add_gaitopt_test(cli_test cli_test.cpp LIBS gaitopt::objective)
+add_dependencies(cli_test gaitopt)

@@ -1,1 +1,4 @@
+find_package(benchmark REQUIRED)
 
+add_executable(sim_bench sim_bench.cpp)
+target_link_libraries(sim_bench PRIVATE gaitopt::objective benchmark::benchmark gaitopt_warnings)

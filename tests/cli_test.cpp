@@ -1,0 +1,136 @@
+// Runs the gaitopt binary: bad input gets a clear message, exit 2 and no output.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+namespace {
+
+struct Outcome {
+  int exit_code = -1;
+  std::string out, err;
+};
+
+std::string Slurp(const std::string& path) {
+  std::ifstream in(path);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// Runs `gaitopt <args>` through the shell, optionally feeding `input` on stdin.
+Outcome RunGaitopt(const std::string& args, const std::string& input = "") {
+  // Unique per process: ctest runs the test cases as parallel processes.
+  const std::string dir = ::testing::TempDir() + "/gaitopt_cli_" + std::to_string(getpid());
+  const std::string in_path = dir + "_in.txt", out_path = dir + "_out.txt",
+                    err_path = dir + "_err.txt";
+  std::ofstream(in_path) << input;
+  const std::string command = std::string(GAITOPT_BINARY) + " " + args + " <" + in_path + " >" +
+                              out_path + " 2>" + err_path;
+  const int status = std::system(command.c_str());
+  Outcome o;
+  o.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  o.out = Slurp(out_path);
+  o.err = Slurp(err_path);
+  return o;
+}
+
+std::string WriteTemp(const std::string& name, const std::string& text) {
+  const std::string path = ::testing::TempDir() + "/" + std::to_string(getpid()) + "_" + name;
+  std::ofstream(path) << text;
+  return path;
+}
+
+std::string Genome(int count, const std::string& value) {
+  std::string s;
+  for (int i = 0; i < count; ++i) s += (i ? " " : "") + value;
+  return s;
+}
+
+void ExpectUsageError(const Outcome& o, const std::string& mentions) {
+  EXPECT_EQ(o.exit_code, 2) << o.err;
+  EXPECT_TRUE(o.out.empty()) << o.out;
+  EXPECT_NE(o.err.find(mentions), std::string::npos) << o.err;
+}
+
+TEST(Cli, ManualGaitJsonHasEveryField) {
+  const Outcome o = RunGaitopt("evaluate --manual --json");
+  ASSERT_EQ(o.exit_code, 0) << o.err;
+  for (const char* field : {"\"fitness\":0.2", "\"feasible\":true", "\"f_d\"", "\"f_s\"",
+                            "\"distance_m\"", "\"sway_m\"", "\"min_height_m\"", "\"ks\":10",
+                            "\"kd\":0.8"})
+    EXPECT_NE(o.out.find(field), std::string::npos) << field << " in " << o.out;
+}
+
+TEST(Cli, StdinGivesOneJsonLinePerGenomeInOrder) {
+  const std::string input = Genome(65, "0.5") + "\n\n" + Genome(65, "0.4") + "\n" + Genome(65, "0.5") + "\n";
+  const Outcome o = RunGaitopt("evaluate --stdin --threads 2", input);
+  ASSERT_EQ(o.exit_code, 0) << o.err;
+  std::istringstream lines(o.out);
+  std::string a, b, c, extra;
+  ASSERT_TRUE(std::getline(lines, a) && std::getline(lines, b) && std::getline(lines, c));
+  EXPECT_FALSE(std::getline(lines, extra));
+  EXPECT_EQ(a, c);
+  EXPECT_NE(a, b);
+  EXPECT_NE(a.find("\"fitness\":0.2"), std::string::npos);
+}
+
+TEST(Cli, PrintGaitShowsThePapersLayout) {
+  const Outcome o = RunGaitopt("evaluate --manual --print-gait");
+  ASSERT_EQ(o.exit_code, 0);
+  EXPECT_NE(o.out.find("    2  -0.51  -1.04   0.53"), std::string::npos) << o.out;
+}
+
+TEST(Cli, WrongCountOfValuesIsRejected) {
+  ExpectUsageError(RunGaitopt("evaluate --stdin", Genome(64, "0.5") + "\n"), "64 values: expected 65");
+}
+
+TEST(Cli, NanAndInfAreRejected) {
+  ExpectUsageError(RunGaitopt("evaluate --stdin", Genome(64, "0.5") + " nan\n"), "'nan'");
+  ExpectUsageError(RunGaitopt("evaluate --stdin", "inf " + Genome(64, "0.5") + "\n"), "'inf'");
+}
+
+TEST(Cli, ValueOutsideUnitIntervalIsRejectedAndNothingIsPrinted) {
+  const std::string input = Genome(65, "0.5") + "\n" + Genome(64, "0.5") + " 1.5\n";
+  ExpectUsageError(RunGaitopt("evaluate --stdin", input), "x[64] = 1.5");
+}
+
+TEST(Cli, MalformedJsonGenomeIsRejected) {
+  ExpectUsageError(RunGaitopt("evaluate --genome " + WriteTemp("bad.json", "{\"x\": [0.5, ")),
+                   "not valid JSON");
+  ExpectUsageError(RunGaitopt("evaluate --genome " + WriteTemp("short.json", "{\"x\": [0.5]}")),
+                   "1 values: expected 65");
+  ExpectUsageError(RunGaitopt("evaluate --genome /nonexistent/genome.json"), "/nonexistent/genome.json");
+}
+
+TEST(Cli, UnknownSetKeyIsRejected) {
+  ExpectUsageError(RunGaitopt("evaluate --manual --set sim.frobnicate=1"), "sim.frobnicate");
+}
+
+TEST(Cli, OutOfRangeSettingsAreRejected) {
+  ExpectUsageError(RunGaitopt("evaluate --manual --set sim.step_time=0"), "step_time = 0");
+  ExpectUsageError(RunGaitopt("evaluate --manual --set sim.dt=-0.001"), "dt = -0.001");
+  ExpectUsageError(RunGaitopt("evaluate --manual --set sim.friction=-1"), "friction = -1");
+  ExpectUsageError(RunGaitopt("evaluate --manual --set sim.dt=abc"), "'abc'");
+}
+
+TEST(Cli, ConfigFileSettingsApply) {
+  const std::string config = WriteTemp("config.json", "{\"objective.min_height\": 0.19}");
+  const Outcome o = RunGaitopt("evaluate --manual --json --config " + config);
+  ASSERT_EQ(o.exit_code, 0) << o.err;
+  EXPECT_NE(o.out.find("\"feasible\":false"), std::string::npos) << o.out;
+}
+
+TEST(Cli, HelpListsSettingsWithDefaultsAndUnits) {
+  const Outcome o = RunGaitopt("evaluate --help");
+  EXPECT_EQ(o.exit_code, 0);
+  EXPECT_NE(o.out.find("sim.step_time = 0.25 s"), std::string::npos) << o.out;
+  EXPECT_NE(o.out.find("--threads"), std::string::npos);
+}
+
+}  // namespace

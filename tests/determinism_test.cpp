@@ -1,0 +1,55 @@
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <random>
+
+#include "objective/gait_problem.hpp"
+#include "objective/thread_pool.hpp"
+
+namespace gaitopt::objective {
+namespace {
+
+// Bitwise equality of two evaluations' numbers.
+void ExpectBitIdentical(const Evaluation& a, const Evaluation& b) {
+  EXPECT_EQ(std::memcmp(&a.value, &b.value, sizeof(double)), 0);
+  EXPECT_EQ(std::memcmp(&a.penalized, &b.penalized, sizeof(double)), 0);
+  ASSERT_EQ(a.metrics.size(), b.metrics.size());
+  for (size_t i = 0; i < a.metrics.size(); ++i)
+    EXPECT_EQ(std::memcmp(&a.metrics[i], &b.metrics[i], sizeof(double)), 0) << i;
+}
+
+std::vector<std::vector<double>> RandomGenomes(int count, unsigned seed) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> u(0, 1);
+  std::vector<std::vector<double>> xs(count, std::vector<double>(kGaitDimension));
+  for (auto& x : xs)
+    for (auto& v : x) v = u(rng);
+  return xs;
+}
+
+void CheckSerialEqualsParallel(const GaitSettings& settings) {
+  const GaitProblem problem(settings);
+  const auto xs = RandomGenomes(6, 11);
+  std::vector<Evaluation> serial, parallel(xs.size());
+  for (const auto& x : xs) serial.push_back(problem.Evaluate(x));
+  ThreadPool pool(2);
+  pool.ParallelFor(xs.size(), [&](size_t i) { parallel[i] = problem.Evaluate(xs[i]); });
+  for (size_t i = 0; i < xs.size(); ++i) ExpectBitIdentical(serial[i], parallel[i]);
+  // And once more in the opposite order: nothing carries over between evaluations.
+  for (size_t i = xs.size(); i-- > 0;) ExpectBitIdentical(serial[i], problem.Evaluate(xs[i]));
+}
+
+TEST(Determinism, SameGenomeTwiceAndOnTwoThreadsIsBitIdenticalExactSolver) {
+  CheckSerialEqualsParallel(GaitSettings{});
+}
+
+TEST(Determinism, SameGenomeTwiceAndOnTwoThreadsIsBitIdenticalQuickStep) {
+  // QuickStep draws from ODE's random stream: this fails without the thread-local stream.
+  GaitSettings settings;
+  settings.sim.solver = sim::Solver::kQuickStep;
+  settings.sim.dt = 0.0025;
+  CheckSerialEqualsParallel(settings);
+}
+
+}  // namespace
+}  // namespace gaitopt::objective

@@ -1,0 +1,114 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "objective/gait_encoding.hpp"
+#include "objective/gait_problem.hpp"
+#include "sim/ode_runtime.hpp"
+#include "sim/walk.hpp"
+
+namespace gaitopt::sim {
+namespace {
+
+TEST(Robot, DefaultSpecIsAbout1KgAndStands19To20cmHigh) {
+  const RobotSpec spec;
+  EXPECT_FALSE(spec.Validate().has_value());
+  EXPECT_NEAR(spec.TotalMass(), 1.0, 0.1);
+  EXPECT_GE(spec.StandingHeight(), 0.19);
+  EXPECT_LE(spec.StandingHeight(), 0.20);
+}
+
+TEST(Robot, StandsStillWithZeroTargetsFor10Seconds) {
+  const RobotSpec spec;
+  SimSettings settings;
+  settings.step_time = 10.0 / kSteps;  // one cycle of 16 all-zero steps = 10 s
+  const WalkResult walk = SimulateWalk(spec, settings, Gait{});
+  ASSERT_EQ(walk.failure, Failure::kNone) << walk.failure_reason;
+  EXPECT_FALSE(walk.flipped);
+  EXPECT_NEAR(walk.min_height_m, spec.StandingHeight(), 0.01);
+  EXPECT_NEAR(walk.end_position[2], spec.StandingHeight(), 0.01);
+  EXPECT_LT(std::abs(walk.distance_m), 1e-3);
+  EXPECT_LT(walk.sway_m, 1e-3);
+}
+
+TEST(Robot, ManualGaitWalksForwardAndStaysAbove15cm) {
+  const WalkResult walk = SimulateWalk(RobotSpec{}, SimSettings{}, objective::ManualGait());
+  ASSERT_EQ(walk.failure, Failure::kNone) << walk.failure_reason;
+  EXPECT_GT(walk.distance_m, 0.02);
+  EXPECT_GT(walk.min_height_m, 0.15);
+  EXPECT_FALSE(walk.flipped);
+  EXPECT_EQ(walk.steps.size(), static_cast<size_t>(kSteps));
+  double sway = 0;
+  for (const auto& s : walk.steps) sway += s.lateral_range_m;
+  EXPECT_DOUBLE_EQ(sway, walk.sway_m);
+  // The walk is along the mirror axis: the lateral drift is small next to the distance.
+  EXPECT_LT(std::abs(walk.end_position[1] - walk.start_position[1]), 0.5 * walk.distance_m);
+}
+
+TEST(Robot, MirroredGaitWalksTheMirrorImage) {
+  // Mirroring every step (legs 1 and 3 swapped, angles negated) must mirror the walk through
+  // the x-z plane: same distance and sway, opposite lateral drift.
+  Gait mirrored = objective::ManualGait();
+  for (auto& step : mirrored.angles) step = objective::MirrorStep(step);
+  const WalkResult a = SimulateWalk(RobotSpec{}, SimSettings{}, objective::ManualGait());
+  const WalkResult b = SimulateWalk(RobotSpec{}, SimSettings{}, mirrored);
+  ASSERT_EQ(b.failure, Failure::kNone);
+  EXPECT_NEAR(a.distance_m, b.distance_m, 0.02 * a.distance_m);
+  EXPECT_NEAR(a.sway_m, b.sway_m, 0.05 * a.sway_m);
+  EXPECT_NEAR(a.end_position[1], -b.end_position[1], 0.005);
+  EXPECT_NEAR(a.min_height_m, b.min_height_m, 1e-3);
+}
+
+TEST(Robot, QuickStepRandomStreamIsThreadLocal) { EXPECT_TRUE(OdeRandomIsThreadLocal()); }
+
+TEST(Robot, ToppledGaitIsInfeasibleWithAReasonNotACrash) {
+  // Legs 1 and 2 fold toward each other (hip and knee at opposite stops): the robot tips over.
+  Gait gait;
+  for (int s = 0; s < kSteps - 1; ++s) {
+    gait.angles[s][1] = gait.angles[s][5] = 1.04;
+    gait.angles[s][2] = gait.angles[s][4] = -1.04;
+  }
+  const objective::GaitProblem problem{objective::GaitSettings{}};
+  const objective::GaitEvaluation e = problem.EvaluateGait(gait);
+  EXPECT_EQ(e.walk.failure, Failure::kNone);
+  EXPECT_FALSE(e.feasible);
+  EXPECT_GT(e.violation, 0);
+  EXPECT_LT(e.penalized, e.fitness);
+  EXPECT_TRUE(e.walk.flipped);
+  EXPECT_GT(e.walk.max_tilt_rad, 1.5);
+}
+
+TEST(Robot, ExplodingSimulationIsAFailureValueWithAReason) {
+  RobotSpec spec;
+  spec.servo_max_torque = 1e9;
+  spec.servo_max_speed = 1e9;
+  spec.contact_stiffness = 1e12;
+  SimSettings settings;
+  settings.dt = 0.02;
+  settings.control_period = 0.02;
+  Gait gait = objective::ManualGait();
+  gait.ks = 1e6;
+  gait.kd = 1.6;  // the discrete derivative loop V_k = ... - kd V_{k-1} diverges for kd > 1
+  const WalkResult walk = SimulateWalk(spec, settings, gait);
+  EXPECT_NE(walk.failure, Failure::kNone);
+  EXPECT_FALSE(walk.failure_reason.empty());
+}
+
+TEST(Robot, SettingsValidationNamesTheBadValue) {
+  SimSettings s;
+  s.dt = 0;
+  ASSERT_TRUE(s.Validate().has_value());
+  EXPECT_NE(s.Validate()->find("dt = 0"), std::string::npos);
+  s = SimSettings{};
+  s.step_time = -1;
+  EXPECT_NE(s.Validate()->find("step_time"), std::string::npos);
+  s = SimSettings{};
+  s.control_period = 0.007;  // not a multiple of 5 ms
+  EXPECT_NE(s.Validate()->find("multiple"), std::string::npos);
+  RobotSpec r;
+  r.friction = -0.1;
+  EXPECT_NE(r.Validate()->find("friction"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace gaitopt::sim
