@@ -1,8 +1,8 @@
-add_library(gaitopt_cli STATIC cli.cpp evaluate.cpp)
+add_library(gaitopt_cli STATIC cli.cpp evaluate.cpp optimize.cpp run_setup.cpp)
 add_library(gaitopt::cli ALIAS gaitopt_cli)
 target_include_directories(gaitopt_cli PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(gaitopt_cli
-  PUBLIC gaitopt::objective Boost::program_options nlohmann_json::nlohmann_json
+  PUBLIC gaitopt::results Boost::program_options nlohmann_json::nlohmann_json
   PRIVATE gaitopt_warnings)
 target_compile_definitions(gaitopt_cli PRIVATE
   GAITOPT_VERSION="${PROJECT_VERSION}" GAITOPT_GIT_REVISION="${GAITOPT_GIT_REVISION}"

@@ -35,6 +35,8 @@ int main(int argc, char** argv) {
   const std::string command = argv[1];
   try {
     if (command == "evaluate") return RunEvaluate(argc - 1, argv + 1);
+    if (command == "optimize") return RunOptimize(argc - 1, argv + 1);
+    if (command == "list") return RunList(argc - 1, argv + 1);
     std::cerr << "gaitopt: error: unknown command '" << command
               << "': expected evaluate, optimize, compare, list or plot (see gaitopt --help)\n";
     return 2;

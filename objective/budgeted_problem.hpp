@@ -1,6 +1,7 @@
 // The fairness wrapper: the one place where evaluations are counted, capped and recorded.
 #pragma once
 
+#include <algorithm>
 #include <memory>
 #include <optional>
 #include <stdexcept>
@@ -44,7 +45,11 @@ class BudgetedProblem {
   int NumConstraints() const { return problem_.NumConstraints(); }
   long Budget() const { return budget_; }
   long Used() const { return used_; }
-  long Remaining() const { return budget_ - used_; }
+  // Evaluations still allowed: up to the budget, or up to the stage limit when one is set.
+  long Remaining() const { return (stage_limit_ ? std::min(*stage_limit_, budget_) : budget_) - used_; }
+  // Caps the evaluations to `limit` in total until cleared (a chain's first stage); never
+  // raises the budget.
+  void SetStageLimit(std::optional<long> limit) { stage_limit_ = limit; }
 
   // Evaluates x; throws BudgetExhausted when nothing is left and std::invalid_argument when x
   // is not n finite values in [0,1].
@@ -66,6 +71,7 @@ class BudgetedProblem {
   const Problem& problem_;
   long budget_;
   long used_ = 0;
+  std::optional<long> stage_limit_;
   ThreadPool* pool_;
   EvaluationSink* sink_;
   std::optional<Scored> best_, best_feasible_;

@@ -1,0 +1,40 @@
+// Resolving what a run needs from the command line: the objective, the optimizer settings.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "app/cli.hpp"
+#include "objective/problem.hpp"
+#include "optimizers/optimizer.hpp"
+
+namespace gaitopt::app {
+
+// The objective of a run, resolved and validated.
+struct ObjectiveChoice {
+  // "gait" or a test function name.
+  std::string name = "gait";
+  int dimension = 65;
+  objective::GaitSettings gait;
+  // Every gait setting as text (for the records); empty for test functions.
+  std::vector<std::pair<std::string, std::string>> settings_text;
+};
+
+// Adds --objective and --dim.
+void AddObjectiveOptions(po::options_description& options);
+// Reads --objective/--dim and the sim./objective. settings; the remaining (optimizer) settings
+// go to `optimizer_settings`. Throws UsageError on bad input.
+ObjectiveChoice ResolveObjective(const po::variables_map& vm,
+                                 optimizers::OptionValues* optimizer_settings);
+// Builds the Problem (simulating the manual gait once for the gait).
+std::unique_ptr<objective::Problem> MakeProblem(const ObjectiveChoice& choice);
+
+// Checks --threads (1..256).
+int CheckThreads(int threads);
+// Splits "a,b,c" into names (no empty items).
+std::vector<std::string> SplitList(const std::string& text, const std::string& what);
+// The command line as a list of words (for the records).
+std::vector<std::string> CommandLine(int argc, char** argv, const std::string& command);
+
+}  // namespace gaitopt::app

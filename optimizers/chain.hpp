@@ -1,0 +1,36 @@
+// "A>B": A spends a fraction of the budget, B starts from A's best and spends the rest.
+#pragma once
+
+#include <memory>
+
+#include "optimizers/optimizer.hpp"
+#include "optimizers/options.hpp"
+
+namespace gaitopt::optimizers {
+
+struct ChainOptions {
+  // Fraction of the budget given to the first optimizer, (0, 1).
+  double split = 0.8;
+
+  std::optional<std::string> Validate() const { return std::nullopt; }
+};
+
+const std::vector<OptionField<ChainOptions>>& ChainFields();
+
+class Chain : public Optimizer {
+ public:
+  Chain(std::unique_ptr<Optimizer> first, std::unique_ptr<Optimizer> second, ChainOptions options)
+      : first_(std::move(first)), second_(std::move(second)), options_(options) {}
+  std::string Name() const override { return first_->Name() + ">" + second_->Name(); }
+  OptionValues Options() const override;
+
+ protected:
+  std::pair<Termination, std::string> DoRun(objective::BudgetedProblem& problem,
+                                            const RunContext& context) const override;
+
+ private:
+  std::unique_ptr<Optimizer> first_, second_;
+  ChainOptions options_;
+};
+
+}  // namespace gaitopt::optimizers

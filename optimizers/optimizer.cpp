@@ -1,0 +1,49 @@
+#include "optimizers/optimizer.hpp"
+
+#include <chrono>
+
+namespace gaitopt::optimizers {
+
+const char* TerminationName(Termination t) {
+  switch (t) {
+    case Termination::kBudgetExhausted: return "budget_exhausted";
+    case Termination::kStalled: return "stalled";
+    case Termination::kFailed: return "failed";
+  }
+  return "unknown";
+}
+
+RunResult Optimizer::Run(objective::BudgetedProblem& problem, const RunContext& context) const {
+  const auto start = std::chrono::steady_clock::now();
+  const long used_before = problem.Used();
+  RunResult result;
+  try {
+    std::tie(result.termination, result.message) = DoRun(problem, context);
+  } catch (const objective::BudgetExhausted&) {
+    result.termination = Termination::kBudgetExhausted;
+  }
+  if (result.termination == Termination::kBudgetExhausted && result.message.empty()) {
+    result.message = "used the whole budget of " + std::to_string(problem.Budget()) + " evaluations";
+  }
+  result.evaluations = problem.Used() - used_before;
+  if (problem.Best()) {
+    result.best_x = problem.Best()->x;
+    result.best = problem.Best()->evaluation;
+  }
+  if (problem.BestFeasible()) {
+    result.best_feasible_x = problem.BestFeasible()->x;
+    result.best_feasible = problem.BestFeasible()->evaluation;
+  }
+  result.wall_time_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return result;
+}
+
+std::uint64_t DeriveSeed(std::uint64_t seed, std::uint64_t stream) {
+  std::uint64_t z = seed + 0x9E3779B97F4A7C15ull * (stream + 1);
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+  return z ^ (z >> 31);
+}
+
+}  // namespace gaitopt::optimizers

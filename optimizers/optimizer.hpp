@@ -1,0 +1,77 @@
+// The optimizer contract: Run(problem, context) under the problem's hard budget.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "objective/budgeted_problem.hpp"
+
+namespace gaitopt::optimizers {
+
+// Why a run ended.
+enum class Termination {
+  // The evaluation budget was spent (the normal end of a fixed-budget run).
+  kBudgetExhausted,
+  // The algorithm cannot make further progress (e.g. no offspring differ from their parents).
+  kStalled,
+  // An error stopped the run; see the message.
+  kFailed,
+};
+
+// "budget_exhausted", "stalled", "failed".
+const char* TerminationName(Termination t);
+
+// What a run may start from.
+struct RunContext {
+  // Seed of every random draw of the run.
+  std::uint64_t seed = 1;
+  // Starting point (a chain's previous best); nullopt: the optimizer's own choice.
+  std::optional<std::vector<double>> x0;
+};
+
+// The outcome of one run.
+struct RunResult {
+  // Best point by the penalized value and its evaluation.
+  std::vector<double> best_x;
+  objective::Evaluation best;
+  // Best feasible point, when one was found.
+  std::optional<std::vector<double>> best_feasible_x;
+  std::optional<objective::Evaluation> best_feasible;
+  // Evaluations used (equal to the budget unless the run stopped early).
+  long evaluations = 0;
+  Termination termination = Termination::kBudgetExhausted;
+  // Human-readable account of how the run ended.
+  std::string message;
+  double wall_time_s = 0;
+};
+
+// Options as (key, value-as-text) pairs, every key present.
+using OptionValues = std::vector<std::pair<std::string, std::string>>;
+
+// One optimization algorithm with its options fixed at construction.
+class Optimizer {
+ public:
+  virtual ~Optimizer() = default;
+  // Registry name ("cmaes", "ssga>ceres", ...).
+  virtual std::string Name() const = 0;
+  // Every option with its value (defaults filled in), keys prefixed by the name ("cmaes.sigma0").
+  virtual OptionValues Options() const = 0;
+  // Runs until the budget is spent (or the algorithm cannot continue). Never throws
+  // BudgetExhausted; other exceptions propagate.
+  RunResult Run(objective::BudgetedProblem& problem, const RunContext& context) const;
+
+ protected:
+  // The algorithm itself; may stop by letting BudgetExhausted escape. Returns how it ended when
+  // it stops on its own.
+  virtual std::pair<Termination, std::string> DoRun(objective::BudgetedProblem& problem,
+                                                    const RunContext& context) const = 0;
+};
+
+// A derived seed for a sub-stream (splitmix64 of seed and stream index).
+std::uint64_t DeriveSeed(std::uint64_t seed, std::uint64_t stream);
+
+}  // namespace gaitopt::optimizers

@@ -1,0 +1,139 @@
+#include "optimizers/registry.hpp"
+
+#include <functional>
+#include <stdexcept>
+
+#include "optimizers/ceres_refine.hpp"
+#include "optimizers/chain.hpp"
+#include "optimizers/cmaes.hpp"
+#include "optimizers/crs2.hpp"
+#include "optimizers/isres.hpp"
+#include "optimizers/random_search.hpp"
+#include "optimizers/ssga.hpp"
+
+namespace gaitopt::optimizers {
+namespace {
+
+// Applies the settings "prefix.KEY" to an options struct O through its fields.
+template <typename O>
+O ApplyOptions(const std::string& prefix, const std::vector<OptionField<O>>& fields,
+               const OptionValues& settings) {
+  O options;
+  for (const auto& [key, value] : settings) {
+    if (key.rfind(prefix + ".", 0) != 0) continue;
+    const std::string name = key.substr(prefix.size() + 1);
+    bool found = false;
+    for (const auto& f : fields) {
+      if (f.key != name) continue;
+      found = true;
+      if (auto problem = f.set(options, value)) throw std::invalid_argument(key + " = " + *problem);
+    }
+    if (!found) {
+      std::string known;
+      for (const auto& f : fields) known += (known.empty() ? "" : ", ") + prefix + "." + f.key;
+      throw std::invalid_argument("unknown option '" + key + "': expected one of " + known);
+    }
+  }
+  if (auto problem = options.Validate()) throw std::invalid_argument(*problem);
+  return options;
+}
+
+template <typename O>
+std::vector<OptionDoc> Docs(const std::vector<OptionField<O>>& fields) {
+  std::vector<OptionDoc> docs;
+  const O defaults;
+  for (const auto& f : fields) docs.push_back({f.key, f.get(defaults), f.range, f.description});
+  return docs;
+}
+
+// Name -> (summary, docs, factory). The one place where optimizers are registered.
+struct Registered {
+  OptimizerEntry entry;
+  std::function<std::unique_ptr<Optimizer>(const OptionValues&)> make;
+};
+
+template <typename Opt, typename O>
+Registered Register(const std::string& name, const std::string& summary,
+                    const std::vector<OptionField<O>>& fields) {
+  return {{name, summary, Docs(fields)}, [name, &fields](const OptionValues& settings) {
+            return std::unique_ptr<Optimizer>(new Opt(ApplyOptions(name, fields, settings)));
+          }};
+}
+
+const std::vector<Registered>& Table() {
+  static const std::vector<Registered> table = {
+      Register<Ssga>("ssga", "GALib steady-state GA (the paper's): roulette, uniform crossover, Gaussian mutation",
+                     SsgaFields()),
+      Register<Cmaes>("cmaes", "CMA-ES, Hansen's tutorial defaults, mirrored box, optional IPOP restarts",
+                      CmaesFields()),
+      Register<Crs2>("crs2", "NLopt GN_CRS2_LM controlled random search (penalized constraint)",
+                     Crs2Fields()),
+      Register<Isres>("isres", "NLopt GN_ISRES evolution strategy with native inequality constraint",
+                      IsresFields()),
+      Register<CeresRefine>("ceres", "Ceres L-BFGS line search, central differences, sine-mapped box",
+                            CeresFields()),
+      Register<RandomSearch>("random", "uniform random search: the floor every optimizer must beat",
+                             RandomSearchFields()),
+  };
+  return table;
+}
+
+std::string KnownNames() {
+  std::string known;
+  for (const auto& r : Table()) known += (known.empty() ? "" : ", ") + r.entry.name;
+  return known + " (or A>B to chain two)";
+}
+
+const Registered& Find(const std::string& name) {
+  for (const auto& r : Table())
+    if (r.entry.name == name) return r;
+  throw std::invalid_argument("unknown optimizer '" + name + "': expected one of " + KnownNames());
+}
+
+}  // namespace
+
+const std::vector<OptimizerEntry>& Registry() {
+  static const std::vector<OptimizerEntry> entries = [] {
+    std::vector<OptimizerEntry> out;
+    for (const auto& r : Table()) out.push_back(r.entry);
+    return out;
+  }();
+  return entries;
+}
+
+std::vector<OptionDoc> ChainOptionDocs() { return Docs(ChainFields()); }
+
+std::unique_ptr<Optimizer> MakeOptimizer(const std::string& spec, const OptionValues& settings) {
+  const auto gt = spec.find('>');
+  if (gt == std::string::npos) return Find(spec).make(settings);
+  const std::string first = spec.substr(0, gt), second = spec.substr(gt + 1);
+  if (second.find('>') != std::string::npos) {
+    throw std::invalid_argument("optimizer '" + spec + "': a chain joins exactly two (A>B)");
+  }
+  return std::make_unique<Chain>(Find(first).make(settings), Find(second).make(settings),
+                                 ApplyOptions("chain", ChainFields(), settings));
+}
+
+void CheckOptimizerSettings(const std::vector<std::string>& specs, const OptionValues& settings) {
+  for (const auto& [key, value] : settings) {
+    const std::string prefix = key.substr(0, key.find('.'));
+    bool used = false;
+    for (const auto& spec : specs) {
+      const auto gt = spec.find('>');
+      if (spec == prefix || (gt != std::string::npos &&
+                             (prefix == "chain" || spec.substr(0, gt) == prefix ||
+                              spec.substr(gt + 1) == prefix))) {
+        used = true;
+      }
+    }
+    if (!used) {
+      std::string names;
+      for (const auto& s : specs) names += (names.empty() ? "" : ", ") + s;
+      throw std::invalid_argument("setting '" + key + "' names no optimizer of this run (" + names +
+                                  "); keys start with sim., objective., or an optimizer's name");
+    }
+  }
+  for (const auto& spec : specs) MakeOptimizer(spec, settings);  // validates keys and values
+}
+
+}  // namespace gaitopt::optimizers

@@ -1,0 +1,181 @@
+#include "results/run_files.hpp"
+
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <ctime>
+#include <filesystem>
+#include <fstream>
+#include <stdexcept>
+
+#include "objective/gait_problem.hpp"
+#include "objective/parse.hpp"
+
+#ifndef GAITOPT_VERSION
+#define GAITOPT_VERSION "unknown"
+#endif
+#ifndef GAITOPT_GIT_REVISION
+#define GAITOPT_GIT_REVISION "unknown"
+#endif
+#ifndef GAITOPT_BUILD_TYPE
+#define GAITOPT_BUILD_TYPE "unknown"
+#endif
+
+namespace gaitopt::results {
+
+nlohmann::json JsonNumber(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(); }
+
+std::string CsvNumber(double v) { return std::isfinite(v) ? objective::FormatNumber(v) : ""; }
+
+TraceRecorder::TraceRecorder(const objective::Problem& problem) : problem_(problem) {
+  const auto names = problem.MetricNames();
+  for (const char* wanted : {"distance_m", "sway_m", "min_height_m"}) {
+    for (size_t i = 0; i < names.size(); ++i) {
+      if (names[i] == wanted) {
+        metric_names_.push_back(wanted);
+        metric_columns_.push_back(static_cast<int>(i));
+      }
+    }
+  }
+}
+
+void TraceRecorder::OnEvaluation(long index, const std::vector<double>&, const objective::Evaluation& e) {
+  const objective::Sense sense = problem_.GetSense();
+  const double cost = objective::ToCost(sense, e.penalized);
+  if (!have_best_ || cost < best_cost_) {
+    best_cost_ = cost;
+    best_value_ = e.penalized;
+    have_best_ = true;
+  }
+  if (e.feasible && std::isfinite(e.value)) {
+    const double c = objective::ToCost(sense, e.value);
+    if (!have_feasible_ || c < best_feasible_cost_) {
+      best_feasible_cost_ = c;
+      best_feasible_ = e.value;
+      have_feasible_ = true;
+    }
+  }
+  std::string row = std::to_string(index) + "," + CsvNumber(e.value) + "," + CsvNumber(e.penalized) +
+                    "," + CsvNumber(best_value_) + "," +
+                    (have_feasible_ ? CsvNumber(best_feasible_) : std::string()) + "," +
+                    (e.feasible ? "1" : "0");
+  for (int column : metric_columns_) row += "," + CsvNumber(e.metrics.at(column));
+  rows_.push_back(std::move(row));
+}
+
+std::string TraceRecorder::Csv() const {
+  std::string out = "evaluation,value,penalized,best,best_feasible,feasible";
+  for (const auto& name : metric_names_) out += "," + name;
+  out += "\n";
+  for (const auto& row : rows_) out += row + "\n";
+  return out;
+}
+
+nlohmann::json ContextBlock(const std::vector<std::string>& command_line) {
+  char host[256] = "unknown";
+  gethostname(host, sizeof host - 1);
+  const std::time_t now = std::time(nullptr);
+  char date[32];
+  std::strftime(date, sizeof date, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&now));
+  return {{"command", command_line},
+          {"gaitopt_version", GAITOPT_VERSION},
+          {"git_revision", GAITOPT_GIT_REVISION},
+          {"build_type", GAITOPT_BUILD_TYPE},
+          {"compiler", std::string("g++ ") + __VERSION__},
+          {"host", host},
+          {"date", date}};
+}
+
+namespace {
+
+nlohmann::json PointJson(const objective::Problem& problem, const std::vector<double>& x,
+                         const objective::Evaluation& e) {
+  nlohmann::json j = {{"x", x},
+                      {"value", JsonNumber(e.value)},
+                      {"penalized", e.penalized},
+                      {"feasible", e.feasible}};
+  if (!e.constraints.empty()) j["constraints"] = e.constraints;
+  if (!e.failure.empty()) j["failure"] = e.failure;
+  if (!e.infeasible_reason.empty()) j["infeasible_reason"] = e.infeasible_reason;
+  const auto names = problem.MetricNames();
+  nlohmann::json metrics = nlohmann::json::object();
+  for (size_t i = 0; i < names.size() && i < e.metrics.size(); ++i) metrics[names[i]] = JsonNumber(e.metrics[i]);
+  j["metrics"] = metrics;
+  if (const auto* gait = dynamic_cast<const objective::GaitProblem*>(&problem)) {
+    const sim::Gait g = gait->Decode(x);
+    nlohmann::json rows = nlohmann::json::array();
+    for (int joint = 0; joint < sim::kJoints; ++joint) {
+      nlohmann::json row = nlohmann::json::array();
+      for (int s = 0; s < sim::kSteps; ++s) row.push_back(g.angles[s][joint]);
+      rows.push_back(row);
+    }
+    j["gait"] = {{"ks", g.ks}, {"kd", g.kd}, {"angles_rad_joint_by_step", rows}};
+  }
+  return j;
+}
+
+}  // namespace
+
+nlohmann::json BestJson(const objective::Problem& problem, const optimizers::RunResult& result) {
+  nlohmann::json j = {{"objective", problem.Name()}};
+  if (!result.best_x.empty()) {
+    j["best"] = PointJson(problem, result.best_x, result.best);
+  }
+  if (result.best_feasible) {
+    j["best_feasible"] = PointJson(problem, *result.best_feasible_x, *result.best_feasible);
+    // The headline fields of the issue: the best feasible point at the top level.
+    for (const char* key : {"x", "value", "feasible", "metrics", "gait"}) {
+      if (j["best_feasible"].contains(key)) j[key] = j["best_feasible"][key];
+    }
+  } else if (!result.best_x.empty()) {
+    for (const char* key : {"x", "value", "feasible", "metrics", "gait"}) {
+      if (j["best"].contains(key)) j[key] = j["best"][key];
+    }
+  }
+  return j;
+}
+
+nlohmann::json RunJson(const RunDescription& run, const optimizers::RunResult& result,
+                       const nlohmann::json& context) {
+  nlohmann::json options = nlohmann::json::object();
+  for (const auto& [k, v] : run.options) options[k] = v;
+  nlohmann::json settings = nlohmann::json::object();
+  for (const auto& [k, v] : run.objective_settings) settings[k] = v;
+  return {{"optimizer", run.optimizer},
+          {"options", options},
+          {"objective", run.objective},
+          {"dimension", run.dimension},
+          {"objective_settings", settings},
+          {"seed", run.seed},
+          {"budget", run.budget},
+          {"threads", run.threads},
+          {"evaluations", result.evaluations},
+          {"termination", optimizers::TerminationName(result.termination)},
+          {"message", result.message},
+          {"best_value", JsonNumber(result.best.value)},
+          {"best_feasible_value",
+           result.best_feasible ? JsonNumber(result.best_feasible->value) : nlohmann::json()},
+          {"wall_time_s", result.wall_time_s},
+          {"context", context}};
+}
+
+void WriteFileAtomically(const std::string& path, const std::string& text) {
+  const std::string tmp = path + ".tmp." + std::to_string(getpid());
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    if (!out) throw std::runtime_error("cannot write '" + tmp + "'");
+    out << text;
+    out.flush();
+    if (!out) throw std::runtime_error("cannot write '" + tmp + "' (disk full?)");
+  }
+  std::error_code ec;
+  std::filesystem::rename(tmp, path, ec);
+  if (ec) {
+    std::filesystem::remove(tmp, ec);
+    throw std::runtime_error("cannot rename into '" + path + "'");
+  }
+}
+
+}  // namespace gaitopt::results

@@ -1,0 +1,64 @@
+// The files of one run: trace.csv, best.json, run.json (written atomically).
+#pragma once
+
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "objective/budgeted_problem.hpp"
+#include "optimizers/optimizer.hpp"
+
+namespace gaitopt::results {
+
+// Records every evaluation as a trace row, in the order the wrapper counted them.
+class TraceRecorder : public objective::EvaluationSink {
+ public:
+  explicit TraceRecorder(const objective::Problem& problem);
+  void OnEvaluation(long index, const std::vector<double>& x, const objective::Evaluation& e) override;
+  // The CSV text: header `evaluation,value,penalized,best,best_feasible,feasible` plus, for the
+  // gait, `distance_m,sway_m,min_height_m`. Numbers in round-trip precision; empty = none yet.
+  std::string Csv() const;
+  long Rows() const { return static_cast<long>(rows_.size()); }
+
+ private:
+  const objective::Problem& problem_;
+  std::vector<std::string> metric_names_;
+  std::vector<int> metric_columns_;  // indices into Evaluation::metrics written to the CSV
+  std::vector<std::string> rows_;
+  double best_cost_ = 0, best_value_ = 0, best_feasible_cost_ = 0, best_feasible_ = 0;
+  bool have_best_ = false, have_feasible_ = false;
+};
+
+// Everything describing a run, for run.json.
+struct RunDescription {
+  std::string optimizer;
+  optimizers::OptionValues options;
+  std::string objective;
+  int dimension = 0;
+  // Objective settings (every key) for the gait; empty for test functions.
+  std::vector<std::pair<std::string, std::string>> objective_settings;
+  std::uint64_t seed = 0;
+  long budget = 0;
+  int threads = 1;
+};
+
+// The context block: command, version, git revision, build type, compiler, host, date.
+nlohmann::json ContextBlock(const std::vector<std::string>& command_line);
+
+// best.json: the best point (by penalized value) and the best feasible point, with metrics;
+// for the gait also the decoded gains and 9 x 16 angle table.
+nlohmann::json BestJson(const objective::Problem& problem, const optimizers::RunResult& result);
+// run.json: the description, the result summary and the context block.
+nlohmann::json RunJson(const RunDescription& run, const optimizers::RunResult& result,
+                       const nlohmann::json& context);
+
+// Writes text to path through a temporary file in the same folder and a rename, so the file
+// is either absent or complete. Throws std::runtime_error naming the path on failure.
+void WriteFileAtomically(const std::string& path, const std::string& text);
+
+// A number as JSON: null when not finite.
+nlohmann::json JsonNumber(double v);
+// Round-trip text for a double ("" when not finite).
+std::string CsvNumber(double v);
+
+}  // namespace gaitopt::results
