@@ -81,12 +81,12 @@ enum class Solver {
 
 // How a walk is simulated and measured.
 struct SimSettings {
-  // Physics time step, s, (0, 0.02]. Default: the exact solver at 5 ms stays within 5 % of the
-  // same solver at 1.25 ms on the manual gait's distance and sway (tests/sim_accuracy_test.cpp).
-  double dt = 0.005;
+  // Physics time step, s, (0, 0.02]. Default: the exact solver at 6.25 ms stays within 5 % of the
+  // same solver at 1.5625 ms on the manual gait's distance and sway (tests/sim_accuracy_test.cpp).
+  double dt = 0.00625;
   // Period of the servo loop that applies eq. (1), s; a whole multiple of dt, (0, 0.05].
   // Fixed so that the controller (and its derivative term) does not change with dt.
-  double control_period = 0.005;
+  double control_period = 0.00625;
   // Stepper.
   Solver solver = Solver::kExact;
   // QuickStep iterations per step, [1, 1000].

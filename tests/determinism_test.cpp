@@ -47,7 +47,7 @@ TEST(Determinism, SameGenomeTwiceAndOnTwoThreadsIsBitIdenticalQuickStep) {
   // QuickStep draws from ODE's random stream: this fails without the thread-local stream.
   GaitSettings settings;
   settings.sim.solver = sim::Solver::kQuickStep;
-  settings.sim.dt = 0.0025;
+  settings.sim.dt = 0.003125;  // half the servo period
   CheckSerialEqualsParallel(settings);
 }
 

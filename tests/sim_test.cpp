@@ -103,7 +103,7 @@ TEST(Robot, SettingsValidationNamesTheBadValue) {
   s.step_time = -1;
   EXPECT_NE(s.Validate()->find("step_time"), std::string::npos);
   s = SimSettings{};
-  s.control_period = 0.007;  // not a multiple of 5 ms
+  s.control_period = 0.007;  // not a multiple of 6.25 ms
   EXPECT_NE(s.Validate()->find("multiple"), std::string::npos);
   RobotSpec r;
   r.friction = -0.1;

@@ -36,7 +36,7 @@ void BM_EvaluateDefaultCycle(benchmark::State& state) {
   state.counters["us_per_physics_step"] = benchmark::Counter(
       static_cast<double>(state.iterations() * PhysicsStepsPerEvaluation(settings)),
       benchmark::Counter::kIsRate | benchmark::Counter::kInvert, benchmark::Counter::kIs1000);
-  state.SetLabel("exact solver (dWorldStep), dt 5 ms");
+  state.SetLabel("exact solver (dWorldStep), dt 6.25 ms");
 }
 BENCHMARK(BM_EvaluateDefaultCycle)->Unit(benchmark::kMillisecond)->UseRealTime();
 
