@@ -43,12 +43,26 @@ TEST(Determinism, SameGenomeTwiceAndOnTwoThreadsIsBitIdenticalExactSolver) {
   CheckSerialEqualsParallel(GaitSettings{});
 }
 
-TEST(Determinism, SameGenomeTwiceAndOnTwoThreadsIsBitIdenticalQuickStep) {
+TEST(Determinism, SameGaitTwiceAndOnTwoThreadsIsBitIdenticalQuickStep) {
   // QuickStep draws from ODE's random stream: this fails without the thread-local stream.
+  // (Walks only: QuickStep at this step is not accurate enough for the fitness normalization.)
   GaitSettings settings;
   settings.sim.solver = sim::Solver::kQuickStep;
   settings.sim.dt = 0.003125;  // half the servo period
-  CheckSerialEqualsParallel(settings);
+  const auto xs = RandomGenomes(6, 12);
+  auto walk = [&](size_t i) {
+    return sim::SimulateWalk(settings.robot, settings.sim,
+                             Decode(xs[i], settings.encoding, settings.robot.joint_limit));
+  };
+  std::vector<sim::WalkResult> serial, parallel(xs.size());
+  for (size_t i = 0; i < xs.size(); ++i) serial.push_back(walk(i));
+  ThreadPool pool(2);
+  pool.ParallelFor(xs.size(), [&](size_t i) { parallel[i] = walk(i); });
+  for (size_t i = 0; i < xs.size(); ++i) {
+    EXPECT_EQ(std::memcmp(&serial[i].distance_m, &parallel[i].distance_m, sizeof(double)), 0);
+    EXPECT_EQ(std::memcmp(&serial[i].sway_m, &parallel[i].sway_m, sizeof(double)), 0);
+    EXPECT_EQ(serial[i].end_position, parallel[i].end_position);
+  }
 }
 
 }  // namespace
