@@ -1,4 +1,4 @@
-add_library(gaitopt_cli STATIC cli.cpp evaluate.cpp optimize.cpp run_setup.cpp)
+add_library(gaitopt_cli STATIC cli.cpp compare.cpp evaluate.cpp optimize.cpp plot.cpp run_setup.cpp)
 add_library(gaitopt::cli ALIAS gaitopt_cli)
 target_include_directories(gaitopt_cli PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(gaitopt_cli
@@ -6,7 +6,7 @@ target_link_libraries(gaitopt_cli
   PRIVATE gaitopt_warnings)
 target_compile_definitions(gaitopt_cli PRIVATE
   GAITOPT_VERSION="${PROJECT_VERSION}" GAITOPT_GIT_REVISION="${GAITOPT_GIT_REVISION}"
-  GAITOPT_BUILD_TYPE="${CMAKE_BUILD_TYPE}")
+  GAITOPT_BUILD_TYPE="${CMAKE_BUILD_TYPE}" GAITOPT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 add_executable(gaitopt main.cpp)
 target_link_libraries(gaitopt PRIVATE gaitopt::cli gaitopt_warnings)

@@ -37,6 +37,8 @@ int main(int argc, char** argv) {
     if (command == "evaluate") return RunEvaluate(argc - 1, argv + 1);
     if (command == "optimize") return RunOptimize(argc - 1, argv + 1);
     if (command == "list") return RunList(argc - 1, argv + 1);
+    if (command == "compare") return RunCompare(argc - 1, argv + 1);
+    if (command == "plot") return RunPlot(argc - 1, argv + 1);
     std::cerr << "gaitopt: error: unknown command '" << command
               << "': expected evaluate, optimize, compare, list or plot (see gaitopt --help)\n";
     return 2;

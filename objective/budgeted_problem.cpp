@@ -1,5 +1,6 @@
 #include "objective/budgeted_problem.hpp"
 
+#include <chrono>
 #include <cmath>
 #include <string>
 
@@ -38,7 +39,9 @@ void BudgetedProblem::Account(const std::vector<double>& x, const Evaluation& e)
 Evaluation BudgetedProblem::Evaluate(const std::vector<double>& x) {
   if (Remaining() <= 0) throw BudgetExhausted();
   Check(x);
+  const auto start = std::chrono::steady_clock::now();
   Evaluation e = problem_.Evaluate(x);
+  evaluation_seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   Account(x, e);
   return e;
 }
@@ -49,11 +52,13 @@ std::vector<Evaluation> BudgetedProblem::EvaluateBatch(const std::vector<std::ve
   for (size_t i = 0; i < n; ++i) Check(xs[i]);
   std::vector<Evaluation> out(n);
   auto one = [&](size_t i) { out[i] = problem_.Evaluate(xs[i]); };
+  const auto start = std::chrono::steady_clock::now();
   if (pool_) {
     pool_->ParallelFor(n, one);
   } else {
     for (size_t i = 0; i < n; ++i) one(i);
   }
+  evaluation_seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   for (size_t i = 0; i < n; ++i) Account(xs[i], out[i]);
   return out;
 }

@@ -59,6 +59,8 @@ class BudgetedProblem {
 
   // Cost to minimize for optimizers without constraint handling (penalized, sense folded in).
   double Cost(const Evaluation& e) const { return ToCost(GetSense(), e.penalized); }
+  // Wall time spent inside the Problem's Evaluate (batches counted once), s.
+  double EvaluationSeconds() const { return evaluation_seconds_; }
   // Best point by penalized value so far (nullopt before the first evaluation).
   const std::optional<Scored>& Best() const { return best_; }
   // Best feasible point by value so far.
@@ -72,6 +74,7 @@ class BudgetedProblem {
   long budget_;
   long used_ = 0;
   std::optional<long> stage_limit_;
+  double evaluation_seconds_ = 0;
   ThreadPool* pool_;
   EvaluationSink* sink_;
   std::optional<Scored> best_, best_feasible_;

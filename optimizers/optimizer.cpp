@@ -1,5 +1,9 @@
 #include "optimizers/optimizer.hpp"
 
+#include <ceres/version.h>
+#include <nlopt.hpp>
+
+#include <Eigen/Core>
 #include <chrono>
 
 namespace gaitopt::optimizers {
@@ -16,6 +20,7 @@ const char* TerminationName(Termination t) {
 RunResult Optimizer::Run(objective::BudgetedProblem& problem, const RunContext& context) const {
   const auto start = std::chrono::steady_clock::now();
   const long used_before = problem.Used();
+  const double evaluation_before = problem.EvaluationSeconds();
   RunResult result;
   try {
     std::tie(result.termination, result.message) = DoRun(problem, context);
@@ -34,9 +39,19 @@ RunResult Optimizer::Run(objective::BudgetedProblem& problem, const RunContext& 
     result.best_feasible_x = problem.BestFeasible()->x;
     result.best_feasible = problem.BestFeasible()->evaluation;
   }
+  result.evaluation_time_s = problem.EvaluationSeconds() - evaluation_before;
   result.wall_time_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;
+}
+
+std::vector<std::pair<std::string, std::string>> NumericLibraryVersions() {
+  int major = 0, minor = 0, bugfix = 0;
+  nlopt::version(major, minor, bugfix);
+  return {{"nlopt", std::to_string(major) + "." + std::to_string(minor) + "." + std::to_string(bugfix)},
+          {"ceres", CERES_VERSION_STRING},
+          {"eigen", std::to_string(EIGEN_WORLD_VERSION) + "." + std::to_string(EIGEN_MAJOR_VERSION) + "." +
+                        std::to_string(EIGEN_MINOR_VERSION)}};
 }
 
 std::uint64_t DeriveSeed(std::uint64_t seed, std::uint64_t stream) {

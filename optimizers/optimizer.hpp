@@ -47,6 +47,8 @@ struct RunResult {
   // Human-readable account of how the run ended.
   std::string message;
   double wall_time_s = 0;
+  // Part of wall_time_s spent inside the objective's evaluations.
+  double evaluation_time_s = 0;
 };
 
 // Options as (key, value-as-text) pairs, every key present.
@@ -70,6 +72,9 @@ class Optimizer {
   virtual std::pair<Termination, std::string> DoRun(objective::BudgetedProblem& problem,
                                                     const RunContext& context) const = 0;
 };
+
+// Versions of the numerical libraries linked in (NLopt, Ceres, Eigen) as name -> version.
+std::vector<std::pair<std::string, std::string>> NumericLibraryVersions();
 
 // A derived seed for a sub-stream (splitmix64 of seed and stream index).
 std::uint64_t DeriveSeed(std::uint64_t seed, std::uint64_t stream);

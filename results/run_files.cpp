@@ -158,6 +158,7 @@ nlohmann::json RunJson(const RunDescription& run, const optimizers::RunResult& r
           {"best_feasible_value",
            result.best_feasible ? JsonNumber(result.best_feasible->value) : nlohmann::json()},
           {"wall_time_s", result.wall_time_s},
+          {"evaluation_time_s", result.evaluation_time_s},
           {"context", context}};
 }
 

@@ -9,3 +9,4 @@ target_link_options(gaitopt_sim INTERFACE
   "LINKER:--export-dynamic-symbol=dRandInt"
   "LINKER:--export-dynamic-symbol=dRandGetSeed"
   "LINKER:--export-dynamic-symbol=dRandSetSeed")
+target_compile_definitions(gaitopt_sim PRIVATE GAITOPT_ODE_VERSION="${ODE_VERSION}")

@@ -45,6 +45,10 @@ void EnsureOdeReadyForThisThread() {
   (void)thread_data;
 }
 
+const char* OdeVersion() { return GAITOPT_ODE_VERSION; }
+
+const char* OdeConfiguration() { return dGetConfiguration(); }
+
 void ResetOdeRandomStream(unsigned long seed) { dRandSetSeed(seed); }
 
 bool OdeRandomIsThreadLocal() {

@@ -14,4 +14,8 @@ void ResetOdeRandomStream(unsigned long seed);
 // when QuickStep is deterministic per thread. Checked through libode's dRandReal.
 bool OdeRandomIsThreadLocal();
 
+// The ODE version this was built against and its configuration string.
+const char* OdeVersion();
+const char* OdeConfiguration();
+
 }  // namespace gaitopt::sim

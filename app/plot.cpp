@@ -1,0 +1,79 @@
+// gaitopt plot DIR: renders a campaign's PNGs with scripts/plot.py from the files alone.
+#include <sys/wait.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <iostream>
+
+#include "app/cli.hpp"
+#include "app/commands.hpp"
+
+namespace gaitopt::app {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// Quotes a word for /bin/sh.
+std::string ShellQuote(const std::string& s) {
+  std::string q = "'";
+  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
+}
+
+bool HasMatplotlib(const std::string& python) {
+  const std::string cmd = ShellQuote(python) + " -c 'import matplotlib' >/dev/null 2>&1";
+  return std::system(cmd.c_str()) == 0;
+}
+
+// $GAITOPT_PYTHON, Debian's /usr/bin/python3, then python3 on PATH: the first with matplotlib.
+std::string FindPython() {
+  std::vector<std::string> candidates;
+  if (const char* env = std::getenv("GAITOPT_PYTHON")) candidates.push_back(env);
+  candidates.push_back("/usr/bin/python3");
+  candidates.push_back("python3");
+  for (const auto& c : candidates)
+    if (HasMatplotlib(c)) return c;
+  std::string tried;
+  for (const auto& c : candidates) tried += (tried.empty() ? "" : ", ") + c;
+  throw UsageError("no Python with matplotlib found (tried " + tried +
+                   "): install it with `apt-get install python3-matplotlib` (scripts/setup.sh does), "
+                   "or point GAITOPT_PYTHON at an interpreter that has it");
+}
+
+std::string PlotScript() {
+  if (const char* env = std::getenv("GAITOPT_PLOT_SCRIPT")) return env;
+  return std::string(GAITOPT_SOURCE_DIR) + "/scripts/plot.py";
+}
+
+}  // namespace
+
+int RunPlot(int argc, char** argv) {
+  po::options_description options("gaitopt plot options");
+  options.add_options()("dir", po::value<std::string>()->required(), "DIR: a campaign folder");
+  po::positional_options_description positional;
+  positional.add("dir", 1);
+  po::variables_map vm;
+  if (!ParseCommandLine(argc, argv, options,
+                        "Usage: gaitopt plot DIR\n"
+                        "Writes DIR/convergence.png, DIR/final.png and DIR/ecdf.png from the campaign's files.",
+                        &vm, &positional)) {
+    return 0;
+  }
+  const std::string dir = vm["dir"].as<std::string>();
+  if (!fs::exists(fs::path(dir) / "manifest.json")) {
+    throw UsageError("'" + dir + "' is not a campaign folder (no manifest.json)");
+  }
+  const std::string script = PlotScript();
+  if (!fs::exists(script)) throw UsageError("plot script not found at " + script + " (set GAITOPT_PLOT_SCRIPT)");
+  const std::string python = FindPython();
+  const std::string cmd = ShellQuote(python) + " " + ShellQuote(script) + " " + ShellQuote(dir);
+  const int status = std::system(cmd.c_str());
+  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+    std::cerr << "gaitopt: error: the plot script failed (" << cmd << ")\n";
+    return WIFEXITED(status) && WEXITSTATUS(status) == 2 ? 2 : 1;
+  }
+  return 0;
+}
+
+}  // namespace gaitopt::app

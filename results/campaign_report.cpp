@@ -1,0 +1,352 @@
+#include "results/campaign_report.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <stdexcept>
+
+#include "objective/parse.hpp"
+#include "results/campaign.hpp"
+#include "results/run_files.hpp"
+#include "results/statistics.hpp"
+
+namespace gaitopt::results {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+nlohmann::json ReadJson(const fs::path& path) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error("cannot read " + path.string());
+  try {
+    return nlohmann::json::parse(in);
+  } catch (const nlohmann::json::exception& e) {
+    throw std::runtime_error(path.string() + " is not valid JSON: " + e.what());
+  }
+}
+
+// Splits one CSV line (no quoting is ever written by gaitopt).
+std::vector<std::string> SplitCsv(const std::string& line) {
+  std::vector<std::string> cells;
+  std::string cell;
+  std::istringstream in(line);
+  while (std::getline(in, cell, ',')) cells.push_back(cell);
+  if (!line.empty() && line.back() == ',') cells.push_back("");
+  return cells;
+}
+
+// Cost view of a value: lower is better; a missing (NaN) value is the worst.
+double Cost(const ReportSpec& spec, double v) {
+  if (std::isnan(v)) return INFINITY;
+  return objective::ToCost(spec.sense, v);
+}
+
+std::vector<const RunRecord*> RunsOf(const std::vector<RunRecord>& runs, const std::string& name) {
+  std::vector<const RunRecord*> out;
+  for (const auto& r : runs)
+    if (r.optimizer == name) out.push_back(&r);
+  return out;
+}
+
+// Final values of an optimizer's runs in the cost view (for rank statistics).
+std::vector<double> FinalCosts(const ReportSpec& spec, const std::vector<RunRecord>& runs,
+                               const std::string& name) {
+  std::vector<double> costs;
+  for (const RunRecord* r : RunsOf(runs, name)) costs.push_back(Cost(spec, r->final_best_feasible));
+  return costs;
+}
+
+bool Reached(const ReportSpec& spec, double value, double target) {
+  return !std::isnan(value) && Cost(spec, value) <= objective::ToCost(spec.sense, target);
+}
+
+std::string Num(double v) { return CsvNumber(v); }
+
+struct PairStats {
+  std::string a, b;
+  MannWhitney test;
+  double p_holm = 1, a12 = 0.5;
+};
+
+std::vector<PairStats> Pairwise(const ReportSpec& spec, const std::vector<RunRecord>& runs) {
+  std::vector<PairStats> pairs;
+  for (size_t i = 0; i < spec.optimizers.size(); ++i) {
+    for (size_t j = i + 1; j < spec.optimizers.size(); ++j) {
+      const auto ca = FinalCosts(spec, runs, spec.optimizers[i]);
+      const auto cb = FinalCosts(spec, runs, spec.optimizers[j]);
+      if (ca.empty() || cb.empty()) continue;
+      PairStats s{spec.optimizers[i], spec.optimizers[j], MannWhitneyU(ca, cb)};
+      // A12 on costs negated: the probability that a's result is better than b's.
+      std::vector<double> na, nb;
+      for (double c : ca) na.push_back(-c);
+      for (double c : cb) nb.push_back(-c);
+      s.a12 = VarghaDelaneyA12(na, nb);
+      pairs.push_back(s);
+    }
+  }
+  std::vector<double> p;
+  for (const auto& s : pairs) p.push_back(s.test.p);
+  const auto holm = HolmAdjust(p);
+  for (size_t k = 0; k < pairs.size(); ++k) pairs[k].p_holm = holm[k];
+  return pairs;
+}
+
+// Median of finite values with NaN (no feasible point) counted as the worst.
+double MedianValue(const ReportSpec& spec, std::vector<double> values) {
+  for (auto& v : values) v = Cost(spec, v);
+  const double c = Quantile(values, 0.5);
+  return std::isfinite(c) ? objective::ToCost(spec.sense, c) : std::nan("");
+}
+
+}  // namespace
+
+ReportSpec ReadReportSpec(const std::string& out) {
+  const nlohmann::json manifest = ReadJson(fs::path(out) / "manifest.json");
+  const nlohmann::json& c = manifest.at("config");
+  ReportSpec spec;
+  spec.optimizers = c.at("optimizers").get<std::vector<std::string>>();
+  spec.budget = c.at("budget").get<long>();
+  spec.objective = c.at("objective").get<std::string>();
+  spec.dimension = c.at("dimension").get<int>();
+  spec.sense = spec.objective == "gait" ? objective::Sense::kMaximize : objective::Sense::kMinimize;
+  for (const auto& t : c.at("targets")) spec.targets.push_back(std::stod(t.get<std::string>()));
+  return spec;
+}
+
+std::vector<RunRecord> ReadRuns(const std::string& out, const ReportSpec& spec) {
+  std::vector<RunRecord> runs;
+  for (const auto& name : spec.optimizers) {
+    std::string safe = name;
+    std::replace(safe.begin(), safe.end(), '>', '+');
+    const fs::path dir = fs::path(out) / "runs" / safe;
+    if (!fs::exists(dir)) continue;
+    std::vector<std::uint64_t> seeds;
+    for (const auto& entry : fs::directory_iterator(dir)) {
+      if (!fs::exists(entry.path() / "run.json")) continue;  // unfinished: not a record
+      seeds.push_back(std::stoull(entry.path().filename().string()));
+    }
+    std::sort(seeds.begin(), seeds.end());
+    for (std::uint64_t seed : seeds) {
+      const fs::path folder = dir / std::to_string(seed);
+      const nlohmann::json run = ReadJson(folder / "run.json");
+      RunRecord r;
+      r.optimizer = name;
+      r.seed = seed;
+      r.evaluations = run.at("evaluations").get<long>();
+      r.wall_time_s = run.at("wall_time_s").get<double>();
+      r.termination = run.at("termination").get<std::string>();
+      std::ifstream trace(folder / "trace.csv");
+      std::string line;
+      std::getline(trace, line);
+      const auto header = SplitCsv(line);
+      const auto column = std::find(header.begin(), header.end(), "best_feasible") - header.begin();
+      while (std::getline(trace, line)) {
+        const auto cells = SplitCsv(line);
+        const std::string& cell = cells.at(column);
+        r.best_feasible.push_back(cell.empty() ? std::nan("") : std::stod(cell));
+      }
+      r.final_best_feasible = r.best_feasible.empty() ? std::nan("") : r.best_feasible.back();
+      runs.push_back(std::move(r));
+    }
+  }
+  return runs;
+}
+
+std::string SummaryCsv(const ReportSpec& spec, const std::vector<RunRecord>& runs) {
+  const double fractions[] = {0.1, 0.25, 0.5, 1.0};
+  std::ostringstream out;
+  out << "optimizer,runs,feasible_runs,median,iqr,q25,q75,min,max,mean";
+  for (double f : fractions) out << ",best_at_" << static_cast<int>(f * 100) << "pct";
+  for (double t : spec.targets) {
+    const std::string s = objective::FormatNumber(t);
+    out << ",success_" << s << ",median_evals_" << s << ",ert_" << s;
+  }
+  out << ",median_wall_time_s\n";
+  for (const auto& name : spec.optimizers) {
+    const auto mine = RunsOf(runs, name);
+    if (mine.empty()) continue;
+    std::vector<double> finals, feasible_finals, walls;
+    for (const RunRecord* r : mine) {
+      finals.push_back(r->final_best_feasible);
+      if (!std::isnan(r->final_best_feasible)) feasible_finals.push_back(r->final_best_feasible);
+      walls.push_back(r->wall_time_s);
+    }
+    // Value-space statistics with a run that found no feasible point counted as the worst
+    // possible value (-inf when maximizing, +inf when minimizing); the mean needs every run.
+    const double worst = spec.sense == objective::Sense::kMaximize ? -INFINITY : INFINITY;
+    std::vector<double> values;
+    for (double v : finals) values.push_back(std::isnan(v) ? worst : v);
+    auto finite = [](double v) { return std::isfinite(v) ? v : std::nan(""); };
+    const double q25 = finite(Quantile(values, 0.25)), q75 = finite(Quantile(values, 0.75));
+    double mean = std::nan("");
+    if (feasible_finals.size() == finals.size()) {
+      mean = 0;
+      for (double v : finals) mean += v / static_cast<double>(finals.size());
+    }
+    out << name << "," << mine.size() << "," << feasible_finals.size() << ","
+        << Num(MedianValue(spec, finals)) << "," << Num(q75 - q25) << "," << Num(q25) << ","
+        << Num(q75) << "," << Num(finite(*std::min_element(values.begin(), values.end()))) << ","
+        << Num(finite(*std::max_element(values.begin(), values.end()))) << "," << Num(mean);
+    for (double f : fractions) {
+      const long at = std::max(1L, static_cast<long>(std::ceil(f * static_cast<double>(spec.budget))));
+      std::vector<double> at_checkpoint;
+      for (const RunRecord* r : mine)
+        at_checkpoint.push_back(r->best_feasible.empty()
+                                    ? std::nan("")
+                                    : r->best_feasible[std::min<size_t>(at, r->best_feasible.size()) - 1]);
+      out << "," << Num(MedianValue(spec, at_checkpoint));
+    }
+    for (double t : spec.targets) {
+      long successes = 0;
+      double spent = 0;
+      std::vector<double> hits;
+      for (const RunRecord* r : mine) {
+        long hit = 0;
+        for (size_t i = 0; i < r->best_feasible.size(); ++i) {
+          if (Reached(spec, r->best_feasible[i], t)) {
+            hit = static_cast<long>(i) + 1;
+            break;
+          }
+        }
+        if (hit) {
+          ++successes;
+          hits.push_back(static_cast<double>(hit));
+          spent += static_cast<double>(hit);
+        } else {
+          spent += static_cast<double>(r->evaluations);
+        }
+      }
+      // ERT (COCO): evaluations spent by all runs until success or their end, per success.
+      out << "," << Num(static_cast<double>(successes) / static_cast<double>(mine.size())) << ","
+          << (hits.empty() ? "" : Num(Quantile(hits, 0.5))) << ","
+          << (successes ? Num(spent / static_cast<double>(successes)) : "");
+    }
+    out << "," << Num(Quantile(walls, 0.5)) << "\n";
+  }
+  return out.str();
+}
+
+std::string StatsCsv(const ReportSpec& spec, const std::vector<RunRecord>& runs) {
+  std::ostringstream out;
+  out << "optimizer_a,optimizer_b,n_a,n_b,median_a,median_b,u,p,exact,p_holm,significant,a12,"
+         "a12_magnitude,better\n";
+  for (const auto& s : Pairwise(spec, runs)) {
+    std::vector<double> va, vb;
+    for (const RunRecord* r : RunsOf(runs, s.a)) va.push_back(r->final_best_feasible);
+    for (const RunRecord* r : RunsOf(runs, s.b)) vb.push_back(r->final_best_feasible);
+    const bool significant = s.p_holm < 0.05;
+    out << s.a << "," << s.b << "," << va.size() << "," << vb.size() << ","
+        << Num(MedianValue(spec, va)) << "," << Num(MedianValue(spec, vb)) << "," << Num(s.test.u)
+        << "," << Num(s.test.p) << "," << (s.test.exact ? 1 : 0) << "," << Num(s.p_holm) << ","
+        << (significant ? 1 : 0) << "," << Num(s.a12) << "," << A12Magnitude(s.a12) << ","
+        << (s.a12 > 0.5 ? s.a : s.a12 < 0.5 ? s.b : "") << "\n";
+  }
+  return out.str();
+}
+
+std::string RankedTable(const ReportSpec& spec, const std::vector<RunRecord>& runs) {
+  struct Row {
+    std::string name;
+    double median, iqr, best, worst;
+    size_t runs, feasible;
+  };
+  std::vector<Row> rows;
+  const double worst_value = spec.sense == objective::Sense::kMaximize ? -INFINITY : INFINITY;
+  for (const auto& name : spec.optimizers) {
+    const auto mine = RunsOf(runs, name);
+    if (mine.empty()) continue;
+    std::vector<double> finals, values;
+    size_t feasible = 0;
+    for (const RunRecord* r : mine) {
+      finals.push_back(r->final_best_feasible);
+      values.push_back(std::isnan(r->final_best_feasible) ? worst_value : r->final_best_feasible);
+      feasible += !std::isnan(r->final_best_feasible);
+    }
+    const auto [lo, hi] = std::minmax_element(values.begin(), values.end());
+    const bool max = spec.sense == objective::Sense::kMaximize;
+    rows.push_back({name, MedianValue(spec, finals), Quantile(values, 0.75) - Quantile(values, 0.25),
+                    max ? *hi : *lo, max ? *lo : *hi, mine.size(), feasible});
+  }
+  std::stable_sort(rows.begin(), rows.end(), [&](const Row& l, const Row& r) {
+    return Cost(spec, l.median) < Cost(spec, r.median);
+  });
+  const auto pairs = Pairwise(spec, runs);
+  std::ostringstream out;
+  char buf[512];
+  std::snprintf(buf, sizeof buf, "%-4s %-14s %12s %12s %12s %12s %8s  %s\n", "rank", "optimizer",
+                "median", "IQR", "best", "worst", "feasible", "significantly better than (Holm p < 0.05)");
+  out << buf;
+  for (size_t i = 0; i < rows.size(); ++i) {
+    std::string wins;
+    for (const auto& s : pairs) {
+      if (s.p_holm >= 0.05) continue;
+      const bool a_better = s.a12 > 0.5;
+      if ((s.a == rows[i].name && a_better) || (s.b == rows[i].name && !a_better)) {
+        const std::string& other = s.a == rows[i].name ? s.b : s.a;
+        char item[128];
+        std::snprintf(item, sizeof item, "%s%s (p=%.3g, A12=%.2f)", wins.empty() ? "" : ", ",
+                      other.c_str(), s.p_holm, s.a == rows[i].name ? s.a12 : 1 - s.a12);
+        wins += item;
+      }
+    }
+    std::snprintf(buf, sizeof buf, "%-4zu %-14s %12.6g %12.6g %12.6g %12.6g %5zu/%-2zu  %s%s\n", i + 1,
+                  rows[i].name.c_str(), rows[i].median, rows[i].iqr, rows[i].best, rows[i].worst,
+                  rows[i].feasible, rows[i].runs, wins.empty() ? "" : "* ", wins.c_str());
+    out << buf;
+  }
+  return out.str();
+}
+
+void ExportIoh(const std::string& out, const ReportSpec& spec, const std::vector<RunRecord>& runs,
+               const std::string& version) {
+  const bool maximize = spec.sense == objective::Sense::kMaximize;
+  for (const auto& name : spec.optimizers) {
+    const auto mine = RunsOf(runs, name);
+    if (mine.empty()) continue;
+    std::string safe = name;
+    std::replace(safe.begin(), safe.end(), '>', '+');
+    const fs::path dir = fs::path(out) / "ioh" / safe;
+    const std::string data_dir = "data_f1_" + spec.objective;
+    const std::string dat_name = "IOHprofiler_f1_DIM" + std::to_string(spec.dimension) + ".dat";
+    fs::create_directories(dir / data_dir);
+    std::ostringstream dat, info;
+    info << "suite = 'gaitopt', funcId = 1, funcName = '" << spec.objective << "', DIM = " << spec.dimension
+         << ", maximization = '" << (maximize ? "T" : "F") << "', algId = '" << name
+         << "', algInfo = 'gaitopt " << version << ", best feasible value'\n%\n"
+         << data_dir << "/" << dat_name;
+    for (const RunRecord* r : mine) {
+      // Improvement-triggered rows of the best feasible value, ending with the last evaluation.
+      dat << "\"function evaluation\" \"best-so-far f(x)\"\n";
+      double last = std::nan("");
+      long last_row = 0;
+      for (size_t i = 0; i < r->best_feasible.size(); ++i) {
+        const double v = r->best_feasible[i];
+        if (std::isnan(v) || (!std::isnan(last) && v == last)) continue;
+        char row[64];
+        std::snprintf(row, sizeof row, "%zu %+.10e\n", i + 1, v);
+        dat << row;
+        last = v;
+        last_row = static_cast<long>(i) + 1;
+      }
+      if (!std::isnan(last) && last_row != r->evaluations) {
+        char row[64];
+        std::snprintf(row, sizeof row, "%ld %+.10e\n", r->evaluations, last);
+        dat << row;
+      }
+      char item[96];
+      std::snprintf(item, sizeof item, ", 1:%ld|%.10e", r->evaluations, std::isnan(last) ? 0.0 : last);
+      info << item;
+    }
+    info << "\n";
+    WriteFileAtomically((dir / data_dir / dat_name).string(), dat.str());
+    WriteFileAtomically((dir / ("IOHprofiler_f1_" + spec.objective + ".info")).string(), info.str());
+  }
+}
+
+}  // namespace gaitopt::results

@@ -1,0 +1,51 @@
+// Reading a campaign's run files back, and what is computed from them alone: summary.csv,
+// stats.csv, the ranked table and the IOHprofiler export.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "objective/problem.hpp"
+
+namespace gaitopt::results {
+
+// One finished run, as read from its files.
+struct RunRecord {
+  std::string optimizer;
+  std::uint64_t seed = 0;
+  long evaluations = 0;
+  double wall_time_s = 0;
+  std::string termination;
+  // best_feasible[i]: best feasible value after i + 1 evaluations (NaN before the first).
+  std::vector<double> best_feasible;
+  // Final best feasible value (NaN when the run found none).
+  double final_best_feasible = 0;
+};
+
+// What the report needs to know about the campaign (from manifest.json).
+struct ReportSpec {
+  std::vector<std::string> optimizers;
+  long budget = 0;
+  objective::Sense sense = objective::Sense::kMaximize;
+  std::string objective;
+  int dimension = 0;
+  std::vector<double> targets;
+};
+
+// Reads DIR/manifest.json's configuration. Throws std::runtime_error naming what is missing.
+ReportSpec ReadReportSpec(const std::string& out);
+// Reads every finished run (run.json present) of the campaign in DIR.
+std::vector<RunRecord> ReadRuns(const std::string& out, const ReportSpec& spec);
+
+// Per-optimizer summary table (CSV text); see README for the columns.
+std::string SummaryCsv(const ReportSpec& spec, const std::vector<RunRecord>& runs);
+// Pairwise two-sided Mann-Whitney U on the final best feasible values, Holm-corrected, A12.
+std::string StatsCsv(const ReportSpec& spec, const std::vector<RunRecord>& runs);
+// The ranked table for the terminal, significant differences marked.
+std::string RankedTable(const ReportSpec& spec, const std::vector<RunRecord>& runs);
+// Writes DIR/ioh/<optimizer>/IOHprofiler_f1_<objective>.info and its data_f1_*/.dat file.
+void ExportIoh(const std::string& out, const ReportSpec& spec, const std::vector<RunRecord>& runs,
+               const std::string& version);
+
+}  // namespace gaitopt::results
