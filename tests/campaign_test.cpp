@@ -1,0 +1,193 @@
+// The comparison campaign through the CLI: files, thread independence, resume, plots, bad input.
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <thread>
+
+#include "cli_util.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using gaitopt::testing_util::Outcome;
+using gaitopt::testing_util::RunGaitopt;
+using gaitopt::testing_util::Slurp;
+
+std::string FreshDir(const std::string& name) {
+  const std::string dir = ::testing::TempDir() + "/gaitopt_campaign_" + std::to_string(getpid()) + "_" + name;
+  fs::remove_all(dir);
+  return dir;
+}
+
+const char* kFastGait = " --set sim.step_time=0.1 --set sim.settle_time=0.1";
+
+std::string FirstLine(const std::string& path) {
+  const std::string text = Slurp(path);
+  return text.substr(0, text.find('\n'));
+}
+
+// Every record file of a campaign, with the timing fields that legitimately differ removed.
+std::map<std::string, std::string> Records(const std::string& dir) {
+  std::map<std::string, std::string> files;
+  for (const auto& e : fs::recursive_directory_iterator(dir)) {
+    if (!e.is_regular_file()) continue;
+    const std::string rel = fs::relative(e.path(), dir).string();
+    if (rel == "manifest.json" || e.path().filename() == "run.json") continue;  // dates, wall time
+    std::string text = Slurp(e.path().string());
+    if (rel == "summary.csv") {  // drop the last column, median_wall_time_s
+      std::string cleaned, line;
+      std::istringstream in(text);
+      while (std::getline(in, line)) cleaned += line.substr(0, line.rfind(',')) + "\n";
+      text = cleaned;
+    }
+    files[rel] = text;
+  }
+  return files;
+}
+
+TEST(Campaign, SmallCampaignWritesEveryFileWithTheDocumentedColumns) {
+  const std::string dir = FreshDir("files");
+  const Outcome o = RunGaitopt("compare --optimizers ssga,random --budget 12 --seeds 2 --threads 2 --export ioh --out " +
+                               dir + kFastGait);
+  ASSERT_EQ(o.exit_code, 0) << o.err;
+  EXPECT_NE(o.out.find("rank"), std::string::npos);
+  for (const char* opt : {"ssga", "random"}) {
+    for (const char* seed : {"1", "2"}) {
+      const std::string run = dir + "/runs/" + opt + "/" + seed;
+      EXPECT_EQ(FirstLine(run + "/trace.csv"),
+                "evaluation,value,penalized,best,best_feasible,feasible,distance_m,sway_m,min_height_m");
+      const auto best = nlohmann::json::parse(Slurp(run + "/best.json"));
+      EXPECT_EQ(best.at("x").size(), 65u);
+      EXPECT_TRUE(best.contains("gait"));
+      const auto record = nlohmann::json::parse(Slurp(run + "/run.json"));
+      EXPECT_EQ(record.at("evaluations"), 12);
+      EXPECT_EQ(record.at("seed"), std::stoi(seed));
+      EXPECT_TRUE(record.at("options").contains(std::string(opt) + "." + (opt[0] == 's' ? "pmutation" : "batch")));
+    }
+  }
+  const auto manifest = nlohmann::json::parse(Slurp(dir + "/manifest.json"));
+  for (const char* key : {"config", "context", "libraries", "start_time", "end_time", "status"})
+    EXPECT_TRUE(manifest.contains(key)) << key;
+  for (const char* lib : {"ode", "nlopt", "ceres", "eigen", "boost"})
+    EXPECT_TRUE(manifest["libraries"].contains(lib)) << lib;
+  for (const char* key : {"command", "gaitopt_version", "git_revision", "build_type", "compiler", "host", "date"})
+    EXPECT_TRUE(manifest["context"].contains(key)) << key;
+  EXPECT_EQ(manifest["status"], "complete");
+  EXPECT_EQ(FirstLine(dir + "/summary.csv").substr(0, 98),
+            "optimizer,runs,feasible_runs,median,iqr,q25,q75,min,max,mean,best_at_10pct,best_at_25pct,best_at_5");
+  EXPECT_NE(FirstLine(dir + "/summary.csv").find("success_0.3,median_evals_0.3,ert_0.3"), std::string::npos);
+  EXPECT_EQ(FirstLine(dir + "/stats.csv"),
+            "optimizer_a,optimizer_b,n_a,n_b,median_a,median_b,u,p,exact,p_holm,significant,a12,a12_magnitude,better");
+  EXPECT_TRUE(fs::exists(dir + "/ioh/ssga/IOHprofiler_f1_gait.info"));
+  EXPECT_EQ(FirstLine(dir + "/ioh/ssga/data_f1_gait/IOHprofiler_f1_DIM65.dat"),
+            "\"function evaluation\" \"best-so-far f(x)\"");
+}
+
+TEST(Campaign, OneAndTwoThreadsGiveIdenticalRecords) {
+  const std::string a = FreshDir("t1"), b = FreshDir("t2");
+  const std::string args = "compare --optimizers ssga,cmaes,isres --objective rastrigin --dim 4 --budget 150 --seeds 3 --quiet";
+  ASSERT_EQ(RunGaitopt(args + " --threads 1 --out " + a).exit_code, 0);
+  ASSERT_EQ(RunGaitopt(args + " --threads 2 --out " + b).exit_code, 0);
+  const auto ra = Records(a), rb = Records(b);
+  EXPECT_EQ(ra.size(), 9u * 2 + 2);  // trace + best per run, summary, stats
+  EXPECT_EQ(ra, rb);
+}
+
+TEST(Campaign, KilledCampaignResumesToRecordsIdenticalToAnUninterruptedOne) {
+  const std::string whole = FreshDir("whole"), killed = FreshDir("killed");
+  const std::string args = std::string("compare --optimizers ssga,cmaes --budget 40 --seeds 3 --threads 2 --quiet") + kFastGait;
+  ASSERT_EQ(RunGaitopt(args + " --out " + whole).exit_code, 0);
+
+  const pid_t child = fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {
+    const std::string command = "exec " + std::string(GAITOPT_BINARY) + " " + args + " --out " + killed +
+                                " >/dev/null 2>&1";
+    execl("/bin/sh", "sh", "-c", command.c_str(), static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  // Kill -9 once the first run is recorded, while others are in progress.
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
+  bool some_done = false;
+  while (!some_done && std::chrono::steady_clock::now() < deadline) {
+    if (fs::exists(killed + "/runs")) {
+      for (const auto& e : fs::recursive_directory_iterator(killed + "/runs"))
+        if (e.path().filename() == "run.json") some_done = true;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  kill(child, SIGKILL);
+  int status = 0;
+  waitpid(child, &status, 0);
+  ASSERT_TRUE(some_done);
+  EXPECT_FALSE(fs::exists(killed + "/summary.csv"));  // killed before the end
+
+  const Outcome resumed = RunGaitopt(args + " --out " + killed);
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
+  const auto manifest = nlohmann::json::parse(Slurp(killed + "/manifest.json"));
+  EXPECT_EQ(manifest["sessions"].size(), 2u);
+  auto rw = Records(whole), rk = Records(killed);
+  for (auto it = rk.begin(); it != rk.end();) {  // leftovers of the killed session's temp files
+    it = it->first.find(".tmp.") != std::string::npos ? rk.erase(it) : std::next(it);
+  }
+  EXPECT_EQ(rw, rk);
+}
+
+TEST(Campaign, PlotWritesTheThreePngs) {
+  const std::string dir = FreshDir("plot");
+  ASSERT_EQ(RunGaitopt("compare --optimizers ssga,cmaes --budget 10 --seeds 2 --quiet --out " + dir + kFastGait).exit_code, 0);
+  const Outcome o = RunGaitopt("plot " + dir);
+  ASSERT_EQ(o.exit_code, 0) << o.err;
+  for (const char* png : {"convergence.png", "final.png", "ecdf.png"}) {
+    ASSERT_TRUE(fs::exists(dir + "/" + png)) << png;
+    EXPECT_GT(fs::file_size(dir + "/" + png), 10000u) << png;
+    EXPECT_EQ(Slurp(dir + "/" + png).substr(1, 3), "PNG");
+  }
+}
+
+void ExpectRefused(const std::string& args, const std::string& mentions) {
+  const Outcome o = RunGaitopt(args);
+  EXPECT_EQ(o.exit_code, 2) << o.err;
+  EXPECT_NE(o.err.find(mentions), std::string::npos) << o.err;
+}
+
+TEST(Campaign, BadInputIsRefusedWithExit2AndNothingWritten) {
+  const std::string dir = FreshDir("bad");
+  const std::string base = "compare --objective sphere --dim 2 --budget 20 --seeds 1 --quiet --out " + dir;
+  ExpectRefused(base + " --optimizers ssga,nope", "unknown optimizer 'nope': expected one of ssga, cmaes");
+  ExpectRefused("compare --budget 0 --out " + dir, "--budget 0");
+  ExpectRefused("compare --seeds 0 --out " + dir, "--seeds 0");
+  ExpectRefused(base + " --optimizers ssga --set cmaes.sigma0=0.1", "names no optimizer of this run");
+  EXPECT_FALSE(fs::exists(dir));  // nothing written by any of these
+  ExpectRefused("compare --objective sphere --quiet --out /proc/gaitopt_cannot_write", "cannot");
+
+  // A finished campaign in DIR, then another configuration: refused, the old one untouched.
+  ASSERT_EQ(RunGaitopt(base + " --optimizers random").exit_code, 0);
+  const std::string before = Slurp(dir + "/manifest.json");
+  ExpectRefused(base + " --optimizers random --set random.batch=3", "different configuration");
+  EXPECT_EQ(Slurp(dir + "/manifest.json"), before);
+  // --fresh starts afresh next to it instead.
+  const Outcome fresh = RunGaitopt(base + " --optimizers random --set random.batch=3 --fresh");
+  EXPECT_EQ(fresh.exit_code, 0) << fresh.err;
+  EXPECT_TRUE(fs::exists(dir + ".1/manifest.json"));
+  EXPECT_EQ(Slurp(dir + "/manifest.json"), before);
+  fs::remove_all(dir + ".1");
+}
+
+TEST(Campaign, SameCommandAgainSkipsFinishedRuns) {
+  const std::string dir = FreshDir("again");
+  const std::string args = "compare --optimizers random --objective sphere --dim 2 --budget 20 --seeds 2 --out " + dir;
+  ASSERT_EQ(RunGaitopt(args + " --quiet").exit_code, 0);
+  const std::string trace = Slurp(dir + "/runs/random/1/trace.csv");
+  const Outcome again = RunGaitopt(args);
+  EXPECT_EQ(again.exit_code, 0);
+  EXPECT_NE(again.err.find("(2 resumed)"), std::string::npos) << again.err;
+  EXPECT_EQ(Slurp(dir + "/runs/random/1/trace.csv"), trace);
+}
+
+}  // namespace

@@ -1,0 +1,69 @@
+#include "results/statistics.hpp"
+
+#include <gtest/gtest.h>
+
+namespace gaitopt::results {
+namespace {
+
+TEST(MannWhitney, ScipyDocumentationExampleExact) {
+  // SciPy's mannwhitneyu documentation (from Conover): U1 = 17, p = 0.1111 (exact).
+  const MannWhitney r = MannWhitneyU({19, 22, 16, 29, 24}, {20, 11, 17, 12});
+  EXPECT_DOUBLE_EQ(r.u, 17);
+  EXPECT_TRUE(r.exact);
+  EXPECT_NEAR(r.p, 0.1111111111, 1e-9);
+}
+
+TEST(MannWhitney, HollanderWolfeExampleAsInRsWilcoxTest) {
+  // R's ?wilcox.test, Hollander & Wolfe (1973) p. 69: W = 35, p-value = 0.2544 (exact).
+  const MannWhitney r = MannWhitneyU({0.80, 0.83, 1.89, 1.04, 1.45, 1.38, 1.91, 1.64, 0.73, 1.46},
+                                     {1.15, 0.88, 0.90, 0.74, 1.21});
+  EXPECT_DOUBLE_EQ(r.u, 35);
+  EXPECT_NEAR(r.p, 0.2544122544, 1e-9);
+}
+
+TEST(MannWhitney, TiesUseTheNormalApproximationWithCorrections) {
+  // SciPy 1.10 mannwhitneyu(..., method='asymptotic'): U = 4.5, p = 0.064146618734.
+  const MannWhitney r = MannWhitneyU({1, 2, 2, 3, 4}, {2, 3, 5, 6, 6, 7});
+  EXPECT_DOUBLE_EQ(r.u, 4.5);
+  EXPECT_FALSE(r.exact);
+  EXPECT_NEAR(r.p, 0.06414661873, 1e-9);
+}
+
+TEST(MannWhitney, InfiniteValuesRankAtTheEnds) {
+  const double inf = 1.0 / 0.0;
+  const MannWhitney r = MannWhitneyU({inf, 5, 6}, {1, 2, -inf});
+  EXPECT_DOUBLE_EQ(r.u, 9);
+  EXPECT_NEAR(r.p, 0.1, 1e-12);  // 2 / C(6,3)
+}
+
+TEST(Holm, AdjustsInStepDownOrderAndKeepsInputOrder) {
+  const auto adjusted = HolmAdjust({0.01, 0.04, 0.03, 0.005});
+  // Sorted: 0.005*4 = 0.02, 0.01*3 = 0.03, 0.03*2 = 0.06, max(0.04*1, 0.06) = 0.06.
+  ASSERT_EQ(adjusted.size(), 4u);
+  EXPECT_NEAR(adjusted[0], 0.03, 1e-12);
+  EXPECT_NEAR(adjusted[1], 0.06, 1e-12);
+  EXPECT_NEAR(adjusted[2], 0.06, 1e-12);
+  EXPECT_NEAR(adjusted[3], 0.02, 1e-12);
+  EXPECT_NEAR(HolmAdjust({0.01, 0.9})[0], 0.02, 1e-12);
+  EXPECT_EQ(HolmAdjust({0.01, 0.9})[1], 0.9);
+  EXPECT_EQ(HolmAdjust({0.6, 0.7})[0], 1.0);  // capped
+}
+
+TEST(A12, MatchesItsDefinition) {
+  EXPECT_DOUBLE_EQ(VarghaDelaneyA12({1, 2, 3}, {1, 2, 3}), 0.5);
+  EXPECT_DOUBLE_EQ(VarghaDelaneyA12({4, 5}, {1, 2}), 1.0);
+  EXPECT_DOUBLE_EQ(VarghaDelaneyA12({1, 2}, {4, 5}), 0.0);
+  // {1,3} vs {2}: 3 > 2 wins, 1 < 2 loses -> 0.5; {2,3} vs {2}: tie + win -> 0.75.
+  EXPECT_DOUBLE_EQ(VarghaDelaneyA12({2, 3}, {2}), 0.75);
+  EXPECT_STREQ(A12Magnitude(0.75), "large");
+  EXPECT_STREQ(A12Magnitude(0.52), "negligible");
+}
+
+TEST(Quantile, InterpolatesLikeNumpy) {
+  EXPECT_DOUBLE_EQ(Quantile({1, 2, 3, 4}, 0.5), 2.5);
+  EXPECT_DOUBLE_EQ(Quantile({1, 2, 3, 4}, 0.25), 1.75);
+  EXPECT_DOUBLE_EQ(Quantile({7}, 0.75), 7);
+}
+
+}  // namespace
+}  // namespace gaitopt::results
