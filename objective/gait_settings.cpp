@@ -97,8 +97,10 @@ std::vector<SettingKey> BuildKeys() {
   GAITOPT_REAL("sim.", robot, foot_mass, "kg", "foot mass");
   GAITOPT_REAL("sim.", robot, servo_max_torque, "N*m", "servo stall torque (motor FMax)");
   GAITOPT_REAL("sim.", robot, servo_max_speed, "rad/s", "servo no-load speed (velocity clamp)");
+  GAITOPT_REAL("sim.", robot, velocity_filter_time_constant, "s", "low-pass on the velocity of eq. (1)'s D term");
   GAITOPT_REAL("sim.", robot, joint_limit, "rad", "hinge stops +-limit");
   GAITOPT_REAL("sim.", robot, friction, "", "Coulomb friction foot/ground");
+  GAITOPT_REAL("sim.", robot, contact_slip, "m/(N*s)", "force-dependent contact slip");
   GAITOPT_REAL("sim.", robot, contact_stiffness, "N/m", "contact spring");
   GAITOPT_REAL("sim.", robot, contact_damping, "N*s/m", "contact damper");
   GAITOPT_REAL("sim.", robot, gravity, "m/s^2", "gravity");

@@ -52,10 +52,21 @@ struct RobotSpec {
   double servo_max_torque = 1.5;
   // Servo no-load speed (the commanded velocity is clamped to it), rad/s, > 0. AX-12A: 6.2.
   double servo_max_speed = 6.2;
+  // Time constant of the first-order low-pass filter on the joint velocity that the
+  // derivative term of eq. (1) uses, s, [0, 1] (servo firmware estimates velocity from encoder
+  // steps and filters it). With 0 the term sees the raw rate, w_k = V_(k-1) for a motor that
+  // follows its command, and V_k = ks e - kd w_k diverges for kd > 1: the joints buzz at full
+  // speed and the robot vibrates forward. 10 ms keeps eq. (1) stable for kd < 3.3.
+  double velocity_filter_time_constant = 0.01;
   // Hinge stops, symmetric, rad, (0, pi]. The paper: about pi/3.
   double joint_limit = 1.0471975511965976;
   // Coulomb friction coefficient foot/ground (hard rubber tip on a smooth floor), >= 0.
   double friction = 0.5;
+  // Force-dependent slip of the contact in both tangent directions (ODE slip1/slip2), m/s per N,
+  // >= 0: a creep velocity proportional to the tangential force, as a rubber tip gives. It
+  // regularizes stick-slip, which otherwise makes the walk depend on the time step (without it
+  // the manual gait's distance moves by 8 % between 6.25 ms and 1.5625 ms steps).
+  double contact_slip = 0.01;
   // Contact normal stiffness (a spring, independent of the time step), N/m, > 0.
   double contact_stiffness = 5e4;
   // Contact normal damping, N*s/m, >= 0. ERP and CFM are derived per step from these two.

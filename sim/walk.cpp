@@ -74,6 +74,10 @@ class Tripod {
   std::array<bool, kLegs> foot_contact_{};
   // Contact ERP/CFM equivalent to the spec's spring and damper at this time step.
   double contact_erp_ = 0, contact_cfm_ = 0;
+  // Filtered joint velocity seen by the derivative term, and the filter's per-update gain
+  // 1 - exp(-control_period / velocity_filter_time_constant).
+  std::array<double, kJoints> filtered_rate_{};
+  double filter_gain_ = 1.0;
 };
 
 Tripod::Tripod(const RobotSpec& spec, const SimSettings& settings)
@@ -97,6 +101,9 @@ Tripod::Tripod(const RobotSpec& spec, const SimSettings& settings)
   contact_erp_ = dtk / (dtk + spec.contact_damping);
   contact_cfm_ = 1.0 / (dtk + spec.contact_damping);
   contacts_.reset(dJointGroupCreate(0));
+  if (spec.velocity_filter_time_constant > 0) {
+    filter_gain_ = 1.0 - std::exp(-settings.control_period / spec.velocity_filter_time_constant);
+  }
   ground_.reset(dCreatePlane(nullptr, 0, 0, 1, 0));
 
   const double r = spec.body_circumradius;
@@ -215,6 +222,14 @@ void Tripod::Collide() {
     for (int i = 0; i < n; ++i) {
       dContact contact{};
       contact.surface.mode = dContactApprox1 | dContactSoftERP | dContactSoftCFM;
+      if (spec_.contact_slip > 0) {
+        contact.surface.mode |= dContactSlip1 | dContactSlip2 | dContactFDir1;
+        contact.surface.slip1 = contact.surface.slip2 = spec_.contact_slip;
+        // Fixed world-aligned friction directions (x), so both slip directions are defined.
+        contact.fdir1[0] = 1;
+        contact.fdir1[1] = 0;
+        contact.fdir1[2] = 0;
+      }
       contact.surface.mu = spec_.friction;
       contact.surface.soft_erp = contact_erp_;
       contact.surface.soft_cfm = contact_cfm_;
@@ -233,7 +248,8 @@ bool Tripod::Step(const std::array<double, kJoints>& targets, double ks, double 
     const double rate = dJointGetHingeAngleRate(hinges_[j]);
     // Eq. (1): V = ks (theta_d - theta) - kd dtheta/dt, limited by the servo's speed; the
     // servo's torque limit is the motor's FMax.
-    const double v = ks * (targets[j] - angle) - kd * rate;
+    filtered_rate_[j] += filter_gain_ * (rate - filtered_rate_[j]);
+    const double v = ks * (targets[j] - angle) - kd * filtered_rate_[j];
     dJointSetHingeParam(hinges_[j], dParamVel, std::clamp(v, -vmax, vmax));
   }
   Collide();

@@ -59,6 +59,21 @@ TEST(Robot, MirroredGaitWalksTheMirrorImage) {
   EXPECT_NEAR(a.min_height_m, b.min_height_m, 1e-3);
 }
 
+TEST(Robot, DerivativeOnlyControllerWithKdAbove1DoesNotBuzzForward) {
+  // Without the velocity filter, V_k = -kd w_k with w_k = V_(k-1) diverges for kd > 1: the
+  // joints chatter at full speed and the robot vibrates forward (an optimizer found 73 cm).
+  Gait gait = objective::ManualGait();
+  gait.ks = 0;
+  gait.kd = 1.6;
+  const WalkResult walk = SimulateWalk(RobotSpec{}, SimSettings{}, gait);
+  ASSERT_EQ(walk.failure, Failure::kNone);
+  EXPECT_LT(std::abs(walk.distance_m), 1e-3);
+  EXPECT_LT(walk.sway_m, 1e-3);
+  RobotSpec unfiltered;
+  unfiltered.velocity_filter_time_constant = 0;
+  EXPECT_GT(std::abs(SimulateWalk(unfiltered, SimSettings{}, gait).sway_m), 0.01);
+}
+
 TEST(Robot, QuickStepRandomStreamIsThreadLocal) { EXPECT_TRUE(OdeRandomIsThreadLocal()); }
 
 TEST(Robot, ToppledGaitIsInfeasibleWithAReasonNotACrash) {
