@@ -8,5 +8,8 @@ int RunOptimize(int argc, char** argv);
 int RunList(int argc, char** argv);
 int RunCompare(int argc, char** argv);
 int RunPlot(int argc, char** argv);
+int RunReplay(int argc, char** argv);
+int RunSweep(int argc, char** argv);
+int RunSensitivity(int argc, char** argv);
 
 }  // namespace gaitopt::app

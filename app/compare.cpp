@@ -13,6 +13,7 @@
 
 #include "app/cli.hpp"
 #include "app/commands.hpp"
+#include "app/campaign_command.hpp"
 #include "app/run_setup.hpp"
 #include "objective/parse.hpp"
 #include "optimizers/registry.hpp"
@@ -178,8 +179,7 @@ nlohmann::json PrepareCampaignFolder(std::string* out, const nlohmann::json& con
   return nlohmann::json();
 }
 
-int RunCompare(int argc, char** argv) {
-  po::options_description options("gaitopt compare options");
+void AddCampaignOptions(po::options_description& options) {
   const unsigned hw = std::max(1u, std::thread::hardware_concurrency());
   options.add_options()
       ("optimizers", po::value<std::string>()->default_value("ssga,cmaes,crs2,isres"),
@@ -197,29 +197,31 @@ int RunCompare(int argc, char** argv) {
       ("quiet", "no progress and no table");
   AddObjectiveOptions(options);
   AddSettingOptions(options);
-  po::variables_map vm;
-  if (!ParseCommandLine(argc, argv, options,
-                        "Usage: gaitopt compare --out DIR [options]\n"
-                        "Runs every optimizer with the same seeds under the same budget; the same command "
-                        "resumes an interrupted campaign.",
-                        &vm, nullptr, SettingsHelp())) {
-    return 0;
-  }
-  results::CampaignConfig config;
+}
+
+CampaignRequest ResolveCampaign(const po::variables_map& vm,
+                                const std::vector<std::pair<std::string, std::string>>& kv,
+                                const std::string& out) {
+  CampaignRequest request;
+  results::CampaignConfig& config = request.config;
   config.optimizers = SplitList(vm["optimizers"].as<std::string>(), "--optimizers");
   config.budget = vm["budget"].as<long>();
   if (config.budget < 1) throw UsageError("--budget " + std::to_string(config.budget) + " is invalid: expected >= 1");
   config.seeds = vm["seeds"].as<int>();
   if (config.seeds < 1) throw UsageError("--seeds " + std::to_string(config.seeds) + " is invalid: expected >= 1");
   config.first_seed = vm["first-seed"].as<unsigned long long>();
-  const int threads = CheckThreads(vm["threads"].as<int>());
+  request.threads = CheckThreads(vm["threads"].as<int>());
   if (vm.count("export") && vm["export"].as<std::string>() != "ioh") {
     throw UsageError("--export '" + vm["export"].as<std::string>() + "' is unknown: expected ioh");
   }
-  const ObjectiveChoice choice = ResolveObjective(vm, &config.optimizer_settings);
-  config.objective = choice.name;
-  config.dimension = choice.dimension;
-  config.objective_settings = choice.settings_text;
+  request.export_ioh = vm.count("export") > 0;
+  request.fresh = vm.count("fresh") > 0;
+  request.quiet = vm.count("quiet") > 0;
+  request.out = out;
+  request.choice = ResolveObjective(vm, kv, &config.optimizer_settings);
+  config.objective = request.choice.name;
+  config.dimension = request.choice.dimension;
+  config.objective_settings = request.choice.settings_text;
   if (vm.count("targets")) {
     for (const auto& item : SplitList(vm["targets"].as<std::string>(), "--targets")) {
       const auto v = objective::ParseReal(item);
@@ -227,53 +229,63 @@ int RunCompare(int argc, char** argv) {
       config.targets.push_back(*v);
     }
   } else {
-    config.targets = choice.name == "gait" ? std::vector<double>{0.25, 0.3, 0.35, 0.4}
-                                           : std::vector<double>{1, 1e-2, 1e-4, 1e-8};
+    config.targets = request.choice.name == "gait" ? std::vector<double>{0.25, 0.3, 0.35, 0.4}
+                                                   : std::vector<double>{1, 1e-2, 1e-4, 1e-8};
   }
   for (size_t i = 0; i < config.optimizers.size(); ++i)
     for (size_t j = i + 1; j < config.optimizers.size(); ++j)
       if (config.optimizers[i] == config.optimizers[j])
         throw UsageError("--optimizers lists '" + config.optimizers[i] + "' twice");
-  nlohmann::json config_json;
   try {
     optimizers::CheckOptimizerSettings(config.optimizers, config.optimizer_settings);
-    config_json = config.ToJson();
+    request.config_json = config.ToJson();
   } catch (const std::invalid_argument& e) {
     throw UsageError(e.what());
   }
-  std::string out = vm["out"].as<std::string>();
-  const auto problem = MakeProblem(choice);  // validates the settings before anything is written
-  nlohmann::json manifest = PrepareCampaignFolder(&out, config_json, vm.count("fresh") > 0);
+  return request;
+}
+
+std::vector<results::RunRecord> ExecuteCampaign(CampaignRequest& request, const objective::Problem& problem) {
+  const results::CampaignConfig& config = request.config;
+  std::string& out = request.out;
+  nlohmann::json manifest = PrepareCampaignFolder(&out, request.config_json, request.fresh);
   const bool resuming = !manifest.is_null();
-  const nlohmann::json context = results::ContextBlock(CommandLine(argc, argv, "compare"));
+  const nlohmann::json context = results::ContextBlock(request.command);
   if (!resuming) {
-    manifest = {{"config", config_json}, {"context", context}, {"libraries", LibraryVersions()},
+    manifest = {{"config", request.config_json}, {"context", context}, {"libraries", LibraryVersions()},
                 {"start_time", Now()}, {"sessions", nlohmann::json::array()}};
   }
   manifest["status"] = "running";
-  manifest["sessions"].push_back({{"start_time", Now()}, {"command", context["command"]}, {"threads", threads}});
+  manifest["sessions"].push_back({{"start_time", Now()}, {"command", context["command"]}, {"threads", request.threads}});
   const std::string manifest_path = out + "/manifest.json";
   results::WriteFileAtomically(manifest_path, manifest.dump(2) + "\n");
-  if (!vm.count("quiet")) {
+  if (!request.quiet) {
     std::cerr << (resuming ? "resuming campaign in " : "campaign in ") << out << ": "
               << config.optimizers.size() << " optimizers x " << config.seeds << " seeds, budget "
-              << config.budget << ", " << threads << " threads\n";
+              << config.budget << ", " << request.threads << " threads\n";
   }
-
   const auto start = std::chrono::steady_clock::now();
   results::CampaignProgress progress;
   {
-    ProgressPrinter printer(progress, vm.count("quiet") > 0);
-    results::RunCampaign(config, *problem, out, threads, context, &progress);
+    ProgressPrinter printer(progress, request.quiet);
+    results::RunCampaign(config, problem, out, request.threads, context, &progress);
   }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
   const results::ReportSpec spec = results::ReadReportSpec(out);
-  const auto runs = results::ReadRuns(out, spec);
+  auto runs = results::ReadRuns(out, spec);
   results::WriteFileAtomically(out + "/summary.csv", results::SummaryCsv(spec, runs));
   results::WriteFileAtomically(out + "/stats.csv", results::StatsCsv(spec, runs));
-  if (vm.count("export")) results::ExportIoh(out, spec, runs, context["gaitopt_version"].get<std::string>());
+  if (request.export_ioh) results::ExportIoh(out, spec, runs, context["gaitopt_version"].get<std::string>());
 
+  double evaluation_time = 0, run_time = 0;
+  for (const auto& entry : fs::recursive_directory_iterator(fs::path(out) / "runs")) {
+    if (entry.path().filename() != "run.json") continue;
+    std::ifstream in(entry.path());
+    const auto run = nlohmann::json::parse(in);
+    evaluation_time += run.value("evaluation_time_s", 0.0);
+    run_time += run.value("wall_time_s", 0.0);
+  }
   manifest["status"] = "complete";
   manifest["end_time"] = Now();
   auto& session = manifest["sessions"].back();
@@ -282,12 +294,32 @@ int RunCompare(int argc, char** argv) {
   session["runs_executed"] = progress.runs_done.load();
   session["evaluations"] = progress.evaluations_done.load();
   session["evaluations_per_s"] = wall > 0 ? static_cast<double>(progress.evaluations_done) / wall : 0;
+  // Share of the runs' wall time spent outside the objective (optimizer, bookkeeping).
+  manifest["time_outside_evaluations_share"] = run_time > 0 ? 1.0 - evaluation_time / run_time : 0.0;
   results::WriteFileAtomically(manifest_path, manifest.dump(2) + "\n");
-  if (!vm.count("quiet")) {
+  if (!request.quiet) {
     std::cout << results::RankedTable(spec, runs) << "wrote " << out
-              << "/{manifest.json,summary.csv,stats.csv,runs/}" << (vm.count("export") ? " and ioh/" : "")
+              << "/{manifest.json,summary.csv,stats.csv,runs/}" << (request.export_ioh ? " and ioh/" : "")
               << " in " << Duration(wall) << "\n";
   }
+  return runs;
+}
+
+int RunCompare(int argc, char** argv) {
+  po::options_description options("gaitopt compare options");
+  AddCampaignOptions(options);
+  po::variables_map vm;
+  if (!ParseCommandLine(argc, argv, options,
+                        "Usage: gaitopt compare --out DIR [options]\n"
+                        "Runs every optimizer with the same seeds under the same budget; the same command "
+                        "resumes an interrupted campaign.",
+                        &vm, nullptr, SettingsHelp())) {
+    return 0;
+  }
+  CampaignRequest request = ResolveCampaign(vm, CollectSettings(vm), vm["out"].as<std::string>());
+  request.command = CommandLine(argc, argv, "compare");
+  const auto problem = MakeProblem(request.choice);  // validates the settings before anything is written
+  ExecuteCampaign(request, *problem);
   return 0;
 }
 

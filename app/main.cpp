@@ -18,7 +18,10 @@ Commands:
   optimize   run one optimizer on the gait or a test function under an exact budget
   compare    head-to-head campaign: optimizers x seeds under one budget, with statistics
   list       list the optimizers with their options, defaults and ranges
-  plot       render the PNG figures of a campaign folder
+  sweep      one campaign per value of a setting or optimizer option
+  sensitivity  one-at-a-time profiles or Morris elementary effects of the parameters
+  replay     record one gait's walk in full (trajectory, steps) for pictures
+  plot       render the PNG figures of a campaign, sweep, sensitivity or replay folder
 
 Exit codes: 0 success, 2 bad input (nothing written), 1 internal error.
 )";
@@ -39,8 +42,11 @@ int main(int argc, char** argv) {
     if (command == "list") return RunList(argc - 1, argv + 1);
     if (command == "compare") return RunCompare(argc - 1, argv + 1);
     if (command == "plot") return RunPlot(argc - 1, argv + 1);
+    if (command == "replay") return RunReplay(argc - 1, argv + 1);
+    if (command == "sweep") return RunSweep(argc - 1, argv + 1);
+    if (command == "sensitivity") return RunSensitivity(argc - 1, argv + 1);
     std::cerr << "gaitopt: error: unknown command '" << command
-              << "': expected evaluate, optimize, compare, list or plot (see gaitopt --help)\n";
+              << "': expected evaluate, optimize, list, compare, sweep, sensitivity, replay or plot (see gaitopt --help)\n";
     return 2;
   } catch (const UsageError& e) {
     std::cerr << "gaitopt: error: " << e.what() << "\n";

@@ -56,13 +56,19 @@ int RunPlot(int argc, char** argv) {
   po::variables_map vm;
   if (!ParseCommandLine(argc, argv, options,
                         "Usage: gaitopt plot DIR\n"
-                        "Writes DIR/convergence.png, DIR/final.png and DIR/ecdf.png from the campaign's files.",
+                        "Campaign: convergence.png, final.png, ecdf.png. Sweep: sweep.png. Sensitivity:\n"
+                        "sensitivity_heatmap.png and sensitivity_ranking.png, or morris.png. Replay: gait.png,\n"
+                        "path.png, joints.png. From the folder's files alone.",
                         &vm, &positional)) {
     return 0;
   }
   const std::string dir = vm["dir"].as<std::string>();
-  if (!fs::exists(fs::path(dir) / "manifest.json")) {
-    throw UsageError("'" + dir + "' is not a campaign folder (no manifest.json)");
+  bool known = false;
+  for (const char* marker : {"manifest.json", "sweep.json", "sensitivity.json", "replay.json"})
+    known = known || fs::exists(fs::path(dir) / marker);
+  if (!known) {
+    throw UsageError("'" + dir + "' is not a gaitopt folder: expected a campaign (manifest.json), sweep "
+                     "(sweep.json), sensitivity (sensitivity.json) or replay (replay.json)");
   }
   const std::string script = PlotScript();
   if (!fs::exists(script)) throw UsageError("plot script not found at " + script + " (set GAITOPT_PLOT_SCRIPT)");

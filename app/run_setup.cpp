@@ -14,9 +14,14 @@ void AddObjectiveOptions(po::options_description& options) {
 
 ObjectiveChoice ResolveObjective(const po::variables_map& vm,
                                  optimizers::OptionValues* optimizer_settings) {
+  return ResolveObjective(vm, CollectSettings(vm), optimizer_settings);
+}
+
+ObjectiveChoice ResolveObjective(const po::variables_map& vm,
+                                 const std::vector<std::pair<std::string, std::string>>& kv,
+                                 optimizers::OptionValues* optimizer_settings) {
   ObjectiveChoice choice;
   choice.name = vm["objective"].as<std::string>();
-  const auto kv = CollectSettings(vm);
   if (choice.name == "gait") {
     if (vm.count("dim") && vm["dim"].as<int>() != objective::kGaitDimension) {
       throw UsageError("--dim " + std::to_string(vm["dim"].as<int>()) +

@@ -27,6 +27,10 @@ void AddObjectiveOptions(po::options_description& options);
 // go to `optimizer_settings`. Throws UsageError on bad input.
 ObjectiveChoice ResolveObjective(const po::variables_map& vm,
                                  optimizers::OptionValues* optimizer_settings);
+// The same from explicit KEY=VALUE pairs (in place of those of --config/--set).
+ObjectiveChoice ResolveObjective(const po::variables_map& vm,
+                                 const std::vector<std::pair<std::string, std::string>>& kv,
+                                 optimizers::OptionValues* optimizer_settings);
 // Builds the Problem (simulating the manual gait once for the gait).
 std::unique_ptr<objective::Problem> MakeProblem(const ObjectiveChoice& choice);
 

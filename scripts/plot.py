@@ -1,5 +1,7 @@
 #!/usr/bin/env python3
-"""Renders a gaitopt campaign folder's figures from its files alone.
+"""Renders the figures of a gaitopt folder from its files alone.
+
+A campaign folder (manifest.json):
 
 convergence.png  median best-so-far feasible value against evaluations, IQR band per optimizer
                  (the gait: the manual gait's fitness 0.2 as a reference line)
@@ -7,6 +9,13 @@ final.png        final best feasible value per optimizer: box plot and every run
 ecdf.png         COCO-style ECDF: fraction of (run, target) pairs reached against evaluations,
                  over 51 targets (gait: evenly spaced from the manual gait's 0.2 to the best value
                  of the campaign; test functions: log-spaced from 1e2 down to 1e-8)
+A sweep folder (sweep.json): sweep.png, final best feasible value against the swept value per
+                 optimizer (median with IQR bars), plus each value's campaign figures
+A sensitivity folder (sensitivity.json): oat -> sensitivity_heatmap.png (fitness, parameters x
+                 values) and sensitivity_ranking.png; morris -> morris.png (mu* against sigma)
+A replay folder (replay.json): gait.png (the robot at the end of each of the 16 steps, as the
+                 paper's Figure 4), path.png (top view of the body centre's path and the sway per
+                 step) and joints.png (target against actual angle of each joint)
 """
 import json
 import os
@@ -62,7 +71,7 @@ def stack(curves, budget):
     return matrix
 
 
-def main(campaign):
+def plot_campaign(campaign):
     config, runs = load(campaign)
     budget = int(config["budget"])
     maximize = config["objective"] == "gait"
@@ -160,8 +169,252 @@ def main(campaign):
     return 0
 
 
+def read_csv(path):
+    with open(path) as f:
+        header = f.readline().strip().split(",")
+        rows = [line.rstrip("\n").split(",") for line in f if line.strip()]
+    return header, rows
+
+
+def number(cell):
+    return float(cell) if cell not in ("", None) else np.nan
+
+
+def plot_sweep(folder):
+    with open(os.path.join(folder, "sweep.json")) as f:
+        sweep = json.load(f)
+    header, rows = read_csv(os.path.join(folder, "sweep.csv"))
+    col = {h: i for i, h in enumerate(header)}
+    values = sweep["values"]
+    try:
+        xs = [float(v) for v in values]
+        numeric = True
+    except ValueError:
+        xs = list(range(len(values)))
+        numeric = False
+    fig, ax = plt.subplots(figsize=(8, 5))
+    colors = plt.rcParams["axes.prop_cycle"].by_key()["color"]
+    for k, name in enumerate(sweep["optimizers"]):
+        pts = [(xs[values.index(r[col["value"]])], number(r[col["median"]]), number(r[col["q25"]]), number(r[col["q75"]]))
+               for r in rows if r[col["optimizer"]] == name]
+        if not pts:
+            continue
+        pts.sort()
+        x = np.array([p[0] for p in pts])
+        med = np.array([p[1] for p in pts])
+        lo = med - np.array([p[2] for p in pts])
+        hi = np.array([p[3] for p in pts]) - med
+        ax.errorbar(x + (k - len(sweep["optimizers"]) / 2) * 0.0, med, yerr=[lo, hi], marker="o", capsize=4,
+                    color=colors[k % len(colors)], label=name)
+    if numeric and min(xs) > 0 and max(xs) / min(xs) > 20:
+        ax.set_xscale("log")
+    if not numeric:
+        ax.set_xticks(xs)
+        ax.set_xticklabels(values)
+    if sweep["objective"] == "gait":
+        ax.axhline(0.2, color="black", linestyle="--", linewidth=1, label="manual gait, f = 0.2")
+        ax.set_ylabel("final best feasible fitness (median, IQR bars)")
+    else:
+        ax.set_yscale("log")
+        ax.set_ylabel("final best value (median, IQR bars)")
+    ax.set_xlabel(sweep["param"])
+    ax.set_title("Sweep of %s" % sweep["param"])
+    ax.grid(alpha=0.3)
+    ax.legend()
+    fig.tight_layout()
+    fig.savefig(os.path.join(folder, "sweep.png"), dpi=110)
+    plt.close(fig)
+    for entry in sorted(os.listdir(folder)):
+        sub = os.path.join(folder, entry)
+        if os.path.exists(os.path.join(sub, "manifest.json")):
+            plot_campaign(sub)
+    print("wrote %s/sweep.png" % folder)
+    return 0
+
+
+def plot_sensitivity(folder):
+    with open(os.path.join(folder, "sensitivity.json")) as f:
+        meta = json.load(f)
+    what = "%s around %s" % (meta["objective"], meta["base_source"])
+    if meta["method"] == "oat":
+        header, rows = read_csv(os.path.join(folder, "sensitivity.csv"))
+        col = {h: i for i, h in enumerate(header)}
+        names = []
+        for r in rows:
+            if r[col["parameter"]] not in names:
+                names.append(r[col["parameter"]])
+        points = meta["points"]
+        grid = np.full((len(names), points), np.nan)
+        values = np.linspace(0, 1, points)
+        for r in rows:
+            i = names.index(r[col["parameter"]])
+            j = int(round(float(r[col["value"]]) * (points - 1)))
+            grid[i, j] = number(r[col["fitness"]])
+        fig, ax = plt.subplots(figsize=(7, max(4, 0.16 * len(names) + 1.5)))
+        image = ax.imshow(grid, aspect="auto", cmap="viridis", extent=(-0.5 / (points - 1), 1 + 0.5 / (points - 1),
+                                                                        len(names) - 0.5, -0.5))
+        ax.set_yticks(range(len(names)))
+        ax.set_yticklabels(names, fontsize=6 if len(names) > 20 else 9)
+        ax.set_xlabel("parameter value x (others at the base point)")
+        fig.colorbar(image, ax=ax, label="fitness" if meta["objective"] == "gait" else "value")
+        ax.set_title("One-at-a-time sensitivity, " + what, fontsize=10)
+        fig.tight_layout()
+        fig.savefig(os.path.join(folder, "sensitivity_heatmap.png"), dpi=110)
+        plt.close(fig)
+        ranges = np.nanmax(grid, axis=1) - np.nanmin(grid, axis=1)
+        order = np.argsort(-ranges)
+        top = order[: min(25, len(order))]
+        fig, ax = plt.subplots(figsize=(8, 5))
+        ax.bar(range(len(top)), ranges[top])
+        ax.set_xticks(range(len(top)))
+        ax.set_xticklabels([names[i] for i in top], rotation=70, ha="right", fontsize=8)
+        ax.set_ylabel("range of fitness across [0, 1]")
+        ax.set_title("Parameters ranked by the fitness range they cause (top %d of %d)\n%s" % (len(top), len(names), what),
+                     fontsize=10)
+        ax.grid(alpha=0.3, axis="y")
+        fig.tight_layout()
+        fig.savefig(os.path.join(folder, "sensitivity_ranking.png"), dpi=110)
+        plt.close(fig)
+        print("wrote %s/{sensitivity_heatmap,sensitivity_ranking}.png" % folder)
+    else:
+        header, rows = read_csv(os.path.join(folder, "morris.csv"))
+        col = {h: i for i, h in enumerate(header)}
+        names = [r[col["parameter"]] for r in rows]
+        mu_star = np.array([number(r[col["mu_star"]]) for r in rows])
+        sigma = np.array([number(r[col["sigma"]]) for r in rows])
+        fig, ax = plt.subplots(figsize=(7, 6))
+        ax.scatter(mu_star, sigma, s=18)
+        for i in np.argsort(-mu_star)[:10]:
+            ax.annotate(names[i], (mu_star[i], sigma[i]), fontsize=8, xytext=(3, 3), textcoords="offset points")
+        top = max(np.nanmax(mu_star), np.nanmax(sigma), 1e-12)
+        ax.plot([0, top], [0, top], color="gray", linestyle=":", linewidth=1, label="sigma = mu*")
+        ax.set_xlabel("mu* (mean |elementary effect|)")
+        ax.set_ylabel("sigma (std of elementary effects)")
+        ax.set_title("Morris screening, %d trajectories, %s" % (meta["trajectories"], what), fontsize=10)
+        ax.legend()
+        ax.grid(alpha=0.3)
+        fig.tight_layout()
+        fig.savefig(os.path.join(folder, "morris.png"), dpi=110)
+        plt.close(fig)
+        print("wrote %s/morris.png" % folder)
+    return 0
+
+
+def quat_matrix(w, x, y, z):
+    return np.array([[1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)],
+                     [2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)],
+                     [2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)]])
+
+
+def plot_replay(folder):
+    with open(os.path.join(folder, "replay.json")) as f:
+        meta = json.load(f)
+    header, rows = read_csv(os.path.join(folder, "trajectory.csv"))
+    col = {h: i for i, h in enumerate(header)}
+    data = np.array([[number(c) for c in r] for r in rows])
+    t = data[:, col["time_s"]]
+    step = data[:, col["step"]].astype(int)
+    radius = meta["geometry"]["body_circumradius"]
+    headings = [-2 * np.pi / 3, 0.0, 2 * np.pi / 3]
+    what = "%s: distance %.1f cm, sway %.1f cm" % (meta["source"], 100 * meta["distance_m"], 100 * meta["sway_m"])
+
+    def pos(row, body):
+        return np.array([row[col[body + "." + c]] for c in ("x", "y", "z")])
+
+    # The robot at the end of each step (the paper's Figure 4).
+    fig = plt.figure(figsize=(13, 13))
+    last_step = max(step.max(), 1)
+    x0 = pos(data[0], "torso")
+    for s in range(1, min(last_step, 16) + 1):
+        idx = np.where(step == s)[0]
+        if len(idx) == 0:
+            continue
+        row = data[idx[-1]]
+        ax = fig.add_subplot(4, 4, s, projection="3d")
+        torso = pos(row, "torso")
+        R = quat_matrix(*[row[col["torso." + c]] for c in ("qw", "qx", "qy", "qz")])
+        vertices = [torso + R @ np.array([radius * np.cos(h), radius * np.sin(h), 0]) for h in headings]
+        tri = np.array(vertices + [vertices[0]])
+        ax.plot(tri[:, 0], tri[:, 1], tri[:, 2], color="tab:gray", linewidth=2.5)
+        for leg in range(3):
+            chain = [vertices[leg]] + [pos(row, "leg%d.%s" % (leg + 1, b)) for b in ("mount", "link1", "link2", "link3", "foot")]
+            chain = np.array(chain)
+            ax.plot(chain[:, 0], chain[:, 1], chain[:, 2], color=["tab:blue", "tab:red", "tab:green"][leg], linewidth=2)
+            ax.scatter(*chain[-1], color="black", s=8)
+        span = 0.16
+        ax.set_xlim(torso[0] - span, torso[0] + span)
+        ax.set_ylim(torso[1] - span, torso[1] + span)
+        ax.set_zlim(0, 2 * span)
+        ax.set_box_aspect((1, 1, 1))
+        ax.set_title("step %d (t = %.2f s, dx = %.1f cm)" % (s, t[idx[-1]], 100 * (torso[0] - x0[0])), fontsize=9)
+        ax.tick_params(labelsize=6)
+        ax.view_init(elev=20, azim=-60)
+    fig.suptitle("The robot at the end of each step (legs 1 blue, 2 red, 3 green; walking axis +x)\n" + what)
+    fig.tight_layout()
+    fig.savefig(os.path.join(folder, "gait.png"), dpi=90)
+    plt.close(fig)
+
+    # Top view of the path and the sway per step.
+    fig, (ax, bx) = plt.subplots(1, 2, figsize=(13, 5))
+    xs, ys = data[:, col["torso.x"]], data[:, col["torso.y"]]
+    sc = ax.scatter(100 * xs, 100 * ys, c=np.where(step > 0, step, 0), cmap="viridis", s=4)
+    fig.colorbar(sc, ax=ax, label="gait step (0 = settling)")
+    ax.set_xlabel("x, walking axis (cm)")
+    ax.set_ylabel("y, lateral (cm)")
+    ax.set_aspect("equal", adjustable="datalim")
+    ax.set_title("Body centre path, top view")
+    ax.grid(alpha=0.3)
+    sh, srows = read_csv(os.path.join(folder, "steps.csv"))
+    scol = {h: i for i, h in enumerate(sh)}
+    steps = [int(r[scol["step"]]) for r in srows]
+    lateral = [100 * number(r[scol["lateral_range_m"]]) for r in srows]
+    bx.bar(steps, lateral)
+    bx.set_xlabel("step")
+    bx.set_ylabel("lateral range within the step (cm)")
+    bx.set_title("Side sway per step (sum = %.1f cm)" % (100 * meta["sway_m"]))
+    bx.grid(alpha=0.3, axis="y")
+    fig.suptitle(what)
+    fig.tight_layout()
+    fig.savefig(os.path.join(folder, "path.png"), dpi=100)
+    plt.close(fig)
+
+    # Target against actual angle of each joint.
+    fig, axes = plt.subplots(3, 3, figsize=(13, 9), sharex=True)
+    for j in range(9):
+        ax = axes[j // 3][j % 3]
+        ax.plot(t, data[:, col["joint%d.target" % (j + 1)]], color="black", linestyle="--", linewidth=1, label="target")
+        ax.plot(t, data[:, col["joint%d.angle" % (j + 1)]], color="tab:blue", linewidth=1.2, label="actual")
+        ax.set_title("leg %d, joint %d (%s)" % (j // 3 + 1, j + 1, "yaw" if j % 3 == 0 else "roll"), fontsize=9)
+        ax.set_ylim(-1.15, 1.15)
+        ax.grid(alpha=0.3)
+        if j % 3 == 0:
+            ax.set_ylabel("angle (rad)")
+        if j >= 6:
+            ax.set_xlabel("time (s)")
+    axes[0][0].legend(fontsize=8)
+    fig.suptitle("Joint targets and angles\n" + what)
+    fig.tight_layout()
+    fig.savefig(os.path.join(folder, "joints.png"), dpi=100)
+    plt.close(fig)
+    print("wrote %s/{gait,path,joints}.png" % folder)
+    return 0
+
+
+def main(folder):
+    if os.path.exists(os.path.join(folder, "manifest.json")):
+        return plot_campaign(folder)
+    if os.path.exists(os.path.join(folder, "sweep.json")):
+        return plot_sweep(folder)
+    if os.path.exists(os.path.join(folder, "sensitivity.json")):
+        return plot_sensitivity(folder)
+    if os.path.exists(os.path.join(folder, "replay.json")):
+        return plot_replay(folder)
+    sys.stderr.write("%s is not a gaitopt campaign, sweep, sensitivity or replay folder\n" % folder)
+    return 2
+
+
 if __name__ == "__main__":
     if len(sys.argv) != 2:
-        sys.stderr.write("usage: plot.py CAMPAIGN_DIR\n")
+        sys.stderr.write("usage: plot.py FOLDER\n")
         sys.exit(2)
     sys.exit(main(sys.argv[1]))
