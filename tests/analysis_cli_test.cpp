@@ -1,0 +1,133 @@
+// sweep, sensitivity and replay through the CLI.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <nlohmann/json.hpp>
+
+#include "cli_util.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using gaitopt::testing_util::Outcome;
+using gaitopt::testing_util::RunGaitopt;
+using gaitopt::testing_util::Slurp;
+
+std::string FreshDir(const std::string& name) {
+  const std::string dir = ::testing::TempDir() + "/gaitopt_analysis_" + std::to_string(getpid()) + "_" + name;
+  fs::remove_all(dir);
+  return dir;
+}
+
+void ExpectPngs(const std::string& dir, std::initializer_list<const char*> names) {
+  for (const char* png : names) {
+    ASSERT_TRUE(fs::exists(dir + "/" + png)) << png;
+    EXPECT_EQ(Slurp(dir + "/" + png).substr(1, 3), "PNG") << png;
+  }
+}
+
+TEST(Sweep, TwoValueSweepWritesSweepCsvWithBothValuesAndPlots) {
+  const std::string dir = FreshDir("sweep");
+  const Outcome o = RunGaitopt("sweep --param cmaes.sigma0 --values 0.1,0.4 --optimizers cmaes,random "
+                               "--objective sphere --dim 3 --budget 60 --seeds 2 --quiet --out " + dir);
+  ASSERT_EQ(o.exit_code, 0) << o.err;
+  const std::string csv = Slurp(dir + "/sweep.csv");
+  EXPECT_EQ(csv.substr(0, csv.find('\n')), "value,optimizer,runs,median,iqr,q25,q75,min,max");
+  EXPECT_NE(csv.find("\n0.1,cmaes,2,"), std::string::npos) << csv;
+  EXPECT_NE(csv.find("\n0.4,cmaes,2,"), std::string::npos) << csv;
+  EXPECT_NE(csv.find("\n0.4,random,2,"), std::string::npos) << csv;
+  EXPECT_TRUE(fs::exists(dir + "/1_0.1/manifest.json"));
+  EXPECT_TRUE(fs::exists(dir + "/2_0.4/summary.csv"));
+  // Random search ignores cmaes.sigma0: its rows are identical for both values.
+  const auto row = [&](const std::string& v) {
+    const auto at = csv.find("\n" + v + ",random,");
+    const auto start = csv.find(",random,", at);
+    return csv.substr(start, csv.find('\n', at + 1) - start);
+  };
+  EXPECT_EQ(row("0.1"), row("0.4"));
+  ASSERT_EQ(RunGaitopt("plot " + dir).exit_code, 0);
+  ExpectPngs(dir, {"sweep.png"});
+}
+
+TEST(Sweep, RangeOfASimulationSettingResolvesEveryValue) {
+  const std::string dir = FreshDir("range");
+  const Outcome o = RunGaitopt("sweep --param sim.step_time --range 0.1:0.15:2 --optimizers random --budget 4 "
+                               "--seeds 1 --quiet --set sim.settle_time=0.1 --out " + dir);
+  ASSERT_EQ(o.exit_code, 0) << o.err;
+  const auto manifest = nlohmann::json::parse(Slurp(dir + "/2_0.15/manifest.json"));
+  EXPECT_EQ(manifest["config"]["objective_settings"]["sim.step_time"], "0.15");
+}
+
+TEST(Sweep, BadKeysAndValuesAreRefused) {
+  const std::string dir = FreshDir("badsweep");
+  const std::string tail = " --objective sphere --dim 2 --budget 10 --seeds 1 --quiet --out " + dir;
+  Outcome o = RunGaitopt("sweep --param sim.nothing --values 1,2" + tail);
+  EXPECT_EQ(o.exit_code, 2);
+  EXPECT_NE(o.err.find("sim.friction"), std::string::npos) << o.err;  // lists the valid keys
+  o = RunGaitopt("sweep --param ssga.pmutation --values 0.1,1.5 --optimizers ssga" + tail);
+  EXPECT_EQ(o.exit_code, 2);
+  EXPECT_NE(o.err.find("'1.5' is out of range"), std::string::npos) << o.err;
+  o = RunGaitopt("sweep --param ssga.pmutation --values 0.1,,0.2 --optimizers ssga" + tail);
+  EXPECT_EQ(o.exit_code, 2);
+  EXPECT_NE(o.err.find("empty item"), std::string::npos) << o.err;
+  o = RunGaitopt("sweep --param ssga.pmutation --range 0.1:0.2 --optimizers ssga" + tail);
+  EXPECT_EQ(o.exit_code, 2);
+  EXPECT_NE(o.err.find("a:b:n"), std::string::npos) << o.err;
+  o = RunGaitopt("sweep --param cmaes.sigma0 --values 0.1,0.2 --optimizers ssga" + tail);
+  EXPECT_EQ(o.exit_code, 2);
+  EXPECT_FALSE(fs::exists(dir));
+}
+
+TEST(Replay, ManualGaitEndsWhereEvaluateSaysToTheLastBit) {
+  const std::string dir = FreshDir("replay");
+  ASSERT_EQ(RunGaitopt("replay --manual --out " + dir).exit_code, 0);
+  const auto replay = nlohmann::json::parse(Slurp(dir + "/replay.json"));
+  const Outcome e = RunGaitopt("evaluate --manual --json");
+  ASSERT_EQ(e.exit_code, 0);
+  const auto eval = nlohmann::json::parse(e.out);
+  EXPECT_EQ(replay["distance_m"].get<double>(), eval["distance_m"].get<double>());
+  EXPECT_EQ(replay["sway_m"].get<double>(), eval["sway_m"].get<double>());
+  const std::string traj = Slurp(dir + "/trajectory.csv");
+  EXPECT_EQ(traj.substr(0, 27), "time_s,step,torso.x,torso.y");
+  EXPECT_NE(traj.find("joint9.target,joint9.angle\n"), std::string::npos);
+  const std::string steps = Slurp(dir + "/steps.csv");
+  EXPECT_EQ(std::count(steps.begin(), steps.end(), '\n'), 17);  // header + 16 steps
+  ASSERT_EQ(RunGaitopt("plot " + dir).exit_code, 0);
+  ExpectPngs(dir, {"gait.png", "path.png", "joints.png"});
+}
+
+TEST(Replay, MissingGenomeOrRunFolderIsRefused) {
+  Outcome o = RunGaitopt("replay --genome /nonexistent.json --out " + FreshDir("r1"));
+  EXPECT_EQ(o.exit_code, 2);
+  EXPECT_NE(o.err.find("/nonexistent.json"), std::string::npos);
+  o = RunGaitopt("replay --run /nonexistent_run --out " + FreshDir("r2"));
+  EXPECT_EQ(o.exit_code, 2);
+  EXPECT_NE(o.err.find("/nonexistent_run"), std::string::npos);
+}
+
+TEST(Sensitivity, OatOnTheGaitNamesParametersAndPlots) {
+  const std::string dir = FreshDir("oat");
+  const Outcome o = RunGaitopt("sensitivity --manual --method oat --params ks,step3.joint5 --points 3 --threads 2 "
+                               "--set sim.step_time=0.1 --set sim.settle_time=0.1 --out " + dir);
+  ASSERT_EQ(o.exit_code, 0) << o.err;
+  const std::string csv = Slurp(dir + "/sensitivity.csv");
+  EXPECT_NE(csv.find("\nks,0,0.5,0.2"), std::string::npos) << csv;  // the manual gait itself
+  EXPECT_NE(csv.find("\nstep3.joint5,24,1,"), std::string::npos) << csv;
+  ASSERT_EQ(RunGaitopt("plot " + dir).exit_code, 0);
+  ExpectPngs(dir, {"sensitivity_heatmap.png", "sensitivity_ranking.png"});
+}
+
+TEST(Sensitivity, MorrisWritesEffectsAndPlots) {
+  const std::string dir = FreshDir("morris");
+  const Outcome o = RunGaitopt("sensitivity --objective ellipsoid --dim 4 --method morris --trajectories 6 --out " + dir);
+  ASSERT_EQ(o.exit_code, 0) << o.err;
+  const std::string csv = Slurp(dir + "/morris.csv");
+  EXPECT_EQ(csv.substr(0, csv.find('\n')), "parameter,index,mu_star,mu,sigma");
+  ASSERT_EQ(RunGaitopt("plot " + dir).exit_code, 0);
+  ExpectPngs(dir, {"morris.png"});
+  const Outcome bad = RunGaitopt("sensitivity --objective sphere --method oat --params x99 --out " + FreshDir("bad"));
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.err.find("x99"), std::string::npos);
+}
+
+}  // namespace
