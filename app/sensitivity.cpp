@@ -123,18 +123,25 @@ int RunSensitivity(int argc, char** argv) {
           << Metric(*problem, p.evaluation, "sway_m") << "," << Metric(*problem, p.evaluation, "min_height_m")
           << "," << (p.evaluation.feasible ? 1 : 0) << "\n";
     }
-    ranking << "parameter,index,fitness_min,fitness_max,range\n";
+    // Ranked by the range of fitness over the feasible points (an infeasible point's fitness
+    // says nothing about the gait); infeasible_points counts the others.
+    ranking << "parameter,index,fitness_min,fitness_max,range,infeasible_points\n";
     for (int param : params) {
       double lo = INFINITY, hi = -INFINITY;
+      int infeasible = 0;
       for (const auto& p : design) {
-        if (p.parameter != param || !std::isfinite(p.evaluation.value)) continue;
+        if (p.parameter != param) continue;
+        if (!p.evaluation.feasible || !std::isfinite(p.evaluation.value)) {
+          ++infeasible;
+          continue;
+        }
         lo = std::min(lo, p.evaluation.value);
         hi = std::max(hi, p.evaluation.value);
       }
       const double range = std::isfinite(hi - lo) ? hi - lo : 0.0;
       order.push_back({range, param});
       ranking << problem->VariableName(param) << "," << param << "," << results::CsvNumber(lo) << ","
-              << results::CsvNumber(hi) << "," << results::CsvNumber(range) << "\n";
+              << results::CsvNumber(hi) << "," << results::CsvNumber(range) << "," << infeasible << "\n";
     }
     meta["points"] = points;
   } else {
@@ -161,7 +168,7 @@ int RunSensitivity(int argc, char** argv) {
   }
   results::WriteFileAtomically(out + "/sensitivity.json", meta.dump(2) + "\n");
   std::stable_sort(order.begin(), order.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
-  const char* what = method == "oat" ? "fitness range" : "mu*";
+  const char* what = method == "oat" ? "fitness range over feasible points" : "mu*";
   std::cout << "most sensitive (" << what << "):";
   for (size_t i = 0; i < std::min<size_t>(5, order.size()); ++i)
     std::cout << " " << problem->VariableName(order[i].second) << " " << results::CsvNumber(order[i].first);

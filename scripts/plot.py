@@ -90,9 +90,10 @@ def plot_campaign(campaign):
         m = stack(runs[name], budget)
         worst = -np.inf if maximize else np.inf
         filled = np.where(np.isnan(m), worst, m)
-        median = np.percentile(filled, 50, axis=0)
-        q25 = np.percentile(filled, 25, axis=0)
-        q75 = np.percentile(filled, 75, axis=0)
+        with np.errstate(invalid="ignore"):  # -inf (no feasible point yet) interpolates to nan
+            median = np.percentile(filled, 50, axis=0)
+            q25 = np.percentile(filled, 25, axis=0)
+            q75 = np.percentile(filled, 75, axis=0)
         c = colors[k % len(colors)]
         ax.plot(x, np.where(np.isfinite(median), median, np.nan), color=c, label="%s (%d runs)" % (name, len(runs[name])))
         ax.fill_between(x, np.where(np.isfinite(q25), q25, np.nan), np.where(np.isfinite(q75), q75, np.nan),
@@ -249,26 +250,28 @@ def plot_sensitivity(folder):
         for r in rows:
             i = names.index(r[col["parameter"]])
             j = int(round(float(r[col["value"]]) * (points - 1)))
-            grid[i, j] = number(r[col["fitness"]])
+            if r[col["feasible"]] == "1":  # infeasible points stay blank
+                grid[i, j] = number(r[col["fitness"]])
         fig, ax = plt.subplots(figsize=(7, max(4, 0.16 * len(names) + 1.5)))
         image = ax.imshow(grid, aspect="auto", cmap="viridis", extent=(-0.5 / (points - 1), 1 + 0.5 / (points - 1),
                                                                         len(names) - 0.5, -0.5))
         ax.set_yticks(range(len(names)))
         ax.set_yticklabels(names, fontsize=6 if len(names) > 20 else 9)
-        ax.set_xlabel("parameter value x (others at the base point)")
+        ax.set_xlabel("parameter value x (others at the base point; blank = infeasible)")
         fig.colorbar(image, ax=ax, label="fitness" if meta["objective"] == "gait" else "value")
         ax.set_title("One-at-a-time sensitivity, " + what, fontsize=10)
         fig.tight_layout()
         fig.savefig(os.path.join(folder, "sensitivity_heatmap.png"), dpi=110)
         plt.close(fig)
-        ranges = np.nanmax(grid, axis=1) - np.nanmin(grid, axis=1)
+        with np.errstate(all="ignore"):
+            ranges = np.nan_to_num(np.nanmax(grid, axis=1) - np.nanmin(grid, axis=1))
         order = np.argsort(-ranges)
         top = order[: min(25, len(order))]
         fig, ax = plt.subplots(figsize=(8, 5))
         ax.bar(range(len(top)), ranges[top])
         ax.set_xticks(range(len(top)))
         ax.set_xticklabels([names[i] for i in top], rotation=70, ha="right", fontsize=8)
-        ax.set_ylabel("range of fitness across [0, 1]")
+        ax.set_ylabel("range of feasible fitness across [0, 1]")
         ax.set_title("Parameters ranked by the fitness range they cause (top %d of %d)\n%s" % (len(top), len(names), what),
                      fontsize=10)
         ax.grid(alpha=0.3, axis="y")
@@ -351,7 +354,7 @@ def plot_replay(folder):
         ax.view_init(elev=20, azim=-60)
     fig.suptitle("The robot at the end of each step (legs 1 blue, 2 red, 3 green; walking axis +x)\n" + what)
     fig.tight_layout()
-    fig.savefig(os.path.join(folder, "gait.png"), dpi=90)
+    fig.savefig(os.path.join(folder, "gait.png"), dpi=70)
     plt.close(fig)
 
     # Top view of the path and the sway per step.
