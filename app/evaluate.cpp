@@ -4,6 +4,7 @@
 
 #include "app/cli.hpp"
 #include "app/commands.hpp"
+#include "app/run_setup.hpp"
 #include "objective/parse.hpp"
 #include "objective/thread_pool.hpp"
 
@@ -74,10 +75,8 @@ std::vector<std::vector<double>> ReadStdinGenomes(int dim) {
 
 int RunEvaluate(int argc, char** argv) {
   po::options_description options("gaitopt evaluate options");
+  AddGenomeChoice(options);
   options.add_options()
-      ("manual", "evaluate the manual gait of Table 1 (x = 0.5 everywhere)")
-      ("paper-optimized", "evaluate the paper's GA-optimized gait (Table 2, ks 5.036, kd 0.045)")
-      ("genome", po::value<std::string>(), "FILE: JSON {\"x\": [65 numbers in [0,1]]}")
       ("stdin", "read genomes from stdin, one per line (65 whitespace-separated numbers); "
                 "print one JSON object per line, in order")
       ("threads", po::value<int>()->default_value(1), "N: threads for --stdin batches (>= 1)")
@@ -86,16 +85,13 @@ int RunEvaluate(int argc, char** argv) {
   AddSettingOptions(options);
   po::variables_map vm;
   if (!ParseCommandLine(argc, argv, options,
-                        "Usage: gaitopt evaluate (--manual | --paper-optimized | --genome FILE | "
+                        "Usage: gaitopt evaluate (--manual | --paper-optimized | --genome FILE | --run DIR | "
                         "--stdin) [options]",
                         &vm, nullptr, SettingsHelp())) {
     return 0;
   }
-  const int sources = static_cast<int>(vm.count("manual") + vm.count("paper-optimized") +
-                                       vm.count("genome") + vm.count("stdin"));
-  if (sources != 1) {
-    throw UsageError("choose exactly one of --manual, --paper-optimized, --genome FILE, --stdin (got " +
-                     std::to_string(sources) + ")");
+  if (GenomeChosen(vm) == (vm.count("stdin") > 0)) {
+    throw UsageError("choose exactly one of --manual, --paper-optimized, --genome FILE, --run DIR, --stdin");
   }
   const int threads = vm["threads"].as<int>();
   if (threads < 1 || threads > 256) {
@@ -105,23 +101,13 @@ int RunEvaluate(int argc, char** argv) {
   const int dim = objective::kGaitDimension;
 
   std::vector<std::vector<double>> genomes;
-  if (vm.count("manual")) {
-    genomes.push_back(std::vector<double>(dim, 0.5));
-  } else if (vm.count("paper-optimized")) {
-    genomes.push_back(objective::Encode(objective::PaperOptimizedGait(), settings.encoding));
-  } else if (vm.count("genome")) {
-    genomes.push_back(ReadGenomeFile(vm["genome"].as<std::string>(), dim));
-  } else {
+  if (vm.count("stdin")) {
     genomes = ReadStdinGenomes(dim);
+  } else {
+    std::string source;
+    genomes.push_back(ChooseGenome(vm, settings, &source));
   }
-
-  objective::GaitProblem problem = [&] {
-    try {
-      return objective::GaitProblem(settings);
-    } catch (const std::invalid_argument& e) {
-      throw UsageError(e.what());
-    }
-  }();
+  const objective::GaitProblem problem = MakeGaitProblem(settings);
   std::vector<objective::Evaluation> results(genomes.size());
   objective::ThreadPool pool(threads);
   pool.ParallelFor(genomes.size(), [&](size_t i) { results[i] = problem.Evaluate(genomes[i]); });

@@ -5,6 +5,7 @@
 
 #include "app/cli.hpp"
 #include "app/commands.hpp"
+#include "app/run_setup.hpp"
 #include "objective/gait_problem.hpp"
 #include "objective/parse.hpp"
 #include "results/run_files.hpp"
@@ -15,56 +16,9 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// The genome chosen by --manual / --paper-optimized / --genome / --run (best feasible of a run).
-std::vector<double> ChooseGenome(const po::variables_map& vm, const objective::GaitSettings& settings,
-                                 std::string* source) {
-  const int chosen = static_cast<int>(vm.count("manual") + vm.count("paper-optimized") +
-                                      vm.count("genome") + vm.count("run"));
-  if (chosen != 1) {
-    throw UsageError("choose exactly one of --manual, --paper-optimized, --genome FILE, --run DIR (got " +
-                     std::to_string(chosen) + ")");
-  }
-  if (vm.count("manual")) {
-    *source = "manual gait (Table 1)";
-    return std::vector<double>(objective::kGaitDimension, 0.5);
-  }
-  if (vm.count("paper-optimized")) {
-    *source = "paper-optimized gait (Table 2)";
-    return objective::Encode(objective::PaperOptimizedGait(), settings.encoding);
-  }
-  if (vm.count("genome")) {
-    *source = "genome " + vm["genome"].as<std::string>();
-    return ReadGenomeFile(vm["genome"].as<std::string>(), objective::kGaitDimension);
-  }
-  const std::string run = vm["run"].as<std::string>();
-  const fs::path best = fs::path(run) / "best.json";
-  if (!fs::exists(best)) throw UsageError("--run '" + run + "' holds no best.json: expected a run folder");
-  const nlohmann::json j = ParseJson(ReadFile(best.string()), best.string());
-  if (j.value("objective", "") != "gait" || !j.contains("x")) {
-    throw UsageError(best.string() + " is not the best point of a gait run");
-  }
-  *source = "best point of run " + run;
-  std::vector<double> x = j["x"].get<std::vector<double>>();
-  CheckGenome(x, objective::kGaitDimension, best.string());
-  return x;
-}
-
 std::string Csv(double v) { return results::CsvNumber(v); }
 
 }  // namespace
-
-void AddGenomeChoice(po::options_description& options) {
-  options.add_options()
-      ("manual", "the manual gait of Table 1")
-      ("paper-optimized", "the paper's optimized gait (Table 2)")
-      ("genome", po::value<std::string>(), "FILE: JSON {\"x\": [65 numbers]}")
-      ("run", po::value<std::string>(), "DIR: a run folder (optimize --out, or a campaign's runs/<opt>/<seed>): its best feasible point");
-}
-
-std::vector<double> ChooseGenomeFrom(const po::variables_map& vm, const objective::GaitSettings& settings,
-                                     std::string* source) {
-  return ChooseGenome(vm, settings, source);
-}
 
 int RunReplay(int argc, char** argv) {
   po::options_description options("gaitopt replay options");
@@ -89,13 +43,7 @@ int RunReplay(int argc, char** argv) {
   if (fs::exists(out, ec) && !fs::is_empty(out, ec)) {
     throw UsageError("--out '" + out + "' already holds files: choose a new folder");
   }
-  const objective::GaitProblem problem = [&] {
-    try {
-      return objective::GaitProblem(settings);
-    } catch (const std::invalid_argument& e) {
-      throw UsageError(e.what());
-    }
-  }();
+  const objective::GaitProblem problem = MakeGaitProblem(settings);
 
   const sim::Gait gait = problem.Decode(x);
   std::vector<sim::TrajectorySample> samples;

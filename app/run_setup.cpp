@@ -1,9 +1,13 @@
 #include "app/run_setup.hpp"
 
+#include <filesystem>
+
 #include "objective/gait_problem.hpp"
 #include "objective/test_functions.hpp"
 
 namespace gaitopt::app {
+
+namespace fs = std::filesystem;
 
 void AddObjectiveOptions(po::options_description& options) {
   options.add_options()
@@ -53,15 +57,62 @@ ObjectiveChoice ResolveObjective(const po::variables_map& vm,
 }
 
 std::unique_ptr<objective::Problem> MakeProblem(const ObjectiveChoice& choice) {
-  if (choice.name == "gait") {
-    try {
-      return std::make_unique<objective::GaitProblem>(choice.gait);
-    } catch (const std::invalid_argument& e) {
-      throw UsageError(e.what());
-    }
-  }
+  if (choice.name == "gait") return std::make_unique<objective::GaitProblem>(MakeGaitProblem(choice.gait));
   return std::make_unique<objective::TestProblem>(*objective::ParseTestFunction(choice.name),
                                                   choice.dimension);
+}
+
+objective::GaitProblem MakeGaitProblem(const objective::GaitSettings& settings) {
+  try {
+    return objective::GaitProblem(settings);
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(e.what());
+  }
+}
+
+void AddGenomeChoice(po::options_description& options) {
+  options.add_options()
+      ("manual", "the manual gait of Table 1")
+      ("paper-optimized", "the paper's optimized gait (Table 2)")
+      ("genome", po::value<std::string>(), "FILE: JSON {\"x\": [65 numbers]}")
+      ("run", po::value<std::string>(), "DIR: a run folder (optimize --out, or a campaign's runs/<opt>/<seed>): its best feasible point");
+}
+
+bool GenomeChosen(const po::variables_map& vm) {
+  return vm.count("manual") + vm.count("paper-optimized") + vm.count("genome") + vm.count("run") > 0;
+}
+
+std::vector<double> ChooseGenome(const po::variables_map& vm, const objective::GaitSettings& settings,
+                                 std::string* source) {
+  const int chosen = static_cast<int>(vm.count("manual") + vm.count("paper-optimized") +
+                                      vm.count("genome") + vm.count("run"));
+  if (chosen != 1) {
+    throw UsageError("choose exactly one of --manual, --paper-optimized, --genome FILE, --run DIR (got " +
+                     std::to_string(chosen) + ")");
+  }
+  if (vm.count("manual")) {
+    *source = "manual gait (Table 1)";
+    return std::vector<double>(objective::kGaitDimension, 0.5);
+  }
+  if (vm.count("paper-optimized")) {
+    *source = "paper-optimized gait (Table 2)";
+    return objective::Encode(objective::PaperOptimizedGait(), settings.encoding);
+  }
+  if (vm.count("genome")) {
+    *source = "genome " + vm["genome"].as<std::string>();
+    return ReadGenomeFile(vm["genome"].as<std::string>(), objective::kGaitDimension);
+  }
+  const std::string run = vm["run"].as<std::string>();
+  const fs::path best = fs::path(run) / "best.json";
+  if (!fs::exists(best)) throw UsageError("--run '" + run + "' holds no best.json: expected a run folder");
+  const nlohmann::json j = ParseJson(ReadFile(best.string()), best.string());
+  if (j.value("objective", "") != "gait" || !j.contains("x")) {
+    throw UsageError(best.string() + " is not the best point of a gait run");
+  }
+  *source = "best point of run " + run;
+  std::vector<double> x = j["x"].get<std::vector<double>>();
+  CheckGenome(x, objective::kGaitDimension, best.string());
+  return x;
 }
 
 int CheckThreads(int threads) {

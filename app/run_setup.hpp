@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "app/cli.hpp"
+#include "objective/gait_problem.hpp"
 #include "objective/problem.hpp"
 #include "optimizers/optimizer.hpp"
 
@@ -33,6 +34,16 @@ ObjectiveChoice ResolveObjective(const po::variables_map& vm,
                                  optimizers::OptionValues* optimizer_settings);
 // Builds the Problem (simulating the manual gait once for the gait).
 std::unique_ptr<objective::Problem> MakeProblem(const ObjectiveChoice& choice);
+// Builds the gait Problem; UsageError when the settings leave no d_m, s_m to normalize by.
+objective::GaitProblem MakeGaitProblem(const objective::GaitSettings& settings);
+
+// Adds --manual, --paper-optimized, --genome FILE and --run DIR.
+void AddGenomeChoice(po::options_description& options);
+// True when one of the genome options was given.
+bool GenomeChosen(const po::variables_map& vm);
+// The genome they choose (exactly one must be given); `source` describes it in words.
+std::vector<double> ChooseGenome(const po::variables_map& vm, const objective::GaitSettings& settings,
+                                 std::string* source);
 
 // Checks --threads (1..256).
 int CheckThreads(int threads);

@@ -17,10 +17,6 @@ namespace gaitopt::app {
 
 namespace fs = std::filesystem;
 
-void AddGenomeChoice(po::options_description& options);
-std::vector<double> ChooseGenomeFrom(const po::variables_map& vm, const objective::GaitSettings& settings,
-                                     std::string* source);
-
 namespace {
 
 // Parameter list: names ("ks", "step3.joint5", "x4") or indices, or all.
@@ -96,10 +92,12 @@ int RunSensitivity(int argc, char** argv) {
   std::string source = "centre";
   std::vector<double> base(choice.dimension, 0.5);
   if (choice.name == "gait") {
-    const bool any = vm.count("manual") + vm.count("paper-optimized") + vm.count("genome") + vm.count("run");
-    if (any) base = ChooseGenomeFrom(vm, choice.gait, &source);
-    else source = "manual gait (Table 1)";
-  } else if (vm.count("manual") + vm.count("paper-optimized") + vm.count("genome") + vm.count("run")) {
+    if (GenomeChosen(vm)) {
+      base = ChooseGenome(vm, choice.gait, &source);
+    } else {
+      source = "manual gait (Table 1)";
+    }
+  } else if (GenomeChosen(vm)) {
     throw UsageError("--manual/--paper-optimized/--genome/--run need --objective gait");
   }
   const std::string out = vm["out"].as<std::string>();

@@ -30,12 +30,12 @@ const objective::Evaluation& EvaluateCached(CallbackState& s, const double* x, u
   return s.last;
 }
 
-double Objective(unsigned n, const double* x, double* /*grad*/, void* data) {
-  auto& s = *static_cast<CallbackState*>(data);
+// The wall between NLopt's C code and ours: runs body, and on any exception records it (or the
+// end of the budget), force-stops NLopt and returns a value NLopt ignores.
+template <typename Body>
+double Guarded(CallbackState& s, Body body) {
   try {
-    const objective::Evaluation& e = EvaluateCached(s, x, n);
-    if (s.native_constraints && std::isfinite(e.value)) return ToCost(s.problem->GetSense(), e.value);
-    return s.problem->Cost(e);
+    return body();
   } catch (const objective::BudgetExhausted&) {
     s.budget_exhausted = true;
   } catch (...) {
@@ -45,17 +45,18 @@ double Objective(unsigned n, const double* x, double* /*grad*/, void* data) {
   return HUGE_VAL;
 }
 
+double Objective(unsigned n, const double* x, double* /*grad*/, void* data) {
+  auto& s = *static_cast<CallbackState*>(data);
+  return Guarded(s, [&] {
+    const objective::Evaluation& e = EvaluateCached(s, x, n);
+    if (s.native_constraints && std::isfinite(e.value)) return ToCost(s.problem->GetSense(), e.value);
+    return s.problem->Cost(e);
+  });
+}
+
 double Constraint(unsigned n, const double* x, double* /*grad*/, void* data) {
   auto& s = *static_cast<CallbackState*>(data);
-  try {
-    return EvaluateCached(s, x, n).constraints.at(0);
-  } catch (const objective::BudgetExhausted&) {
-    s.budget_exhausted = true;
-  } catch (...) {
-    s.error = std::current_exception();
-  }
-  s.opt->force_stop();
-  return HUGE_VAL;
+  return Guarded(s, [&] { return EvaluateCached(s, x, n).constraints.at(0); });
 }
 
 }  // namespace

@@ -31,6 +31,12 @@ except ImportError as error:  # gaitopt plot checks first; this is for direct us
     sys.exit(2)
 
 
+def save(fig, folder, name, dpi):
+    fig.tight_layout()
+    fig.savefig(os.path.join(folder, name), dpi=dpi)
+    plt.close(fig)
+
+
 def load(campaign):
     with open(os.path.join(campaign, "manifest.json")) as f:
         manifest = json.load(f)
@@ -108,9 +114,7 @@ def plot_campaign(campaign):
     ax.set_title("Convergence: median and IQR band\n" + title)
     ax.grid(alpha=0.3)
     ax.legend()
-    fig.tight_layout()
-    fig.savefig(os.path.join(campaign, "convergence.png"), dpi=110)
-    plt.close(fig)
+    save(fig, campaign, "convergence.png", 110)
 
     # Final best feasible values.
     fig, ax = plt.subplots(figsize=(8, 5))
@@ -132,9 +136,7 @@ def plot_campaign(campaign):
         ax.set_ylabel("final best value")
     ax.set_title("Final best feasible value per run\n" + title)
     ax.grid(alpha=0.3, axis="y")
-    fig.tight_layout()
-    fig.savefig(os.path.join(campaign, "final.png"), dpi=110)
-    plt.close(fig)
+    save(fig, campaign, "final.png", 110)
 
     # ECDF over 51 targets.
     if maximize:
@@ -163,9 +165,7 @@ def plot_campaign(campaign):
     ax.set_title("ECDF, " + what + "\n" + title)
     ax.grid(alpha=0.3)
     ax.legend()
-    fig.tight_layout()
-    fig.savefig(os.path.join(campaign, "ecdf.png"), dpi=110)
-    plt.close(fig)
+    save(fig, campaign, "ecdf.png", 110)
     print("wrote %s/{convergence,final,ecdf}.png" % campaign)
     return 0
 
@@ -222,9 +222,7 @@ def plot_sweep(folder):
     ax.set_title("Sweep of %s" % sweep["param"])
     ax.grid(alpha=0.3)
     ax.legend()
-    fig.tight_layout()
-    fig.savefig(os.path.join(folder, "sweep.png"), dpi=110)
-    plt.close(fig)
+    save(fig, folder, "sweep.png", 110)
     for entry in sorted(os.listdir(folder)):
         sub = os.path.join(folder, entry)
         if os.path.exists(os.path.join(sub, "manifest.json")):
@@ -260,9 +258,7 @@ def plot_sensitivity(folder):
         ax.set_xlabel("parameter value x (others at the base point; blank = infeasible)")
         fig.colorbar(image, ax=ax, label="fitness" if meta["objective"] == "gait" else "value")
         ax.set_title("One-at-a-time sensitivity, " + what, fontsize=10)
-        fig.tight_layout()
-        fig.savefig(os.path.join(folder, "sensitivity_heatmap.png"), dpi=110)
-        plt.close(fig)
+        save(fig, folder, "sensitivity_heatmap.png", 110)
         with np.errstate(all="ignore"):
             ranges = np.nan_to_num(np.nanmax(grid, axis=1) - np.nanmin(grid, axis=1))
         order = np.argsort(-ranges)
@@ -275,9 +271,7 @@ def plot_sensitivity(folder):
         ax.set_title("Parameters ranked by the fitness range they cause (top %d of %d)\n%s" % (len(top), len(names), what),
                      fontsize=10)
         ax.grid(alpha=0.3, axis="y")
-        fig.tight_layout()
-        fig.savefig(os.path.join(folder, "sensitivity_ranking.png"), dpi=110)
-        plt.close(fig)
+        save(fig, folder, "sensitivity_ranking.png", 110)
         print("wrote %s/{sensitivity_heatmap,sensitivity_ranking}.png" % folder)
     else:
         header, rows = read_csv(os.path.join(folder, "morris.csv"))
@@ -296,9 +290,7 @@ def plot_sensitivity(folder):
         ax.set_title("Morris screening, %d trajectories, %s" % (meta["trajectories"], what), fontsize=10)
         ax.legend()
         ax.grid(alpha=0.3)
-        fig.tight_layout()
-        fig.savefig(os.path.join(folder, "morris.png"), dpi=110)
-        plt.close(fig)
+        save(fig, folder, "morris.png", 110)
         print("wrote %s/morris.png" % folder)
     return 0
 
@@ -353,9 +345,7 @@ def plot_replay(folder):
         ax.tick_params(labelsize=6)
         ax.view_init(elev=20, azim=-60)
     fig.suptitle("The robot at the end of each step (legs 1 blue, 2 red, 3 green; walking axis +x)\n" + what)
-    fig.tight_layout()
-    fig.savefig(os.path.join(folder, "gait.png"), dpi=70)
-    plt.close(fig)
+    save(fig, folder, "gait.png", 70)
 
     # Top view of the path and the sway per step.
     fig, (ax, bx) = plt.subplots(1, 2, figsize=(13, 5))
@@ -377,9 +367,7 @@ def plot_replay(folder):
     bx.set_title("Side sway per step (sum = %.1f cm)" % (100 * meta["sway_m"]))
     bx.grid(alpha=0.3, axis="y")
     fig.suptitle(what)
-    fig.tight_layout()
-    fig.savefig(os.path.join(folder, "path.png"), dpi=100)
-    plt.close(fig)
+    save(fig, folder, "path.png", 100)
 
     # Target against actual angle of each joint.
     fig, axes = plt.subplots(3, 3, figsize=(13, 9), sharex=True)
@@ -396,9 +384,7 @@ def plot_replay(folder):
             ax.set_xlabel("time (s)")
     axes[0][0].legend(fontsize=8)
     fig.suptitle("Joint targets and angles\n" + what)
-    fig.tight_layout()
-    fig.savefig(os.path.join(folder, "joints.png"), dpi=100)
-    plt.close(fig)
+    save(fig, folder, "joints.png", 100)
     print("wrote %s/{gait,path,joints}.png" % folder)
     return 0
 

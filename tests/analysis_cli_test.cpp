@@ -11,13 +11,8 @@ namespace {
 namespace fs = std::filesystem;
 using gaitopt::testing_util::Outcome;
 using gaitopt::testing_util::RunGaitopt;
+using gaitopt::testing_util::FreshDir;
 using gaitopt::testing_util::Slurp;
-
-std::string FreshDir(const std::string& name) {
-  const std::string dir = ::testing::TempDir() + "/gaitopt_analysis_" + std::to_string(getpid()) + "_" + name;
-  fs::remove_all(dir);
-  return dir;
-}
 
 void ExpectPngs(const std::string& dir, std::initializer_list<const char*> names) {
   for (const char* png : names) {

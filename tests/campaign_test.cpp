@@ -16,13 +16,8 @@ namespace {
 namespace fs = std::filesystem;
 using gaitopt::testing_util::Outcome;
 using gaitopt::testing_util::RunGaitopt;
+using gaitopt::testing_util::FreshDir;
 using gaitopt::testing_util::Slurp;
-
-std::string FreshDir(const std::string& name) {
-  const std::string dir = ::testing::TempDir() + "/gaitopt_campaign_" + std::to_string(getpid()) + "_" + name;
-  fs::remove_all(dir);
-  return dir;
-}
 
 const char* kFastGait = " --set sim.step_time=0.1 --set sim.settle_time=0.1";
 

@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -45,6 +46,13 @@ inline std::string WriteTemp(const std::string& name, const std::string& text) {
   const std::string path = ::testing::TempDir() + "/" + std::to_string(getpid()) + "_" + name;
   std::ofstream(path) << text;
   return path;
+}
+
+// An empty scratch folder path unique to this test process (removed first if present).
+inline std::string FreshDir(const std::string& name) {
+  const std::string dir = ::testing::TempDir() + "/gaitopt_" + std::to_string(getpid()) + "_" + name;
+  std::filesystem::remove_all(dir);
+  return dir;
 }
 
 }  // namespace gaitopt::testing_util
