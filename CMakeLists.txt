@@ -26,11 +26,17 @@ add_library(gaitopt_warnings INTERFACE)
 target_compile_options(gaitopt_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
 
 # Build facts recorded in every run's context block.
-execute_process(COMMAND git rev-parse --short=12 HEAD WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
+execute_process(COMMAND git describe --always --dirty --abbrev=12 WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
   OUTPUT_VARIABLE GAITOPT_GIT_REVISION OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
 if(NOT GAITOPT_GIT_REVISION)
   set(GAITOPT_GIT_REVISION "unknown")
 endif()
+# Re-configure (and so re-stamp the revision) whenever a commit moves HEAD.
+foreach(git_file .git/HEAD .git/index)
+  if(EXISTS ${CMAKE_SOURCE_DIR}/${git_file})
+    set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/${git_file})
+  endif()
+endforeach()
 
 add_subdirectory(sim)
 add_subdirectory(objective)

@@ -5,9 +5,7 @@ target_include_directories(gaitopt_cli PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(gaitopt_cli
   PUBLIC gaitopt::results Boost::program_options nlohmann_json::nlohmann_json
   PRIVATE gaitopt_warnings)
-target_compile_definitions(gaitopt_cli PRIVATE
-  GAITOPT_VERSION="${PROJECT_VERSION}" GAITOPT_GIT_REVISION="${GAITOPT_GIT_REVISION}"
-  GAITOPT_BUILD_TYPE="${CMAKE_BUILD_TYPE}" GAITOPT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_compile_definitions(gaitopt_cli PRIVATE GAITOPT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 add_executable(gaitopt main.cpp)
 target_link_libraries(gaitopt PRIVATE gaitopt::cli gaitopt_warnings)

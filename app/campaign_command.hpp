@@ -33,6 +33,7 @@ CampaignRequest ResolveCampaign(const po::variables_map& vm,
 // when resuming, null otherwise.
 nlohmann::json PrepareCampaignFolder(std::string* out, const nlohmann::json& config, bool fresh);
 // Runs (or resumes) the campaign and writes its records; returns the finished runs.
-std::vector<results::RunRecord> ExecuteCampaign(CampaignRequest& request, const objective::Problem& problem);
+std::vector<results::RunRecord> ExecuteCampaign(CampaignRequest& request,
+                                                const objective::Problem& problem);
 
 }  // namespace gaitopt::app

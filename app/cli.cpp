@@ -11,11 +11,10 @@
 namespace gaitopt::app {
 
 void AddSettingOptions(po::options_description& options) {
-  options.add_options()
-      ("set", po::value<std::vector<std::string>>()->composing(),
-       "KEY=VALUE: override one setting (repeatable); keys listed below")
-      ("config", po::value<std::string>(),
-       "FILE: JSON object of settings {\"KEY\": value, ...}, applied before --set");
+  options.add_options()("set", po::value<std::vector<std::string>>()->composing(),
+                        "KEY=VALUE: override one setting (repeatable); keys listed below")(
+      "config", po::value<std::string>(),
+      "FILE: JSON object of settings {\"KEY\": value, ...}, applied before --set");
 }
 
 std::vector<std::pair<std::string, std::string>> CollectSettings(const po::variables_map& vm) {
@@ -23,7 +22,8 @@ std::vector<std::pair<std::string, std::string>> CollectSettings(const po::varia
   if (vm.count("config")) {
     const std::string path = vm["config"].as<std::string>();
     const nlohmann::json j = ParseJson(ReadFile(path), "config file " + path);
-    if (!j.is_object()) throw UsageError("config file " + path + " must hold a JSON object of KEY: value");
+    if (!j.is_object())
+      throw UsageError("config file " + path + " must hold a JSON object of KEY: value");
     for (const auto& [key, value] : j.items()) {
       if (value.is_string()) {
         out.emplace_back(key, value.get<std::string>());
@@ -124,7 +124,8 @@ void CheckGenome(const std::vector<double>& x, int dim, const std::string& where
   for (size_t i = 0; i < x.size(); ++i) {
     if (!std::isfinite(x[i]) || x[i] < 0.0 || x[i] > 1.0) {
       std::ostringstream out;
-      out << where << ": x[" << i << "] = " << x[i] << " is invalid: expected a finite number in [0, 1]";
+      out << where << ": x[" << i << "] = " << x[i]
+          << " is invalid: expected a finite number in [0, 1]";
       throw UsageError(out.str());
     }
   }
@@ -133,7 +134,8 @@ void CheckGenome(const std::vector<double>& x, int dim, const std::string& where
 std::vector<double> ReadGenomeFile(const std::string& path, int dim) {
   const nlohmann::json j = ParseJson(ReadFile(path), "genome file " + path);
   if (!j.is_object() || !j.contains("x") || !j["x"].is_array()) {
-    throw UsageError("genome file " + path + " must hold {\"x\": [" + std::to_string(dim) + " numbers]}");
+    throw UsageError("genome file " + path + " must hold {\"x\": [" + std::to_string(dim) +
+                     " numbers]}");
   }
   std::vector<double> x;
   for (size_t i = 0; i < j["x"].size(); ++i) {

@@ -11,9 +11,9 @@
 #include <iostream>
 #include <thread>
 
+#include "app/campaign_command.hpp"
 #include "app/cli.hpp"
 #include "app/commands.hpp"
-#include "app/campaign_command.hpp"
 #include "app/run_setup.hpp"
 #include "objective/parse.hpp"
 #include "optimizers/registry.hpp"
@@ -86,14 +86,16 @@ class ProgressPrinter {
     }
   }
   void Print(bool final_line) {
-    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+    const double elapsed =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
     const long evals = progress_.evaluations_done, total = progress_.evaluations_total;
     const double rate = elapsed > 0 ? static_cast<double>(evals) / elapsed : 0;
     const double eta = rate > 0 ? static_cast<double>(total - evals) / rate : NAN;
     char head[256];
-    std::snprintf(head, sizeof head, "runs %ld/%ld (%ld resumed) | evals %ld/%ld | %.1f eval/s | ETA %s |",
-                  progress_.runs_done.load() + progress_.runs_skipped.load(), progress_.runs_total.load(),
-                  progress_.runs_skipped.load(), evals, total, rate, Duration(eta).c_str());
+    std::snprintf(
+        head, sizeof head, "runs %ld/%ld (%ld resumed) | evals %ld/%ld | %.1f eval/s | ETA %s |",
+        progress_.runs_done.load() + progress_.runs_skipped.load(), progress_.runs_total.load(),
+        progress_.runs_skipped.load(), evals, total, rate, Duration(eta).c_str());
     std::string line = head;
     {
       std::lock_guard<std::mutex> lock(progress_.mutex);
@@ -145,7 +147,8 @@ std::string ConfigDifference(const nlohmann::json& a, const nlohmann::json& b) {
 nlohmann::json PrepareCampaignFolder(std::string* out, const nlohmann::json& config, bool fresh) {
   std::error_code ec;
   if (fs::exists(*out, ec)) {
-    if (!fs::is_directory(*out, ec)) throw UsageError("--out '" + *out + "' exists and is not a folder");
+    if (!fs::is_directory(*out, ec))
+      throw UsageError("--out '" + *out + "' exists and is not a folder");
     const fs::path manifest_path = fs::path(*out) / "manifest.json";
     if (fs::exists(manifest_path)) {
       std::ifstream in(manifest_path);
@@ -153,19 +156,22 @@ nlohmann::json PrepareCampaignFolder(std::string* out, const nlohmann::json& con
       try {
         manifest = nlohmann::json::parse(in);
       } catch (const nlohmann::json::exception&) {
-        throw UsageError(manifest_path.string() + " is not valid JSON: the folder is not a readable campaign");
+        throw UsageError(manifest_path.string() +
+                         " is not valid JSON: the folder is not a readable campaign");
       }
       if (manifest.value("config", nlohmann::json()) == config) return manifest;  // resume
       if (!fresh) {
-        throw UsageError("--out '" + *out + "' holds a campaign with a different configuration (" +
-                         ConfigDifference(manifest.value("config", nlohmann::json::object()), config) +
-                         " differ): use the same options to resume it, another --out, or --fresh to "
-                         "start afresh in a new folder next to it");
+        throw UsageError(
+            "--out '" + *out + "' holds a campaign with a different configuration (" +
+            ConfigDifference(manifest.value("config", nlohmann::json::object()), config) +
+            " differ): use the same options to resume it, another --out, or --fresh to "
+            "start afresh in a new folder next to it");
       }
       *out = FreshSibling(*out);
     } else if (!fs::is_empty(*out, ec)) {
       if (!fresh) {
-        throw UsageError("--out '" + *out + "' is not empty and holds no campaign: choose a new folder (or --fresh)");
+        throw UsageError("--out '" + *out +
+                         "' is not empty and holds no campaign: choose a new folder (or --fresh)");
       }
       *out = FreshSibling(*out);
     }
@@ -181,20 +187,25 @@ nlohmann::json PrepareCampaignFolder(std::string* out, const nlohmann::json& con
 
 void AddCampaignOptions(po::options_description& options) {
   const unsigned hw = std::max(1u, std::thread::hardware_concurrency());
-  options.add_options()
-      ("optimizers", po::value<std::string>()->default_value("ssga,cmaes,crs2,isres"),
-       "A,B,...: optimizers (names from gaitopt list, or X>Y chains)")
-      ("budget", po::value<long>()->default_value(1000), "N: evaluations per run (>= 1)")
-      ("seeds", po::value<int>()->default_value(5), "K: repetitions; repetition i uses seed first-seed + i")
-      ("first-seed", po::value<unsigned long long>()->default_value(1), "S: seed of the first repetition")
-      ("threads", po::value<int>()->default_value(static_cast<int>(hw)), "T: threads shared by the runs")
-      ("targets", po::value<std::string>(),
-       "a,b,...: fitness targets for success rates and ECDFs (default gait 0.25,0.3,0.35,0.4; "
-       "test functions 1,1e-2,1e-4,1e-8)")
-      ("export", po::value<std::string>(), "ioh: also write the campaign in IOHprofiler format (DIR/ioh)")
-      ("out", po::value<std::string>()->required(), "DIR: campaign folder (created, or resumed)")
-      ("fresh", "when DIR holds another campaign, start afresh in DIR.1 (DIR.2, ...) instead of refusing")
-      ("quiet", "no progress and no table");
+  options.add_options()("optimizers",
+                        po::value<std::string>()->default_value("ssga,cmaes,crs2,isres"),
+                        "A,B,...: optimizers (names from gaitopt list, or X>Y chains)")(
+      "budget", po::value<long>()->default_value(1000), "N: evaluations per run (>= 1)")(
+      "seeds", po::value<int>()->default_value(5),
+      "K: repetitions; repetition i uses seed first-seed + i")(
+      "first-seed", po::value<unsigned long long>()->default_value(1),
+      "S: seed of the first repetition")("threads",
+                                         po::value<int>()->default_value(static_cast<int>(hw)),
+                                         "T: threads shared by the runs")(
+      "targets", po::value<std::string>(),
+      "a,b,...: fitness targets for success rates and ECDFs (default gait 0.25,0.3,0.35,0.4; "
+      "test functions 1,1e-2,1e-4,1e-8)")(
+      "export", po::value<std::string>(),
+      "ioh: also write the campaign in IOHprofiler format (DIR/ioh)")(
+      "out", po::value<std::string>()->required(), "DIR: campaign folder (created, or resumed)")(
+      "fresh",
+      "when DIR holds another campaign, start afresh in DIR.1 (DIR.2, ...) instead of refusing")(
+      "quiet", "no progress and no table");
   AddObjectiveOptions(options);
   AddSettingOptions(options);
 }
@@ -206,9 +217,11 @@ CampaignRequest ResolveCampaign(const po::variables_map& vm,
   results::CampaignConfig& config = request.config;
   config.optimizers = SplitList(vm["optimizers"].as<std::string>(), "--optimizers");
   config.budget = vm["budget"].as<long>();
-  if (config.budget < 1) throw UsageError("--budget " + std::to_string(config.budget) + " is invalid: expected >= 1");
+  if (config.budget < 1)
+    throw UsageError("--budget " + std::to_string(config.budget) + " is invalid: expected >= 1");
   config.seeds = vm["seeds"].as<int>();
-  if (config.seeds < 1) throw UsageError("--seeds " + std::to_string(config.seeds) + " is invalid: expected >= 1");
+  if (config.seeds < 1)
+    throw UsageError("--seeds " + std::to_string(config.seeds) + " is invalid: expected >= 1");
   config.first_seed = vm["first-seed"].as<unsigned long long>();
   request.threads = CheckThreads(vm["threads"].as<int>());
   if (vm.count("export") && vm["export"].as<std::string>() != "ioh") {
@@ -245,18 +258,23 @@ CampaignRequest ResolveCampaign(const po::variables_map& vm,
   return request;
 }
 
-std::vector<results::RunRecord> ExecuteCampaign(CampaignRequest& request, const objective::Problem& problem) {
+std::vector<results::RunRecord> ExecuteCampaign(CampaignRequest& request,
+                                                const objective::Problem& problem) {
   const results::CampaignConfig& config = request.config;
   std::string& out = request.out;
   nlohmann::json manifest = PrepareCampaignFolder(&out, request.config_json, request.fresh);
   const bool resuming = !manifest.is_null();
   const nlohmann::json context = results::ContextBlock(request.command);
   if (!resuming) {
-    manifest = {{"config", request.config_json}, {"context", context}, {"libraries", LibraryVersions()},
-                {"start_time", Now()}, {"sessions", nlohmann::json::array()}};
+    manifest = {{"config", request.config_json},
+                {"context", context},
+                {"libraries", LibraryVersions()},
+                {"start_time", Now()},
+                {"sessions", nlohmann::json::array()}};
   }
   manifest["status"] = "running";
-  manifest["sessions"].push_back({{"start_time", Now()}, {"command", context["command"]}, {"threads", request.threads}});
+  manifest["sessions"].push_back(
+      {{"start_time", Now()}, {"command", context["command"]}, {"threads", request.threads}});
   const std::string manifest_path = out + "/manifest.json";
   results::WriteFileAtomically(manifest_path, manifest.dump(2) + "\n");
   if (!request.quiet) {
@@ -270,13 +288,15 @@ std::vector<results::RunRecord> ExecuteCampaign(CampaignRequest& request, const 
     ProgressPrinter printer(progress, request.quiet);
     results::RunCampaign(config, problem, out, request.threads, context, &progress);
   }
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double wall =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
   const results::ReportSpec spec = results::ReadReportSpec(out);
   auto runs = results::ReadRuns(out, spec);
   results::WriteFileAtomically(out + "/summary.csv", results::SummaryCsv(spec, runs));
   results::WriteFileAtomically(out + "/stats.csv", results::StatsCsv(spec, runs));
-  if (request.export_ioh) results::ExportIoh(out, spec, runs, context["gaitopt_version"].get<std::string>());
+  if (request.export_ioh)
+    results::ExportIoh(out, spec, runs, context["gaitopt_version"].get<std::string>());
 
   double evaluation_time = 0, run_time = 0;
   for (const auto& entry : fs::recursive_directory_iterator(fs::path(out) / "runs")) {
@@ -293,14 +313,16 @@ std::vector<results::RunRecord> ExecuteCampaign(CampaignRequest& request, const 
   session["wall_time_s"] = wall;
   session["runs_executed"] = progress.runs_done.load();
   session["evaluations"] = progress.evaluations_done.load();
-  session["evaluations_per_s"] = wall > 0 ? static_cast<double>(progress.evaluations_done) / wall : 0;
+  session["evaluations_per_s"] =
+      wall > 0 ? static_cast<double>(progress.evaluations_done) / wall : 0;
   // Share of the runs' wall time spent outside the objective (optimizer, bookkeeping).
-  manifest["time_outside_evaluations_share"] = run_time > 0 ? 1.0 - evaluation_time / run_time : 0.0;
+  manifest["time_outside_evaluations_share"] =
+      run_time > 0 ? 1.0 - evaluation_time / run_time : 0.0;
   results::WriteFileAtomically(manifest_path, manifest.dump(2) + "\n");
   if (!request.quiet) {
     std::cout << results::RankedTable(spec, runs) << "wrote " << out
-              << "/{manifest.json,summary.csv,stats.csv,runs/}" << (request.export_ioh ? " and ioh/" : "")
-              << " in " << Duration(wall) << "\n";
+              << "/{manifest.json,summary.csv,stats.csv,runs/}"
+              << (request.export_ioh ? " and ioh/" : "") << " in " << Duration(wall) << "\n";
   }
   return runs;
 }
@@ -309,16 +331,18 @@ int RunCompare(int argc, char** argv) {
   po::options_description options("gaitopt compare options");
   AddCampaignOptions(options);
   po::variables_map vm;
-  if (!ParseCommandLine(argc, argv, options,
-                        "Usage: gaitopt compare --out DIR [options]\n"
-                        "Runs every optimizer with the same seeds under the same budget; the same command "
-                        "resumes an interrupted campaign.",
-                        &vm, nullptr, SettingsHelp())) {
+  if (!ParseCommandLine(
+          argc, argv, options,
+          "Usage: gaitopt compare --out DIR [options]\n"
+          "Runs every optimizer with the same seeds under the same budget; the same command "
+          "resumes an interrupted campaign.",
+          &vm, nullptr, SettingsHelp())) {
     return 0;
   }
   CampaignRequest request = ResolveCampaign(vm, CollectSettings(vm), vm["out"].as<std::string>());
   request.command = CommandLine(argc, argv, "compare");
-  const auto problem = MakeProblem(request.choice);  // validates the settings before anything is written
+  const auto problem =
+      MakeProblem(request.choice);  // validates the settings before anything is written
   ExecuteCampaign(request, *problem);
   return 0;
 }

@@ -76,22 +76,24 @@ std::vector<std::vector<double>> ReadStdinGenomes(int dim) {
 int RunEvaluate(int argc, char** argv) {
   po::options_description options("gaitopt evaluate options");
   AddGenomeChoice(options);
-  options.add_options()
-      ("stdin", "read genomes from stdin, one per line (65 whitespace-separated numbers); "
-                "print one JSON object per line, in order")
-      ("threads", po::value<int>()->default_value(1), "N: threads for --stdin batches (>= 1)")
-      ("json", "print JSON instead of text")
-      ("print-gait", "also print the decoded 9 x 16 angle table (rad) in the paper's layout");
+  options.add_options()("stdin",
+                        "read genomes from stdin, one per line (65 whitespace-separated numbers); "
+                        "print one JSON object per line, in order")(
+      "threads", po::value<int>()->default_value(1), "N: threads for --stdin batches (>= 1)")(
+      "json", "print JSON instead of text")(
+      "print-gait", "also print the decoded 9 x 16 angle table (rad) in the paper's layout");
   AddSettingOptions(options);
   po::variables_map vm;
-  if (!ParseCommandLine(argc, argv, options,
-                        "Usage: gaitopt evaluate (--manual | --paper-optimized | --genome FILE | --run DIR | "
-                        "--stdin) [options]",
-                        &vm, nullptr, SettingsHelp())) {
+  if (!ParseCommandLine(
+          argc, argv, options,
+          "Usage: gaitopt evaluate (--manual | --paper-optimized | --genome FILE | --run DIR | "
+          "--stdin) [options]",
+          &vm, nullptr, SettingsHelp())) {
     return 0;
   }
   if (GenomeChosen(vm) == (vm.count("stdin") > 0)) {
-    throw UsageError("choose exactly one of --manual, --paper-optimized, --genome FILE, --run DIR, --stdin");
+    throw UsageError(
+        "choose exactly one of --manual, --paper-optimized, --genome FILE, --run DIR, --stdin");
   }
   const int threads = vm["threads"].as<int>();
   if (threads < 1 || threads > 256) {

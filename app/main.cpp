@@ -9,7 +9,8 @@
 
 namespace {
 
-constexpr const char* kUsage = R"(gaitopt - compare optimizers on the simulated three-legged robot's gait
+constexpr const char* kUsage =
+    R"(gaitopt - compare optimizers on the simulated three-legged robot's gait
 
 Usage: gaitopt <command> [options]     (gaitopt <command> --help for its options)
 
@@ -46,7 +47,8 @@ int main(int argc, char** argv) {
     if (command == "sweep") return RunSweep(argc - 1, argv + 1);
     if (command == "sensitivity") return RunSensitivity(argc - 1, argv + 1);
     std::cerr << "gaitopt: error: unknown command '" << command
-              << "': expected evaluate, optimize, list, compare, sweep, sensitivity, replay or plot (see gaitopt --help)\n";
+              << "': expected evaluate, optimize, list, compare, sweep, sensitivity, replay or "
+                 "plot (see gaitopt --help)\n";
     return 2;
   } catch (const UsageError& e) {
     std::cerr << "gaitopt: error: " << e.what() << "\n";

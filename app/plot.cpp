@@ -36,9 +36,10 @@ std::string FindPython() {
     if (HasMatplotlib(c)) return c;
   std::string tried;
   for (const auto& c : candidates) tried += (tried.empty() ? "" : ", ") + c;
-  throw UsageError("no Python with matplotlib found (tried " + tried +
-                   "): install it with `apt-get install python3-matplotlib` (scripts/setup.sh does), "
-                   "or point GAITOPT_PYTHON at an interpreter that has it");
+  throw UsageError(
+      "no Python with matplotlib found (tried " + tried +
+      "): install it with `apt-get install python3-matplotlib` (scripts/setup.sh does), "
+      "or point GAITOPT_PYTHON at an interpreter that has it");
 }
 
 std::string PlotScript() {
@@ -54,12 +55,13 @@ int RunPlot(int argc, char** argv) {
   po::positional_options_description positional;
   positional.add("dir", 1);
   po::variables_map vm;
-  if (!ParseCommandLine(argc, argv, options,
-                        "Usage: gaitopt plot DIR\n"
-                        "Campaign: convergence.png, final.png, ecdf.png. Sweep: sweep.png. Sensitivity:\n"
-                        "sensitivity_heatmap.png and sensitivity_ranking.png, or morris.png. Replay: gait.png,\n"
-                        "path.png, joints.png. From the folder's files alone.",
-                        &vm, &positional)) {
+  if (!ParseCommandLine(
+          argc, argv, options,
+          "Usage: gaitopt plot DIR\n"
+          "Campaign: convergence.png, final.png, ecdf.png. Sweep: sweep.png. Sensitivity:\n"
+          "sensitivity_heatmap.png and sensitivity_ranking.png, or morris.png. Replay: gait.png,\n"
+          "path.png, joints.png. From the folder's files alone.",
+          &vm, &positional)) {
     return 0;
   }
   const std::string dir = vm["dir"].as<std::string>();
@@ -67,11 +69,13 @@ int RunPlot(int argc, char** argv) {
   for (const char* marker : {"manifest.json", "sweep.json", "sensitivity.json", "replay.json"})
     known = known || fs::exists(fs::path(dir) / marker);
   if (!known) {
-    throw UsageError("'" + dir + "' is not a gaitopt folder: expected a campaign (manifest.json), sweep "
+    throw UsageError("'" + dir +
+                     "' is not a gaitopt folder: expected a campaign (manifest.json), sweep "
                      "(sweep.json), sensitivity (sensitivity.json) or replay (replay.json)");
   }
   const std::string script = PlotScript();
-  if (!fs::exists(script)) throw UsageError("plot script not found at " + script + " (set GAITOPT_PLOT_SCRIPT)");
+  if (!fs::exists(script))
+    throw UsageError("plot script not found at " + script + " (set GAITOPT_PLOT_SCRIPT)");
   const std::string python = FindPython();
   const std::string cmd = ShellQuote(python) + " " + ShellQuote(script) + " " + ShellQuote(dir);
   const int status = std::system(cmd.c_str());

@@ -23,13 +23,14 @@ std::string Csv(double v) { return results::CsvNumber(v); }
 int RunReplay(int argc, char** argv) {
   po::options_description options("gaitopt replay options");
   AddGenomeChoice(options);
-  options.add_options()
-      ("out", po::value<std::string>()->required(), "DIR: new folder for trajectory.csv, steps.csv, replay.json")
-      ("every", po::value<int>()->default_value(1), "N: record every N-th physics step (>= 1)");
+  options.add_options()("out", po::value<std::string>()->required(),
+                        "DIR: new folder for trajectory.csv, steps.csv, replay.json")(
+      "every", po::value<int>()->default_value(1), "N: record every N-th physics step (>= 1)");
   AddSettingOptions(options);
   po::variables_map vm;
   if (!ParseCommandLine(argc, argv, options,
-                        "Usage: gaitopt replay (--manual | --paper-optimized | --genome FILE | --run DIR) --out DIR",
+                        "Usage: gaitopt replay (--manual | --paper-optimized | --genome FILE | "
+                        "--run DIR) --out DIR",
                         &vm, nullptr, SettingsHelp())) {
     return 0;
   }
@@ -37,7 +38,8 @@ int RunReplay(int argc, char** argv) {
   std::string source;
   const std::vector<double> x = ChooseGenome(vm, settings, &source);
   const int every = vm["every"].as<int>();
-  if (every < 1) throw UsageError("--every " + std::to_string(every) + " is invalid: expected >= 1");
+  if (every < 1)
+    throw UsageError("--every " + std::to_string(every) + " is invalid: expected >= 1");
   const std::string out = vm["out"].as<std::string>();
   std::error_code ec;
   if (fs::exists(out, ec) && !fs::is_empty(out, ec)) {
@@ -47,7 +49,8 @@ int RunReplay(int argc, char** argv) {
 
   const sim::Gait gait = problem.Decode(x);
   std::vector<sim::TrajectorySample> samples;
-  const sim::WalkResult walk = sim::SimulateWalk(settings.robot, settings.sim, gait, {&samples, every});
+  const sim::WalkResult walk =
+      sim::SimulateWalk(settings.robot, settings.sim, gait, {&samples, every});
   const objective::Evaluation e = problem.Evaluate(x);
 
   fs::create_directories(out, ec);
@@ -64,11 +67,13 @@ int RunReplay(int argc, char** argv) {
     for (const auto& b : s.bodies)
       for (double v : b) traj << "," << Csv(v);
     for (bool c : s.foot_contact) traj << "," << (c ? 1 : 0);
-    for (int j = 0; j < sim::kJoints; ++j) traj << "," << Csv(s.target[j]) << "," << Csv(s.angle[j]);
+    for (int j = 0; j < sim::kJoints; ++j)
+      traj << "," << Csv(s.target[j]) << "," << Csv(s.angle[j]);
     traj << "\n";
   }
   std::ostringstream steps;
-  steps << "step,lateral_range_m,min_height_m,foot1_contact_fraction,foot2_contact_fraction,foot3_contact_fraction\n";
+  steps << "step,lateral_range_m,min_height_m,foot1_contact_fraction,foot2_contact_fraction,foot3_"
+           "contact_fraction\n";
   const double per_step = settings.sim.PhysicsStepsPerGaitStep();
   for (size_t i = 0; i < walk.steps.size(); ++i) {
     const auto& m = walk.steps[i];
@@ -98,9 +103,10 @@ int RunReplay(int argc, char** argv) {
   results::WriteFileAtomically(out + "/trajectory.csv", traj.str());
   results::WriteFileAtomically(out + "/steps.csv", steps.str());
   results::WriteFileAtomically(out + "/replay.json", summary.dump(2) + "\n");
-  std::cout << source << ": distance " << walk.distance_m << " m, sway " << walk.sway_m << " m, min height "
-            << walk.min_height_m << " m, fitness " << e.value << "\nwrote " << out
-            << "/{trajectory.csv,steps.csv,replay.json} (" << samples.size() << " samples)\n";
+  std::cout << source << ": distance " << walk.distance_m << " m, sway " << walk.sway_m
+            << " m, min height " << walk.min_height_m << " m, fitness " << e.value << "\nwrote "
+            << out << "/{trajectory.csv,steps.csv,replay.json} (" << samples.size()
+            << " samples)\n";
   return 0;
 }
 

@@ -10,10 +10,9 @@ namespace gaitopt::app {
 namespace fs = std::filesystem;
 
 void AddObjectiveOptions(po::options_description& options) {
-  options.add_options()
-      ("objective", po::value<std::string>()->default_value("gait"),
-       "gait | sphere | ellipsoid | rosenbrock | rastrigin")
-      ("dim", po::value<int>(), "N: dimension of a test function (default 10; the gait is 65)");
+  options.add_options()("objective", po::value<std::string>()->default_value("gait"),
+                        "gait | sphere | ellipsoid | rosenbrock | rastrigin")(
+      "dim", po::value<int>(), "N: dimension of a test function (default 10; the gait is 65)");
 }
 
 ObjectiveChoice ResolveObjective(const po::variables_map& vm,
@@ -33,7 +32,8 @@ ObjectiveChoice ResolveObjective(const po::variables_map& vm,
     }
     choice.dimension = objective::kGaitDimension;
     choice.gait = GaitSettingsFrom(kv, optimizer_settings);
-    for (const auto& k : objective::SettingKeys()) choice.settings_text.emplace_back(k.key, k.get(choice.gait));
+    for (const auto& k : objective::SettingKeys())
+      choice.settings_text.emplace_back(k.key, k.get(choice.gait));
     return choice;
   }
   const auto function = objective::ParseTestFunction(choice.name);
@@ -57,7 +57,8 @@ ObjectiveChoice ResolveObjective(const po::variables_map& vm,
 }
 
 std::unique_ptr<objective::Problem> MakeProblem(const ObjectiveChoice& choice) {
-  if (choice.name == "gait") return std::make_unique<objective::GaitProblem>(MakeGaitProblem(choice.gait));
+  if (choice.name == "gait")
+    return std::make_unique<objective::GaitProblem>(MakeGaitProblem(choice.gait));
   return std::make_unique<objective::TestProblem>(*objective::ParseTestFunction(choice.name),
                                                   choice.dimension);
 }
@@ -71,24 +72,27 @@ objective::GaitProblem MakeGaitProblem(const objective::GaitSettings& settings) 
 }
 
 void AddGenomeChoice(po::options_description& options) {
-  options.add_options()
-      ("manual", "the manual gait of Table 1")
-      ("paper-optimized", "the paper's optimized gait (Table 2)")
-      ("genome", po::value<std::string>(), "FILE: JSON {\"x\": [65 numbers]}")
-      ("run", po::value<std::string>(), "DIR: a run folder (optimize --out, or a campaign's runs/<opt>/<seed>): its best feasible point");
+  options.add_options()("manual", "the manual gait of Table 1")(
+      "paper-optimized", "the paper's optimized gait (Table 2)")(
+      "genome", po::value<std::string>(), "FILE: JSON {\"x\": [65 numbers]}")(
+      "run", po::value<std::string>(),
+      "DIR: a run folder (optimize --out, or a campaign's runs/<opt>/<seed>): its best feasible "
+      "point");
 }
 
 bool GenomeChosen(const po::variables_map& vm) {
-  return vm.count("manual") + vm.count("paper-optimized") + vm.count("genome") + vm.count("run") > 0;
+  return vm.count("manual") + vm.count("paper-optimized") + vm.count("genome") + vm.count("run") >
+         0;
 }
 
-std::vector<double> ChooseGenome(const po::variables_map& vm, const objective::GaitSettings& settings,
-                                 std::string* source) {
+std::vector<double> ChooseGenome(const po::variables_map& vm,
+                                 const objective::GaitSettings& settings, std::string* source) {
   const int chosen = static_cast<int>(vm.count("manual") + vm.count("paper-optimized") +
                                       vm.count("genome") + vm.count("run"));
   if (chosen != 1) {
-    throw UsageError("choose exactly one of --manual, --paper-optimized, --genome FILE, --run DIR (got " +
-                     std::to_string(chosen) + ")");
+    throw UsageError(
+        "choose exactly one of --manual, --paper-optimized, --genome FILE, --run DIR (got " +
+        std::to_string(chosen) + ")");
   }
   if (vm.count("manual")) {
     *source = "manual gait (Table 1)";
@@ -104,7 +108,8 @@ std::vector<double> ChooseGenome(const po::variables_map& vm, const objective::G
   }
   const std::string run = vm["run"].as<std::string>();
   const fs::path best = fs::path(run) / "best.json";
-  if (!fs::exists(best)) throw UsageError("--run '" + run + "' holds no best.json: expected a run folder");
+  if (!fs::exists(best))
+    throw UsageError("--run '" + run + "' holds no best.json: expected a run folder");
   const nlohmann::json j = ParseJson(ReadFile(best.string()), best.string());
   if (j.value("objective", "") != "gait" || !j.contains("x")) {
     throw UsageError(best.string() + " is not the best point of a gait run");
@@ -127,7 +132,8 @@ std::vector<std::string> SplitList(const std::string& text, const std::string& w
   size_t start = 0;
   while (true) {
     const size_t comma = text.find(',', start);
-    const std::string item = text.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+    const std::string item =
+        text.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
     if (item.empty()) throw UsageError(what + " '" + text + "' has an empty item: expected a,b,c");
     items.push_back(item);
     if (comma == std::string::npos) break;

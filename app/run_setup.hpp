@@ -42,8 +42,8 @@ void AddGenomeChoice(po::options_description& options);
 // True when one of the genome options was given.
 bool GenomeChosen(const po::variables_map& vm);
 // The genome they choose (exactly one must be given); `source` describes it in words.
-std::vector<double> ChooseGenome(const po::variables_map& vm, const objective::GaitSettings& settings,
-                                 std::string* source);
+std::vector<double> ChooseGenome(const po::variables_map& vm,
+                                 const objective::GaitSettings& settings, std::string* source);
 
 // Checks --threads (1..256).
 int CheckThreads(int threads);

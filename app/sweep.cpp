@@ -23,18 +23,23 @@ std::vector<std::string> SweepValues(const po::variables_map& vm) {
   if (values) return SplitList(vm["values"].as<std::string>(), "--values");
   const std::string text = vm["range"].as<std::string>();
   const auto c1 = text.find(':'), c2 = text.rfind(':');
-  if (c1 == std::string::npos || c1 == c2) throw UsageError("--range '" + text + "' is malformed: expected a:b:n");
-  const auto a = objective::ParseReal(text.substr(0, c1)), b = objective::ParseReal(text.substr(c1 + 1, c2 - c1 - 1));
+  if (c1 == std::string::npos || c1 == c2)
+    throw UsageError("--range '" + text + "' is malformed: expected a:b:n");
+  const auto a = objective::ParseReal(text.substr(0, c1)),
+             b = objective::ParseReal(text.substr(c1 + 1, c2 - c1 - 1));
   const auto n = objective::ParseInteger(text.substr(c2 + 1));
   if (!a || !b || !n || *n < 2 || *n > 1000) {
-    throw UsageError("--range '" + text + "' is malformed: expected numbers a:b and an integer n in 2..1000");
+    throw UsageError("--range '" + text +
+                     "' is malformed: expected numbers a:b and an integer n in 2..1000");
   }
   const bool log = vm.count("log") > 0;
-  if (log && (*a <= 0 || *b <= 0)) throw UsageError("--range '" + text + "' with --log needs a > 0 and b > 0");
+  if (log && (*a <= 0 || *b <= 0))
+    throw UsageError("--range '" + text + "' with --log needs a > 0 and b > 0");
   std::vector<std::string> out;
   for (long long i = 0; i < *n; ++i) {
     const double t = static_cast<double>(i) / static_cast<double>(*n - 1);
-    const double v = log ? std::exp(std::log(*a) + t * (std::log(*b) - std::log(*a))) : *a + t * (*b - *a);
+    const double v =
+        log ? std::exp(std::log(*a) + t * (std::log(*b) - std::log(*a))) : *a + t * (*b - *a);
     out.push_back(objective::FormatNumber(v));
   }
   return out;
@@ -47,14 +52,18 @@ void CheckSweepKey(const std::string& key, const std::vector<std::string>& optim
       if (k.key == key) return;
     std::string known;
     for (const auto& k : objective::SettingKeys()) known += (known.empty() ? "" : ", ") + k.key;
-    throw UsageError("--param '" + key + "' is unknown: expected one of " + known + ", or an optimizer option (gaitopt list)");
+    throw UsageError("--param '" + key + "' is unknown: expected one of " + known +
+                     ", or an optimizer option (gaitopt list)");
   }
   std::string known;
   for (const auto& entry : optimizers::Registry())
-    for (const auto& o : entry.options) known += (known.empty() ? "" : ", ") + entry.name + "." + o.key;
+    for (const auto& o : entry.options)
+      known += (known.empty() ? "" : ", ") + entry.name + "." + o.key;
   for (const auto& o : optimizers::ChainOptionDocs()) known += ", chain." + o.key;
   if (known.find(key) == std::string::npos || key.find('.') == std::string::npos) {
-    throw UsageError("--param '" + key + "' is unknown: expected a setting (sim.*, objective.*; see --help) or one of " + known);
+    throw UsageError(
+        "--param '" + key +
+        "' is unknown: expected a setting (sim.*, objective.*; see --help) or one of " + known);
   }
   try {
     optimizers::CheckOptimizerSettings(optimizers_in_run, {{key, ""}});
@@ -66,7 +75,8 @@ void CheckSweepKey(const std::string& key, const std::vector<std::string>& optim
 
 std::string FolderName(size_t i, const std::string& value) {
   std::string safe;
-  for (char c : value) safe += (std::isalnum(static_cast<unsigned char>(c)) || c == '.' || c == '-') ? c : '_';
+  for (char c : value)
+    safe += (std::isalnum(static_cast<unsigned char>(c)) || c == '.' || c == '-') ? c : '_';
   return std::to_string(i + 1) + "_" + safe;
 }
 
@@ -74,16 +84,19 @@ std::string FolderName(size_t i, const std::string& value) {
 
 int RunSweep(int argc, char** argv) {
   po::options_description options("gaitopt sweep options");
-  options.add_options()
-      ("param", po::value<std::string>()->required(), "KEY: a setting (sim.friction, objective.angle_range, ...) or optimizer option (ssga.pmutation, ...)")
-      ("values", po::value<std::string>(), "v1,v2,...: the values")
-      ("range", po::value<std::string>(), "a:b:n: n values from a to b")
-      ("log", "space --range logarithmically");
+  options.add_options()("param", po::value<std::string>()->required(),
+                        "KEY: a setting (sim.friction, objective.angle_range, ...) or optimizer "
+                        "option (ssga.pmutation, ...)")("values", po::value<std::string>(),
+                                                        "v1,v2,...: the values")(
+      "range", po::value<std::string>(), "a:b:n: n values from a to b")(
+      "log", "space --range logarithmically");
   AddCampaignOptions(options);
   po::variables_map vm;
   if (!ParseCommandLine(argc, argv, options,
-                        "Usage: gaitopt sweep --param KEY (--values v1,v2,... | --range a:b:n [--log]) --out DIR [compare options]\n"
-                        "One campaign per value under DIR (resumable), sweep.csv, and gaitopt plot DIR -> sweep.png.",
+                        "Usage: gaitopt sweep --param KEY (--values v1,v2,... | --range a:b:n "
+                        "[--log]) --out DIR [compare options]\n"
+                        "One campaign per value under DIR (resumable), sweep.csv, and gaitopt plot "
+                        "DIR -> sweep.png.",
                         &vm, nullptr, SettingsHelp())) {
     return 0;
   }
@@ -92,7 +105,8 @@ int RunSweep(int argc, char** argv) {
   const std::string out = vm["out"].as<std::string>();
   const auto base_kv = CollectSettings(vm);
   for (const auto& [k, v] : base_kv)
-    if (k == key) throw UsageError("--param " + key + " is also given by --set/--config: remove one");
+    if (k == key)
+      throw UsageError("--param " + key + " is also given by --set/--config: remove one");
   CheckSweepKey(key, SplitList(vm["optimizers"].as<std::string>(), "--optimizers"));
 
   // Resolve every campaign first: a bad value is refused before anything runs or is written.
@@ -101,7 +115,8 @@ int RunSweep(int argc, char** argv) {
     auto kv = base_kv;
     kv.emplace_back(key, values[i]);
     try {
-      requests.push_back(ResolveCampaign(vm, kv, (fs::path(out) / FolderName(i, values[i])).string()));
+      requests.push_back(
+          ResolveCampaign(vm, kv, (fs::path(out) / FolderName(i, values[i])).string()));
     } catch (const UsageError& e) {
       throw UsageError("--param " + key + " value '" + values[i] + "': " + e.what());
     }
@@ -116,7 +131,9 @@ int RunSweep(int argc, char** argv) {
       throw UsageError("--param " + key + " value '" + values[i] + "': " + e.what());
     }
   }
-  const nlohmann::json sweep = {{"param", key}, {"values", values}, {"optimizers", requests[0].config.optimizers},
+  const nlohmann::json sweep = {{"param", key},
+                                {"values", values},
+                                {"optimizers", requests[0].config.optimizers},
                                 {"objective", requests[0].config.objective}};
   const fs::path sweep_path = fs::path(out) / "sweep.json";
   if (fs::exists(sweep_path)) {
@@ -135,24 +152,31 @@ int RunSweep(int argc, char** argv) {
   csv << "value,optimizer,runs,median,iqr,q25,q75,min,max\n";
   const bool quiet = vm.count("quiet") > 0;
   for (size_t i = 0; i < requests.size(); ++i) {
-    if (!quiet) std::cerr << "sweep " << key << " = " << values[i] << " (" << i + 1 << "/" << values.size() << ")\n";
+    if (!quiet)
+      std::cerr << "sweep " << key << " = " << values[i] << " (" << i + 1 << "/" << values.size()
+                << ")\n";
     const auto runs = ExecuteCampaign(requests[i], *problems[i]);
     const bool maximize = requests[i].choice.name == "gait";
     for (const auto& name : requests[i].config.optimizers) {
       std::vector<double> finals;
       for (const auto& r : runs) {
         if (r.optimizer != name) continue;
-        finals.push_back(std::isnan(r.final_best_feasible) ? (maximize ? -INFINITY : INFINITY) : r.final_best_feasible);
+        finals.push_back(std::isnan(r.final_best_feasible) ? (maximize ? -INFINITY : INFINITY)
+                                                           : r.final_best_feasible);
       }
       if (finals.empty()) continue;
-      auto finite = [](double v) { return std::isfinite(v) ? results::CsvNumber(v) : std::string(); };
+      auto finite = [](double v) {
+        return std::isfinite(v) ? results::CsvNumber(v) : std::string();
+      };
       const double q25 = results::Quantile(finals, 0.25), q75 = results::Quantile(finals, 0.75);
-      csv << values[i] << "," << name << "," << finals.size() << "," << finite(results::Quantile(finals, 0.5)) << ","
-          << finite(q75 - q25) << "," << finite(q25) << "," << finite(q75) << ","
+      csv << values[i] << "," << name << "," << finals.size() << ","
+          << finite(results::Quantile(finals, 0.5)) << "," << finite(q75 - q25) << ","
+          << finite(q25) << "," << finite(q75) << ","
           << finite(*std::min_element(finals.begin(), finals.end())) << ","
           << finite(*std::max_element(finals.begin(), finals.end())) << "\n";
       if (!quiet) {
-        std::cerr << "  " << name << ": median " << results::CsvNumber(results::Quantile(finals, 0.5)) << "\n";
+        std::cerr << "  " << name << ": median "
+                  << results::CsvNumber(results::Quantile(finals, 0.5)) << "\n";
       }
     }
   }

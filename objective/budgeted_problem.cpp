@@ -9,7 +9,8 @@ namespace gaitopt::objective {
 BudgetedProblem::BudgetedProblem(const Problem& problem, long budget, ThreadPool* pool,
                                  EvaluationSink* sink)
     : problem_(problem), budget_(budget), pool_(pool), sink_(sink) {
-  if (budget < 1) throw std::invalid_argument("budget = " + std::to_string(budget) + ": expected >= 1");
+  if (budget < 1)
+    throw std::invalid_argument("budget = " + std::to_string(budget) + ": expected >= 1");
 }
 
 void BudgetedProblem::Check(const std::vector<double>& x) const {
@@ -41,7 +42,8 @@ Evaluation BudgetedProblem::Evaluate(const std::vector<double>& x) {
   Check(x);
   const auto start = std::chrono::steady_clock::now();
   Evaluation e = problem_.Evaluate(x);
-  evaluation_seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  evaluation_seconds_ +=
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   Account(x, e);
   return e;
 }
@@ -58,7 +60,8 @@ std::vector<Evaluation> BudgetedProblem::EvaluateBatch(const std::vector<std::ve
   } else {
     for (size_t i = 0; i < n; ++i) one(i);
   }
-  evaluation_seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  evaluation_seconds_ +=
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   for (size_t i = 0; i < n; ++i) Account(xs[i], out[i]);
   return out;
 }

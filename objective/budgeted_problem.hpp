@@ -46,7 +46,9 @@ class BudgetedProblem {
   long Budget() const { return budget_; }
   long Used() const { return used_; }
   // Evaluations still allowed: up to the budget, or up to the stage limit when one is set.
-  long Remaining() const { return (stage_limit_ ? std::min(*stage_limit_, budget_) : budget_) - used_; }
+  long Remaining() const {
+    return (stage_limit_ ? std::min(*stage_limit_, budget_) : budget_) - used_;
+  }
   // Caps the evaluations to `limit` in total until cleared (a chain's first stage); never
   // raises the budget.
   void SetStageLimit(std::optional<long> limit) { stage_limit_ = limit; }

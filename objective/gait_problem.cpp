@@ -1,7 +1,7 @@
 #include "objective/gait_problem.hpp"
 
-#include <cmath>
 #include <algorithm>
+#include <cmath>
 #include <limits>
 #include <stdexcept>
 
@@ -78,11 +78,11 @@ Evaluation GaitProblem::Evaluate(const std::vector<double>& x) const {
   } else if (g.walk.flipped) {
     e.infeasible_reason = "flipped (body tilt " + std::to_string(g.walk.max_tilt_rad) + " rad)";
   } else if (!g.feasible) {
-    e.infeasible_reason = "body fell to " + std::to_string(g.walk.min_height_m) +
-                          " m, below the " + std::to_string(settings_.fitness.min_height) +
-                          " m allowed";
+    e.infeasible_reason = "body fell to " + std::to_string(g.walk.min_height_m) + " m, below the " +
+                          std::to_string(settings_.fitness.min_height) + " m allowed";
   }
-  e.metrics = {g.f_d, g.f_s, g.walk.distance_m, g.walk.sway_m, g.walk.min_height_m, gait.ks, gait.kd};
+  e.metrics = {g.f_d,   g.f_s,  g.walk.distance_m, g.walk.sway_m, g.walk.min_height_m,
+               gait.ks, gait.kd};
   return e;
 }
 

@@ -38,7 +38,6 @@ std::optional<std::string> GaitSettings::Validate() const {
 
 namespace {
 
-
 // A key bound to a double member reached by `access`.
 SettingKey Real(std::string key, std::string unit, std::string description,
                 std::function<double&(GaitSettings&)> access) {
@@ -80,7 +79,8 @@ SettingKey Integer(std::string key, std::string unit, std::string description,
 std::vector<SettingKey> BuildKeys() {
   std::vector<SettingKey> keys;
 #define GAITOPT_REAL(prefix, group, field, unit, text) \
-  keys.push_back(Real(prefix #field, unit, text, [](GaitSettings& s) -> double& { return s.group.field; }))
+  keys.push_back(                                      \
+      Real(prefix #field, unit, text, [](GaitSettings& s) -> double& { return s.group.field; }))
   GAITOPT_REAL("sim.", robot, body_circumradius, "m", "body centre to leg attachment");
   GAITOPT_REAL("sim.", robot, body_thickness, "m", "body plate thickness");
   GAITOPT_REAL("sim.", robot, body_mass, "kg", "body plate mass");
@@ -97,7 +97,8 @@ std::vector<SettingKey> BuildKeys() {
   GAITOPT_REAL("sim.", robot, foot_mass, "kg", "foot mass");
   GAITOPT_REAL("sim.", robot, servo_max_torque, "N*m", "servo stall torque (motor FMax)");
   GAITOPT_REAL("sim.", robot, servo_max_speed, "rad/s", "servo no-load speed (velocity clamp)");
-  GAITOPT_REAL("sim.", robot, velocity_filter_time_constant, "s", "low-pass on the velocity of eq. (1)'s D term");
+  GAITOPT_REAL("sim.", robot, velocity_filter_time_constant, "s",
+               "low-pass on the velocity of eq. (1)'s D term");
   GAITOPT_REAL("sim.", robot, joint_limit, "rad", "hinge stops +-limit");
   GAITOPT_REAL("sim.", robot, friction, "", "Coulomb friction foot/ground");
   GAITOPT_REAL("sim.", robot, contact_slip, "m/(N*s)", "force-dependent contact slip");

@@ -12,7 +12,8 @@ std::optional<double> ParseReal(const std::string& text) {
   errno = 0;
   char* end = nullptr;
   const double v = std::strtod(text.c_str(), &end);
-  if (end != text.c_str() + text.size() || errno == ERANGE || !std::isfinite(v)) return std::nullopt;
+  if (end != text.c_str() + text.size() || errno == ERANGE || !std::isfinite(v))
+    return std::nullopt;
   return v;
 }
 

@@ -14,10 +14,14 @@ std::optional<TestFunction> ParseTestFunction(const std::string& name) {
 
 const char* TestFunctionName(TestFunction f) {
   switch (f) {
-    case TestFunction::kSphere: return "sphere";
-    case TestFunction::kEllipsoid: return "ellipsoid";
-    case TestFunction::kRosenbrock: return "rosenbrock";
-    case TestFunction::kRastrigin: return "rastrigin";
+    case TestFunction::kSphere:
+      return "sphere";
+    case TestFunction::kEllipsoid:
+      return "ellipsoid";
+    case TestFunction::kRosenbrock:
+      return "rosenbrock";
+    case TestFunction::kRastrigin:
+      return "rastrigin";
   }
   return "unknown";
 }

@@ -57,8 +57,9 @@ class BoxedCost : public ceres::FirstOrderFunction {
     *cost = problem_.Cost(evaluations[0]);
     if (gradient) {
       for (int i = 0; i < n; ++i) {
-        const double df_dx = (problem_.Cost(evaluations[2 + 2 * i]) - problem_.Cost(evaluations[1 + 2 * i])) /
-                             (hi[i] - lo[i]);
+        const double df_dx =
+            (problem_.Cost(evaluations[2 + 2 * i]) - problem_.Cost(evaluations[1 + 2 * i])) /
+            (hi[i] - lo[i]);
         gradient[i] = df_dx * 0.5 * std::cos(u[i]);  // chain rule through x = (1 + sin u)/2
       }
     }
@@ -112,7 +113,8 @@ std::pair<Termination, std::string> CeresRefine::DoRun(objective::BudgetedProble
     for (auto& v : x) v = std::clamp(v + probe(rng), 0.0, 1.0);
     problem.Evaluate(x);
   }
-  return {Termination::kBudgetExhausted, "used the whole budget of " + std::to_string(problem.Budget()) +
+  return {Termination::kBudgetExhausted, "used the whole budget of " +
+                                             std::to_string(problem.Budget()) +
                                              " evaluations (last Ceres run: " + report + ")"};
 }
 

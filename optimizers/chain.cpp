@@ -6,8 +6,8 @@ namespace gaitopt::optimizers {
 
 const std::vector<OptionField<ChainOptions>>& ChainFields() {
   static const std::vector<OptionField<ChainOptions>> fields = {
-      RealField<ChainOptions>("split", "budget fraction of the first optimizer", &ChainOptions::split,
-                              0, 1, true, true),
+      RealField<ChainOptions>("split", "budget fraction of the first optimizer",
+                              &ChainOptions::split, 0, 1, true, true),
   };
   return fields;
 }
@@ -27,7 +27,8 @@ std::pair<Termination, std::string> Chain::DoRun(objective::BudgetedProblem& pro
   problem.SetStageLimit(problem.Used() + first_budget);
   const RunResult a = first_->Run(problem, {DeriveSeed(context.seed, 0), context.x0});
   problem.SetStageLimit(std::nullopt);
-  if (a.termination == Termination::kFailed) return {a.termination, first_->Name() + ": " + a.message};
+  if (a.termination == Termination::kFailed)
+    return {a.termination, first_->Name() + ": " + a.message};
   RunContext next{DeriveSeed(context.seed, 1), a.best_x};
   if (a.best_x.empty()) next.x0.reset();
   const RunResult b = second_->Run(problem, next);

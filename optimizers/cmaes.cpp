@@ -15,7 +15,8 @@ const std::vector<OptionField<CmaesOptions>>& CmaesFields() {
       AutoIntField<O>("lambda", "offspring per generation (auto: 4 + floor(3 ln n))", &O::lambda, 2,
                       100000),
       BoolField<O>("ipop", "double lambda at each restart (IPOP)", &O::ipop),
-      RealField<O>("tolx", "restart when the step size falls below this", &O::tolx, 0, 1, true, true),
+      RealField<O>("tolx", "restart when the step size falls below this", &O::tolx, 0, 1, true,
+                   true),
   };
   return fields;
 }
@@ -23,7 +24,8 @@ const std::vector<OptionField<CmaesOptions>>& CmaesFields() {
 CmaesConstants ComputeCmaesConstants(int n, std::optional<int> lambda_override) {
   CmaesConstants c;
   const double dn = n;
-  c.lambda = lambda_override ? *lambda_override : 4 + static_cast<int>(std::floor(3 * std::log(dn)));
+  c.lambda =
+      lambda_override ? *lambda_override : 4 + static_cast<int>(std::floor(3 * std::log(dn)));
   c.mu = c.lambda / 2;
   // Hansen tutorial (49): w_i proportional to ln((lambda+1)/2) - ln i, normalized to sum 1.
   for (int i = 1; i <= c.mu; ++i) c.weights.push_back(std::log((c.lambda + 1) / 2.0) - std::log(i));
@@ -39,7 +41,8 @@ CmaesConstants ComputeCmaesConstants(int n, std::optional<int> lambda_override) 
   c.d_sigma = 1 + 2 * std::max(0.0, std::sqrt((c.mu_eff - 1) / (dn + 1)) - 1) + c.c_sigma;
   c.c_c = (4 + c.mu_eff / dn) / (dn + 4 + 2 * c.mu_eff / dn);
   c.c_1 = 2 / ((dn + 1.3) * (dn + 1.3) + c.mu_eff);
-  c.c_mu = std::min(1 - c.c_1, 2 * (c.mu_eff - 2 + 1 / c.mu_eff) / ((dn + 2) * (dn + 2) + c.mu_eff));
+  c.c_mu =
+      std::min(1 - c.c_1, 2 * (c.mu_eff - 2 + 1 / c.mu_eff) / ((dn + 2) * (dn + 2) + c.mu_eff));
   c.chi_n = std::sqrt(dn) * (1 - 1 / (4 * dn) + 1 / (21 * dn * dn));
   return c;
 }
@@ -111,9 +114,11 @@ std::pair<Termination, std::string> Cmaes::DoRun(objective::BudgetedProblem& pro
       // Covariance path (45) and rank-one + rank-mu update (47).
       p_c = (1 - k.c_c) * p_c + h_sigma * std::sqrt(k.c_c * (2 - k.c_c) * k.mu_eff) * y_w;
       MatrixXd rank_mu = MatrixXd::Zero(n, n);
-      for (int i = 0; i < k.mu; ++i) rank_mu += k.weights[i] * ys[order[i]] * ys[order[i]].transpose();
+      for (int i = 0; i < k.mu; ++i)
+        rank_mu += k.weights[i] * ys[order[i]] * ys[order[i]].transpose();
       const double delta_h = (1 - h_sigma) * k.c_c * (2 - k.c_c);
-      C = (1 + k.c_1 * delta_h - k.c_1 - k.c_mu) * C + k.c_1 * p_c * p_c.transpose() + k.c_mu * rank_mu;
+      C = (1 + k.c_1 * delta_h - k.c_1 - k.c_mu) * C + k.c_1 * p_c * p_c.transpose() +
+          k.c_mu * rank_mu;
 
       // Step size (44).
       sigma *= std::exp((k.c_sigma / k.d_sigma) * (ps_norm / k.chi_n - 1));

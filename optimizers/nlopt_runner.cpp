@@ -22,7 +22,8 @@ struct CallbackState {
 
 // Evaluates x through the budgeted problem (or reuses the last evaluation at the same x).
 const objective::Evaluation& EvaluateCached(CallbackState& s, const double* x, unsigned n) {
-  if (s.last_x.size() == n && std::memcmp(s.last_x.data(), x, n * sizeof(double)) == 0) return s.last;
+  if (s.last_x.size() == n && std::memcmp(s.last_x.data(), x, n * sizeof(double)) == 0)
+    return s.last;
   std::vector<double> point(x, x + n);
   for (auto& v : point) v = std::clamp(v, 0.0, 1.0);
   s.last = s.problem->Evaluate(point);
@@ -49,7 +50,8 @@ double Objective(unsigned n, const double* x, double* /*grad*/, void* data) {
   auto& s = *static_cast<CallbackState*>(data);
   return Guarded(s, [&] {
     const objective::Evaluation& e = EvaluateCached(s, x, n);
-    if (s.native_constraints && std::isfinite(e.value)) return ToCost(s.problem->GetSense(), e.value);
+    if (s.native_constraints && std::isfinite(e.value))
+      return ToCost(s.problem->GetSense(), e.value);
     return s.problem->Cost(e);
   });
 }
@@ -92,7 +94,8 @@ std::pair<Termination, std::string> RunNlopt(const NloptSetup& setup,
     double value = 0;
     try {
       opt.optimize(x, value);
-      last_message = "NLopt returned code " + std::to_string(static_cast<int>(opt.last_optimize_result()));
+      last_message =
+          "NLopt returned code " + std::to_string(static_cast<int>(opt.last_optimize_result()));
     } catch (const nlopt::forced_stop&) {
       // Our callbacks stopped it: the budget ran out or an error is stored.
     } catch (const std::runtime_error& e) {

@@ -1,18 +1,21 @@
 #include "optimizers/optimizer.hpp"
 
 #include <ceres/version.h>
-#include <nlopt.hpp>
 
 #include <Eigen/Core>
 #include <chrono>
+#include <nlopt.hpp>
 
 namespace gaitopt::optimizers {
 
 const char* TerminationName(Termination t) {
   switch (t) {
-    case Termination::kBudgetExhausted: return "budget_exhausted";
-    case Termination::kStalled: return "stalled";
-    case Termination::kFailed: return "failed";
+    case Termination::kBudgetExhausted:
+      return "budget_exhausted";
+    case Termination::kStalled:
+      return "stalled";
+    case Termination::kFailed:
+      return "failed";
   }
   return "unknown";
 }
@@ -28,7 +31,8 @@ RunResult Optimizer::Run(objective::BudgetedProblem& problem, const RunContext& 
     result.termination = Termination::kBudgetExhausted;
   }
   if (result.termination == Termination::kBudgetExhausted && result.message.empty()) {
-    result.message = "used the whole budget of " + std::to_string(problem.Budget()) + " evaluations";
+    result.message =
+        "used the whole budget of " + std::to_string(problem.Budget()) + " evaluations";
   }
   result.evaluations = problem.Used() - used_before;
   if (problem.Best()) {
@@ -48,10 +52,11 @@ RunResult Optimizer::Run(objective::BudgetedProblem& problem, const RunContext& 
 std::vector<std::pair<std::string, std::string>> NumericLibraryVersions() {
   int major = 0, minor = 0, bugfix = 0;
   nlopt::version(major, minor, bugfix);
-  return {{"nlopt", std::to_string(major) + "." + std::to_string(minor) + "." + std::to_string(bugfix)},
-          {"ceres", CERES_VERSION_STRING},
-          {"eigen", std::to_string(EIGEN_WORLD_VERSION) + "." + std::to_string(EIGEN_MAJOR_VERSION) + "." +
-                        std::to_string(EIGEN_MINOR_VERSION)}};
+  return {
+      {"nlopt", std::to_string(major) + "." + std::to_string(minor) + "." + std::to_string(bugfix)},
+      {"ceres", CERES_VERSION_STRING},
+      {"eigen", std::to_string(EIGEN_WORLD_VERSION) + "." + std::to_string(EIGEN_MAJOR_VERSION) +
+                    "." + std::to_string(EIGEN_MINOR_VERSION)}};
 }
 
 std::uint64_t DeriveSeed(std::uint64_t seed, std::uint64_t stream) {

@@ -59,9 +59,10 @@ OptionField<O> IntField(std::string key, std::string description, int O::*member
 
 // An optional integer field in [lo, hi] or "auto" (derived automatically).
 template <typename O>
-OptionField<O> AutoIntField(std::string key, std::string description,
-                            std::optional<int> O::*member, int lo, int hi) {
-  const std::string r = "auto or integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
+OptionField<O> AutoIntField(std::string key, std::string description, std::optional<int> O::*member,
+                            int lo, int hi) {
+  const std::string r =
+      "auto or integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
   return {key, std::move(description), r,
           [member](const O& o) {
             return (o.*member) ? std::to_string(*(o.*member)) : std::string("auto");

@@ -6,8 +6,8 @@ namespace gaitopt::optimizers {
 
 const std::vector<OptionField<RandomSearchOptions>>& RandomSearchFields() {
   static const std::vector<OptionField<RandomSearchOptions>> fields = {
-      IntField<RandomSearchOptions>("batch", "points per parallel batch", &RandomSearchOptions::batch,
-                                    1, 100000),
+      IntField<RandomSearchOptions>("batch", "points per parallel batch",
+                                    &RandomSearchOptions::batch, 1, 100000),
   };
   return fields;
 }

@@ -21,7 +21,9 @@ class RandomSearch : public Optimizer {
  public:
   explicit RandomSearch(RandomSearchOptions options) : options_(options) {}
   std::string Name() const override { return "random"; }
-  OptionValues Options() const override { return FieldValues("random", RandomSearchFields(), options_); }
+  OptionValues Options() const override {
+    return FieldValues("random", RandomSearchFields(), options_);
+  }
 
  protected:
   std::pair<Termination, std::string> DoRun(objective::BudgetedProblem& problem,

@@ -62,16 +62,20 @@ Registered Register(const std::string& name, const std::string& summary,
 
 const std::vector<Registered>& Table() {
   static const std::vector<Registered> table = {
-      Register<Ssga>("ssga", "GALib steady-state GA (the paper's): roulette, uniform crossover, Gaussian mutation",
-                     SsgaFields()),
-      Register<Cmaes>("cmaes", "CMA-ES, Hansen's tutorial defaults, mirrored box, optional IPOP restarts",
+      Register<Ssga>(
+          "ssga",
+          "GALib steady-state GA (the paper's): roulette, uniform crossover, Gaussian mutation",
+          SsgaFields()),
+      Register<Cmaes>("cmaes",
+                      "CMA-ES, Hansen's tutorial defaults, mirrored box, optional IPOP restarts",
                       CmaesFields()),
       Register<Crs2>("crs2", "NLopt GN_CRS2_LM controlled random search (penalized constraint)",
                      Crs2Fields()),
-      Register<Isres>("isres", "NLopt GN_ISRES evolution strategy with native inequality constraint",
+      Register<Isres>("isres",
+                      "NLopt GN_ISRES evolution strategy with native inequality constraint",
                       IsresFields()),
-      Register<CeresRefine>("ceres", "Ceres L-BFGS line search, central differences, sine-mapped box",
-                            CeresFields()),
+      Register<CeresRefine>(
+          "ceres", "Ceres L-BFGS line search, central differences, sine-mapped box", CeresFields()),
       Register<RandomSearch>("random", "uniform random search: the floor every optimizer must beat",
                              RandomSearchFields()),
   };
@@ -120,9 +124,9 @@ void CheckOptimizerSettings(const std::vector<std::string>& specs, const OptionV
     bool used = false;
     for (const auto& spec : specs) {
       const auto gt = spec.find('>');
-      if (spec == prefix || (gt != std::string::npos &&
-                             (prefix == "chain" || spec.substr(0, gt) == prefix ||
-                              spec.substr(gt + 1) == prefix))) {
+      if (spec == prefix ||
+          (gt != std::string::npos &&
+           (prefix == "chain" || spec.substr(0, gt) == prefix || spec.substr(gt + 1) == prefix))) {
         used = true;
       }
     }

@@ -16,11 +16,13 @@ const std::vector<OptionField<SsgaOptions>>& SsgaFields() {
   using O = SsgaOptions;
   static const std::vector<OptionField<O>> fields = {
       IntField<O>("population", "population size", &O::population, 2, 100000),
-      RealField<O>("preplacement", "fraction replaced per generation", &O::preplacement, 0, 1, true),
+      RealField<O>("preplacement", "fraction replaced per generation", &O::preplacement, 0, 1,
+                   true),
       RealField<O>("pcrossover", "crossover probability per pair", &O::pcrossover, 0, 1),
       RealField<O>("pmutation", "mutation probability per gene", &O::pmutation, 0, 1),
       RealField<O>("sigma", "Gaussian mutation std (gene units)", &O::sigma, 0, 1, true),
-      RealField<O>("scaling_multiplier", "linear scaling multiplier", &O::scaling_multiplier, 1, 10),
+      RealField<O>("scaling_multiplier", "linear scaling multiplier", &O::scaling_multiplier, 1,
+                   10),
       BoolField<O>("include_centre", "seed the centre (manual gait) into the population",
                    &O::include_centre),
   };
@@ -47,7 +49,8 @@ std::vector<double> LinearScaling(const std::vector<double>& raw, double multipl
     b = -min * avg / delta;
   }
   for (size_t i = 0; i < raw.size(); ++i) scaled[i] = std::max(0.0, a * raw[i] + b);
-  if (std::accumulate(scaled.begin(), scaled.end(), 0.0) <= 0) std::fill(scaled.begin(), scaled.end(), 1.0);
+  if (std::accumulate(scaled.begin(), scaled.end(), 0.0) <= 0)
+    std::fill(scaled.begin(), scaled.end(), 1.0);
   return scaled;
 }
 

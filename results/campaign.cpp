@@ -16,17 +16,22 @@ nlohmann::json CampaignConfig::ToJson() const {
   nlohmann::json resolved = nlohmann::json::object();
   for (const auto& name : optimizers) {
     nlohmann::json options = nlohmann::json::object();
-    for (const auto& [k, v] : optimizers::MakeOptimizer(name, optimizer_settings)->Options()) options[k] = v;
+    for (const auto& [k, v] : optimizers::MakeOptimizer(name, optimizer_settings)->Options())
+      options[k] = v;
     resolved[name] = options;
   }
   nlohmann::json settings = nlohmann::json::object();
   for (const auto& [k, v] : objective_settings) settings[k] = v;
   std::vector<std::string> target_text;
   for (double t : targets) target_text.push_back(objective::FormatNumber(t));
-  return {{"optimizers", optimizers},         {"budget", budget},
-          {"seeds", seeds},                   {"first_seed", first_seed},
-          {"objective", objective},           {"dimension", dimension},
-          {"objective_settings", settings},   {"optimizer_options", resolved},
+  return {{"optimizers", optimizers},
+          {"budget", budget},
+          {"seeds", seeds},
+          {"first_seed", first_seed},
+          {"objective", objective},
+          {"dimension", dimension},
+          {"objective_settings", settings},
+          {"optimizer_options", resolved},
           {"targets", target_text}};
 }
 
@@ -44,7 +49,8 @@ class ProgressSink : public objective::EvaluationSink {
   ProgressSink(TraceRecorder& trace, CampaignProgress* progress, std::string optimizer,
                objective::Sense sense)
       : trace_(trace), progress_(progress), optimizer_(std::move(optimizer)), sense_(sense) {}
-  void OnEvaluation(long index, const std::vector<double>& x, const objective::Evaluation& e) override {
+  void OnEvaluation(long index, const std::vector<double>& x,
+                    const objective::Evaluation& e) override {
     trace_.OnEvaluation(index, x, e);
     if (!progress_) return;
     ++progress_->evaluations_done;
@@ -115,8 +121,14 @@ void RunCampaign(const CampaignConfig& config, const objective::Problem& problem
         ProgressSink sink(trace, progress, job.optimizer, problem.GetSense());
         objective::BudgetedProblem budgeted(problem, config.budget, &pool, &sink);
         const optimizers::RunResult result = optimizer->Run(budgeted, {job.seed, std::nullopt});
-        RunDescription run{optimizer->Name(), optimizer->Options(), config.objective, config.dimension,
-                           config.objective_settings, job.seed, config.budget, threads_per_run};
+        RunDescription run{optimizer->Name(),
+                           optimizer->Options(),
+                           config.objective,
+                           config.dimension,
+                           config.objective_settings,
+                           job.seed,
+                           config.budget,
+                           threads_per_run};
         const std::string folder = RunFolder(out, job.optimizer, job.seed);
         fs::create_directories(folder);
         WriteFileAtomically(folder + "/trace.csv", trace.Csv());

@@ -194,12 +194,14 @@ std::string SummaryCsv(const ReportSpec& spec, const std::vector<RunRecord>& run
         << Num(q75) << "," << Num(finite(*std::min_element(values.begin(), values.end()))) << ","
         << Num(finite(*std::max_element(values.begin(), values.end()))) << "," << Num(mean);
     for (double f : fractions) {
-      const long at = std::max(1L, static_cast<long>(std::ceil(f * static_cast<double>(spec.budget))));
+      const long at =
+          std::max(1L, static_cast<long>(std::ceil(f * static_cast<double>(spec.budget))));
       std::vector<double> at_checkpoint;
       for (const RunRecord* r : mine)
-        at_checkpoint.push_back(r->best_feasible.empty()
-                                    ? std::nan("")
-                                    : r->best_feasible[std::min<size_t>(at, r->best_feasible.size()) - 1]);
+        at_checkpoint.push_back(
+            r->best_feasible.empty()
+                ? std::nan("")
+                : r->best_feasible[std::min<size_t>(at, r->best_feasible.size()) - 1]);
       out << "," << Num(MedianValue(spec, at_checkpoint));
     }
     for (double t : spec.targets) {
@@ -245,7 +247,10 @@ std::string StatsCsv(const ReportSpec& spec, const std::vector<RunRecord>& runs)
         << Num(MedianValue(spec, va)) << "," << Num(MedianValue(spec, vb)) << "," << Num(s.test.u)
         << "," << Num(s.test.p) << "," << (s.test.exact ? 1 : 0) << "," << Num(s.p_holm) << ","
         << (significant ? 1 : 0) << "," << Num(s.a12) << "," << A12Magnitude(s.a12) << ","
-        << (s.a12 > 0.5 ? s.a : s.a12 < 0.5 ? s.b : "") << "\n";
+        << (s.a12 > 0.5   ? s.a
+            : s.a12 < 0.5 ? s.b
+                          : "")
+        << "\n";
   }
   return out.str();
 }
@@ -270,8 +275,9 @@ std::string RankedTable(const ReportSpec& spec, const std::vector<RunRecord>& ru
     }
     const auto [lo, hi] = std::minmax_element(values.begin(), values.end());
     const bool max = spec.sense == objective::Sense::kMaximize;
-    rows.push_back({name, MedianValue(spec, finals), Quantile(values, 0.75) - Quantile(values, 0.25),
-                    max ? *hi : *lo, max ? *lo : *hi, mine.size(), feasible});
+    rows.push_back({name, MedianValue(spec, finals),
+                    Quantile(values, 0.75) - Quantile(values, 0.25), max ? *hi : *lo,
+                    max ? *lo : *hi, mine.size(), feasible});
   }
   std::stable_sort(rows.begin(), rows.end(), [&](const Row& l, const Row& r) {
     return Cost(spec, l.median) < Cost(spec, r.median);
@@ -280,7 +286,8 @@ std::string RankedTable(const ReportSpec& spec, const std::vector<RunRecord>& ru
   std::ostringstream out;
   char buf[512];
   std::snprintf(buf, sizeof buf, "%-4s %-14s %12s %12s %12s %12s %8s  %s\n", "rank", "optimizer",
-                "median", "IQR", "best", "worst", "feasible", "significantly better than (Holm p < 0.05)");
+                "median", "IQR", "best", "worst", "feasible",
+                "significantly better than (Holm p < 0.05)");
   out << buf;
   for (size_t i = 0; i < rows.size(); ++i) {
     std::string wins;
@@ -295,9 +302,10 @@ std::string RankedTable(const ReportSpec& spec, const std::vector<RunRecord>& ru
         wins += item;
       }
     }
-    std::snprintf(buf, sizeof buf, "%-4zu %-14s %12.6g %12.6g %12.6g %12.6g %5zu/%-2zu  %s%s\n", i + 1,
-                  rows[i].name.c_str(), rows[i].median, rows[i].iqr, rows[i].best, rows[i].worst,
-                  rows[i].feasible, rows[i].runs, wins.empty() ? "" : "* ", wins.c_str());
+    std::snprintf(buf, sizeof buf, "%-4zu %-14s %12.6g %12.6g %12.6g %12.6g %5zu/%-2zu  %s%s\n",
+                  i + 1, rows[i].name.c_str(), rows[i].median, rows[i].iqr, rows[i].best,
+                  rows[i].worst, rows[i].feasible, rows[i].runs, wins.empty() ? "" : "* ",
+                  wins.c_str());
     out << buf;
   }
   return out.str();
@@ -316,9 +324,10 @@ void ExportIoh(const std::string& out, const ReportSpec& spec, const std::vector
     const std::string dat_name = "IOHprofiler_f1_DIM" + std::to_string(spec.dimension) + ".dat";
     fs::create_directories(dir / data_dir);
     std::ostringstream dat, info;
-    info << "suite = 'gaitopt', funcId = 1, funcName = '" << spec.objective << "', DIM = " << spec.dimension
-         << ", maximization = '" << (maximize ? "T" : "F") << "', algId = '" << name
-         << "', algInfo = 'gaitopt " << version << ", best feasible value'\n%\n"
+    info << "suite = 'gaitopt', funcId = 1, funcName = '" << spec.objective
+         << "', DIM = " << spec.dimension << ", maximization = '" << (maximize ? "T" : "F")
+         << "', algId = '" << name << "', algInfo = 'gaitopt " << version
+         << ", best feasible value'\n%\n"
          << data_dir << "/" << dat_name;
     for (const RunRecord* r : mine) {
       // Improvement-triggered rows of the best feasible value, ending with the last evaluation.
@@ -340,12 +349,14 @@ void ExportIoh(const std::string& out, const ReportSpec& spec, const std::vector
         dat << row;
       }
       char item[96];
-      std::snprintf(item, sizeof item, ", 1:%ld|%.10e", r->evaluations, std::isnan(last) ? 0.0 : last);
+      std::snprintf(item, sizeof item, ", 1:%ld|%.10e", r->evaluations,
+                    std::isnan(last) ? 0.0 : last);
       info << item;
     }
     info << "\n";
     WriteFileAtomically((dir / data_dir / dat_name).string(), dat.str());
-    WriteFileAtomically((dir / ("IOHprofiler_f1_" + spec.objective + ".info")).string(), info.str());
+    WriteFileAtomically((dir / ("IOHprofiler_f1_" + spec.objective + ".info")).string(),
+                        info.str());
   }
 }
 

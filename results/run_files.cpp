@@ -25,7 +25,9 @@
 
 namespace gaitopt::results {
 
-nlohmann::json JsonNumber(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(); }
+nlohmann::json JsonNumber(double v) {
+  return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json();
+}
 
 std::string CsvNumber(double v) { return std::isfinite(v) ? objective::FormatNumber(v) : ""; }
 
@@ -41,7 +43,8 @@ TraceRecorder::TraceRecorder(const objective::Problem& problem) : problem_(probl
   }
 }
 
-void TraceRecorder::OnEvaluation(long index, const std::vector<double>&, const objective::Evaluation& e) {
+void TraceRecorder::OnEvaluation(long index, const std::vector<double>&,
+                                 const objective::Evaluation& e) {
   const objective::Sense sense = problem_.GetSense();
   const double cost = objective::ToCost(sense, e.penalized);
   if (!have_best_ || cost < best_cost_) {
@@ -57,8 +60,8 @@ void TraceRecorder::OnEvaluation(long index, const std::vector<double>&, const o
       have_feasible_ = true;
     }
   }
-  std::string row = std::to_string(index) + "," + CsvNumber(e.value) + "," + CsvNumber(e.penalized) +
-                    "," + CsvNumber(best_value_) + "," +
+  std::string row = std::to_string(index) + "," + CsvNumber(e.value) + "," +
+                    CsvNumber(e.penalized) + "," + CsvNumber(best_value_) + "," +
                     (have_feasible_ ? CsvNumber(best_feasible_) : std::string()) + "," +
                     (e.feasible ? "1" : "0");
   for (int column : metric_columns_) row += "," + CsvNumber(e.metrics.at(column));
@@ -101,7 +104,8 @@ nlohmann::json PointJson(const objective::Problem& problem, const std::vector<do
   if (!e.infeasible_reason.empty()) j["infeasible_reason"] = e.infeasible_reason;
   const auto names = problem.MetricNames();
   nlohmann::json metrics = nlohmann::json::object();
-  for (size_t i = 0; i < names.size() && i < e.metrics.size(); ++i) metrics[names[i]] = JsonNumber(e.metrics[i]);
+  for (size_t i = 0; i < names.size() && i < e.metrics.size(); ++i)
+    metrics[names[i]] = JsonNumber(e.metrics[i]);
   j["metrics"] = metrics;
   if (const auto* gait = dynamic_cast<const objective::GaitProblem*>(&problem)) {
     const sim::Gait g = gait->Decode(x);

@@ -14,7 +14,8 @@ namespace gaitopt::results {
 class TraceRecorder : public objective::EvaluationSink {
  public:
   explicit TraceRecorder(const objective::Problem& problem);
-  void OnEvaluation(long index, const std::vector<double>& x, const objective::Evaluation& e) override;
+  void OnEvaluation(long index, const std::vector<double>& x,
+                    const objective::Evaluation& e) override;
   // The CSV text: header `evaluation,value,penalized,best,best_feasible,feasible` plus, for the
   // gait, `distance_m,sway_m,min_height_m`. Numbers in round-trip precision; empty = none yet.
   std::string Csv() const;

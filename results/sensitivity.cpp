@@ -12,7 +12,8 @@ std::vector<OatPoint> OneAtATime(const objective::Problem& problem, const std::v
                                  objective::ThreadPool& pool) {
   std::vector<OatPoint> design;
   for (int p : parameters)
-    for (int k = 0; k < points; ++k) design.push_back({p, static_cast<double>(k) / (points - 1), {}});
+    for (int k = 0; k < points; ++k)
+      design.push_back({p, static_cast<double>(k) / (points - 1), {}});
   pool.ParallelFor(design.size(), [&](size_t i) {
     std::vector<double> x = base;
     x[design[i].parameter] = design[i].value;
@@ -23,12 +24,15 @@ std::vector<OatPoint> OneAtATime(const objective::Problem& problem, const std::v
 
 namespace {
 
-double Score(const objective::Evaluation& e) { return std::isfinite(e.value) ? e.value : e.penalized; }
+double Score(const objective::Evaluation& e) {
+  return std::isfinite(e.value) ? e.value : e.penalized;
+}
 
 }  // namespace
 
-MorrisEffects Morris(const objective::Problem& problem, const std::vector<double>& base, double radius,
-                     int trajectories, int levels, std::uint64_t seed, objective::ThreadPool& pool) {
+MorrisEffects Morris(const objective::Problem& problem, const std::vector<double>& base,
+                     double radius, int trajectories, int levels, std::uint64_t seed,
+                     objective::ThreadPool& pool) {
   const int n = problem.Dimension();
   std::vector<double> lo(n), width(n);
   for (int j = 0; j < n; ++j) {
@@ -66,7 +70,8 @@ MorrisEffects Morris(const objective::Problem& problem, const std::vector<double
     }
   }
   std::vector<double> values(points.size());
-  pool.ParallelFor(points.size(), [&](size_t i) { values[i] = Score(problem.Evaluate(points[i])); });
+  pool.ParallelFor(points.size(),
+                   [&](size_t i) { values[i] = Score(problem.Evaluate(points[i])); });
 
   MorrisEffects m;
   m.mu_star.assign(n, 0);

@@ -37,7 +37,8 @@ struct MorrisEffects {
 // down so as to stay in the box. The value of a point is `value`, or `penalized` when that is
 // not finite. Seeded, evaluated in parallel; the result does not depend on the thread count.
 // Preconditions: trajectories >= 1, levels >= 2 and even, radius in (0, 0.5].
-MorrisEffects Morris(const objective::Problem& problem, const std::vector<double>& base, double radius,
-                     int trajectories, int levels, std::uint64_t seed, objective::ThreadPool& pool);
+MorrisEffects Morris(const objective::Problem& problem, const std::vector<double>& base,
+                     double radius, int trajectories, int levels, std::uint64_t seed,
+                     objective::ThreadPool& pool);
 
 }  // namespace gaitopt::results

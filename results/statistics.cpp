@@ -17,7 +17,7 @@ std::vector<double> ExactUDistribution(int m, int n) {
     cur[0] = {1.0};
     for (int j = 1; j <= n; ++j) {
       std::vector<double> c(i * j + 1, 0.0);
-      for (size_t u = 0; u < prev[j].size(); ++u) c[u + j] += prev[j][u];  // largest is from a
+      for (size_t u = 0; u < prev[j].size(); ++u) c[u + j] += prev[j][u];    // largest is from a
       for (size_t u = 0; u < cur[j - 1].size(); ++u) c[u] += cur[j - 1][u];  // largest from b
       cur[j] = std::move(c);
     }

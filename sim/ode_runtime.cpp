@@ -59,7 +59,8 @@ bool OdeRandomIsThreadLocal() {
   const double from_ode = static_cast<double>(dRandReal());
   const std::uint32_t expected = 1664525u * 12345u + 1013904223u;
   tl_ode_seed = saved;
-  return from_ode == static_cast<double>(static_cast<dReal>(expected) / static_cast<dReal>(0xffffffff));
+  return from_ode ==
+         static_cast<double>(static_cast<dReal>(expected) / static_cast<dReal>(0xffffffff));
 }
 
 }  // namespace gaitopt::sim

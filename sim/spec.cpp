@@ -12,8 +12,8 @@ std::optional<std::string> Check(const char* name, double value, double lo, doub
   const bool ok = std::isfinite(value) && (lo_inclusive ? value >= lo : value > lo) && value <= hi;
   if (ok) return std::nullopt;
   std::ostringstream out;
-  out << name << " = " << value << " is out of range: expected " << (lo_inclusive ? "[" : "(")
-      << lo << ", " << hi << "]" << (unit[0] ? " " : "") << unit;
+  out << name << " = " << value << " is out of range: expected " << (lo_inclusive ? "[" : "(") << lo
+      << ", " << hi << "]" << (unit[0] ? " " : "") << unit;
   return out.str();
 }
 
@@ -78,7 +78,8 @@ std::optional<std::string> SimSettings::Validate() const {
   if (auto p = Check("step_time", step_time, 0.0, 10.0, false, "s")) return p;
   if (auto p = Check("settle_time", settle_time, 0.0, 10.0, true, "s")) return p;
   if (cycles < 1 || cycles > 100) {
-    return "cycles = " + std::to_string(cycles) + " is out of range: expected an integer in [1, 100]";
+    return "cycles = " + std::to_string(cycles) +
+           " is out of range: expected an integer in [1, 100]";
   }
   if (auto p = Check("flip_tilt", flip_tilt, 0.0, M_PI, false, "rad")) return p;
   if (auto p = Check("control_period", control_period, 0.0, 0.05, false, "s")) return p;
@@ -92,8 +93,8 @@ std::optional<std::string> SimSettings::Validate() const {
     }
   }
   if (step_time < dt) {
-    return "step_time = " + std::to_string(step_time) + " s is shorter than dt = " +
-           std::to_string(dt) + " s: expected step_time >= dt";
+    return "step_time = " + std::to_string(step_time) +
+           " s is shorter than dt = " + std::to_string(dt) + " s: expected step_time >= dt";
   }
   return std::nullopt;
 }

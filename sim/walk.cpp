@@ -159,7 +159,8 @@ Tripod::Tripod(const RobotSpec& spec, const SimSettings& settings)
     // Hinges after every body of the leg is placed: the zero angle is the pose at axis time.
     hinges_[leg * 3 + 0] = AddHinge(mount, link1, yaw_anchor, vertical);
     hinges_[leg * 3 + 1] = AddHinge(link1, link2, roll1_anchor, radial);
-    const double knee_axis[3] = {spec.knee_axis_sign * radial[0], spec.knee_axis_sign * radial[1], 0};
+    const double knee_axis[3] = {spec.knee_axis_sign * radial[0], spec.knee_axis_sign * radial[1],
+                                 0};
     hinges_[leg * 3 + 2] = AddHinge(link2, link3, roll2_anchor, knee_axis);
   }
 }
@@ -217,7 +218,8 @@ void Tripod::Collide() {
   // Only robot-ground pairs: robot parts never collide with each other (they are one rigid
   // assembly around each joint), so no space or broad phase is needed for 17 geoms.
   for (size_t g = 0; g < geoms_.size(); ++g) {
-    const int n = dCollide(geoms_[g].get(), ground_.get(), kMaxContacts, found, sizeof(dContactGeom));
+    const int n =
+        dCollide(geoms_[g].get(), ground_.get(), kMaxContacts, found, sizeof(dContactGeom));
     if (n > 0 && geom_foot_[g] >= 0) foot_contact_[geom_foot_[g]] = true;
     for (int i = 0; i < n; ++i) {
       dContact contact{};
@@ -275,8 +277,8 @@ Failure Tripod::Check(std::string* reason) const {
     const double dist = std::sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]);
     if (speed > kExplosionSpeed || dist > kExplosionDistance) {
       std::ostringstream out;
-      out << "body " << BodyNames()[i] << " exploded (speed " << speed << " m/s, distance "
-          << dist << " m)";
+      out << "body " << BodyNames()[i] << " exploded (speed " << speed << " m/s, distance " << dist
+          << " m)";
       *reason = out.str();
       return Failure::kExplosion;
     }
@@ -288,19 +290,23 @@ Failure Tripod::Check(std::string* reason) const {
 
 const char* FailureName(Failure failure) {
   switch (failure) {
-    case Failure::kNone: return "none";
-    case Failure::kNonFinite: return "non_finite";
-    case Failure::kExplosion: return "explosion";
-    case Failure::kSolverError: return "solver_error";
+    case Failure::kNone:
+      return "none";
+    case Failure::kNonFinite:
+      return "non_finite";
+    case Failure::kExplosion:
+      return "explosion";
+    case Failure::kSolverError:
+      return "solver_error";
   }
   return "unknown";
 }
 
 const std::array<const char*, kBodies>& BodyNames() {
   static const std::array<const char*, kBodies> names = {
-      "torso",       "leg1.mount", "leg1.link1", "leg1.link2", "leg1.link3", "leg1.foot",
-      "leg2.mount",  "leg2.link1", "leg2.link2", "leg2.link3", "leg2.foot",  "leg3.mount",
-      "leg3.link1",  "leg3.link2", "leg3.link3", "leg3.foot"};
+      "torso",      "leg1.mount", "leg1.link1", "leg1.link2", "leg1.link3", "leg1.foot",
+      "leg2.mount", "leg2.link1", "leg2.link2", "leg2.link3", "leg2.foot",  "leg3.mount",
+      "leg3.link1", "leg3.link2", "leg3.link3", "leg3.foot"};
   return names;
 }
 
@@ -340,7 +346,8 @@ WalkResult SimulateWalk(const RobotSpec& spec, const SimSettings& settings, cons
     if (!robot.Step(targets, gait.ks, gait.kd, update_servos)) {
       result.failure = Failure::kSolverError;
       result.failure_reason = "ODE stepper failed at t = " +
-                              std::to_string(static_cast<double>(physics_step) * settings.dt) + " s";
+                              std::to_string(static_cast<double>(physics_step) * settings.dt) +
+                              " s";
       return false;
     }
     ++physics_step;

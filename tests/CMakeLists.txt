@@ -32,3 +32,6 @@ add_dependencies(campaign_test gaitopt)
 add_gaitopt_test(sensitivity_test sensitivity_test.cpp LIBS gaitopt::results)
 add_gaitopt_test(analysis_cli_test analysis_cli_test.cpp LIBS nlohmann_json::nlohmann_json)
 add_dependencies(analysis_cli_test gaitopt)
+
+# The project's own code follows .clang-format.
+add_test(NAME FormatFollowsClangFormat COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-format.sh)

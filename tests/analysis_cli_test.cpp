@@ -9,9 +9,9 @@
 namespace {
 
 namespace fs = std::filesystem;
+using gaitopt::testing_util::FreshDir;
 using gaitopt::testing_util::Outcome;
 using gaitopt::testing_util::RunGaitopt;
-using gaitopt::testing_util::FreshDir;
 using gaitopt::testing_util::Slurp;
 
 void ExpectPngs(const std::string& dir, std::initializer_list<const char*> names) {
@@ -23,8 +23,10 @@ void ExpectPngs(const std::string& dir, std::initializer_list<const char*> names
 
 TEST(Sweep, TwoValueSweepWritesSweepCsvWithBothValuesAndPlots) {
   const std::string dir = FreshDir("sweep");
-  const Outcome o = RunGaitopt("sweep --param cmaes.sigma0 --values 0.1,0.4 --optimizers cmaes,random "
-                               "--objective sphere --dim 3 --budget 60 --seeds 2 --quiet --out " + dir);
+  const Outcome o = RunGaitopt(
+      "sweep --param cmaes.sigma0 --values 0.1,0.4 --optimizers cmaes,random "
+      "--objective sphere --dim 3 --budget 60 --seeds 2 --quiet --out " +
+      dir);
   ASSERT_EQ(o.exit_code, 0) << o.err;
   const std::string csv = Slurp(dir + "/sweep.csv");
   EXPECT_EQ(csv.substr(0, csv.find('\n')), "value,optimizer,runs,median,iqr,q25,q75,min,max");
@@ -46,8 +48,10 @@ TEST(Sweep, TwoValueSweepWritesSweepCsvWithBothValuesAndPlots) {
 
 TEST(Sweep, RangeOfASimulationSettingResolvesEveryValue) {
   const std::string dir = FreshDir("range");
-  const Outcome o = RunGaitopt("sweep --param sim.step_time --range 0.1:0.15:2 --optimizers random --budget 4 "
-                               "--seeds 1 --quiet --set sim.settle_time=0.1 --out " + dir);
+  const Outcome o = RunGaitopt(
+      "sweep --param sim.step_time --range 0.1:0.15:2 --optimizers random --budget 4 "
+      "--seeds 1 --quiet --set sim.settle_time=0.1 --out " +
+      dir);
   ASSERT_EQ(o.exit_code, 0) << o.err;
   const auto manifest = nlohmann::json::parse(Slurp(dir + "/2_0.15/manifest.json"));
   EXPECT_EQ(manifest["config"]["objective_settings"]["sim.step_time"], "0.15");
@@ -102,8 +106,10 @@ TEST(Replay, MissingGenomeOrRunFolderIsRefused) {
 
 TEST(Sensitivity, OatOnTheGaitNamesParametersAndPlots) {
   const std::string dir = FreshDir("oat");
-  const Outcome o = RunGaitopt("sensitivity --manual --method oat --params ks,step3.joint5 --points 3 --threads 2 "
-                               "--set sim.step_time=0.1 --set sim.settle_time=0.1 --out " + dir);
+  const Outcome o = RunGaitopt(
+      "sensitivity --manual --method oat --params ks,step3.joint5 --points 3 --threads 2 "
+      "--set sim.step_time=0.1 --set sim.settle_time=0.1 --out " +
+      dir);
   ASSERT_EQ(o.exit_code, 0) << o.err;
   const std::string csv = Slurp(dir + "/sensitivity.csv");
   EXPECT_NE(csv.find("\nks,0,0.5,0.2"), std::string::npos) << csv;  // the manual gait itself
@@ -114,13 +120,15 @@ TEST(Sensitivity, OatOnTheGaitNamesParametersAndPlots) {
 
 TEST(Sensitivity, MorrisWritesEffectsAndPlots) {
   const std::string dir = FreshDir("morris");
-  const Outcome o = RunGaitopt("sensitivity --objective ellipsoid --dim 4 --method morris --trajectories 6 --out " + dir);
+  const Outcome o = RunGaitopt(
+      "sensitivity --objective ellipsoid --dim 4 --method morris --trajectories 6 --out " + dir);
   ASSERT_EQ(o.exit_code, 0) << o.err;
   const std::string csv = Slurp(dir + "/morris.csv");
   EXPECT_EQ(csv.substr(0, csv.find('\n')), "parameter,index,mu_star,mu,sigma");
   ASSERT_EQ(RunGaitopt("plot " + dir).exit_code, 0);
   ExpectPngs(dir, {"morris.png"});
-  const Outcome bad = RunGaitopt("sensitivity --objective sphere --method oat --params x99 --out " + FreshDir("bad"));
+  const Outcome bad = RunGaitopt("sensitivity --objective sphere --method oat --params x99 --out " +
+                                 FreshDir("bad"));
   EXPECT_EQ(bad.exit_code, 2);
   EXPECT_NE(bad.err.find("x99"), std::string::npos);
 }

@@ -58,7 +58,8 @@ TEST(Registry, UnknownNamesKeysAndValuesAreRejectedWithTheValidOnes) {
     MakeOptimizer("nope", {});
     FAIL();
   } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("ssga, cmaes, crs2, isres, ceres, random"), std::string::npos);
+    EXPECT_NE(std::string(e.what()).find("ssga, cmaes, crs2, isres, ceres, random"),
+              std::string::npos);
   }
   try {
     MakeOptimizer("ssga", {{"ssga.mutation", "0.1"}});
@@ -68,8 +69,10 @@ TEST(Registry, UnknownNamesKeysAndValuesAreRejectedWithTheValidOnes) {
   }
   EXPECT_THROW(MakeOptimizer("ssga", {{"ssga.pmutation", "1.5"}}), std::invalid_argument);
   EXPECT_THROW(MakeOptimizer("cmaes", {{"cmaes.lambda", "x"}}), std::invalid_argument);
-  EXPECT_THROW(CheckOptimizerSettings({"cmaes"}, {{"ssga.pmutation", "0.1"}}), std::invalid_argument);
-  EXPECT_NO_THROW(CheckOptimizerSettings({"ssga>ceres"}, {{"ssga.pmutation", "0.1"}, {"chain.split", "0.5"}}));
+  EXPECT_THROW(CheckOptimizerSettings({"cmaes"}, {{"ssga.pmutation", "0.1"}}),
+               std::invalid_argument);
+  EXPECT_NO_THROW(
+      CheckOptimizerSettings({"ssga>ceres"}, {{"ssga.pmutation", "0.1"}, {"chain.split", "0.5"}}));
 }
 
 TEST(Chain, SplitsTheBudgetAndStartsTheSecondFromTheFirstsBest) {

@@ -14,9 +14,9 @@
 namespace {
 
 namespace fs = std::filesystem;
+using gaitopt::testing_util::FreshDir;
 using gaitopt::testing_util::Outcome;
 using gaitopt::testing_util::RunGaitopt;
-using gaitopt::testing_util::FreshDir;
 using gaitopt::testing_util::Slurp;
 
 const char* kFastGait = " --set sim.step_time=0.1 --set sim.settle_time=0.1";
@@ -47,22 +47,25 @@ std::map<std::string, std::string> Records(const std::string& dir) {
 
 TEST(Campaign, SmallCampaignWritesEveryFileWithTheDocumentedColumns) {
   const std::string dir = FreshDir("files");
-  const Outcome o = RunGaitopt("compare --optimizers ssga,random --budget 12 --seeds 2 --threads 2 --export ioh --out " +
-                               dir + kFastGait);
+  const Outcome o = RunGaitopt(
+      "compare --optimizers ssga,random --budget 12 --seeds 2 --threads 2 --export ioh --out " +
+      dir + kFastGait);
   ASSERT_EQ(o.exit_code, 0) << o.err;
   EXPECT_NE(o.out.find("rank"), std::string::npos);
   for (const char* opt : {"ssga", "random"}) {
     for (const char* seed : {"1", "2"}) {
       const std::string run = dir + "/runs/" + opt + "/" + seed;
-      EXPECT_EQ(FirstLine(run + "/trace.csv"),
-                "evaluation,value,penalized,best,best_feasible,feasible,distance_m,sway_m,min_height_m");
+      EXPECT_EQ(
+          FirstLine(run + "/trace.csv"),
+          "evaluation,value,penalized,best,best_feasible,feasible,distance_m,sway_m,min_height_m");
       const auto best = nlohmann::json::parse(Slurp(run + "/best.json"));
       EXPECT_EQ(best.at("x").size(), 65u);
       EXPECT_TRUE(best.contains("gait"));
       const auto record = nlohmann::json::parse(Slurp(run + "/run.json"));
       EXPECT_EQ(record.at("evaluations"), 12);
       EXPECT_EQ(record.at("seed"), std::stoi(seed));
-      EXPECT_TRUE(record.at("options").contains(std::string(opt) + "." + (opt[0] == 's' ? "pmutation" : "batch")));
+      EXPECT_TRUE(record.at("options").contains(std::string(opt) + "." +
+                                                (opt[0] == 's' ? "pmutation" : "batch")));
     }
   }
   const auto manifest = nlohmann::json::parse(Slurp(dir + "/manifest.json"));
@@ -70,14 +73,18 @@ TEST(Campaign, SmallCampaignWritesEveryFileWithTheDocumentedColumns) {
     EXPECT_TRUE(manifest.contains(key)) << key;
   for (const char* lib : {"ode", "nlopt", "ceres", "eigen", "boost"})
     EXPECT_TRUE(manifest["libraries"].contains(lib)) << lib;
-  for (const char* key : {"command", "gaitopt_version", "git_revision", "build_type", "compiler", "host", "date"})
+  for (const char* key :
+       {"command", "gaitopt_version", "git_revision", "build_type", "compiler", "host", "date"})
     EXPECT_TRUE(manifest["context"].contains(key)) << key;
   EXPECT_EQ(manifest["status"], "complete");
   EXPECT_EQ(FirstLine(dir + "/summary.csv").substr(0, 98),
-            "optimizer,runs,feasible_runs,median,iqr,q25,q75,min,max,mean,best_at_10pct,best_at_25pct,best_at_5");
-  EXPECT_NE(FirstLine(dir + "/summary.csv").find("success_0.3,median_evals_0.3,ert_0.3"), std::string::npos);
+            "optimizer,runs,feasible_runs,median,iqr,q25,q75,min,max,mean,best_at_10pct,best_at_"
+            "25pct,best_at_5");
+  EXPECT_NE(FirstLine(dir + "/summary.csv").find("success_0.3,median_evals_0.3,ert_0.3"),
+            std::string::npos);
   EXPECT_EQ(FirstLine(dir + "/stats.csv"),
-            "optimizer_a,optimizer_b,n_a,n_b,median_a,median_b,u,p,exact,p_holm,significant,a12,a12_magnitude,better");
+            "optimizer_a,optimizer_b,n_a,n_b,median_a,median_b,u,p,exact,p_holm,significant,a12,"
+            "a12_magnitude,better");
   EXPECT_TRUE(fs::exists(dir + "/ioh/ssga/IOHprofiler_f1_gait.info"));
   EXPECT_EQ(FirstLine(dir + "/ioh/ssga/data_f1_gait/IOHprofiler_f1_DIM65.dat"),
             "\"function evaluation\" \"best-so-far f(x)\"");
@@ -85,7 +92,9 @@ TEST(Campaign, SmallCampaignWritesEveryFileWithTheDocumentedColumns) {
 
 TEST(Campaign, OneAndTwoThreadsGiveIdenticalRecords) {
   const std::string a = FreshDir("t1"), b = FreshDir("t2");
-  const std::string args = "compare --optimizers ssga,cmaes,isres --objective rastrigin --dim 4 --budget 150 --seeds 3 --quiet";
+  const std::string args =
+      "compare --optimizers ssga,cmaes,isres --objective rastrigin --dim 4 --budget 150 --seeds 3 "
+      "--quiet";
   ASSERT_EQ(RunGaitopt(args + " --threads 1 --out " + a).exit_code, 0);
   ASSERT_EQ(RunGaitopt(args + " --threads 2 --out " + b).exit_code, 0);
   const auto ra = Records(a), rb = Records(b);
@@ -95,14 +104,16 @@ TEST(Campaign, OneAndTwoThreadsGiveIdenticalRecords) {
 
 TEST(Campaign, KilledCampaignResumesToRecordsIdenticalToAnUninterruptedOne) {
   const std::string whole = FreshDir("whole"), killed = FreshDir("killed");
-  const std::string args = std::string("compare --optimizers ssga,cmaes --budget 40 --seeds 3 --threads 2 --quiet") + kFastGait;
+  const std::string args =
+      std::string("compare --optimizers ssga,cmaes --budget 40 --seeds 3 --threads 2 --quiet") +
+      kFastGait;
   ASSERT_EQ(RunGaitopt(args + " --out " + whole).exit_code, 0);
 
   const pid_t child = fork();
   ASSERT_GE(child, 0);
   if (child == 0) {
-    const std::string command = "exec " + std::string(GAITOPT_BINARY) + " " + args + " --out " + killed +
-                                " >/dev/null 2>&1";
+    const std::string command = "exec " + std::string(GAITOPT_BINARY) + " " + args + " --out " +
+                                killed + " >/dev/null 2>&1";
     execl("/bin/sh", "sh", "-c", command.c_str(), static_cast<char*>(nullptr));
     _exit(127);
   }
@@ -135,7 +146,10 @@ TEST(Campaign, KilledCampaignResumesToRecordsIdenticalToAnUninterruptedOne) {
 
 TEST(Campaign, PlotWritesTheThreePngs) {
   const std::string dir = FreshDir("plot");
-  ASSERT_EQ(RunGaitopt("compare --optimizers ssga,cmaes --budget 10 --seeds 2 --quiet --out " + dir + kFastGait).exit_code, 0);
+  ASSERT_EQ(RunGaitopt("compare --optimizers ssga,cmaes --budget 10 --seeds 2 --quiet --out " +
+                       dir + kFastGait)
+                .exit_code,
+            0);
   const Outcome o = RunGaitopt("plot " + dir);
   ASSERT_EQ(o.exit_code, 0) << o.err;
   for (const char* png : {"convergence.png", "final.png", "ecdf.png"}) {
@@ -153,11 +167,14 @@ void ExpectRefused(const std::string& args, const std::string& mentions) {
 
 TEST(Campaign, BadInputIsRefusedWithExit2AndNothingWritten) {
   const std::string dir = FreshDir("bad");
-  const std::string base = "compare --objective sphere --dim 2 --budget 20 --seeds 1 --quiet --out " + dir;
-  ExpectRefused(base + " --optimizers ssga,nope", "unknown optimizer 'nope': expected one of ssga, cmaes");
+  const std::string base =
+      "compare --objective sphere --dim 2 --budget 20 --seeds 1 --quiet --out " + dir;
+  ExpectRefused(base + " --optimizers ssga,nope",
+                "unknown optimizer 'nope': expected one of ssga, cmaes");
   ExpectRefused("compare --budget 0 --out " + dir, "--budget 0");
   ExpectRefused("compare --seeds 0 --out " + dir, "--seeds 0");
-  ExpectRefused(base + " --optimizers ssga --set cmaes.sigma0=0.1", "names no optimizer of this run");
+  ExpectRefused(base + " --optimizers ssga --set cmaes.sigma0=0.1",
+                "names no optimizer of this run");
   EXPECT_FALSE(fs::exists(dir));  // nothing written by any of these
   ExpectRefused("compare --objective sphere --quiet --out /proc/gaitopt_cannot_write", "cannot");
 
@@ -176,7 +193,8 @@ TEST(Campaign, BadInputIsRefusedWithExit2AndNothingWritten) {
 
 TEST(Campaign, SameCommandAgainSkipsFinishedRuns) {
   const std::string dir = FreshDir("again");
-  const std::string args = "compare --optimizers random --objective sphere --dim 2 --budget 20 --seeds 2 --out " + dir;
+  const std::string args =
+      "compare --optimizers random --objective sphere --dim 2 --budget 20 --seeds 2 --out " + dir;
   ASSERT_EQ(RunGaitopt(args + " --quiet").exit_code, 0);
   const std::string trace = Slurp(dir + "/runs/random/1/trace.csv");
   const Outcome again = RunGaitopt(args);

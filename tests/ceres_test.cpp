@@ -1,10 +1,9 @@
-#include "optimizers/ceres_refine.hpp"
-
 #include <gtest/gtest.h>
 
 #include <random>
 
 #include "optimizer_test_util.hpp"
+#include "optimizers/ceres_refine.hpp"
 
 namespace gaitopt::optimizers {
 namespace {
@@ -16,9 +15,9 @@ TEST(Ceres, ConvergesOnRosenbrock10DFromNearTheOptimum) {
   std::vector<double> x0(10);
   for (auto& v : x0) v = 0.75 + jitter(rng);
   objective::BudgetedProblem budgeted(rosenbrock, 20000);
-  const RunResult r =
-      MakeOptimizer("ceres", {{"ceres.step", "1e-7"}})->Run(budgeted, {1, x0});
-  std::printf("ceres rosenbrock-10 from f = %.3g: f = %.3g\n", rosenbrock.ValueAt(x0), r.best.value);
+  const RunResult r = MakeOptimizer("ceres", {{"ceres.step", "1e-7"}})->Run(budgeted, {1, x0});
+  std::printf("ceres rosenbrock-10 from f = %.3g: f = %.3g\n", rosenbrock.ValueAt(x0),
+              r.best.value);
   EXPECT_LE(r.best.value, 1e-6);
   EXPECT_EQ(r.evaluations, 20000);
 }

@@ -27,14 +27,15 @@ void ExpectUsageError(const Outcome& o, const std::string& mentions) {
 TEST(Cli, ManualGaitJsonHasEveryField) {
   const Outcome o = RunGaitopt("evaluate --manual --json");
   ASSERT_EQ(o.exit_code, 0) << o.err;
-  for (const char* field : {"\"fitness\":0.2", "\"feasible\":true", "\"f_d\"", "\"f_s\"",
-                            "\"distance_m\"", "\"sway_m\"", "\"min_height_m\"", "\"ks\":10",
-                            "\"kd\":0.8"})
+  for (const char* field :
+       {"\"fitness\":0.2", "\"feasible\":true", "\"f_d\"", "\"f_s\"", "\"distance_m\"",
+        "\"sway_m\"", "\"min_height_m\"", "\"ks\":10", "\"kd\":0.8"})
     EXPECT_NE(o.out.find(field), std::string::npos) << field << " in " << o.out;
 }
 
 TEST(Cli, StdinGivesOneJsonLinePerGenomeInOrder) {
-  const std::string input = Genome(65, "0.5") + "\n\n" + Genome(65, "0.4") + "\n" + Genome(65, "0.5") + "\n";
+  const std::string input =
+      Genome(65, "0.5") + "\n\n" + Genome(65, "0.4") + "\n" + Genome(65, "0.5") + "\n";
   const Outcome o = RunGaitopt("evaluate --stdin --threads 2", input);
   ASSERT_EQ(o.exit_code, 0) << o.err;
   std::istringstream lines(o.out);
@@ -53,7 +54,8 @@ TEST(Cli, PrintGaitShowsThePapersLayout) {
 }
 
 TEST(Cli, WrongCountOfValuesIsRejected) {
-  ExpectUsageError(RunGaitopt("evaluate --stdin", Genome(64, "0.5") + "\n"), "64 values: expected 65");
+  ExpectUsageError(RunGaitopt("evaluate --stdin", Genome(64, "0.5") + "\n"),
+                   "64 values: expected 65");
 }
 
 TEST(Cli, NanAndInfAreRejected) {
@@ -71,7 +73,8 @@ TEST(Cli, MalformedJsonGenomeIsRejected) {
                    "not valid JSON");
   ExpectUsageError(RunGaitopt("evaluate --genome " + WriteTemp("short.json", "{\"x\": [0.5]}")),
                    "1 values: expected 65");
-  ExpectUsageError(RunGaitopt("evaluate --genome /nonexistent/genome.json"), "/nonexistent/genome.json");
+  ExpectUsageError(RunGaitopt("evaluate --genome /nonexistent/genome.json"),
+                   "/nonexistent/genome.json");
 }
 
 TEST(Cli, UnknownSetKeyIsRejected) {

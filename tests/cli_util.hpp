@@ -50,7 +50,8 @@ inline std::string WriteTemp(const std::string& name, const std::string& text) {
 
 // An empty scratch folder path unique to this test process (removed first if present).
 inline std::string FreshDir(const std::string& name) {
-  const std::string dir = ::testing::TempDir() + "/gaitopt_" + std::to_string(getpid()) + "_" + name;
+  const std::string dir =
+      ::testing::TempDir() + "/gaitopt_" + std::to_string(getpid()) + "_" + name;
   std::filesystem::remove_all(dir);
   return dir;
 }

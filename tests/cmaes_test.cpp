@@ -17,9 +17,12 @@ TEST(Cmaes, StrategyConstantsMatchTheReferenceTableFor10_20_65) {
     double w1, mu_eff, c_sigma, d_sigma, c_c, c_1, c_mu, chi;
   };
   const Row rows[] = {
-      {10, 10, 5, 0.456273, 3.167299, 0.284429, 1.284429, 0.294990, 1.528382e-2, 2.015428e-2, 3.084727},
-      {20, 12, 6, 0.402403, 3.729459, 0.199428, 1.199428, 0.171767, 4.372354e-3, 8.191403e-3, 4.416767},
-      {65, 16, 8, 0.328436, 4.840915, 0.091406, 1.091406, 0.058923, 4.544906e-4, 1.356295e-3, 8.031340},
+      {10, 10, 5, 0.456273, 3.167299, 0.284429, 1.284429, 0.294990, 1.528382e-2, 2.015428e-2,
+       3.084727},
+      {20, 12, 6, 0.402403, 3.729459, 0.199428, 1.199428, 0.171767, 4.372354e-3, 8.191403e-3,
+       4.416767},
+      {65, 16, 8, 0.328436, 4.840915, 0.091406, 1.091406, 0.058923, 4.544906e-4, 1.356295e-3,
+       8.031340},
   };
   for (const Row& r : rows) {
     const CmaesConstants c = ComputeCmaesConstants(r.n);
@@ -66,8 +69,8 @@ TEST(Cmaes, SolvesEllipsoid10DWithinReferenceBudget) {
 TEST(Cmaes, SolvesRosenbrock10DIn9Of11SeedsWithin8000) {
   int reached = 0;
   const auto evals = Runs(objective::TestFunction::kRosenbrock, 8000, &reached);
-  std::printf("cmaes rosenbrock-10: median %.0f evaluations, %d/11 reached within 8000\n", Median(evals),
-              reached);
+  std::printf("cmaes rosenbrock-10: median %.0f evaluations, %d/11 reached within 8000\n",
+              Median(evals), reached);
   EXPECT_GE(reached, 9);
 }
 
@@ -75,7 +78,8 @@ TEST(Cmaes, IpopDoublesThePopulationAndSolvesRastrigin) {
   const objective::TestProblem problem(objective::TestFunction::kRastrigin, 5);
   int reached = 0;
   for (std::uint64_t seed = 1; seed <= 3; ++seed)
-    reached += EvaluationsToTarget("cmaes", problem, 60000, seed, 1e-8, {{"cmaes.ipop", "true"}}).has_value();
+    reached += EvaluationsToTarget("cmaes", problem, 60000, seed, 1e-8, {{"cmaes.ipop", "true"}})
+                   .has_value();
   EXPECT_GE(reached, 2);
 }
 

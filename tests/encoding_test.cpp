@@ -73,8 +73,8 @@ TEST(Encoding, RandomGenomeDecodesWithinRangeAndMirrored) {
   EXPECT_DOUBLE_EQ(gait.kd, 1.6 * x[1]);
   for (int s = 0; s < 7; ++s) {
     for (int j = 0; j < sim::kJoints; ++j) {
-      const double expected =
-          std::clamp(ManualGait().angles[s][j] + (2 * x[2 + 9 * s + j] - 1) * 0.1, -kPiOver3, kPiOver3);
+      const double expected = std::clamp(
+          ManualGait().angles[s][j] + (2 * x[2 + 9 * s + j] - 1) * 0.1, -kPiOver3, kPiOver3);
       EXPECT_DOUBLE_EQ(gait.angles[s][j], expected);
       EXPECT_LE(std::abs(gait.angles[s][j]), kPiOver3);
     }

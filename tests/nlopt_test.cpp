@@ -68,7 +68,7 @@ TEST(Nlopt, DefaultPopulationsFitTheBudget) {
   EXPECT_EQ(Crs2Population({}, 10, 8000), 110);  // NLopt's own 10(n+1)
   EXPECT_EQ(IsresPopulation({}, 65, 1000), 100);
   EXPECT_EQ(IsresPopulation({}, 10, 80000), 220);  // NLopt's own 20(n+1)
-  EXPECT_EQ(Crs2Population({}, 65, 100), 66);       // never below n+1
+  EXPECT_EQ(Crs2Population({}, 65, 100), 66);      // never below n+1
 }
 
 }  // namespace

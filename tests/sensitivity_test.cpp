@@ -51,7 +51,8 @@ TEST(Morris, RanksKnownInertParametersLastWithZeroEffect) {
   EXPECT_EQ(m.evaluations, 20 * 11);
   std::vector<int> order(10);
   std::iota(order.begin(), order.end(), 0);
-  std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return m.mu_star[a] > m.mu_star[b]; });
+  std::stable_sort(order.begin(), order.end(),
+                   [&](int a, int b) { return m.mu_star[a] > m.mu_star[b]; });
   for (int rank = 4; rank < 10; ++rank) EXPECT_GE(order[rank], 4) << "rank " << rank;
   for (int j = 4; j < 10; ++j) {
     EXPECT_EQ(m.mu_star[j], 0.0);

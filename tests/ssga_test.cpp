@@ -9,7 +9,8 @@
 namespace gaitopt::optimizers {
 namespace {
 
-double BestAfter(const std::string& name, const objective::Problem& p, long budget, std::uint64_t seed) {
+double BestAfter(const std::string& name, const objective::Problem& p, long budget,
+                 std::uint64_t seed) {
   objective::BudgetedProblem budgeted(p, budget);
   return MakeOptimizer(name, {})->Run(budgeted, {seed, std::nullopt}).best.value;
 }
@@ -79,7 +80,8 @@ TEST(Ssga, IncludeCentrePutsTheCentreFirst) {
   const objective::TestProblem sphere(objective::TestFunction::kSphere, 3);
   class FirstPoint : public objective::EvaluationSink {
    public:
-    void OnEvaluation(long index, const std::vector<double>& x, const objective::Evaluation&) override {
+    void OnEvaluation(long index, const std::vector<double>& x,
+                      const objective::Evaluation&) override {
       if (index == 1) first = x;
     }
     std::vector<double> first;

@@ -31,8 +31,8 @@ void BM_EvaluateDefaultCycle(benchmark::State& state) {
   const GaitProblem problem(settings);
   const std::vector<double> x(65, 0.5);
   for (auto _ : state) benchmark::DoNotOptimize(problem.Evaluate(x));
-  state.counters["evals_per_s"] = benchmark::Counter(static_cast<double>(state.iterations()),
-                                                     benchmark::Counter::kIsRate);
+  state.counters["evals_per_s"] =
+      benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
   state.counters["us_per_physics_step"] = benchmark::Counter(
       static_cast<double>(state.iterations() * PhysicsStepsPerEvaluation(settings)),
       benchmark::Counter::kIsRate | benchmark::Counter::kInvert, benchmark::Counter::kIs1000);
