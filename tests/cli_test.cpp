@@ -1,6 +1,8 @@
 // Runs the gaitopt binary: bad input gets a clear message, exit 2 and no output.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <filesystem>
 #include <sstream>
 #include <string>
 
@@ -100,6 +102,58 @@ TEST(Cli, HelpListsSettingsWithDefaultsAndUnits) {
   EXPECT_EQ(o.exit_code, 0);
   EXPECT_NE(o.out.find("sim.step_time = 0.25 s"), std::string::npos) << o.out;
   EXPECT_NE(o.out.find("--threads"), std::string::npos);
+}
+
+}  // namespace
+
+namespace {
+
+using gaitopt::testing_util::FreshDir;
+using gaitopt::testing_util::RunGaitopt;
+
+TEST(CliOptimize, WritesTraceBestAndRunWithExactlyTheBudget) {
+  const std::string dir = FreshDir("optimize");
+  const auto o = RunGaitopt(
+      "optimize --optimizer cmaes --objective sphere --dim 4 --budget 50 --seed 3 --quiet --out " +
+      dir);
+  ASSERT_EQ(o.exit_code, 0) << o.err;
+  const std::string trace = gaitopt::testing_util::Slurp(dir + "/trace.csv");
+  EXPECT_EQ(trace.substr(0, trace.find('\n')),
+            "evaluation,value,penalized,best,best_feasible,feasible");
+  EXPECT_EQ(std::count(trace.begin(), trace.end(), '\n'), 51);
+  const std::string run = gaitopt::testing_util::Slurp(dir + "/run.json");
+  for (const char* field :
+       {"\"cmaes.sigma0\": \"0.3\"", "\"evaluations\": 50", "\"termination\": \"budget_exhausted\"",
+        "\"seed\": 3", "\"gaitopt_version\""})
+    EXPECT_NE(run.find(field), std::string::npos) << field;
+}
+
+TEST(CliOptimize, BadInputIsRefusedAndNothingIsWritten) {
+  const std::string dir = FreshDir("optimize_bad");
+  const std::string tail = " --objective sphere --dim 2 --budget 10 --out " + dir;
+  auto o = RunGaitopt("optimize --optimizer nope" + tail);
+  EXPECT_EQ(o.exit_code, 2);
+  EXPECT_NE(o.err.find("ssga, cmaes, crs2, isres, ceres, random"), std::string::npos) << o.err;
+  o = RunGaitopt("optimize --optimizer ssga --set ssga.pmutation=2" + tail);
+  EXPECT_EQ(o.exit_code, 2);
+  EXPECT_NE(o.err.find("ssga.pmutation"), std::string::npos) << o.err;
+  o = RunGaitopt("optimize --optimizer ssga --set ssga.flavour=1" + tail);
+  EXPECT_EQ(o.exit_code, 2);
+  EXPECT_NE(o.err.find("expected one of ssga.population"), std::string::npos) << o.err;
+  o = RunGaitopt("optimize --optimizer ssga --objective sphere --budget 0 --out " + dir);
+  EXPECT_EQ(o.exit_code, 2);
+  EXPECT_NE(o.err.find("--budget 0"), std::string::npos) << o.err;
+  o = RunGaitopt("optimize --optimizer ssga --objective sphere --dim 0 --budget 5 --out " + dir);
+  EXPECT_EQ(o.exit_code, 2);
+  EXPECT_NE(o.err.find("--dim 0"), std::string::npos) << o.err;
+  EXPECT_FALSE(std::filesystem::exists(dir));
+  // A folder holding another run is never overwritten.
+  ASSERT_EQ(RunGaitopt("optimize --optimizer random --quiet" + tail).exit_code, 0);
+  const std::string before = gaitopt::testing_util::Slurp(dir + "/trace.csv");
+  o = RunGaitopt("optimize --optimizer cmaes" + tail);
+  EXPECT_EQ(o.exit_code, 2);
+  EXPECT_NE(o.err.find("another run"), std::string::npos) << o.err;
+  EXPECT_EQ(gaitopt::testing_util::Slurp(dir + "/trace.csv"), before);
 }
 
 }  // namespace
