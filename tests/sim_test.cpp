@@ -93,6 +93,27 @@ TEST(Robot, ToppledGaitIsInfeasibleWithAReasonNotACrash) {
   EXPECT_GT(e.walk.max_tilt_rad, 1.5);
 }
 
+TEST(Robot, FallingGenomeIsInfeasibleWithAReason) {
+  // With a wide angle range (objective.angle_range = 2 rad) a genome can encode the toppling
+  // gait above for steps 1-7 (their mirror images play in steps 9-15).
+  objective::GaitSettings settings;
+  settings.encoding.angle_range = 2.0;
+  const objective::GaitProblem problem(settings);
+  Gait topple;
+  for (int s = 0; s < 7; ++s) {
+    topple.angles[s][1] = topple.angles[s][5] = 1.04;
+    topple.angles[s][2] = topple.angles[s][4] = -1.04;
+  }
+  const std::vector<double> x = objective::Encode(topple, settings.encoding);
+  const objective::Evaluation e = problem.Evaluate(x);
+  EXPECT_TRUE(e.failure.empty());
+  EXPECT_FALSE(e.feasible);
+  EXPECT_GT(e.constraints.at(0), 0);
+  EXPECT_FALSE(e.infeasible_reason.empty());
+  EXPECT_LT(e.penalized, e.value);
+  std::printf("falling genome: %s\n", e.infeasible_reason.c_str());
+}
+
 TEST(Robot, ExplodingSimulationIsAFailureValueWithAReason) {
   RobotSpec spec;
   spec.servo_max_torque = 1e9;
