@@ -48,9 +48,5 @@ std::vector<double> ReadGenomeFile(const std::string& path, int dim);
 
 // The decoded gait as the paper's table: rows joints 1..9, columns steps 1..16, plus gains.
 std::string FormatGaitTable(const sim::Gait& gait);
-// The decoded gait as JSON: {"ks", "kd", "angles": [[9 x 16]] (rows = joints)}.
-nlohmann::json GaitJson(const sim::Gait& gait);
-// A double for JSON: null when not finite.
-nlohmann::json Number(double v);
 
 }  // namespace gaitopt::app

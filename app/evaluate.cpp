@@ -7,21 +7,22 @@
 #include "app/run_setup.hpp"
 #include "objective/parse.hpp"
 #include "objective/thread_pool.hpp"
+#include "results/run_files.hpp"
 
 namespace gaitopt::app {
 namespace {
 
 nlohmann::json EvaluationJson(const objective::Evaluation& e) {
   // Metric order: f_d, f_s, distance_m, sway_m, min_height_m, ks, kd (GaitProblem::MetricNames).
-  nlohmann::json j = {{"fitness", Number(e.value)},
+  nlohmann::json j = {{"fitness", results::JsonNumber(e.value)},
                       {"penalized", e.penalized},
                       {"feasible", e.feasible},
-                      {"violation_m", Number(e.constraints.at(0))},
-                      {"f_d", Number(e.metrics[0])},
-                      {"f_s", Number(e.metrics[1])},
-                      {"distance_m", Number(e.metrics[2])},
-                      {"sway_m", Number(e.metrics[3])},
-                      {"min_height_m", Number(e.metrics[4])},
+                      {"violation_m", results::JsonNumber(e.constraints.at(0))},
+                      {"f_d", results::JsonNumber(e.metrics[0])},
+                      {"f_s", results::JsonNumber(e.metrics[1])},
+                      {"distance_m", results::JsonNumber(e.metrics[2])},
+                      {"sway_m", results::JsonNumber(e.metrics[3])},
+                      {"min_height_m", results::JsonNumber(e.metrics[4])},
                       {"ks", e.metrics[5]},
                       {"kd", e.metrics[6]}};
   if (!e.failure.empty()) j["failure"] = e.failure;
@@ -119,7 +120,7 @@ int RunEvaluate(int argc, char** argv) {
     const sim::Gait gait = problem.Decode(genomes[i]);
     if (json) {
       nlohmann::json j = EvaluationJson(results[i]);
-      if (vm.count("print-gait")) j["gait"] = GaitJson(gait);
+      if (vm.count("print-gait")) j["gait"] = results::GaitJson(gait);
       std::cout << j.dump() << "\n";
     } else {
       std::cout << EvaluationText(results[i]);

@@ -98,7 +98,7 @@ int RunReplay(int argc, char** argv) {
                             {"step_time_s", settings.sim.step_time},
                             {"settle_time_s", settings.sim.settle_time},
                             {"geometry", body_geometry},
-                            {"gait", GaitJson(gait)},
+                            {"gait", results::GaitJson(gait)},
                             {"context", results::ContextBlock({"gaitopt", "replay"})}};
   results::WriteFileAtomically(out + "/trajectory.csv", traj.str());
   results::WriteFileAtomically(out + "/steps.csv", steps.str());

@@ -29,6 +29,16 @@ nlohmann::json JsonNumber(double v) {
   return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json();
 }
 
+nlohmann::json GaitJson(const sim::Gait& gait) {
+  nlohmann::json rows = nlohmann::json::array();
+  for (int j = 0; j < sim::kJoints; ++j) {
+    nlohmann::json row = nlohmann::json::array();
+    for (int s = 0; s < sim::kSteps; ++s) row.push_back(gait.angles[s][j]);
+    rows.push_back(row);
+  }
+  return {{"ks", gait.ks}, {"kd", gait.kd}, {"angles_rad_joint_by_step", rows}};
+}
+
 std::string CsvNumber(double v) { return std::isfinite(v) ? objective::FormatNumber(v) : ""; }
 
 TraceRecorder::TraceRecorder(const objective::Problem& problem) : problem_(problem) {
@@ -108,14 +118,7 @@ nlohmann::json PointJson(const objective::Problem& problem, const std::vector<do
     metrics[names[i]] = JsonNumber(e.metrics[i]);
   j["metrics"] = metrics;
   if (const auto* gait = dynamic_cast<const objective::GaitProblem*>(&problem)) {
-    const sim::Gait g = gait->Decode(x);
-    nlohmann::json rows = nlohmann::json::array();
-    for (int joint = 0; joint < sim::kJoints; ++joint) {
-      nlohmann::json row = nlohmann::json::array();
-      for (int s = 0; s < sim::kSteps; ++s) row.push_back(g.angles[s][joint]);
-      rows.push_back(row);
-    }
-    j["gait"] = {{"ks", g.ks}, {"kd", g.kd}, {"angles_rad_joint_by_step", rows}};
+    j["gait"] = GaitJson(gait->Decode(x));
   }
   return j;
 }

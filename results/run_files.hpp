@@ -7,6 +7,7 @@
 
 #include "objective/budgeted_problem.hpp"
 #include "optimizers/optimizer.hpp"
+#include "sim/spec.hpp"
 
 namespace gaitopt::results {
 
@@ -57,6 +58,8 @@ nlohmann::json RunJson(const RunDescription& run, const optimizers::RunResult& r
 // is either absent or complete. Throws std::runtime_error naming the path on failure.
 void WriteFileAtomically(const std::string& path, const std::string& text);
 
+// The decoded gait as JSON: {"ks", "kd", "angles_rad_joint_by_step": 9 rows (joints) x 16}.
+nlohmann::json GaitJson(const sim::Gait& gait);
 // A number as JSON: null when not finite.
 nlohmann::json JsonNumber(double v);
 // Round-trip text for a double ("" when not finite).
