@@ -299,12 +299,9 @@ std::vector<results::RunRecord> ExecuteCampaign(CampaignRequest& request,
     results::ExportIoh(out, spec, runs, context["gaitopt_version"].get<std::string>());
 
   double evaluation_time = 0, run_time = 0;
-  for (const auto& entry : fs::recursive_directory_iterator(fs::path(out) / "runs")) {
-    if (entry.path().filename() != "run.json") continue;
-    std::ifstream in(entry.path());
-    const auto run = nlohmann::json::parse(in);
-    evaluation_time += run.value("evaluation_time_s", 0.0);
-    run_time += run.value("wall_time_s", 0.0);
+  for (const auto& r : runs) {
+    evaluation_time += r.evaluation_time_s;
+    run_time += r.wall_time_s;
   }
   manifest["status"] = "complete";
   manifest["end_time"] = Now();

@@ -12,20 +12,6 @@ namespace gaitopt::app {
 
 namespace fs = std::filesystem;
 
-// Refuses an output folder that exists and is not empty (it may hold another run).
-void CheckFreshOutput(const std::string& out) {
-  std::error_code ec;
-  if (fs::exists(out, ec)) {
-    if (!fs::is_directory(out, ec))
-      throw UsageError("--out '" + out + "' exists and is not a folder");
-    if (!fs::is_empty(out, ec)) {
-      throw UsageError("--out '" + out + "' already holds files (" +
-                       (fs::exists(fs::path(out) / "run.json") ? "another run" : "not a run") +
-                       "): choose a new folder; existing results are never overwritten");
-    }
-  }
-}
-
 int RunOptimize(int argc, char** argv) {
   po::options_description options("gaitopt optimize options");
   options.add_options()("optimizer", po::value<std::string>()->required(),

@@ -41,10 +41,7 @@ int RunReplay(int argc, char** argv) {
   if (every < 1)
     throw UsageError("--every " + std::to_string(every) + " is invalid: expected >= 1");
   const std::string out = vm["out"].as<std::string>();
-  std::error_code ec;
-  if (fs::exists(out, ec) && !fs::is_empty(out, ec)) {
-    throw UsageError("--out '" + out + "' already holds files: choose a new folder");
-  }
+  CheckFreshOutput(out);
   const objective::GaitProblem problem = MakeGaitProblem(settings);
 
   const sim::Gait gait = problem.Decode(x);
@@ -53,6 +50,7 @@ int RunReplay(int argc, char** argv) {
       sim::SimulateWalk(settings.robot, settings.sim, gait, {&samples, every});
   const objective::Evaluation e = problem.Evaluate(x);
 
+  std::error_code ec;
   fs::create_directories(out, ec);
   if (ec) throw UsageError("cannot create --out '" + out + "': " + ec.message());
   std::ostringstream traj;

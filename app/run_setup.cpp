@@ -49,6 +49,8 @@ ObjectiveChoice ResolveObjective(const po::variables_map& vm,
   }
   for (const auto& [key, value] : kv) {
     if (key.rfind("sim.", 0) == 0 || key.rfind("objective.", 0) == 0) {
+      objective::GaitSettings scratch;  // names an unknown key with the list of valid ones
+      if (auto problem = objective::ApplySetting(scratch, key, value)) throw UsageError(*problem);
       throw UsageError("setting '" + key + "' applies to the gait, not to " + choice.name);
     }
     optimizer_settings->emplace_back(key, value);
@@ -118,6 +120,20 @@ std::vector<double> ChooseGenome(const po::variables_map& vm,
   std::vector<double> x = j["x"].get<std::vector<double>>();
   CheckGenome(x, objective::kGaitDimension, best.string());
   return x;
+}
+
+// Refuses an output folder that exists and is not empty (it may hold another run).
+void CheckFreshOutput(const std::string& out) {
+  std::error_code ec;
+  if (fs::exists(out, ec)) {
+    if (!fs::is_directory(out, ec))
+      throw UsageError("--out '" + out + "' exists and is not a folder");
+    if (!fs::is_empty(out, ec)) {
+      throw UsageError("--out '" + out + "' already holds files" +
+                       (fs::exists(fs::path(out) / "run.json") ? " (another run)" : "") +
+                       ": choose a new folder; existing results are never overwritten");
+    }
+  }
 }
 
 int CheckThreads(int threads) {

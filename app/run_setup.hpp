@@ -45,6 +45,8 @@ bool GenomeChosen(const po::variables_map& vm);
 std::vector<double> ChooseGenome(const po::variables_map& vm,
                                  const objective::GaitSettings& settings, std::string* source);
 
+// Refuses an --out folder that exists and is not empty (existing results are never overwritten).
+void CheckFreshOutput(const std::string& out);
 // Checks --threads (1..256).
 int CheckThreads(int threads);
 // Splits "a,b,c" into names (no empty items).

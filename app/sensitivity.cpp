@@ -118,9 +118,7 @@ int RunSensitivity(int argc, char** argv) {
     throw UsageError("--manual/--paper-optimized/--genome/--run need --objective gait");
   }
   const std::string out = vm["out"].as<std::string>();
-  std::error_code ec;
-  if (fs::exists(out, ec) && !fs::is_empty(out, ec))
-    throw UsageError("--out '" + out + "' already holds files: choose a new folder");
+  CheckFreshOutput(out);
   const auto problem = MakeProblem(choice);
   const std::vector<int> params = ParseParameters(vm, *problem);
 
@@ -183,6 +181,7 @@ int RunSensitivity(int argc, char** argv) {
     meta["seed"] = vm["seed"].as<unsigned long long>();
     meta["evaluations"] = m.evaluations;
   }
+  std::error_code ec;
   fs::create_directories(out, ec);
   if (ec) throw UsageError("cannot create --out '" + out + "': " + ec.message());
   if (method == "oat") {

@@ -7,9 +7,7 @@
 #include "app/campaign_command.hpp"
 #include "app/commands.hpp"
 #include "objective/parse.hpp"
-#include "optimizers/registry.hpp"
 #include "results/run_files.hpp"
-#include "results/statistics.hpp"
 
 namespace gaitopt::app {
 
@@ -43,34 +41,6 @@ std::vector<std::string> SweepValues(const po::variables_map& vm) {
     out.push_back(objective::FormatNumber(v));
   }
   return out;
-}
-
-// Checks that KEY names a setting or an option of one of the campaign's optimizers.
-void CheckSweepKey(const std::string& key, const std::vector<std::string>& optimizers_in_run) {
-  if (key.rfind("sim.", 0) == 0 || key.rfind("objective.", 0) == 0) {
-    for (const auto& k : objective::SettingKeys())
-      if (k.key == key) return;
-    std::string known;
-    for (const auto& k : objective::SettingKeys()) known += (known.empty() ? "" : ", ") + k.key;
-    throw UsageError("--param '" + key + "' is unknown: expected one of " + known +
-                     ", or an optimizer option (gaitopt list)");
-  }
-  std::string known;
-  for (const auto& entry : optimizers::Registry())
-    for (const auto& o : entry.options)
-      known += (known.empty() ? "" : ", ") + entry.name + "." + o.key;
-  for (const auto& o : optimizers::ChainOptionDocs()) known += ", chain." + o.key;
-  if (known.find(key) == std::string::npos || key.find('.') == std::string::npos) {
-    throw UsageError(
-        "--param '" + key +
-        "' is unknown: expected a setting (sim.*, objective.*; see --help) or one of " + known);
-  }
-  try {
-    optimizers::CheckOptimizerSettings(optimizers_in_run, {{key, ""}});
-  } catch (const std::invalid_argument& e) {
-    const std::string what = e.what();
-    if (what.find("names no optimizer") != std::string::npos) throw UsageError("--param " + what);
-  }
 }
 
 std::string FolderName(size_t i, const std::string& value) {
@@ -107,7 +77,6 @@ int RunSweep(int argc, char** argv) {
   for (const auto& [k, v] : base_kv)
     if (k == key)
       throw UsageError("--param " + key + " is also given by --set/--config: remove one");
-  CheckSweepKey(key, SplitList(vm["optimizers"].as<std::string>(), "--optimizers"));
 
   // Resolve every campaign first: a bad value is refused before anything runs or is written.
   std::vector<CampaignRequest> requests;
@@ -156,28 +125,15 @@ int RunSweep(int argc, char** argv) {
       std::cerr << "sweep " << key << " = " << values[i] << " (" << i + 1 << "/" << values.size()
                 << ")\n";
     const auto runs = ExecuteCampaign(requests[i], *problems[i]);
-    const bool maximize = requests[i].choice.name == "gait";
+    const results::ReportSpec spec = results::ReadReportSpec(requests[i].out);
     for (const auto& name : requests[i].config.optimizers) {
-      std::vector<double> finals;
-      for (const auto& r : runs) {
-        if (r.optimizer != name) continue;
-        finals.push_back(std::isnan(r.final_best_feasible) ? (maximize ? -INFINITY : INFINITY)
-                                                           : r.final_best_feasible);
-      }
-      if (finals.empty()) continue;
-      auto finite = [](double v) {
-        return std::isfinite(v) ? results::CsvNumber(v) : std::string();
-      };
-      const double q25 = results::Quantile(finals, 0.25), q75 = results::Quantile(finals, 0.75);
-      csv << values[i] << "," << name << "," << finals.size() << ","
-          << finite(results::Quantile(finals, 0.5)) << "," << finite(q75 - q25) << ","
-          << finite(q25) << "," << finite(q75) << ","
-          << finite(*std::min_element(finals.begin(), finals.end())) << ","
-          << finite(*std::max_element(finals.begin(), finals.end())) << "\n";
-      if (!quiet) {
-        std::cerr << "  " << name << ": median "
-                  << results::CsvNumber(results::Quantile(finals, 0.5)) << "\n";
-      }
+      const results::FinalStats st = results::SummarizeFinals(spec, runs, name);
+      if (st.runs == 0) continue;
+      csv << values[i] << "," << name << "," << st.runs << "," << results::CsvNumber(st.median)
+          << "," << results::CsvNumber(st.iqr) << "," << results::CsvNumber(st.q25) << ","
+          << results::CsvNumber(st.q75) << "," << results::CsvNumber(st.min) << ","
+          << results::CsvNumber(st.max) << "\n";
+      if (!quiet) std::cerr << "  " << name << ": median " << results::CsvNumber(st.median) << "\n";
     }
   }
   results::WriteFileAtomically(out + "/sweep.csv", csv.str());

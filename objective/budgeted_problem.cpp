@@ -34,7 +34,7 @@ void BudgetedProblem::Account(const std::vector<double>& x, const Evaluation& e)
                                             ToCost(GetSense(), best_feasible_->evaluation.value))) {
     best_feasible_ = Scored{x, e};
   }
-  if (sink_) sink_->OnEvaluation(used_, x, e);
+  if (sink_) sink_->OnEvaluation(*this, used_, x, e);
 }
 
 Evaluation BudgetedProblem::Evaluate(const std::vector<double>& x) {

@@ -18,11 +18,15 @@ class BudgetExhausted : public std::runtime_error {
   BudgetExhausted() : std::runtime_error("evaluation budget exhausted") {}
 };
 
-// Receives every evaluation in the order it was counted (1-based index).
+class BudgetedProblem;
+
+// Receives every evaluation in the order it was counted (1-based index), after `source` has
+// taken it into its best-so-far.
 class EvaluationSink {
  public:
   virtual ~EvaluationSink() = default;
-  virtual void OnEvaluation(long index, const std::vector<double>& x, const Evaluation& e) = 0;
+  virtual void OnEvaluation(const BudgetedProblem& source, long index, const std::vector<double>& x,
+                            const Evaluation& e) = 0;
 };
 
 // A point with its evaluation.

@@ -49,9 +49,9 @@ class ProgressSink : public objective::EvaluationSink {
   ProgressSink(TraceRecorder& trace, CampaignProgress* progress, std::string optimizer,
                objective::Sense sense)
       : trace_(trace), progress_(progress), optimizer_(std::move(optimizer)), sense_(sense) {}
-  void OnEvaluation(long index, const std::vector<double>& x,
-                    const objective::Evaluation& e) override {
-    trace_.OnEvaluation(index, x, e);
+  void OnEvaluation(const objective::BudgetedProblem& source, long index,
+                    const std::vector<double>& x, const objective::Evaluation& e) override {
+    trace_.OnEvaluation(source, index, x, e);
     if (!progress_) return;
     ++progress_->evaluations_done;
     if (e.feasible && std::isfinite(e.value)) {

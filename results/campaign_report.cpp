@@ -140,6 +140,7 @@ std::vector<RunRecord> ReadRuns(const std::string& out, const ReportSpec& spec) 
       r.seed = seed;
       r.evaluations = run.at("evaluations").get<long>();
       r.wall_time_s = run.at("wall_time_s").get<double>();
+      r.evaluation_time_s = run.value("evaluation_time_s", 0.0);
       r.termination = run.at("termination").get<std::string>();
       std::ifstream trace(folder / "trace.csv");
       std::string line;
@@ -158,6 +159,37 @@ std::vector<RunRecord> ReadRuns(const std::string& out, const ReportSpec& spec) 
   return runs;
 }
 
+FinalStats SummarizeFinals(const ReportSpec& spec, const std::vector<RunRecord>& runs,
+                           const std::string& optimizer) {
+  const bool maximize = spec.sense == objective::Sense::kMaximize;
+  const double worst = maximize ? -INFINITY : INFINITY;
+  std::vector<double> values;
+  FinalStats f;
+  for (const RunRecord* r : RunsOf(runs, optimizer)) {
+    const double v = r->final_best_feasible;
+    values.push_back(std::isnan(v) ? worst : v);
+    f.feasible += !std::isnan(v);
+  }
+  f.runs = values.size();
+  if (values.empty()) return f;
+  auto finite = [](double v) { return std::isfinite(v) ? v : std::nan(""); };
+  f.median = finite(Quantile(values, 0.5));
+  f.q25 = finite(Quantile(values, 0.25));
+  f.q75 = finite(Quantile(values, 0.75));
+  f.iqr = f.q75 - f.q25;
+  const auto [lo, hi] = std::minmax_element(values.begin(), values.end());
+  f.min = finite(*lo);
+  f.max = finite(*hi);
+  f.best = maximize ? f.max : f.min;
+  f.worst = maximize ? f.min : f.max;
+  f.mean = std::nan("");
+  if (f.feasible == f.runs) {
+    f.mean = 0;
+    for (double v : values) f.mean += v / static_cast<double>(f.runs);
+  }
+  return f;
+}
+
 std::string SummaryCsv(const ReportSpec& spec, const std::vector<RunRecord>& runs) {
   const double fractions[] = {0.1, 0.25, 0.5, 1.0};
   std::ostringstream out;
@@ -171,28 +203,12 @@ std::string SummaryCsv(const ReportSpec& spec, const std::vector<RunRecord>& run
   for (const auto& name : spec.optimizers) {
     const auto mine = RunsOf(runs, name);
     if (mine.empty()) continue;
-    std::vector<double> finals, feasible_finals, walls;
-    for (const RunRecord* r : mine) {
-      finals.push_back(r->final_best_feasible);
-      if (!std::isnan(r->final_best_feasible)) feasible_finals.push_back(r->final_best_feasible);
-      walls.push_back(r->wall_time_s);
-    }
-    // Value-space statistics with a run that found no feasible point counted as the worst
-    // possible value (-inf when maximizing, +inf when minimizing); the mean needs every run.
-    const double worst = spec.sense == objective::Sense::kMaximize ? -INFINITY : INFINITY;
-    std::vector<double> values;
-    for (double v : finals) values.push_back(std::isnan(v) ? worst : v);
-    auto finite = [](double v) { return std::isfinite(v) ? v : std::nan(""); };
-    const double q25 = finite(Quantile(values, 0.25)), q75 = finite(Quantile(values, 0.75));
-    double mean = std::nan("");
-    if (feasible_finals.size() == finals.size()) {
-      mean = 0;
-      for (double v : finals) mean += v / static_cast<double>(finals.size());
-    }
-    out << name << "," << mine.size() << "," << feasible_finals.size() << ","
-        << Num(MedianValue(spec, finals)) << "," << Num(q75 - q25) << "," << Num(q25) << ","
-        << Num(q75) << "," << Num(finite(*std::min_element(values.begin(), values.end()))) << ","
-        << Num(finite(*std::max_element(values.begin(), values.end()))) << "," << Num(mean);
+    std::vector<double> walls;
+    for (const RunRecord* r : mine) walls.push_back(r->wall_time_s);
+    const FinalStats st = SummarizeFinals(spec, runs, name);
+    out << name << "," << st.runs << "," << st.feasible << "," << Num(st.median) << ","
+        << Num(st.iqr) << "," << Num(st.q25) << "," << Num(st.q75) << "," << Num(st.min) << ","
+        << Num(st.max) << "," << Num(st.mean);
     for (double f : fractions) {
       const long at =
           std::max(1L, static_cast<long>(std::ceil(f * static_cast<double>(spec.budget))));
@@ -258,29 +274,14 @@ std::string StatsCsv(const ReportSpec& spec, const std::vector<RunRecord>& runs)
 std::string RankedTable(const ReportSpec& spec, const std::vector<RunRecord>& runs) {
   struct Row {
     std::string name;
-    double median, iqr, best, worst;
-    size_t runs, feasible;
+    FinalStats stats;
   };
   std::vector<Row> rows;
-  const double worst_value = spec.sense == objective::Sense::kMaximize ? -INFINITY : INFINITY;
   for (const auto& name : spec.optimizers) {
-    const auto mine = RunsOf(runs, name);
-    if (mine.empty()) continue;
-    std::vector<double> finals, values;
-    size_t feasible = 0;
-    for (const RunRecord* r : mine) {
-      finals.push_back(r->final_best_feasible);
-      values.push_back(std::isnan(r->final_best_feasible) ? worst_value : r->final_best_feasible);
-      feasible += !std::isnan(r->final_best_feasible);
-    }
-    const auto [lo, hi] = std::minmax_element(values.begin(), values.end());
-    const bool max = spec.sense == objective::Sense::kMaximize;
-    rows.push_back({name, MedianValue(spec, finals),
-                    Quantile(values, 0.75) - Quantile(values, 0.25), max ? *hi : *lo,
-                    max ? *lo : *hi, mine.size(), feasible});
+    if (!RunsOf(runs, name).empty()) rows.push_back({name, SummarizeFinals(spec, runs, name)});
   }
   std::stable_sort(rows.begin(), rows.end(), [&](const Row& l, const Row& r) {
-    return Cost(spec, l.median) < Cost(spec, r.median);
+    return Cost(spec, l.stats.median) < Cost(spec, r.stats.median);
   });
   const auto pairs = Pairwise(spec, runs);
   std::ostringstream out;
@@ -303,9 +304,9 @@ std::string RankedTable(const ReportSpec& spec, const std::vector<RunRecord>& ru
       }
     }
     std::snprintf(buf, sizeof buf, "%-4zu %-14s %12.6g %12.6g %12.6g %12.6g %5zu/%-2zu  %s%s\n",
-                  i + 1, rows[i].name.c_str(), rows[i].median, rows[i].iqr, rows[i].best,
-                  rows[i].worst, rows[i].feasible, rows[i].runs, wins.empty() ? "" : "* ",
-                  wins.c_str());
+                  i + 1, rows[i].name.c_str(), rows[i].stats.median, rows[i].stats.iqr,
+                  rows[i].stats.best, rows[i].stats.worst, rows[i].stats.feasible,
+                  rows[i].stats.runs, wins.empty() ? "" : "* ", wins.c_str());
     out << buf;
   }
   return out.str();

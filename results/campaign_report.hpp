@@ -21,6 +21,8 @@ struct RunRecord {
   std::vector<double> best_feasible;
   // Final best feasible value (NaN when the run found none).
   double final_best_feasible = 0;
+  // Part of wall_time_s spent inside the objective's evaluations.
+  double evaluation_time_s = 0;
 };
 
 // What the report needs to know about the campaign (from manifest.json).
@@ -37,6 +39,18 @@ struct ReportSpec {
 ReportSpec ReadReportSpec(const std::string& out);
 // Reads every finished run (run.json present) of the campaign in DIR.
 std::vector<RunRecord> ReadRuns(const std::string& out, const ReportSpec& spec);
+
+// Statistics of one optimizer's final best feasible values. A run without a feasible point
+// counts as the worst possible value (-inf when maximizing, +inf when minimizing); a statistic
+// that is not finite is NaN, and the mean needs every run feasible.
+struct FinalStats {
+  size_t runs = 0, feasible = 0;
+  double median = 0, q25 = 0, q75 = 0, iqr = 0, min = 0, max = 0, mean = 0;
+  // min/max in the problem's sense.
+  double best = 0, worst = 0;
+};
+FinalStats SummarizeFinals(const ReportSpec& spec, const std::vector<RunRecord>& runs,
+                           const std::string& optimizer);
 
 // Per-optimizer summary table (CSV text); see README for the columns.
 std::string SummaryCsv(const ReportSpec& spec, const std::vector<RunRecord>& runs);

@@ -41,7 +41,7 @@ nlohmann::json GaitJson(const sim::Gait& gait) {
 
 std::string CsvNumber(double v) { return std::isfinite(v) ? objective::FormatNumber(v) : ""; }
 
-TraceRecorder::TraceRecorder(const objective::Problem& problem) : problem_(problem) {
+TraceRecorder::TraceRecorder(const objective::Problem& problem) {
   const auto names = problem.MetricNames();
   for (const char* wanted : {"distance_m", "sway_m", "min_height_m"}) {
     for (size_t i = 0; i < names.size(); ++i) {
@@ -53,26 +53,13 @@ TraceRecorder::TraceRecorder(const objective::Problem& problem) : problem_(probl
   }
 }
 
-void TraceRecorder::OnEvaluation(long index, const std::vector<double>&,
-                                 const objective::Evaluation& e) {
-  const objective::Sense sense = problem_.GetSense();
-  const double cost = objective::ToCost(sense, e.penalized);
-  if (!have_best_ || cost < best_cost_) {
-    best_cost_ = cost;
-    best_value_ = e.penalized;
-    have_best_ = true;
-  }
-  if (e.feasible && std::isfinite(e.value)) {
-    const double c = objective::ToCost(sense, e.value);
-    if (!have_feasible_ || c < best_feasible_cost_) {
-      best_feasible_cost_ = c;
-      best_feasible_ = e.value;
-      have_feasible_ = true;
-    }
-  }
+void TraceRecorder::OnEvaluation(const objective::BudgetedProblem& source, long index,
+                                 const std::vector<double>&, const objective::Evaluation& e) {
+  // The best-so-far columns are the wrapper's own (it has already counted this evaluation).
+  const auto& feasible = source.BestFeasible();
   std::string row = std::to_string(index) + "," + CsvNumber(e.value) + "," +
-                    CsvNumber(e.penalized) + "," + CsvNumber(best_value_) + "," +
-                    (have_feasible_ ? CsvNumber(best_feasible_) : std::string()) + "," +
+                    CsvNumber(e.penalized) + "," + CsvNumber(source.Best()->evaluation.penalized) +
+                    "," + (feasible ? CsvNumber(feasible->evaluation.value) : std::string()) + "," +
                     (e.feasible ? "1" : "0");
   for (int column : metric_columns_) row += "," + CsvNumber(e.metrics.at(column));
   rows_.push_back(std::move(row));

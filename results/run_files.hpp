@@ -15,20 +15,17 @@ namespace gaitopt::results {
 class TraceRecorder : public objective::EvaluationSink {
  public:
   explicit TraceRecorder(const objective::Problem& problem);
-  void OnEvaluation(long index, const std::vector<double>& x,
-                    const objective::Evaluation& e) override;
+  void OnEvaluation(const objective::BudgetedProblem& source, long index,
+                    const std::vector<double>& x, const objective::Evaluation& e) override;
   // The CSV text: header `evaluation,value,penalized,best,best_feasible,feasible` plus, for the
   // gait, `distance_m,sway_m,min_height_m`. Numbers in round-trip precision; empty = none yet.
   std::string Csv() const;
   long Rows() const { return static_cast<long>(rows_.size()); }
 
  private:
-  const objective::Problem& problem_;
   std::vector<std::string> metric_names_;
   std::vector<int> metric_columns_;  // indices into Evaluation::metrics written to the CSV
   std::vector<std::string> rows_;
-  double best_cost_ = 0, best_value_ = 0, best_feasible_cost_ = 0, best_feasible_ = 0;
-  bool have_best_ = false, have_feasible_ = false;
 };
 
 // Everything describing a run, for run.json.

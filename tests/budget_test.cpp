@@ -8,7 +8,8 @@ namespace {
 
 class CountingSink : public EvaluationSink {
  public:
-  void OnEvaluation(long index, const std::vector<double>&, const Evaluation&) override {
+  void OnEvaluation(const objective::BudgetedProblem&, long index, const std::vector<double>&,
+                    const Evaluation&) override {
     indices.push_back(index);
   }
   std::vector<long> indices;

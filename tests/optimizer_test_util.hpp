@@ -15,7 +15,7 @@ namespace gaitopt::testing_util {
 class HitRecorder : public objective::EvaluationSink {
  public:
   explicit HitRecorder(double target) : target_(target) {}
-  void OnEvaluation(long index, const std::vector<double>&,
+  void OnEvaluation(const objective::BudgetedProblem&, long index, const std::vector<double>&,
                     const objective::Evaluation& e) override {
     if (!hit_ && e.value <= target_) hit_ = index;
   }

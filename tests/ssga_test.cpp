@@ -80,7 +80,7 @@ TEST(Ssga, IncludeCentrePutsTheCentreFirst) {
   const objective::TestProblem sphere(objective::TestFunction::kSphere, 3);
   class FirstPoint : public objective::EvaluationSink {
    public:
-    void OnEvaluation(long index, const std::vector<double>& x,
+    void OnEvaluation(const objective::BudgetedProblem&, long index, const std::vector<double>& x,
                       const objective::Evaluation&) override {
       if (index == 1) first = x;
     }
