@@ -1,75 +1,34 @@
 // gaitopt evaluate: the gait objective as a black box.
+#include <cmath>
 #include <iostream>
 #include <sstream>
 
 #include "app/cli.hpp"
 #include "app/commands.hpp"
 #include "app/run_setup.hpp"
-#include "objective/parse.hpp"
-#include "objective/thread_pool.hpp"
+#include "objective/evaluation_fields.hpp"
+#include "results/evaluation_stream.hpp"
 #include "results/run_files.hpp"
 
 namespace gaitopt::app {
 namespace {
 
-nlohmann::json EvaluationJson(const objective::Evaluation& e) {
-  // Metric order: f_d, f_s, distance_m, sway_m, min_height_m, ks, kd (GaitProblem::MetricNames).
-  nlohmann::json j = {{"fitness", results::JsonNumber(e.value)},
-                      {"penalized", e.penalized},
-                      {"feasible", e.feasible},
-                      {"violation_m", results::JsonNumber(e.constraints.at(0))},
-                      {"f_d", results::JsonNumber(e.metrics[0])},
-                      {"f_s", results::JsonNumber(e.metrics[1])},
-                      {"distance_m", results::JsonNumber(e.metrics[2])},
-                      {"sway_m", results::JsonNumber(e.metrics[3])},
-                      {"min_height_m", results::JsonNumber(e.metrics[4])},
-                      {"ks", e.metrics[5]},
-                      {"kd", e.metrics[6]}};
-  if (!e.failure.empty()) j["failure"] = e.failure;
-  if (!e.infeasible_reason.empty()) j["infeasible_reason"] = e.infeasible_reason;
-  return j;
-}
-
-std::string EvaluationText(const objective::Evaluation& e) {
+std::string EvaluationText(const objective::Problem& problem, const objective::Evaluation& e) {
+  const auto metric = [&](const char* name) {
+    return objective::MetricValue(problem, e, name).value_or(std::nan(""));
+  };
   std::ostringstream out;
   out.precision(6);
   out << "fitness       " << e.value << "\n"
       << "feasible      " << (e.feasible ? "yes" : "no") << "\n"
-      << "f_d, f_s      " << e.metrics[0] << ", " << e.metrics[1] << "\n"
-      << "distance      " << e.metrics[2] << " m\n"
-      << "sway          " << e.metrics[3] << " m\n"
-      << "min height    " << e.metrics[4] << " m\n"
-      << "ks, kd        " << e.metrics[5] << ", " << e.metrics[6] << "\n";
+      << "f_d, f_s      " << metric("f_d") << ", " << metric("f_s") << "\n"
+      << "distance      " << metric("distance_m") << " m\n"
+      << "sway          " << metric("sway_m") << " m\n"
+      << "min height    " << metric("min_height_m") << " m\n"
+      << "ks, kd        " << metric("ks") << ", " << metric("kd") << "\n";
   if (!e.failure.empty()) out << "failure       " << e.failure << "\n";
   if (!e.infeasible_reason.empty()) out << "infeasible    " << e.infeasible_reason << "\n";
   return out.str();
-}
-
-// Reads every genome line of stdin (blank lines skipped), checking each; nothing is evaluated
-// before all input is known to be good.
-std::vector<std::vector<double>> ReadStdinGenomes(int dim) {
-  std::vector<std::vector<double>> genomes;
-  std::string line;
-  long number = 0;
-  while (std::getline(std::cin, line)) {
-    ++number;
-    std::istringstream fields(line);
-    std::vector<double> x;
-    std::string token;
-    while (fields >> token) {
-      const auto v = objective::ParseReal(token);
-      if (!v) {
-        throw UsageError("stdin line " + std::to_string(number) + ": value " +
-                         std::to_string(x.size() + 1) + " = '" + token +
-                         "' is not a finite number: expected a number in [0, 1]");
-      }
-      x.push_back(*v);
-    }
-    if (x.empty()) continue;
-    CheckGenome(x, dim, "stdin line " + std::to_string(number));
-    genomes.push_back(std::move(x));
-  }
-  return genomes;
 }
 
 }  // namespace
@@ -79,8 +38,10 @@ int RunEvaluate(int argc, char** argv) {
   AddGenomeChoice(options);
   options.add_options()("stdin",
                         "read genomes from stdin, one per line (65 whitespace-separated numbers); "
-                        "print one JSON object per line, in order")(
-      "threads", po::value<int>()->default_value(1), "N: threads for --stdin batches (>= 1)")(
+                        "answer each with one JSON line, in order, as soon as it is known (a bad "
+                        "line gets {\"line\": N, \"error\": ...}; exit 2 at the end if any was)")(
+      "threads", po::value<int>()->default_value(1),
+      "N: --stdin lines evaluated at once, of those already read (1..256)")(
       "json", "print JSON instead of text")(
       "print-gait", "also print the decoded 9 x 16 angle table (rad) in the paper's layout");
   AddSettingOptions(options);
@@ -101,31 +62,40 @@ int RunEvaluate(int argc, char** argv) {
     throw UsageError("--threads " + std::to_string(threads) + " is out of range: expected 1..256");
   }
   const objective::GaitSettings settings = GaitSettingsFrom(CollectSettings(vm), nullptr);
-  const int dim = objective::kGaitDimension;
 
-  std::vector<std::vector<double>> genomes;
-  if (vm.count("stdin")) {
-    genomes = ReadStdinGenomes(dim);
-  } else {
-    std::string source;
-    genomes.push_back(ChooseGenome(vm, settings, &source));
-  }
   const objective::GaitProblem problem = MakeGaitProblem(settings);
-  std::vector<objective::Evaluation> results(genomes.size());
-  objective::ThreadPool pool(threads);
-  pool.ParallelFor(genomes.size(), [&](size_t i) { results[i] = problem.Evaluate(genomes[i]); });
+  const bool print_gait = vm.count("print-gait") > 0;
 
-  const bool json = vm.count("json") || vm.count("stdin");
-  for (size_t i = 0; i < genomes.size(); ++i) {
-    const sim::Gait gait = problem.Decode(genomes[i]);
-    if (json) {
-      nlohmann::json j = EvaluationJson(results[i]);
-      if (vm.count("print-gait")) j["gait"] = results::GaitJson(gait);
-      std::cout << j.dump() << "\n";
-    } else {
-      std::cout << EvaluationText(results[i]);
-      if (vm.count("print-gait")) std::cout << "\n" << FormatGaitTable(gait);
+  if (vm.count("stdin")) {
+    results::StreamOptions stream;
+    stream.threads = threads;
+    if (print_gait) {
+      stream.decorate = [&](const std::vector<double>& x, nlohmann::json& answer) {
+        answer["gait"] = results::GaitJson(problem.Decode(x));
+      };
     }
+    const results::StreamSummary summary =
+        results::EvaluateStream(problem, std::cin, std::cout, stream);
+    if (summary.bad > 0) {
+      std::cerr << "gaitopt: error: " << summary.bad << " of " << summary.answered
+                << " stdin lines were bad, answered with an error object (first: line "
+                << summary.first_bad_line << ": " << summary.first_error << ")\n";
+      return 2;
+    }
+    return 0;
+  }
+
+  std::string source;
+  const std::vector<double> genome = ChooseGenome(vm, settings, &source);
+  const objective::Evaluation result = problem.Evaluate(genome);
+  const sim::Gait gait = problem.Decode(genome);
+  if (vm.count("json")) {
+    nlohmann::json j = results::EvaluationJson(problem, result);
+    if (print_gait) j["gait"] = results::GaitJson(gait);
+    std::cout << j.dump() << "\n";
+  } else {
+    std::cout << EvaluationText(problem, result);
+    if (print_gait) std::cout << "\n" << FormatGaitTable(gait);
   }
   std::cout.flush();
   return 0;

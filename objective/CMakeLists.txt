@@ -1,6 +1,6 @@
 add_library(gaitopt_objective STATIC
-  budgeted_problem.cpp gait_encoding.cpp gait_problem.cpp gait_settings.cpp parse.cpp
-  test_functions.cpp thread_pool.cpp)
+  budgeted_problem.cpp evaluation_fields.cpp gait_encoding.cpp gait_problem.cpp gait_settings.cpp
+  parse.cpp test_functions.cpp thread_pool.cpp)
 add_library(gaitopt::objective ALIAS gaitopt_objective)
 target_include_directories(gaitopt_objective PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(gaitopt_objective PUBLIC gaitopt::sim Threads::Threads PRIVATE gaitopt_warnings)

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <string>
 
+#include "objective/parse.hpp"
+
 namespace gaitopt::objective {
 
 BudgetedProblem::BudgetedProblem(const Problem& problem, long budget, ThreadPool* pool,
@@ -13,17 +15,20 @@ BudgetedProblem::BudgetedProblem(const Problem& problem, long budget, ThreadPool
     throw std::invalid_argument("budget = " + std::to_string(budget) + ": expected >= 1");
 }
 
-void BudgetedProblem::Check(const std::vector<double>& x) const {
-  if (static_cast<int>(x.size()) != Dimension()) {
-    throw std::invalid_argument("point has " + std::to_string(x.size()) + " values, expected " +
-                                std::to_string(Dimension()));
-  }
+std::optional<std::string> PointError(const std::vector<double>& x, int dimension) {
+  if (static_cast<int>(x.size()) != dimension)
+    return std::to_string(x.size()) + " values: expected " + std::to_string(dimension);
   for (size_t i = 0; i < x.size(); ++i) {
     if (!(x[i] >= 0.0 && x[i] <= 1.0)) {
-      throw std::invalid_argument("x[" + std::to_string(i) + "] = " + std::to_string(x[i]) +
-                                  " is outside [0, 1]");
+      return "x[" + std::to_string(i) + "] = " + FormatNumber(x[i]) +
+             " is invalid: expected a finite number in [0, 1]";
     }
   }
+  return std::nullopt;
+}
+
+void BudgetedProblem::Check(const std::vector<double>& x) const {
+  if (auto problem = PointError(x, Dimension())) throw std::invalid_argument(*problem);
 }
 
 void BudgetedProblem::Account(const std::vector<double>& x, const Evaluation& e) {

@@ -42,6 +42,8 @@ class GaitProblem : public Problem {
   Sense GetSense() const override { return Sense::kMaximize; }
   int NumConstraints() const override { return 1; }
   std::vector<std::string> MetricNames() const override;
+  // The height constraint, m: "violation_m".
+  std::vector<std::string> ConstraintNames() const override { return {"violation_m"}; }
   std::string VariableName(int i) const override { return GeneName(i); }
   Evaluation Evaluate(const std::vector<double>& x) const override;
 

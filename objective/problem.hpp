@@ -43,6 +43,12 @@ class Problem {
   virtual int NumConstraints() const { return 0; }
   // Names of Evaluation::metrics.
   virtual std::vector<std::string> MetricNames() const { return {}; }
+  // Names of Evaluation::constraints ("g0", "g1", ... unless the problem names them).
+  virtual std::vector<std::string> ConstraintNames() const {
+    std::vector<std::string> names;
+    for (int i = 0; i < NumConstraints(); ++i) names.push_back("g" + std::to_string(i));
+    return names;
+  }
   // Name of variable i.
   virtual std::string VariableName(int i) const { return "x" + std::to_string(i); }
   // A natural starting point (the manual gait for the gait, the box centre otherwise).

@@ -1,6 +1,7 @@
 #include "objective/test_functions.hpp"
 
 #include <cmath>
+#include <stdexcept>
 
 namespace gaitopt::objective {
 
@@ -54,6 +55,20 @@ double TestProblem::ValueAt(const std::vector<double>& x) const {
       break;
   }
   return f;
+}
+
+TestProblem MakeTestProblem(const std::string& name, int dim) {
+  const auto function = ParseTestFunction(name);
+  if (!function) {
+    throw std::invalid_argument("test function '" + name +
+                                "' is unknown: expected sphere, ellipsoid, rosenbrock or rastrigin");
+  }
+  const int min_dim = *function == TestFunction::kRosenbrock ? 2 : 1;
+  if (dim < min_dim || dim > 100000) {
+    throw std::invalid_argument("dim " + std::to_string(dim) + " is out of range: expected " +
+                                std::to_string(min_dim) + "..100000 for " + name);
+  }
+  return TestProblem(*function, dim);
 }
 
 Evaluation TestProblem::Evaluate(const std::vector<double>& x) const {

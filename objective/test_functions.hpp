@@ -35,4 +35,8 @@ class TestProblem : public Problem {
   int dim_;
 };
 
+// The test function `name` in `dim` dimensions; std::invalid_argument naming the bad value when
+// the name is unknown or dim is out of range (1..100000, 2..100000 for Rosenbrock).
+TestProblem MakeTestProblem(const std::string& name, int dim);
+
 }  // namespace gaitopt::objective

@@ -1,4 +1,5 @@
-add_library(gaitopt_results STATIC campaign.cpp campaign_report.cpp run_files.cpp sensitivity.cpp statistics.cpp)
+add_library(gaitopt_results STATIC
+  campaign.cpp campaign_report.cpp evaluation_stream.cpp run_files.cpp sensitivity.cpp statistics.cpp)
 add_library(gaitopt::results ALIAS gaitopt_results)
 target_include_directories(gaitopt_results PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(gaitopt_results

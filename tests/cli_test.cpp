@@ -55,19 +55,30 @@ TEST(Cli, PrintGaitShowsThePapersLayout) {
   EXPECT_NE(o.out.find("    2  -0.51  -1.04   0.53"), std::string::npos) << o.out;
 }
 
+// A bad stdin line is answered by an error object naming it; the exit code is 2 at the end.
+void ExpectBadStdinLine(const Outcome& o, long line, const std::string& mentions) {
+  EXPECT_EQ(o.exit_code, 2) << o.err;
+  EXPECT_NE(o.out.find("\"line\":" + std::to_string(line) + "}"), std::string::npos) << o.out;
+  EXPECT_NE(o.out.find(mentions), std::string::npos) << o.out;
+  EXPECT_NE(o.err.find(mentions), std::string::npos) << o.err;
+}
+
 TEST(Cli, WrongCountOfValuesIsRejected) {
-  ExpectUsageError(RunGaitopt("evaluate --stdin", Genome(64, "0.5") + "\n"),
-                   "64 values: expected 65");
+  ExpectBadStdinLine(RunGaitopt("evaluate --stdin", Genome(64, "0.5") + "\n"), 1,
+                     "64 values: expected 65");
 }
 
 TEST(Cli, NanAndInfAreRejected) {
-  ExpectUsageError(RunGaitopt("evaluate --stdin", Genome(64, "0.5") + " nan\n"), "'nan'");
-  ExpectUsageError(RunGaitopt("evaluate --stdin", "inf " + Genome(64, "0.5") + "\n"), "'inf'");
+  ExpectBadStdinLine(RunGaitopt("evaluate --stdin", Genome(64, "0.5") + " nan\n"), 1, "'nan'");
+  ExpectBadStdinLine(RunGaitopt("evaluate --stdin", "inf " + Genome(64, "0.5") + "\n"), 1, "'inf'");
 }
 
-TEST(Cli, ValueOutsideUnitIntervalIsRejectedAndNothingIsPrinted) {
+TEST(Cli, ValueOutsideUnitIntervalIsAnsweredWithItsLineAndTheGoodLineStillAnswered) {
   const std::string input = Genome(65, "0.5") + "\n" + Genome(64, "0.5") + " 1.5\n";
-  ExpectUsageError(RunGaitopt("evaluate --stdin", input), "x[64] = 1.5");
+  const Outcome o = RunGaitopt("evaluate --stdin", input);
+  ExpectBadStdinLine(o, 2, "x[64] = 1.5");
+  const std::string first = o.out.substr(0, o.out.find('\n'));
+  EXPECT_NE(first.find("\"fitness\":0.2"), std::string::npos) << o.out;
 }
 
 TEST(Cli, MalformedJsonGenomeIsRejected) {
