@@ -8,9 +8,12 @@ set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+# The libraries are linked into the Python module (a shared object) as well as the executable.
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 
 option(GAITOPT_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(GAITOPT_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(GAITOPT_BUILD_PYTHON "Build the Python module gaitopt (needs pybind11-dev)" ON)
 
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(ODE REQUIRED IMPORTED_TARGET ode)
@@ -47,6 +50,10 @@ add_subdirectory(app)
 if(GAITOPT_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+# After enable_testing(): python/ registers its pytest files with CTest.
+if(GAITOPT_BUILD_PYTHON)
+  add_subdirectory(python)
 endif()
 if(GAITOPT_BUILD_BENCHMARKS)
   add_subdirectory(tests/bench)

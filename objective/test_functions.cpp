@@ -60,8 +60,9 @@ double TestProblem::ValueAt(const std::vector<double>& x) const {
 TestProblem MakeTestProblem(const std::string& name, int dim) {
   const auto function = ParseTestFunction(name);
   if (!function) {
-    throw std::invalid_argument("test function '" + name +
-                                "' is unknown: expected sphere, ellipsoid, rosenbrock or rastrigin");
+    throw std::invalid_argument(
+        "test function '" + name +
+        "' is unknown: expected sphere, ellipsoid, rosenbrock or rastrigin");
   }
   const int min_dim = *function == TestFunction::kRosenbrock ? 2 : 1;
   if (dim < min_dim || dim > 100000) {

@@ -8,6 +8,7 @@ packages=(
   g++ make cmake pkg-config git clang-format python3 python3-matplotlib python3-numpy
   libode-dev libeigen3-dev libnlopt-cxx-dev libceres-dev libboost-program-options-dev
   nlohmann-json3-dev libgtest-dev libbenchmark-dev
+  python3-dev pybind11-dev python3-pybind11 python3-scipy python3-deap python3-pytest
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -1,0 +1,93 @@
+"""Type hints of the gaitopt module (bindings of the gaitopt C++ libraries)."""
+
+from typing import Any, Dict, List, Optional, Sequence, Tuple, Union
+
+import numpy as np
+import numpy.typing as npt
+
+ArrayLike = Union[Sequence[float], npt.NDArray[np.float64]]
+Matrix = Union[Sequence[Sequence[float]], npt.NDArray[np.float64]]
+# One evaluation: fitness, penalized, feasible, constraints, metrics (float / bool), and
+# failure / infeasible_reason (str) when there is one.
+EvaluationDict = Dict[str, Union[float, bool, str]]
+# One numpy array per field, one entry per evaluated row.
+EvaluationColumns = Dict[str, npt.NDArray[Any]]
+
+ode_version: str
+
+class BudgetExhausted(RuntimeError):
+    """An evaluation was requested after the budget was spent (it was not made)."""
+
+class Problem:
+    """A black-box objective on the unit box [0,1]^n (the gait or a test function)."""
+
+    @property
+    def name(self) -> str: ...
+    @property
+    def dimension(self) -> int: ...
+    @property
+    def bounds(self) -> Tuple[npt.NDArray[np.float64], npt.NDArray[np.float64]]:
+        """(lower, upper): n zeros and n ones."""
+    @property
+    def sense(self) -> str:
+        """'maximize' or 'minimize'."""
+    @property
+    def metric_names(self) -> List[str]: ...
+    @property
+    def constraint_names(self) -> List[str]: ...
+    @property
+    def field_names(self) -> List[str]:
+        """Keys every evaluate() dict has."""
+    def evaluate(self, x: ArrayLike) -> EvaluationDict:
+        """The fields of `gaitopt evaluate --json` for x (NaN where the JSON has null)."""
+    def evaluate_batch(self, X: Matrix, *, threads: int = 1) -> EvaluationColumns:
+        """The rows of a (k, n) array on `threads` threads, GIL released."""
+
+class GaitProblem(Problem):
+    """The paper's gait fitness on [0,1]^65, maximized, with its height constraint."""
+
+    def __init__(self, **settings: Union[float, int, str]) -> None:
+        """Every sim.* / objective.* key, dotted or with an underscore (sim_friction=0.8)."""
+    def decode(self, x: ArrayLike) -> Dict[str, Any]:
+        """{'angles': (16, 9) array (rad, step by joint), 'ks': float, 'kd': float}."""
+    @property
+    def manual_genome(self) -> npt.NDArray[np.float64]:
+        """Table 1's manual gait."""
+    @property
+    def paper_optimized_genome(self) -> npt.NDArray[np.float64]:
+        """Table 2's optimized gait."""
+    @property
+    def settings(self) -> Dict[str, str]:
+        """Every setting as text."""
+
+class TestProblem(Problem):
+    """sphere | ellipsoid | rosenbrock | rastrigin on [0,1]^dim, minimized, f* = 0 at 0.75."""
+
+    def __init__(self, function: str, dim: int = 10) -> None: ...
+
+class Budget:
+    """The problem behind gaitopt's exact evaluation budget (the C++ BudgetedProblem)."""
+
+    def __init__(self, problem: Problem, budget: int, *, threads: int = 1) -> None: ...
+    def evaluate(self, x: ArrayLike) -> EvaluationDict:
+        """Counted; raises BudgetExhausted past the budget."""
+    def cost(self, x: ArrayLike) -> float:
+        """Counted; the penalized value as a cost to minimize."""
+    def evaluate_batch(self, X: Matrix) -> EvaluationColumns:
+        """Counted; the first min(k, remaining) rows, in parallel."""
+    @property
+    def problem(self) -> Problem: ...
+    @property
+    def budget(self) -> int: ...
+    @property
+    def used(self) -> int: ...
+    @property
+    def remaining(self) -> int: ...
+    @property
+    def evaluation_seconds(self) -> float: ...
+    @property
+    def best(self) -> Optional[Dict[str, Any]]:
+        """Best by penalized value, with 'x'."""
+    @property
+    def best_feasible(self) -> Optional[Dict[str, Any]]:
+        """Best feasible by value, with 'x'."""
