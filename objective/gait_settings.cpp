@@ -128,6 +128,26 @@ std::vector<SettingKey> BuildKeys() {
     };
     keys.push_back(k);
   }
+  {
+    SettingKey k;
+    k.key = "sim.model";
+    k.description = "rigid-body model: fused (10 bodies) or jointed (16 bodies, 6 fixed joints)";
+    k.get = [](const GaitSettings& s) {
+      return std::string(s.sim.model == sim::Model::kFused ? "fused" : "jointed");
+    };
+    k.set = [](GaitSettings& s, const std::string& text) -> std::optional<std::string> {
+      if (text == "fused") {
+        s.sim.model = sim::Model::kFused;
+      } else if (text == "jointed") {
+        s.sim.model = sim::Model::kJointed;
+      } else {
+        return "sim.model = '" + text + "' is unknown: expected fused or jointed";
+      }
+      return std::nullopt;
+    };
+    keys.push_back(k);
+  }
+  GAITOPT_REAL("sim.", sim, quickstep_sor, "", "QuickStep over-relaxation W (solver=quickstep)");
   GAITOPT_REAL("sim.", sim, step_time, "s", "duration of each gait step");
   GAITOPT_REAL("sim.", sim, settle_time, "s", "settling time in the zero pose");
   keys.push_back(Integer("sim.cycles", "", "gait cycles measured",

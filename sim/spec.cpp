@@ -75,6 +75,11 @@ std::optional<std::string> SimSettings::Validate() const {
     return "quickstep_iterations = " + std::to_string(quickstep_iterations) +
            " is out of range: expected an integer in [1, 1000]";
   }
+  if (!(quickstep_sor > 0 && quickstep_sor < 2)) {
+    std::ostringstream out;
+    out << "quickstep_sor = " << quickstep_sor << " is out of range: expected (0, 2)";
+    return out.str();
+  }
   if (auto p = Check("step_time", step_time, 0.0, 10.0, false, "s")) return p;
   if (auto p = Check("settle_time", settle_time, 0.0, 10.0, true, "s")) return p;
   if (cycles < 1 || cycles > 100) {

@@ -90,6 +90,16 @@ enum class Solver {
   kExact,
 };
 
+// How the 16 rigid parts become ODE bodies.
+enum class Model {
+  // Torso + its 3 servo mounts one body, each shin + its foot one body: 10 bodies, 9 hinges.
+  // The composite bodies are exactly the rigid assemblies that fixed joints only approximate
+  // (ERP/CFM-stabilized), and the exact solver's cubic cost falls with the 36 rows they remove.
+  kFused,
+  // The literal 16 bodies glued by 6 fixed joints and 9 hinges (15 joints).
+  kJointed,
+};
+
 // How a walk is simulated and measured.
 struct SimSettings {
   // Physics time step, s, (0, 0.02]. Default: the exact solver at 6.25 ms stays within 5 % of the
@@ -100,8 +110,12 @@ struct SimSettings {
   double control_period = 0.00625;
   // Stepper.
   Solver solver = Solver::kExact;
+  // Rigid-body model of the robot.
+  Model model = Model::kFused;
   // QuickStep iterations per step, [1, 1000].
   int quickstep_iterations = 20;
+  // QuickStep successive over-relaxation factor (ODE's W; 1 = plain Gauss-Seidel), (0, 2).
+  double quickstep_sor = 1.3;
   // Duration of each of the 16 gait steps (the paper's "time constant"), s, (0, 10]. An AX-12A
   // class servo needs 0.17 s for the largest keyframe move (1.04 rad at 6.2 rad/s); eq. (1) with
   // the manual gains settles with time constant (1 + kd)/ks = 0.18 s.

@@ -43,6 +43,12 @@ TEST(Determinism, SameGenomeTwiceAndOnTwoThreadsIsBitIdenticalExactSolver) {
   CheckSerialEqualsParallel(GaitSettings{});
 }
 
+TEST(Determinism, SameGenomeTwiceAndOnTwoThreadsIsBitIdenticalJointedModel) {
+  GaitSettings settings;
+  settings.sim.model = sim::Model::kJointed;
+  CheckSerialEqualsParallel(settings);
+}
+
 TEST(Determinism, SameGaitTwiceAndOnTwoThreadsIsBitIdenticalQuickStep) {
   // QuickStep draws from ODE's random stream: this fails without the thread-local stream.
   // (Walks only: QuickStep at this step is not accurate enough for the fitness normalization.)

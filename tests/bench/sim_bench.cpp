@@ -1,9 +1,11 @@
-// Throughput of the gait objective: evaluations per second on 1 and 2 threads, and the cost of
-// one physics step. Run: build/tests/bench/sim_bench --benchmark_repetitions=5
+// Throughput of the gait objective: evaluations per second of the fused and jointed models on 1
+// and 2 threads, and the cost of one physics step. Run (side by side, one binary):
+//   build/tests/bench/sim_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 #include <benchmark/benchmark.h>
 
 #include <random>
 
+#include "objective/gait_encoding.hpp"
 #include "objective/gait_problem.hpp"
 #include "objective/thread_pool.hpp"
 
@@ -25,9 +27,15 @@ long PhysicsStepsPerEvaluation(const GaitSettings& s) {
   return s.sim.SettleSteps() + 16L * s.sim.cycles * s.sim.PhysicsStepsPerGaitStep();
 }
 
-// One evaluation of the default cycle (settle + 16 steps), single thread.
+GaitSettings WithModel(int fused) {
+  GaitSettings settings;
+  settings.sim.model = fused ? gaitopt::sim::Model::kFused : gaitopt::sim::Model::kJointed;
+  return settings;
+}
+
+// One evaluation of the default cycle (settle + 16 steps), single thread; arg 1 fused, 0 jointed.
 void BM_EvaluateDefaultCycle(benchmark::State& state) {
-  const GaitSettings settings;
+  const GaitSettings settings = WithModel(static_cast<int>(state.range(0)));
   const GaitProblem problem(settings);
   const std::vector<double> x(65, 0.5);
   for (auto _ : state) benchmark::DoNotOptimize(problem.Evaluate(x));
@@ -36,13 +44,19 @@ void BM_EvaluateDefaultCycle(benchmark::State& state) {
   state.counters["us_per_physics_step"] = benchmark::Counter(
       static_cast<double>(state.iterations() * PhysicsStepsPerEvaluation(settings)),
       benchmark::Counter::kIsRate | benchmark::Counter::kInvert, benchmark::Counter::kIs1000);
-  state.SetLabel("exact solver (dWorldStep), dt 6.25 ms");
+  state.SetLabel(state.range(0) ? "fused (10 bodies)" : "jointed (16 bodies)");
 }
-BENCHMARK(BM_EvaluateDefaultCycle)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_EvaluateDefaultCycle)
+    ->ArgName("fused")
+    ->Arg(1)
+    ->Arg(0)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
-// A batch of 16 genomes on N threads: evaluations per second of wall time.
+// A batch of 16 genomes on N threads (arg 0), fused or jointed (arg 1): evaluations per second of
+// wall time.
 void BM_BatchOnThreads(benchmark::State& state) {
-  const GaitProblem problem{GaitSettings{}};
+  const GaitProblem problem{WithModel(static_cast<int>(state.range(1)))};
   const auto xs = Genomes(16);
   gaitopt::objective::ThreadPool pool(static_cast<int>(state.range(0)));
   std::vector<gaitopt::objective::Evaluation> out(xs.size());
@@ -53,7 +67,58 @@ void BM_BatchOnThreads(benchmark::State& state) {
   state.counters["evals_per_s"] = benchmark::Counter(
       static_cast<double>(state.iterations() * xs.size()), benchmark::Counter::kIsRate);
 }
-BENCHMARK(BM_BatchOnThreads)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_BatchOnThreads)
+    ->ArgNames({"threads", "fused"})
+    ->Args({1, 1})
+    ->Args({2, 1})
+    ->Args({1, 0})
+    ->Args({2, 0})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+
+// The accuracy reference of tests/sim_accuracy_test.cpp: the exact solver at a 4x smaller step,
+// default (fused) model, manual gait.
+const gaitopt::sim::WalkResult& ReferenceWalk() {
+  static const gaitopt::sim::WalkResult walk = [] {
+    gaitopt::sim::SimSettings reference;
+    reference.solver = gaitopt::sim::Solver::kExact;
+    reference.dt /= 4;
+    return gaitopt::sim::SimulateWalk({}, reference, gaitopt::objective::ManualGait());
+  }();
+  return walk;
+}
+
+// One manual-gait walk with a solver setting at the default step: its speed and its distance and
+// sway errors against the reference. Args: iterations (0 = the exact solver), SOR W x 10.
+void BM_SolverOnManualGait(benchmark::State& state) {
+  gaitopt::sim::SimSettings settings;
+  const int iterations = static_cast<int>(state.range(0));
+  if (iterations > 0) {
+    settings.solver = gaitopt::sim::Solver::kQuickStep;
+    settings.quickstep_iterations = iterations;
+    settings.quickstep_sor = static_cast<double>(state.range(1)) / 10.0;
+  }
+  const auto gait = gaitopt::objective::ManualGait();
+  gaitopt::sim::WalkResult walk;
+  for (auto _ : state) {
+    walk = gaitopt::sim::SimulateWalk({}, settings, gait);
+    benchmark::DoNotOptimize(walk.steps.data());
+  }
+  const auto& ref = ReferenceWalk();
+  state.counters["evals_per_s"] =
+      benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  state.counters["distance_mm"] = walk.distance_m * 1000;
+  state.counters["sway_mm"] = walk.sway_m * 1000;
+  state.counters["distance_err_pct"] = 100 * (walk.distance_m - ref.distance_m) / ref.distance_m;
+  state.counters["sway_err_pct"] = 100 * (walk.sway_m - ref.sway_m) / ref.sway_m;
+  state.SetLabel(iterations > 0 ? "quickstep" : "exact");
+}
+BENCHMARK(BM_SolverOnManualGait)
+    ->ArgNames({"iterations", "sor_x10"})
+    ->Args({0, 0})
+    ->ArgsProduct({{20, 50, 100, 200}, {10, 13}})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 }  // namespace
 

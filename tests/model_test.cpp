@@ -1,0 +1,80 @@
+// The fused model (10 ODE bodies) against the literal jointed one (16 bodies, 6 fixed joints).
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "objective/gait_encoding.hpp"
+#include "sim/walk.hpp"
+
+namespace gaitopt::sim {
+namespace {
+
+SimSettings WithModel(Model model) {
+  SimSettings settings;
+  settings.model = model;
+  return settings;
+}
+
+// |a - b| within 3 % of b or 3 mm, whichever is larger.
+void ExpectClose(double a, double b, const char* what) {
+  EXPECT_LE(std::abs(a - b), std::max(0.03 * std::abs(b), 0.003))
+      << what << ": " << a << " vs " << b;
+}
+
+void ExpectModelsAgree(const Gait& gait) {
+  const WalkResult fused = SimulateWalk(RobotSpec{}, WithModel(Model::kFused), gait);
+  const WalkResult jointed = SimulateWalk(RobotSpec{}, WithModel(Model::kJointed), gait);
+  ASSERT_EQ(fused.failure, Failure::kNone) << fused.failure_reason;
+  ASSERT_EQ(jointed.failure, Failure::kNone) << jointed.failure_reason;
+  std::printf("fused %.5f m / %.5f m, jointed %.5f m / %.5f m\n", fused.distance_m, fused.sway_m,
+              jointed.distance_m, jointed.sway_m);
+  ExpectClose(fused.distance_m, jointed.distance_m, "distance");
+  ExpectClose(fused.sway_m, jointed.sway_m, "sway");
+  ExpectClose(fused.min_height_m, jointed.min_height_m, "min height");
+}
+
+TEST(Model, FusedMatchesJointedWithin3PercentOnManualGait) {
+  ExpectModelsAgree(objective::ManualGait());
+}
+
+TEST(Model, FusedMatchesJointedWithin3PercentOnTable2Gait) {
+  ExpectModelsAgree(objective::PaperOptimizedGait());
+}
+
+// Every one of the 16 named parts is recorded; a fused part keeps its place on its composite
+// body: a mount stays at the same distance from the torso centre, a foot from its shin.
+TEST(Model, FusedModelRecordsAll16PartsRigidlyPlaced) {
+  std::vector<TrajectorySample> samples;
+  WalkRecording recording;
+  recording.samples = &samples;
+  recording.every = 40;
+  SimSettings settings = WithModel(Model::kFused);
+  const WalkResult walk = SimulateWalk(RobotSpec{}, settings, objective::ManualGait(), recording);
+  ASSERT_EQ(walk.failure, Failure::kNone);
+  ASSERT_GT(samples.size(), 10u);
+  auto dist = [](const std::array<double, 7>& a, const std::array<double, 7>& b) {
+    return std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) +
+                     (a[2] - b[2]) * (a[2] - b[2]));
+  };
+  const RobotSpec spec;
+  // Zero pose: mount centre is below the vertex, a foot centre below its shin.
+  const double mount_to_torso =
+      std::hypot(spec.body_circumradius, spec.body_thickness / 2 + spec.mount_height / 2);
+  const double foot_to_shin = spec.link3_length / 2;
+  for (const auto& s : samples) {
+    ASSERT_EQ(s.bodies.size(), static_cast<size_t>(kBodies));
+    EXPECT_NEAR(s.bodies[0][2], 0.18, 0.03);  // torso plate centre, not the composite's CoM
+    for (int leg = 0; leg < kLegs; ++leg) {
+      EXPECT_NEAR(dist(s.bodies[1 + 5 * leg], s.bodies[0]), mount_to_torso, 1e-9);
+      EXPECT_NEAR(dist(s.bodies[5 + 5 * leg], s.bodies[4 + 5 * leg]), foot_to_shin, 1e-9);
+      // Quaternions stay unit.
+      const auto& q = s.bodies[1 + 5 * leg];
+      EXPECT_NEAR(q[3] * q[3] + q[4] * q[4] + q[5] * q[5] + q[6] * q[6], 1.0, 1e-9);
+    }
+  }
+  // The torso recorded in the trajectory is the one the measurement uses.
+  EXPECT_NEAR(samples.front().bodies[0][0], walk.start_position[0], 0.01);
+}
+
+}  // namespace
+}  // namespace gaitopt::sim
