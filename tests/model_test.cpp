@@ -1,7 +1,10 @@
 // The fused model (10 ODE bodies) against the literal jointed one (16 bodies, 6 fixed joints).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <random>
+#include <vector>
 
 #include "objective/gait_encoding.hpp"
 #include "sim/walk.hpp"
@@ -39,6 +42,35 @@ TEST(Model, FusedMatchesJointedWithin3PercentOnManualGait) {
 
 TEST(Model, FusedMatchesJointedWithin3PercentOnTable2Gait) {
   ExpectModelsAgree(objective::PaperOptimizedGait());
+}
+
+// 20 seeded random genomes within +-0.1 of the manual gait's genome (x = 0.5 everywhere):
+// distance and sway agree within 3 % or 3 mm on each; prints the median and worst differences.
+TEST(Model, FusedMatchesJointedOn20GenomesNearTheManualGait) {
+  std::mt19937_64 rng(2026);
+  std::uniform_real_distribution<double> offset(-0.1, 0.1);
+  const objective::EncodingSettings encoding;
+  const RobotSpec spec;
+  std::vector<double> distance_diff, sway_diff;
+  for (int i = 0; i < 20; ++i) {
+    std::vector<double> x(65);
+    for (auto& v : x) v = 0.5 + offset(rng);
+    const Gait gait = objective::Decode(x, encoding, spec.joint_limit);
+    const WalkResult fused = SimulateWalk(spec, WithModel(Model::kFused), gait);
+    const WalkResult jointed = SimulateWalk(spec, WithModel(Model::kJointed), gait);
+    ASSERT_EQ(fused.failure, Failure::kNone) << i;
+    ASSERT_EQ(jointed.failure, Failure::kNone) << i;
+    ExpectClose(fused.distance_m, jointed.distance_m, "distance");
+    ExpectClose(fused.sway_m, jointed.sway_m, "sway");
+    distance_diff.push_back(std::abs(fused.distance_m - jointed.distance_m));
+    sway_diff.push_back(std::abs(fused.sway_m - jointed.sway_m));
+  }
+  for (auto* d : {&distance_diff, &sway_diff}) std::sort(d->begin(), d->end());
+  std::printf(
+      "|fused - jointed| over 20 genomes: distance median %.2f mm, worst %.2f mm; "
+      "sway median %.2f mm, worst %.2f mm\n",
+      1000 * (distance_diff[9] + distance_diff[10]) / 2, 1000 * distance_diff.back(),
+      1000 * (sway_diff[9] + sway_diff[10]) / 2, 1000 * sway_diff.back());
 }
 
 // Every one of the 16 named parts is recorded; a fused part keeps its place on its composite
