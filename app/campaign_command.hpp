@@ -1,39 +1,18 @@
-// The campaign machinery shared by compare and sweep.
+// The options shared by compare and sweep, and the campaign's progress display.
 #pragma once
 
-#include <nlohmann/json.hpp>
 #include <string>
-#include <vector>
 
 #include "app/cli.hpp"
-#include "app/run_setup.hpp"
 #include "results/campaign.hpp"
-#include "results/campaign_report.hpp"
 
 namespace gaitopt::app {
 
-// One campaign to run, resolved and validated.
-struct CampaignRequest {
-  results::CampaignConfig config;
-  nlohmann::json config_json;
-  ObjectiveChoice choice;
-  std::string out;
-  int threads = 1;
-  bool fresh = false, quiet = false, export_ioh = false;
-  std::vector<std::string> command;
-};
-
 // Adds every option of compare (with --out).
 void AddCampaignOptions(po::options_description& options);
-// Resolves the options with explicit KEY=VALUE settings; throws UsageError on bad input.
-CampaignRequest ResolveCampaign(const po::variables_map& vm,
-                                const std::vector<std::pair<std::string, std::string>>& kv,
-                                const std::string& out);
-// Decides where the campaign is written (refusing a conflicting one); the existing manifest
-// when resuming, null otherwise.
-nlohmann::json PrepareCampaignFolder(std::string* out, const nlohmann::json& config, bool fresh);
-// Runs (or resumes) the campaign and writes its records; returns the finished runs.
-std::vector<results::RunRecord> ExecuteCampaign(CampaignRequest& request,
-                                                const objective::Problem& problem);
+// The campaign the options describe (checked by results::RunCampaign); throws UsageError on
+// what only the command line can get wrong (a malformed list or number).
+results::CampaignSpec CampaignSpecFrom(const po::variables_map& vm,
+                                       const std::vector<std::string>& command);
 
 }  // namespace gaitopt::app

@@ -49,21 +49,6 @@ std::vector<std::pair<std::string, std::string>> CollectSettings(const po::varia
   return out;
 }
 
-objective::GaitSettings GaitSettingsFrom(const std::vector<std::pair<std::string, std::string>>& kv,
-                                         std::vector<std::pair<std::string, std::string>>* rest) {
-  objective::GaitSettings settings;
-  for (const auto& [key, value] : kv) {
-    const bool ours = key.rfind("sim.", 0) == 0 || key.rfind("objective.", 0) == 0;
-    if (!ours && rest) {
-      rest->emplace_back(key, value);
-      continue;
-    }
-    if (auto problem = objective::ApplySetting(settings, key, value)) throw UsageError(*problem);
-  }
-  if (auto problem = settings.Validate()) throw UsageError(*problem);
-  return settings;
-}
-
 std::string SettingsHelp() {
   std::ostringstream out;
   out << "Settings (--set KEY=VALUE or --config FILE):\n";

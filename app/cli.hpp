@@ -3,22 +3,21 @@
 
 #include <boost/program_options.hpp>
 #include <nlohmann/json.hpp>
-#include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "objective/gait_problem.hpp"
 #include "objective/gait_settings.hpp"
+#include "objective/input_error.hpp"
+#include "objective/objective_factory.hpp"
 
 namespace gaitopt::app {
 
 namespace po = boost::program_options;
 
-// A problem with the user's input: printed as "gaitopt: error: ...", exit code 2.
-class UsageError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
+// A problem with the user's input: printed as "gaitopt: error: ...", exit code 2. The libraries
+// throw the same type for bad input.
+using UsageError = objective::InputError;
 
 // Adds --set and --config to a sub-command's options.
 void AddSettingOptions(po::options_description& options);
@@ -26,8 +25,7 @@ void AddSettingOptions(po::options_description& options);
 std::vector<std::pair<std::string, std::string>> CollectSettings(const po::variables_map& vm);
 // Gait settings from defaults + collected pairs whose key starts with "sim." or "objective.";
 // other keys are returned in `rest` (or rejected when rest is null). Validated.
-objective::GaitSettings GaitSettingsFrom(const std::vector<std::pair<std::string, std::string>>& kv,
-                                         std::vector<std::pair<std::string, std::string>>* rest);
+using objective::GaitSettingsFrom;
 // Help text listing every sim/objective setting with its default and unit.
 std::string SettingsHelp();
 

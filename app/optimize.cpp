@@ -1,16 +1,14 @@
 // gaitopt optimize: one optimizer, one seed, one budget -> trace.csv, best.json, run.json.
-#include <filesystem>
+#include "results/optimize.hpp"
+
 #include <iostream>
 
 #include "app/cli.hpp"
 #include "app/commands.hpp"
 #include "app/run_setup.hpp"
 #include "optimizers/registry.hpp"
-#include "results/run_files.hpp"
 
 namespace gaitopt::app {
-
-namespace fs = std::filesystem;
 
 int RunOptimize(int argc, char** argv) {
   po::options_description options("gaitopt optimize options");
@@ -30,51 +28,21 @@ int RunOptimize(int argc, char** argv) {
                         &vm, nullptr, SettingsHelp())) {
     return 0;
   }
-  const long budget = vm["budget"].as<long>();
-  if (budget < 1)
-    throw UsageError("--budget " + std::to_string(budget) + " is invalid: expected >= 1");
-  const int threads = CheckThreads(vm["threads"].as<int>());
-  const std::string name = vm["optimizer"].as<std::string>();
-  const std::string out = vm["out"].as<std::string>();
-  optimizers::OptionValues optimizer_settings;
-  const ObjectiveChoice choice = ResolveObjective(vm, &optimizer_settings);
-  std::unique_ptr<optimizers::Optimizer> optimizer;
-  try {
-    optimizers::CheckOptimizerSettings({name}, optimizer_settings);
-    optimizer = optimizers::MakeOptimizer(name, optimizer_settings);
-  } catch (const std::invalid_argument& e) {
-    throw UsageError(e.what());
-  }
-  CheckFreshOutput(out);
-  const auto problem = MakeProblem(choice);
-
-  objective::ThreadPool pool(threads);
-  results::TraceRecorder trace(*problem);
-  objective::BudgetedProblem budgeted(*problem, budget, &pool, &trace);
-  const std::uint64_t seed = vm["seed"].as<unsigned long long>();
-  const optimizers::RunResult result = optimizer->Run(budgeted, {seed, std::nullopt});
-
-  results::RunDescription run{optimizer->Name(),
-                              optimizer->Options(),
-                              choice.name,
-                              choice.dimension,
-                              choice.settings_text,
-                              seed,
-                              budget,
-                              threads};
-  std::error_code ec;
-  fs::create_directories(out, ec);
-  if (ec) throw UsageError("cannot create --out '" + out + "': " + ec.message());
-  results::WriteFileAtomically(out + "/trace.csv", trace.Csv());
-  results::WriteFileAtomically(out + "/best.json",
-                               results::BestJson(*problem, result).dump(2) + "\n");
-  results::WriteFileAtomically(
-      out + "/run.json",
-      results::RunJson(run, result, results::ContextBlock(CommandLine(argc, argv, "optimize")))
-              .dump(2) +
-          "\n");
+  results::OptimizeSpec spec;
+  spec.optimizer = vm["optimizer"].as<std::string>();
+  spec.budget = vm["budget"].as<long>();
+  spec.seed = vm["seed"].as<unsigned long long>();
+  spec.threads = vm["threads"].as<int>();
+  spec.out = vm["out"].as<std::string>();
+  spec.objective = ResolveObjective(vm, &spec.optimizer_settings);
+  spec.command = CommandLine(argc, argv, "optimize");
+  const results::OptimizeOutcome outcome = results::RunOptimize(spec);
+  const optimizers::RunResult& result = outcome.result;
+  const ObjectiveChoice& choice = spec.objective;
+  const std::string& out = spec.out;
+  const std::uint64_t seed = spec.seed;
   if (!vm.count("quiet")) {
-    std::cout << optimizer->Name() << " on " << choice.name << " (n = " << choice.dimension
+    std::cout << outcome.optimizer << " on " << choice.name << " (n = " << choice.dimension
               << "), seed " << seed << ": " << result.evaluations << " evaluations, "
               << optimizers::TerminationName(result.termination) << "\n"
               << "  best value " << result.best.value

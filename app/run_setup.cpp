@@ -1,13 +1,8 @@
 #include "app/run_setup.hpp"
 
-#include <filesystem>
-
-#include "objective/gait_problem.hpp"
-#include "objective/test_functions.hpp"
+#include "objective/gait_encoding.hpp"
 
 namespace gaitopt::app {
-
-namespace fs = std::filesystem;
 
 void AddObjectiveOptions(po::options_description& options) {
   options.add_options()("objective", po::value<std::string>()->default_value("gait"),
@@ -23,54 +18,10 @@ ObjectiveChoice ResolveObjective(const po::variables_map& vm,
 ObjectiveChoice ResolveObjective(const po::variables_map& vm,
                                  const std::vector<std::pair<std::string, std::string>>& kv,
                                  optimizers::OptionValues* optimizer_settings) {
-  ObjectiveChoice choice;
-  choice.name = vm["objective"].as<std::string>();
-  if (choice.name == "gait") {
-    if (vm.count("dim") && vm["dim"].as<int>() != objective::kGaitDimension) {
-      throw UsageError("--dim " + std::to_string(vm["dim"].as<int>()) +
-                       " does not apply to the gait: its dimension is 65");
-    }
-    choice.dimension = objective::kGaitDimension;
-    choice.gait = GaitSettingsFrom(kv, optimizer_settings);
-    for (const auto& k : objective::SettingKeys())
-      choice.settings_text.emplace_back(k.key, k.get(choice.gait));
-    return choice;
-  }
-  const auto function = objective::ParseTestFunction(choice.name);
-  if (!function) {
-    throw UsageError("--objective '" + choice.name +
-                     "' is unknown: expected gait, sphere, ellipsoid, rosenbrock or rastrigin");
-  }
-  choice.dimension = vm.count("dim") ? vm["dim"].as<int>() : 10;
-  const int min_dim = *function == objective::TestFunction::kRosenbrock ? 2 : 1;
-  if (choice.dimension < min_dim || choice.dimension > 100000) {
-    throw UsageError("--dim " + std::to_string(choice.dimension) + " is out of range: expected " +
-                     std::to_string(min_dim) + "..100000 for " + choice.name);
-  }
-  for (const auto& [key, value] : kv) {
-    if (key.rfind("sim.", 0) == 0 || key.rfind("objective.", 0) == 0) {
-      objective::GaitSettings scratch;  // names an unknown key with the list of valid ones
-      if (auto problem = objective::ApplySetting(scratch, key, value)) throw UsageError(*problem);
-      throw UsageError("setting '" + key + "' applies to the gait, not to " + choice.name);
-    }
-    optimizer_settings->emplace_back(key, value);
-  }
-  return choice;
-}
-
-std::unique_ptr<objective::Problem> MakeProblem(const ObjectiveChoice& choice) {
-  if (choice.name == "gait")
-    return std::make_unique<objective::GaitProblem>(MakeGaitProblem(choice.gait));
-  return std::make_unique<objective::TestProblem>(*objective::ParseTestFunction(choice.name),
-                                                  choice.dimension);
-}
-
-objective::GaitProblem MakeGaitProblem(const objective::GaitSettings& settings) {
-  try {
-    return objective::GaitProblem(settings);
-  } catch (const std::invalid_argument& e) {
-    throw UsageError(e.what());
-  }
+  return objective::ResolveObjective(
+      vm["objective"].as<std::string>(),
+      vm.count("dim") ? std::optional<int>(vm["dim"].as<int>()) : std::nullopt, kv,
+      optimizer_settings);
 }
 
 void AddGenomeChoice(po::options_description& options) {
@@ -109,38 +60,9 @@ std::vector<double> ChooseGenome(const po::variables_map& vm,
     return ReadGenomeFile(vm["genome"].as<std::string>(), objective::kGaitDimension);
   }
   const std::string run = vm["run"].as<std::string>();
-  const fs::path best = fs::path(run) / "best.json";
-  if (!fs::exists(best))
-    throw UsageError("--run '" + run + "' holds no best.json: expected a run folder");
-  const nlohmann::json j = ParseJson(ReadFile(best.string()), best.string());
-  if (j.value("objective", "") != "gait" || !j.contains("x")) {
-    throw UsageError(best.string() + " is not the best point of a gait run");
-  }
+  std::vector<double> x = results::ReadRunBest(run);
   *source = "best point of run " + run;
-  std::vector<double> x = j["x"].get<std::vector<double>>();
-  CheckGenome(x, objective::kGaitDimension, best.string());
   return x;
-}
-
-// Refuses an output folder that exists and is not empty (it may hold another run).
-void CheckFreshOutput(const std::string& out) {
-  std::error_code ec;
-  if (fs::exists(out, ec)) {
-    if (!fs::is_directory(out, ec))
-      throw UsageError("--out '" + out + "' exists and is not a folder");
-    if (!fs::is_empty(out, ec)) {
-      throw UsageError("--out '" + out + "' already holds files" +
-                       (fs::exists(fs::path(out) / "run.json") ? " (another run)" : "") +
-                       ": choose a new folder; existing results are never overwritten");
-    }
-  }
-}
-
-int CheckThreads(int threads) {
-  if (threads < 1 || threads > 256) {
-    throw UsageError("--threads " + std::to_string(threads) + " is out of range: expected 1..256");
-  }
-  return threads;
 }
 
 std::vector<std::string> SplitList(const std::string& text, const std::string& what) {

@@ -1,4 +1,4 @@
-// Resolving what a run needs from the command line: the objective, the optimizer settings.
+// Reading what a run needs from the command line: the objective, the genome, common checks.
 #pragma once
 
 #include <memory>
@@ -6,21 +6,18 @@
 #include <vector>
 
 #include "app/cli.hpp"
-#include "objective/gait_problem.hpp"
-#include "objective/problem.hpp"
+#include "objective/objective_factory.hpp"
 #include "optimizers/optimizer.hpp"
+#include "results/run_files.hpp"
 
 namespace gaitopt::app {
 
-// The objective of a run, resolved and validated.
-struct ObjectiveChoice {
-  // "gait" or a test function name.
-  std::string name = "gait";
-  int dimension = 65;
-  objective::GaitSettings gait;
-  // Every gait setting as text (for the records); empty for test functions.
-  std::vector<std::pair<std::string, std::string>> settings_text;
-};
+// The objective of a run, resolved and validated (objective/objective_factory.hpp).
+using ObjectiveChoice = objective::ObjectiveSpec;
+using objective::MakeGaitProblem;
+using objective::MakeProblem;
+using results::CheckFreshOutput;
+using results::CheckThreads;
 
 // Adds --objective and --dim.
 void AddObjectiveOptions(po::options_description& options);
@@ -32,10 +29,6 @@ ObjectiveChoice ResolveObjective(const po::variables_map& vm,
 ObjectiveChoice ResolveObjective(const po::variables_map& vm,
                                  const std::vector<std::pair<std::string, std::string>>& kv,
                                  optimizers::OptionValues* optimizer_settings);
-// Builds the Problem (simulating the manual gait once for the gait).
-std::unique_ptr<objective::Problem> MakeProblem(const ObjectiveChoice& choice);
-// Builds the gait Problem; UsageError when the settings leave no d_m, s_m to normalize by.
-objective::GaitProblem MakeGaitProblem(const objective::GaitSettings& settings);
 
 // Adds --manual, --paper-optimized, --genome FILE and --run DIR.
 void AddGenomeChoice(po::options_description& options);
@@ -45,10 +38,6 @@ bool GenomeChosen(const po::variables_map& vm);
 std::vector<double> ChooseGenome(const po::variables_map& vm,
                                  const objective::GaitSettings& settings, std::string* source);
 
-// Refuses an --out folder that exists and is not empty (existing results are never overwritten).
-void CheckFreshOutput(const std::string& out);
-// Checks --threads (1..256).
-int CheckThreads(int threads);
 // Splits "a,b,c" into names (no empty items).
 std::vector<std::string> SplitList(const std::string& text, const std::string& what);
 // The command line as a list of words (for the records).

@@ -1,17 +1,15 @@
 // gaitopt sweep: one campaign per value of a setting or optimizer option.
-#include <cmath>
-#include <filesystem>
+#include "results/sweep.hpp"
+
 #include <iostream>
-#include <sstream>
 
 #include "app/campaign_command.hpp"
 #include "app/commands.hpp"
+#include "app/run_setup.hpp"
 #include "objective/parse.hpp"
 #include "results/run_files.hpp"
 
 namespace gaitopt::app {
-
-namespace fs = std::filesystem;
 
 namespace {
 
@@ -30,25 +28,23 @@ std::vector<std::string> SweepValues(const po::variables_map& vm) {
     throw UsageError("--range '" + text +
                      "' is malformed: expected numbers a:b and an integer n in 2..1000");
   }
-  const bool log = vm.count("log") > 0;
-  if (log && (*a <= 0 || *b <= 0))
-    throw UsageError("--range '" + text + "' with --log needs a > 0 and b > 0");
-  std::vector<std::string> out;
-  for (long long i = 0; i < *n; ++i) {
-    const double t = static_cast<double>(i) / static_cast<double>(*n - 1);
-    const double v =
-        log ? std::exp(std::log(*a) + t * (std::log(*b) - std::log(*a))) : *a + t * (*b - *a);
-    out.push_back(objective::FormatNumber(v));
-  }
-  return out;
+  return results::SweepRange(*a, *b, *n, vm.count("log") > 0);
 }
 
-std::string FolderName(size_t i, const std::string& value) {
-  std::string safe;
-  for (char c : value)
-    safe += (std::isalnum(static_cast<unsigned char>(c)) || c == '.' || c == '-') ? c : '_';
-  return std::to_string(i + 1) + "_" + safe;
-}
+// Prints which campaign of the sweep runs and each optimizer's median.
+class SweepPrinter : public results::SweepObserver {
+ public:
+  explicit SweepPrinter(std::string key) : key_(std::move(key)) {}
+  void OnValueStarted(size_t i, size_t n, const std::string& value) override {
+    std::cerr << "sweep " << key_ << " = " << value << " (" << i + 1 << "/" << n << ")\n";
+  }
+  void OnOptimizerSummarized(const std::string& optimizer, double median) override {
+    std::cerr << "  " << optimizer << ": median " << results::CsvNumber(median) << "\n";
+  }
+
+ private:
+  std::string key_;
+};
 
 }  // namespace
 
@@ -70,74 +66,14 @@ int RunSweep(int argc, char** argv) {
                         &vm, nullptr, SettingsHelp())) {
     return 0;
   }
-  const std::string key = vm["param"].as<std::string>();
-  const std::vector<std::string> values = SweepValues(vm);
-  const std::string out = vm["out"].as<std::string>();
-  const auto base_kv = CollectSettings(vm);
-  for (const auto& [k, v] : base_kv)
-    if (k == key)
-      throw UsageError("--param " + key + " is also given by --set/--config: remove one");
-
-  // Resolve every campaign first: a bad value is refused before anything runs or is written.
-  std::vector<CampaignRequest> requests;
-  for (size_t i = 0; i < values.size(); ++i) {
-    auto kv = base_kv;
-    kv.emplace_back(key, values[i]);
-    try {
-      requests.push_back(
-          ResolveCampaign(vm, kv, (fs::path(out) / FolderName(i, values[i])).string()));
-    } catch (const UsageError& e) {
-      throw UsageError("--param " + key + " value '" + values[i] + "': " + e.what());
-    }
-    requests.back().command = CommandLine(argc, argv, "sweep");
-    requests.back().quiet = true;
-  }
-  std::vector<std::unique_ptr<objective::Problem>> problems;
-  for (size_t i = 0; i < requests.size(); ++i) {
-    try {
-      problems.push_back(MakeProblem(requests[i].choice));
-    } catch (const UsageError& e) {
-      throw UsageError("--param " + key + " value '" + values[i] + "': " + e.what());
-    }
-  }
-  const nlohmann::json sweep = {{"param", key},
-                                {"values", values},
-                                {"optimizers", requests[0].config.optimizers},
-                                {"objective", requests[0].config.objective}};
-  const fs::path sweep_path = fs::path(out) / "sweep.json";
-  if (fs::exists(sweep_path)) {
-    const nlohmann::json existing = ParseJson(ReadFile(sweep_path.string()), sweep_path.string());
-    if (existing != sweep) {
-      throw UsageError("--out '" + out + "' holds another sweep (" + existing.value("param", "?") +
-                       "): use the same options to resume it, or another --out");
-    }
-  } else if (fs::exists(out) && !fs::is_empty(out)) {
-    throw UsageError("--out '" + out + "' is not empty and holds no sweep: choose a new folder");
-  }
-  fs::create_directories(out);
-  results::WriteFileAtomically(sweep_path.string(), sweep.dump(2) + "\n");
-
-  std::ostringstream csv;
-  csv << "value,optimizer,runs,median,iqr,q25,q75,min,max\n";
+  results::SweepSpec spec;
+  spec.param = vm["param"].as<std::string>();
+  spec.values = SweepValues(vm);
+  spec.campaign = CampaignSpecFrom(vm, CommandLine(argc, argv, "sweep"));
   const bool quiet = vm.count("quiet") > 0;
-  for (size_t i = 0; i < requests.size(); ++i) {
-    if (!quiet)
-      std::cerr << "sweep " << key << " = " << values[i] << " (" << i + 1 << "/" << values.size()
-                << ")\n";
-    const auto runs = ExecuteCampaign(requests[i], *problems[i]);
-    const results::ReportSpec spec = results::ReadReportSpec(requests[i].out);
-    for (const auto& name : requests[i].config.optimizers) {
-      const results::FinalStats st = results::SummarizeFinals(spec, runs, name);
-      if (st.runs == 0) continue;
-      csv << values[i] << "," << name << "," << st.runs << "," << results::CsvNumber(st.median)
-          << "," << results::CsvNumber(st.iqr) << "," << results::CsvNumber(st.q25) << ","
-          << results::CsvNumber(st.q75) << "," << results::CsvNumber(st.min) << ","
-          << results::CsvNumber(st.max) << "\n";
-      if (!quiet) std::cerr << "  " << name << ": median " << results::CsvNumber(st.median) << "\n";
-    }
-  }
-  results::WriteFileAtomically(out + "/sweep.csv", csv.str());
-  if (!quiet) std::cout << csv.str() << "wrote " << out << "/sweep.csv\n";
+  SweepPrinter printer(spec.param);
+  const results::SweepOutcome outcome = results::RunSweep(spec, quiet ? nullptr : &printer);
+  if (!quiet) std::cout << outcome.csv << "wrote " << outcome.out << "/sweep.csv\n";
   return 0;
 }
 

@@ -8,6 +8,10 @@
 
 namespace gaitopt::optimizers {
 
+std::optional<std::string> CeresOptions::Validate() const {
+  return ValidateFields("ceres", CeresFields(), *this);
+}
+
 const std::vector<OptionField<CeresOptions>>& CeresFields() {
   using O = CeresOptions;
   static const std::vector<OptionField<O>> fields = {

@@ -16,7 +16,8 @@ struct CeresOptions {
   // another gradient, and of the restart perturbation after Ceres converges, (0, 1].
   double probe_sigma = 0.02;
 
-  std::optional<std::string> Validate() const { return std::nullopt; }
+  // The first option out of its range, in words, or nullopt.
+  std::optional<std::string> Validate() const;
 };
 
 const std::vector<OptionField<CeresOptions>>& CeresFields();
@@ -29,7 +30,7 @@ const std::vector<OptionField<CeresOptions>>& CeresFields();
 // best point. Stops exactly at the budget.
 class CeresRefine : public Optimizer {
  public:
-  explicit CeresRefine(CeresOptions options) : options_(options) {}
+  explicit CeresRefine(CeresOptions options) : options_(CheckedOptions(options)) {}
   std::string Name() const override { return "ceres"; }
   OptionValues Options() const override { return FieldValues("ceres", CeresFields(), options_); }
 

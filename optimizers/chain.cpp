@@ -4,6 +4,10 @@
 
 namespace gaitopt::optimizers {
 
+std::optional<std::string> ChainOptions::Validate() const {
+  return ValidateFields("chain", ChainFields(), *this);
+}
+
 const std::vector<OptionField<ChainOptions>>& ChainFields() {
   static const std::vector<OptionField<ChainOptions>> fields = {
       RealField<ChainOptions>("split", "budget fraction of the first optimizer",

@@ -12,7 +12,8 @@ struct ChainOptions {
   // Fraction of the budget given to the first optimizer, (0, 1).
   double split = 0.8;
 
-  std::optional<std::string> Validate() const { return std::nullopt; }
+  // The first option out of its range, in words, or nullopt.
+  std::optional<std::string> Validate() const;
 };
 
 const std::vector<OptionField<ChainOptions>>& ChainFields();
@@ -20,7 +21,7 @@ const std::vector<OptionField<ChainOptions>>& ChainFields();
 class Chain : public Optimizer {
  public:
   Chain(std::unique_ptr<Optimizer> first, std::unique_ptr<Optimizer> second, ChainOptions options)
-      : first_(std::move(first)), second_(std::move(second)), options_(options) {}
+      : first_(std::move(first)), second_(std::move(second)), options_(CheckedOptions(options)) {}
   std::string Name() const override { return first_->Name() + ">" + second_->Name(); }
   OptionValues Options() const override;
 

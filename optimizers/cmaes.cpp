@@ -8,6 +8,10 @@
 
 namespace gaitopt::optimizers {
 
+std::optional<std::string> CmaesOptions::Validate() const {
+  return ValidateFields("cmaes", CmaesFields(), *this);
+}
+
 const std::vector<OptionField<CmaesOptions>>& CmaesFields() {
   using O = CmaesOptions;
   static const std::vector<OptionField<O>> fields = {

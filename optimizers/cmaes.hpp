@@ -17,7 +17,8 @@ struct CmaesOptions {
   // Stop criterion (then restart): sigma * max(sqrt(diag C)) below this, (0, 1).
   double tolx = 1e-11;
 
-  std::optional<std::string> Validate() const { return std::nullopt; }
+  // The first option out of its range, in words, or nullopt.
+  std::optional<std::string> Validate() const;
 };
 
 const std::vector<OptionField<CmaesOptions>>& CmaesFields();
@@ -37,7 +38,7 @@ CmaesConstants ComputeCmaesConstants(int n, std::optional<int> lambda_override =
 // generation is one parallel batch; the last one is truncated so the budget is met exactly.
 class Cmaes : public Optimizer {
  public:
-  explicit Cmaes(CmaesOptions options) : options_(options) {}
+  explicit Cmaes(CmaesOptions options) : options_(CheckedOptions(options)) {}
   std::string Name() const override { return "cmaes"; }
   OptionValues Options() const override { return FieldValues("cmaes", CmaesFields(), options_); }
 

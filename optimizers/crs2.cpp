@@ -6,6 +6,10 @@
 
 namespace gaitopt::optimizers {
 
+std::optional<std::string> Crs2Options::Validate() const {
+  return ValidateFields("crs2", Crs2Fields(), *this);
+}
+
 const std::vector<OptionField<Crs2Options>>& Crs2Fields() {
   static const std::vector<OptionField<Crs2Options>> fields = {
       AutoIntField<Crs2Options>("population", "population (auto: min(10(n+1), budget/5), >= n+1)",

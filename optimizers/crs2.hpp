@@ -11,7 +11,8 @@ struct Crs2Options {
   // 80 % of it goes to iterations, never below n + 1 (CRS2's minimum).
   std::optional<int> population;
 
-  std::optional<std::string> Validate() const { return std::nullopt; }
+  // The first option out of its range, in words, or nullopt.
+  std::optional<std::string> Validate() const;
 };
 
 const std::vector<OptionField<Crs2Options>>& Crs2Fields();
@@ -21,7 +22,7 @@ int Crs2Population(const Crs2Options& options, int n, long budget);
 // Handles constraints through the problem's penalized value (CRS2 has none natively).
 class Crs2 : public Optimizer {
  public:
-  explicit Crs2(Crs2Options options) : options_(options) {}
+  explicit Crs2(Crs2Options options) : options_(CheckedOptions(options)) {}
   std::string Name() const override { return "crs2"; }
   OptionValues Options() const override { return FieldValues("crs2", Crs2Fields(), options_); }
 

@@ -6,6 +6,10 @@
 
 namespace gaitopt::optimizers {
 
+std::optional<std::string> IsresOptions::Validate() const {
+  return ValidateFields("isres", IsresFields(), *this);
+}
+
 const std::vector<OptionField<IsresOptions>>& IsresFields() {
   static const std::vector<OptionField<IsresOptions>> fields = {
       AutoIntField<IsresOptions>("population", "population (auto: min(20(n+1), budget/10), >= n+1)",

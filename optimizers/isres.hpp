@@ -11,7 +11,8 @@ struct IsresOptions {
   // run sees at least 10 generations, never below n + 1.
   std::optional<int> population;
 
-  std::optional<std::string> Validate() const { return std::nullopt; }
+  // The first option out of its range, in words, or nullopt.
+  std::optional<std::string> Validate() const;
 };
 
 const std::vector<OptionField<IsresOptions>>& IsresFields();
@@ -21,7 +22,7 @@ int IsresPopulation(const IsresOptions& options, int n, long budget);
 // Receives the problem's inequality constraint natively (stochastic ranking) and the raw value.
 class Isres : public Optimizer {
  public:
-  explicit Isres(IsresOptions options) : options_(options) {}
+  explicit Isres(IsresOptions options) : options_(CheckedOptions(options)) {}
   std::string Name() const override { return "isres"; }
   OptionValues Options() const override { return FieldValues("isres", IsresFields(), options_); }
 

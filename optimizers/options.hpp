@@ -4,6 +4,7 @@
 #include <functional>
 #include <optional>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -103,6 +104,26 @@ std::vector<std::pair<std::string, std::string>> FieldValues(
   std::vector<std::pair<std::string, std::string>> out;
   for (const auto& f : fields) out.emplace_back(prefix + "." + f.key, f.get(o));
   return out;
+}
+
+// Checks every field's value against its range (the same check as setting it from text);
+// returns "prefix.KEY = ..." for the first out of range, or nullopt.
+template <typename O>
+std::optional<std::string> ValidateFields(const std::string& prefix,
+                                          const std::vector<OptionField<O>>& fields, const O& o) {
+  for (const auto& f : fields) {
+    O copy = o;
+    if (auto problem = f.set(copy, f.get(o))) return prefix + "." + f.key + " = " + *problem;
+  }
+  return std::nullopt;
+}
+
+// The options when valid; throws std::invalid_argument with the first problem otherwise (every
+// optimizer's constructor checks its options, so direct construction gets the registry's checks).
+template <typename O>
+O CheckedOptions(O options) {
+  if (auto problem = options.Validate()) throw std::invalid_argument(*problem);
+  return options;
 }
 
 }  // namespace gaitopt::optimizers

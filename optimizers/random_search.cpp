@@ -4,6 +4,10 @@
 
 namespace gaitopt::optimizers {
 
+std::optional<std::string> RandomSearchOptions::Validate() const {
+  return ValidateFields("random", RandomSearchFields(), *this);
+}
+
 const std::vector<OptionField<RandomSearchOptions>>& RandomSearchFields() {
   static const std::vector<OptionField<RandomSearchOptions>> fields = {
       IntField<RandomSearchOptions>("batch", "points per parallel batch",

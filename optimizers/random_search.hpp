@@ -10,7 +10,8 @@ struct RandomSearchOptions {
   // Points drawn and evaluated together (one parallel batch), >= 1.
   int batch = 16;
 
-  std::optional<std::string> Validate() const { return std::nullopt; }
+  // The first option out of its range, in words, or nullopt.
+  std::optional<std::string> Validate() const;
 };
 
 // The option fields of RandomSearchOptions.
@@ -19,7 +20,7 @@ const std::vector<OptionField<RandomSearchOptions>>& RandomSearchFields();
 // Draws x uniformly in [0,1]^n until the budget is spent.
 class RandomSearch : public Optimizer {
  public:
-  explicit RandomSearch(RandomSearchOptions options) : options_(options) {}
+  explicit RandomSearch(RandomSearchOptions options) : options_(CheckedOptions(options)) {}
   std::string Name() const override { return "random"; }
   OptionValues Options() const override {
     return FieldValues("random", RandomSearchFields(), options_);

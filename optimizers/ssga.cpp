@@ -7,6 +7,7 @@
 namespace gaitopt::optimizers {
 
 std::optional<std::string> SsgaOptions::Validate() const {
+  if (auto problem = ValidateFields("ssga", SsgaFields(), *this)) return problem;
   const int replaced = std::max(1, static_cast<int>(preplacement * population));
   if (replaced > population) return "ssga: more replaced than the population holds";
   return std::nullopt;

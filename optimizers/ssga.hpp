@@ -38,7 +38,7 @@ const std::vector<OptionField<SsgaOptions>>& SsgaFields();
 // evaluated as one parallel batch; parents + children are truncated to the best `population`.
 class Ssga : public Optimizer {
  public:
-  explicit Ssga(SsgaOptions options) : options_(options) {}
+  explicit Ssga(SsgaOptions options) : options_(CheckedOptions(options)) {}
   std::string Name() const override { return "ssga"; }
   OptionValues Options() const override { return FieldValues("ssga", SsgaFields(), options_); }
 

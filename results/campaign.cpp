@@ -1,12 +1,19 @@
 #include "results/campaign.hpp"
 
 #include <algorithm>
+#include <boost/version.hpp>
+#include <chrono>
+#include <cmath>
+#include <ctime>
 #include <filesystem>
+#include <fstream>
 #include <thread>
 
+#include "objective/input_error.hpp"
 #include "objective/parse.hpp"
 #include "optimizers/registry.hpp"
 #include "results/run_files.hpp"
+#include "sim/ode_runtime.hpp"
 
 namespace gaitopt::results {
 
@@ -78,9 +85,9 @@ struct Job {
 
 }  // namespace
 
-void RunCampaign(const CampaignConfig& config, const objective::Problem& problem,
-                 const std::string& out, int threads, const nlohmann::json& context,
-                 CampaignProgress* progress) {
+void RunCampaignGrid(const CampaignConfig& config, const objective::Problem& problem,
+                     const std::string& out, int threads, const nlohmann::json& context,
+                     CampaignProgress* progress, CampaignObserver* observer) {
   std::vector<Job> jobs;
   long total = 0;
   // Seed-major order: every optimizer's first repetition finishes early.
@@ -102,7 +109,7 @@ void RunCampaign(const CampaignConfig& config, const objective::Problem& problem
   const int workers = std::max(1, std::min<int>(threads, static_cast<int>(jobs.size())));
   const int threads_per_run = std::max(1, threads / workers);
   std::atomic<size_t> next{0};
-  std::mutex error_mutex;
+  std::mutex error_mutex, observer_mutex;
   std::exception_ptr error;
 
   auto worker = [&] {
@@ -121,20 +128,20 @@ void RunCampaign(const CampaignConfig& config, const objective::Problem& problem
         ProgressSink sink(trace, progress, job.optimizer, problem.GetSense());
         objective::BudgetedProblem budgeted(problem, config.budget, &pool, &sink);
         const optimizers::RunResult result = optimizer->Run(budgeted, {job.seed, std::nullopt});
-        RunDescription run{optimizer->Name(),
-                           optimizer->Options(),
-                           config.objective,
-                           config.dimension,
-                           config.objective_settings,
-                           job.seed,
-                           config.budget,
-                           threads_per_run};
-        const std::string folder = RunFolder(out, job.optimizer, job.seed);
-        fs::create_directories(folder);
-        WriteFileAtomically(folder + "/trace.csv", trace.Csv());
-        WriteFileAtomically(folder + "/best.json", BestJson(problem, result).dump(2) + "\n");
-        WriteFileAtomically(folder + "/run.json", RunJson(run, result, context).dump(2) + "\n");
+        const RunDescription run{optimizer->Name(),
+                                 optimizer->Options(),
+                                 config.objective,
+                                 config.dimension,
+                                 config.objective_settings,
+                                 job.seed,
+                                 config.budget,
+                                 threads_per_run};
+        RecordRun(RunFolder(out, job.optimizer, job.seed), problem, run, trace, result, context);
         if (progress) ++progress->runs_done;
+        if (observer) {
+          std::lock_guard<std::mutex> lock(observer_mutex);
+          observer->OnRunRecorded(job.optimizer, job.seed);
+        }
       } catch (...) {
         std::lock_guard<std::mutex> lock(error_mutex);
         if (!error) error = std::current_exception();
@@ -146,6 +153,229 @@ void RunCampaign(const CampaignConfig& config, const objective::Problem& problem
   worker();
   for (auto& t : pool) t.join();
   if (error) std::rethrow_exception(error);
+}
+
+namespace {
+
+std::string Now() {
+  const std::time_t now = std::time(nullptr);
+  char date[32];
+  std::strftime(date, sizeof date, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&now));
+  return date;
+}
+
+nlohmann::json LibraryVersions() {
+  nlohmann::json j = {{"ode", sim::OdeVersion()},
+                      {"ode_configuration", sim::OdeConfiguration()},
+                      {"boost", BOOST_LIB_VERSION}};
+  for (const auto& [name, version] : optimizers::NumericLibraryVersions()) j[name] = version;
+  return j;
+}
+
+// The first free sibling folder DIR.1, DIR.2, ... (for fresh).
+std::string FreshSibling(const std::string& out) {
+  for (int i = 1;; ++i) {
+    const std::string candidate = out + "." + std::to_string(i);
+    if (!fs::exists(candidate)) return candidate;
+  }
+}
+
+// Names the top-level configuration keys that differ.
+std::string ConfigDifference(const nlohmann::json& a, const nlohmann::json& b) {
+  std::string diff;
+  for (const auto& [key, value] : a.items()) {
+    if (!b.contains(key) || b[key] != value) diff += (diff.empty() ? "" : ", ") + key;
+  }
+  for (const auto& [key, value] : b.items()) {
+    if (!a.contains(key)) diff += (diff.empty() ? "" : ", ") + key;
+  }
+  return diff;
+}
+
+// Calls OnRunsEnded when it goes out of scope, also when an error stops the runs.
+class RunsEndedGuard {
+ public:
+  explicit RunsEndedGuard(CampaignObserver* observer) : observer_(observer) {}
+  ~RunsEndedGuard() {
+    if (observer_) observer_->OnRunsEnded();
+  }
+  RunsEndedGuard(const RunsEndedGuard&) = delete;
+  RunsEndedGuard& operator=(const RunsEndedGuard&) = delete;
+
+ private:
+  CampaignObserver* observer_;
+};
+
+}  // namespace
+
+nlohmann::json PrepareCampaignFolder(std::string* out, const nlohmann::json& config, bool fresh) {
+  using objective::InputError;
+  std::error_code ec;
+  if (fs::exists(*out, ec)) {
+    if (!fs::is_directory(*out, ec))
+      throw InputError("--out '" + *out + "' exists and is not a folder");
+    const fs::path manifest_path = fs::path(*out) / "manifest.json";
+    if (fs::exists(manifest_path)) {
+      std::ifstream in(manifest_path);
+      nlohmann::json manifest;
+      try {
+        manifest = nlohmann::json::parse(in);
+      } catch (const nlohmann::json::exception&) {
+        throw InputError(manifest_path.string() +
+                         " is not valid JSON: the folder is not a readable campaign");
+      }
+      if (manifest.value("config", nlohmann::json()) == config) return manifest;  // resume
+      if (!fresh) {
+        throw InputError(
+            "--out '" + *out + "' holds a campaign with a different configuration (" +
+            ConfigDifference(manifest.value("config", nlohmann::json::object()), config) +
+            " differ): use the same options to resume it, another --out, or --fresh to "
+            "start afresh in a new folder next to it");
+      }
+      *out = FreshSibling(*out);
+    } else if (!fs::is_empty(*out, ec)) {
+      if (!fresh) {
+        throw InputError("--out '" + *out +
+                         "' is not empty and holds no campaign: choose a new folder (or --fresh)");
+      }
+      *out = FreshSibling(*out);
+    }
+  }
+  fs::create_directories(*out, ec);
+  const std::string probe = *out + "/.write_test";
+  if (ec || !std::ofstream(probe)) {
+    throw InputError("cannot write to --out '" + *out + "'" + (ec ? ": " + ec.message() : ""));
+  }
+  fs::remove(probe, ec);
+  return nlohmann::json();
+}
+
+ResolvedCampaign ResolveCampaign(const CampaignSpec& spec) {
+  using objective::InputError;
+  ResolvedCampaign resolved;
+  resolved.spec = spec;
+  CampaignConfig& config = resolved.config;
+  if (spec.optimizers.empty()) throw InputError("--optimizers is empty: expected a,b,c");
+  config.optimizers = spec.optimizers;
+  if (spec.budget < 1)
+    throw InputError("--budget " + std::to_string(spec.budget) + " is invalid: expected >= 1");
+  config.budget = spec.budget;
+  if (spec.seeds < 1)
+    throw InputError("--seeds " + std::to_string(spec.seeds) + " is invalid: expected >= 1");
+  config.seeds = spec.seeds;
+  config.first_seed = spec.first_seed;
+  CheckThreads(spec.threads);
+  if (spec.out.empty()) throw InputError("--out is empty: expected a campaign folder");
+  resolved.objective = objective::ResolveObjective(spec.objective, spec.dimension, spec.settings,
+                                                   &config.optimizer_settings);
+  config.objective = resolved.objective.name;
+  config.dimension = resolved.objective.dimension;
+  config.objective_settings = resolved.objective.settings_text;
+  if (spec.targets) {
+    for (double t : *spec.targets) {
+      if (!std::isfinite(t))
+        throw InputError("--targets item " + objective::FormatNumber(t) + " is not finite");
+    }
+    config.targets = *spec.targets;
+  } else {
+    config.targets = config.objective == "gait" ? std::vector<double>{0.25, 0.3, 0.35, 0.4}
+                                                : std::vector<double>{1, 1e-2, 1e-4, 1e-8};
+  }
+  for (size_t i = 0; i < config.optimizers.size(); ++i)
+    for (size_t j = i + 1; j < config.optimizers.size(); ++j)
+      if (config.optimizers[i] == config.optimizers[j])
+        throw InputError("--optimizers lists '" + config.optimizers[i] + "' twice");
+  try {
+    optimizers::CheckOptimizerSettings(config.optimizers, config.optimizer_settings);
+    resolved.config_json = config.ToJson();
+  } catch (const std::invalid_argument& e) {
+    throw InputError(e.what());
+  }
+  return resolved;
+}
+
+std::optional<std::string> CampaignSpec::Validate() const {
+  try {
+    ResolveCampaign(*this);
+  } catch (const objective::InputError& e) {
+    return std::string(e.what());
+  }
+  return std::nullopt;
+}
+
+CampaignOutcome RunCampaign(const CampaignSpec& spec, CampaignObserver* observer) {
+  const ResolvedCampaign campaign = ResolveCampaign(spec);
+  // Builds the objective (validating its settings) before anything is written.
+  const auto problem = objective::MakeProblem(campaign.objective);
+  return RunCampaign(campaign, *problem, observer);
+}
+
+CampaignOutcome RunCampaign(const ResolvedCampaign& campaign, const objective::Problem& problem,
+                            CampaignObserver* observer) {
+  const CampaignConfig& config = campaign.config;
+  CampaignOutcome outcome;
+  outcome.out = campaign.spec.out;
+  const std::string& out = outcome.out;
+  nlohmann::json manifest =
+      PrepareCampaignFolder(&outcome.out, campaign.config_json, campaign.spec.fresh);
+  outcome.resumed = !manifest.is_null();
+  const nlohmann::json context = ContextBlock(campaign.spec.command);
+  if (!outcome.resumed) {
+    manifest = {{"config", campaign.config_json},
+                {"context", context},
+                {"libraries", LibraryVersions()},
+                {"start_time", Now()},
+                {"sessions", nlohmann::json::array()}};
+  }
+  manifest["status"] = "running";
+  // The sense of the values, so that reports and plots need not know the objective.
+  manifest["sense"] = objective::SenseName(problem.GetSense());
+  manifest["sessions"].push_back(
+      {{"start_time", Now()}, {"command", context["command"]}, {"threads", campaign.spec.threads}});
+  const std::string manifest_path = out + "/manifest.json";
+  WriteFileAtomically(manifest_path, manifest.dump(2) + "\n");
+  const auto start = std::chrono::steady_clock::now();
+  CampaignProgress progress;
+  {
+    RunsEndedGuard ended(observer);
+    if (observer) {
+      observer->OnStarted({out, outcome.resumed, config.optimizers.size(), config.seeds,
+                           config.budget, campaign.spec.threads},
+                          progress);
+    }
+    RunCampaignGrid(config, problem, out, campaign.spec.threads, context, &progress, observer);
+  }
+  outcome.wall_time_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  outcome.runs_executed = progress.runs_done.load();
+  outcome.evaluations = progress.evaluations_done.load();
+
+  outcome.report = ReadReportSpec(out);
+  outcome.runs = ReadRuns(out, outcome.report);
+  WriteFileAtomically(out + "/summary.csv", SummaryCsv(outcome.report, outcome.runs));
+  WriteFileAtomically(out + "/stats.csv", StatsCsv(outcome.report, outcome.runs));
+  if (campaign.spec.export_ioh)
+    ExportIoh(out, outcome.report, outcome.runs, context["gaitopt_version"].get<std::string>());
+
+  double evaluation_time = 0, run_time = 0;
+  for (const auto& r : outcome.runs) {
+    evaluation_time += r.evaluation_time_s;
+    run_time += r.wall_time_s;
+  }
+  const double wall = outcome.wall_time_s;
+  manifest["status"] = "complete";
+  manifest["end_time"] = Now();
+  auto& session = manifest["sessions"].back();
+  session["end_time"] = Now();
+  session["wall_time_s"] = wall;
+  session["runs_executed"] = outcome.runs_executed;
+  session["evaluations"] = outcome.evaluations;
+  session["evaluations_per_s"] = wall > 0 ? static_cast<double>(outcome.evaluations) / wall : 0;
+  // Share of the runs' wall time spent outside the objective (optimizer, bookkeeping).
+  manifest["time_outside_evaluations_share"] =
+      run_time > 0 ? 1.0 - evaluation_time / run_time : 0.0;
+  WriteFileAtomically(manifest_path, manifest.dump(2) + "\n");
+  return outcome;
 }
 
 }  // namespace gaitopt::results

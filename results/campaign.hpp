@@ -7,11 +7,14 @@
 #include <map>
 #include <mutex>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "objective/objective_factory.hpp"
 #include "objective/problem.hpp"
 #include "optimizers/optimizer.hpp"
+#include "results/campaign_report.hpp"
 
 namespace gaitopt::results {
 
@@ -46,12 +49,109 @@ struct CampaignProgress {
   std::map<std::string, double> best;
 };
 
+// What a campaign's folder holds when it starts (for an observer).
+struct CampaignStart {
+  // The folder written (DIR.1, ... with fresh when DIR held another campaign).
+  std::string out;
+  // True when the folder already held this campaign (its finished runs are kept).
+  bool resuming = false;
+  size_t optimizers = 0;
+  int seeds = 0;
+  long budget = 0;
+  int threads = 1;
+};
+
+// Follows a campaign as it runs; every method has a do-nothing default.
+class CampaignObserver {
+ public:
+  virtual ~CampaignObserver() = default;
+  // The folder is decided and the manifest written; `progress` stays live until OnRunsEnded.
+  virtual void OnStarted(const CampaignStart& start, CampaignProgress& progress) {
+    (void)start;
+    (void)progress;
+  }
+  // One run's record is complete (called from the worker threads, one call at a time).
+  virtual void OnRunRecorded(const std::string& optimizer, std::uint64_t seed) {
+    (void)optimizer;
+    (void)seed;
+  }
+  // Every run has ended, or an error stopped them (before the summaries are written).
+  virtual void OnRunsEnded() {}
+};
+
+// A campaign to run: what the compare command's options say, as values.
+struct CampaignSpec {
+  // Registry names or A>B chains, each listed once.
+  std::vector<std::string> optimizers{"ssga", "cmaes", "crs2", "isres"};
+  // Evaluations per run, >= 1.
+  long budget = 1000;
+  // Repetitions, >= 1; repetition i uses seed first_seed + i.
+  int seeds = 5;
+  std::uint64_t first_seed = 1;
+  // "gait" or a test function; dimension of a test function (nullopt: 10).
+  std::string objective = "gait";
+  std::optional<int> dimension;
+  // sim./objective. settings and optimizer options (NAME.KEY, chain.KEY) as text, in order.
+  objective::Settings settings;
+  // Fitness targets (nullopt: gait 0.25,0.3,0.35,0.4; test functions 1,1e-2,1e-4,1e-8).
+  std::optional<std::vector<double>> targets;
+  // Campaign folder: created, or resumed when it holds the same configuration.
+  std::string out;
+  // Threads shared by the runs, 1..256 (records do not depend on it).
+  int threads = 1;
+  // When `out` holds another campaign or other files, start afresh in out.1 (out.2, ...).
+  bool fresh = false;
+  // Also write the IOHprofiler export (out/ioh).
+  bool export_ioh = false;
+  // The command (or call) that started it, for the context blocks.
+  std::vector<std::string> command;
+
+  // The first problem in words (as ResolveCampaign would throw it), or nullopt when valid.
+  std::optional<std::string> Validate() const;
+};
+
+// A spec checked and resolved: its configuration (the campaign's identity) and objective.
+struct ResolvedCampaign {
+  CampaignSpec spec;
+  CampaignConfig config;
+  nlohmann::json config_json;
+  objective::ObjectiveSpec objective;
+};
+// Checks and resolves a spec; throws objective::InputError naming the first problem.
+ResolvedCampaign ResolveCampaign(const CampaignSpec& spec);
+
+// Decides where a campaign with this configuration is written: `*out` itself (new, empty, or
+// holding the same configuration: resumed) or, with fresh, the first free DIR.1, DIR.2, ....
+// Returns the existing manifest when resuming, null otherwise. Throws objective::InputError
+// naming the configuration keys that differ when the folder holds another campaign.
+nlohmann::json PrepareCampaignFolder(std::string* out, const nlohmann::json& config, bool fresh);
+
+// What a finished campaign left in its folder.
+struct CampaignOutcome {
+  std::string out;
+  bool resumed = false;
+  ReportSpec report;
+  // Every finished run of the folder (those of earlier sessions included).
+  std::vector<RunRecord> runs;
+  // Runs executed and evaluations spent by this call; its wall time.
+  long runs_executed = 0, evaluations = 0;
+  double wall_time_s = 0;
+};
+
+// The compare command as a library call: resolves the spec, builds the objective, decides the
+// folder, writes the manifest, runs every missing (optimizer, seed) pair, then writes
+// summary.csv, stats.csv (and ioh/) and marks the manifest complete.
+CampaignOutcome RunCampaign(const CampaignSpec& spec, CampaignObserver* observer = nullptr);
+// The same for a resolved campaign and its objective (a sweep builds every problem first).
+CampaignOutcome RunCampaign(const ResolvedCampaign& campaign, const objective::Problem& problem,
+                            CampaignObserver* observer = nullptr);
+
 // Runs every (optimizer, seed) pair whose run.json is not yet in `out`, on `threads` threads
 // (one run per thread; leftover threads go to batch evaluation inside runs). Each run's files
 // are written atomically when it finishes, run.json last, so an interrupted campaign loses at
 // most the runs in progress. Records do not depend on `threads`.
-void RunCampaign(const CampaignConfig& config, const objective::Problem& problem,
-                 const std::string& out, int threads, const nlohmann::json& context,
-                 CampaignProgress* progress);
+void RunCampaignGrid(const CampaignConfig& config, const objective::Problem& problem,
+                     const std::string& out, int threads, const nlohmann::json& context,
+                     CampaignProgress* progress, CampaignObserver* observer = nullptr);
 
 }  // namespace gaitopt::results

@@ -10,6 +10,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "objective/objective_factory.hpp"
 #include "objective/parse.hpp"
 #include "results/campaign.hpp"
 #include "results/run_files.hpp"
@@ -114,7 +115,13 @@ ReportSpec ReadReportSpec(const std::string& out) {
   spec.budget = c.at("budget").get<long>();
   spec.objective = c.at("objective").get<std::string>();
   spec.dimension = c.at("dimension").get<int>();
-  spec.sense = spec.objective == "gait" ? objective::Sense::kMaximize : objective::Sense::kMinimize;
+  const auto sense = objective::ParseSense(manifest.value("sense", ""));
+  if (!sense) {
+    throw std::runtime_error((fs::path(out) / "manifest.json").string() +
+                             " records no sense (maximize or minimize): it was written by an "
+                             "older gaitopt; rerun the same command to resume it and record it");
+  }
+  spec.sense = *sense;
   for (const auto& t : c.at("targets")) spec.targets.push_back(std::stod(t.get<std::string>()));
   return spec;
 }

@@ -8,9 +8,12 @@
 #include <ctime>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <stdexcept>
 
+#include "objective/gait_encoding.hpp"
 #include "objective/gait_problem.hpp"
+#include "objective/input_error.hpp"
 #include "objective/parse.hpp"
 
 #ifndef GAITOPT_VERSION
@@ -154,6 +157,76 @@ nlohmann::json RunJson(const RunDescription& run, const optimizers::RunResult& r
           {"wall_time_s", result.wall_time_s},
           {"evaluation_time_s", result.evaluation_time_s},
           {"context", context}};
+}
+
+void RecordRun(const std::string& folder, const objective::Problem& problem,
+               const RunDescription& run, const TraceRecorder& trace,
+               const optimizers::RunResult& result, const nlohmann::json& context) {
+  std::error_code ec;
+  std::filesystem::create_directories(folder, ec);
+  if (ec) throw objective::InputError("cannot create --out '" + folder + "': " + ec.message());
+  WriteFileAtomically(folder + "/trace.csv", trace.Csv());
+  WriteFileAtomically(folder + "/best.json", BestJson(problem, result).dump(2) + "\n");
+  WriteFileAtomically(folder + "/run.json", RunJson(run, result, context).dump(2) + "\n");
+}
+
+std::vector<double> ReadRunBest(const std::string& run_folder) {
+  namespace fs = std::filesystem;
+  const fs::path best = fs::path(run_folder) / "best.json";
+  if (!fs::exists(best))
+    throw objective::InputError("--run '" + run_folder +
+                                "' holds no best.json: expected a run folder");
+  std::ifstream in(best);
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(in);
+  } catch (const nlohmann::json::exception& e) {
+    throw objective::InputError(best.string() + " is not valid JSON: " + e.what());
+  }
+  if (j.value("objective", "") != "gait" || !j.contains("x")) {
+    throw objective::InputError(best.string() + " is not the best point of a gait run");
+  }
+  std::vector<double> x;
+  try {
+    x = j["x"].get<std::vector<double>>();
+  } catch (const nlohmann::json::exception&) {
+    throw objective::InputError(best.string() + ": x is not a list of numbers");
+  }
+  if (static_cast<int>(x.size()) != objective::kGaitDimension) {
+    throw objective::InputError(best.string() + " has " + std::to_string(x.size()) +
+                                " values: expected " + std::to_string(objective::kGaitDimension));
+  }
+  for (size_t i = 0; i < x.size(); ++i) {
+    if (!std::isfinite(x[i]) || x[i] < 0.0 || x[i] > 1.0) {
+      std::ostringstream out;
+      out << best.string() << ": x[" << i << "] = " << x[i]
+          << " is invalid: expected a finite number in [0, 1]";
+      throw objective::InputError(out.str());
+    }
+  }
+  return x;
+}
+
+void CheckFreshOutput(const std::string& out) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (fs::exists(out, ec)) {
+    if (!fs::is_directory(out, ec))
+      throw objective::InputError("--out '" + out + "' exists and is not a folder");
+    if (!fs::is_empty(out, ec)) {
+      throw objective::InputError("--out '" + out + "' already holds files" +
+                                  (fs::exists(fs::path(out) / "run.json") ? " (another run)" : "") +
+                                  ": choose a new folder; existing results are never overwritten");
+    }
+  }
+}
+
+int CheckThreads(int threads) {
+  if (threads < 1 || threads > 256) {
+    throw objective::InputError("--threads " + std::to_string(threads) +
+                                " is out of range: expected 1..256");
+  }
+  return threads;
 }
 
 void WriteFileAtomically(const std::string& path, const std::string& text) {

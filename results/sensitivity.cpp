@@ -2,8 +2,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <numeric>
 #include <random>
+#include <sstream>
+
+#include "objective/input_error.hpp"
+#include "objective/parse.hpp"
+#include "results/run_files.hpp"
 
 namespace gaitopt::results {
 
@@ -96,6 +102,162 @@ MorrisEffects Morris(const objective::Problem& problem, const std::vector<double
   }
   m.evaluations = static_cast<long>(points.size());
   return m;
+}
+
+std::vector<OatRank> RankOneAtATime(const std::vector<OatPoint>& design,
+                                    const std::vector<int>& parameters) {
+  std::vector<OatRank> ranks;
+  for (int param : parameters) {
+    OatRank r;
+    r.parameter = param;
+    r.lo = INFINITY;
+    r.hi = -INFINITY;
+    for (const auto& p : design) {
+      if (p.parameter != param) continue;
+      if (!p.evaluation.feasible || !std::isfinite(p.evaluation.value)) {
+        ++r.infeasible_points;
+        continue;
+      }
+      r.lo = std::min(r.lo, p.evaluation.value);
+      r.hi = std::max(r.hi, p.evaluation.value);
+    }
+    r.range = std::isfinite(r.hi - r.lo) ? r.hi - r.lo : 0.0;
+    ranks.push_back(r);
+  }
+  return ranks;
+}
+
+std::vector<int> ParameterIndices(const objective::Problem& problem,
+                                  const std::vector<std::string>& items) {
+  std::vector<int> out;
+  const int n = problem.Dimension();
+  if (items.empty()) {
+    for (int i = 0; i < n; ++i) out.push_back(i);
+    return out;
+  }
+  for (const auto& item : items) {
+    int found = -1;
+    for (int i = 0; i < n; ++i)
+      if (problem.VariableName(i) == item) found = i;
+    if (found < 0) {
+      const auto index = objective::ParseInteger(item);
+      if (index && *index >= 0 && *index < n) found = static_cast<int>(*index);
+    }
+    if (found < 0) {
+      throw objective::InputError(
+          "--params item '" + item + "' is unknown: expected a parameter name (" +
+          problem.VariableName(0) + ", " + problem.VariableName(1) + ", ..., " +
+          problem.VariableName(n - 1) + ") or an index 0.." + std::to_string(n - 1));
+    }
+    out.push_back(found);
+  }
+  return out;
+}
+
+std::optional<std::string> SensitivitySpec::Validate() const {
+  if (threads < 1 || threads > 256)
+    return "--threads " + std::to_string(threads) + " is out of range: expected 1..256";
+  if (points < 2) return "--points " + std::to_string(points) + " is invalid: expected >= 2";
+  if (trajectories < 1)
+    return "--trajectories " + std::to_string(trajectories) + " is invalid: expected >= 1";
+  if (levels < 2 || levels % 2)
+    return "--levels " + std::to_string(levels) + " is invalid: expected an even number >= 2";
+  if (!(radius > 0 && radius <= 0.5))
+    return "--radius " + objective::FormatNumber(radius) + " is out of range: expected (0, 0.5]";
+  if (!base.empty()) {
+    if (static_cast<int>(base.size()) != objective.dimension)
+      return "the base point has " + std::to_string(base.size()) + " values: expected " +
+             std::to_string(objective.dimension);
+    for (size_t i = 0; i < base.size(); ++i)
+      if (!(base[i] >= 0.0 && base[i] <= 1.0))
+        return "base x[" + std::to_string(i) + "] = " + objective::FormatNumber(base[i]) +
+               " is invalid: expected a finite number in [0, 1]";
+  }
+  if (out.empty()) return "--out is empty: expected a new folder";
+  return std::nullopt;
+}
+
+namespace {
+
+std::string Metric(const objective::Problem& problem, const objective::Evaluation& e,
+                   const std::string& name) {
+  const auto names = problem.MetricNames();
+  for (size_t i = 0; i < names.size() && i < e.metrics.size(); ++i)
+    if (names[i] == name) return CsvNumber(e.metrics[i]);
+  return "";
+}
+
+}  // namespace
+
+SensitivityOutcome RunSensitivity(const SensitivitySpec& spec) {
+  if (auto problem = spec.Validate()) throw objective::InputError(*problem);
+  const bool oat = spec.method == SensitivityMethod::kOneAtATime;
+  const std::string& out = spec.out;
+  CheckFreshOutput(out);
+  const auto problem = objective::MakeProblem(spec.objective);
+  const std::vector<int> params = ParameterIndices(*problem, spec.parameters);
+  const std::vector<double> base =
+      spec.base.empty() ? std::vector<double>(spec.objective.dimension, 0.5) : spec.base;
+
+  objective::ThreadPool pool(spec.threads);
+  nlohmann::json meta = {{"method", oat ? "oat" : "morris"},
+                         {"objective", spec.objective.name},
+                         {"dimension", spec.objective.dimension},
+                         {"base_source", spec.base_source},
+                         {"base", base},
+                         {"context", ContextBlock(spec.command)}};
+  std::ostringstream csv, ranking;
+  SensitivityOutcome outcome;
+  for (int i = 0; i < problem->Dimension(); ++i) outcome.names.push_back(problem->VariableName(i));
+  if (oat) {
+    const auto design = OneAtATime(*problem, base, params, spec.points, pool);
+    csv << "parameter,index,value,fitness,distance_m,sway_m,min_height_m,feasible\n";
+    for (const auto& p : design) {
+      csv << problem->VariableName(p.parameter) << "," << p.parameter << "," << CsvNumber(p.value)
+          << "," << CsvNumber(p.evaluation.value) << ","
+          << Metric(*problem, p.evaluation, "distance_m") << ","
+          << Metric(*problem, p.evaluation, "sway_m") << ","
+          << Metric(*problem, p.evaluation, "min_height_m") << ","
+          << (p.evaluation.feasible ? 1 : 0) << "\n";
+    }
+    // Ranked by the range of fitness over the feasible points (an infeasible point's fitness
+    // says nothing about the gait); infeasible_points counts the others.
+    ranking << "parameter,index,fitness_min,fitness_max,range,infeasible_points\n";
+    for (const OatRank& r : RankOneAtATime(design, params)) {
+      outcome.ranking.push_back({r.range, r.parameter});
+      ranking << problem->VariableName(r.parameter) << "," << r.parameter << "," << CsvNumber(r.lo)
+              << "," << CsvNumber(r.hi) << "," << CsvNumber(r.range) << "," << r.infeasible_points
+              << "\n";
+    }
+    meta["points"] = spec.points;
+  } else {
+    const auto m =
+        Morris(*problem, base, spec.radius, spec.trajectories, spec.levels, spec.seed, pool);
+    csv << "parameter,index,mu_star,mu,sigma\n";
+    for (int param : params) {
+      csv << problem->VariableName(param) << "," << param << "," << CsvNumber(m.mu_star[param])
+          << "," << CsvNumber(m.mu[param]) << "," << CsvNumber(m.sigma[param]) << "\n";
+      outcome.ranking.push_back({m.mu_star[param], param});
+    }
+    meta["trajectories"] = spec.trajectories;
+    meta["levels"] = spec.levels;
+    meta["radius"] = spec.radius;
+    meta["seed"] = spec.seed;
+    meta["evaluations"] = m.evaluations;
+  }
+  std::error_code ec;
+  std::filesystem::create_directories(out, ec);
+  if (ec) throw objective::InputError("cannot create --out '" + out + "': " + ec.message());
+  if (oat) {
+    WriteFileAtomically(out + "/sensitivity.csv", csv.str());
+    WriteFileAtomically(out + "/sensitivity_ranking.csv", ranking.str());
+  } else {
+    WriteFileAtomically(out + "/morris.csv", csv.str());
+  }
+  WriteFileAtomically(out + "/sensitivity.json", meta.dump(2) + "\n");
+  std::stable_sort(outcome.ranking.begin(), outcome.ranking.end(),
+                   [](const auto& a, const auto& b) { return a.first > b.first; });
+  return outcome;
 }
 
 }  // namespace gaitopt::results

@@ -2,8 +2,12 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
+#include <string>
+#include <utility>
 #include <vector>
 
+#include "objective/objective_factory.hpp"
 #include "objective/problem.hpp"
 #include "objective/thread_pool.hpp"
 
@@ -40,5 +44,67 @@ struct MorrisEffects {
 MorrisEffects Morris(const objective::Problem& problem, const std::vector<double>& base,
                      double radius, int trajectories, int levels, std::uint64_t seed,
                      objective::ThreadPool& pool);
+
+// One parameter's row of the OAT ranking: the range of the value over its feasible points.
+struct OatRank {
+  int parameter = 0;
+  double lo = 0, hi = 0;
+  // hi - lo (0 when fewer than one feasible point).
+  double range = 0;
+  // Points of the profile that are infeasible or failed (their value says nothing of the gait).
+  int infeasible_points = 0;
+};
+// Per parameter (in the order of `parameters`) the range of value over its feasible points.
+std::vector<OatRank> RankOneAtATime(const std::vector<OatPoint>& design,
+                                    const std::vector<int>& parameters);
+
+// The parameters named by `items` (a variable name such as "ks", "step3.joint5", "x4", or an
+// index 0..n-1); every parameter when `items` is empty. Throws objective::InputError naming an
+// unknown item.
+std::vector<int> ParameterIndices(const objective::Problem& problem,
+                                  const std::vector<std::string>& items);
+
+// Which analysis a sensitivity run performs.
+enum class SensitivityMethod { kOneAtATime, kMorris };
+
+// A sensitivity run: the sensitivity command's options as values.
+struct SensitivitySpec {
+  SensitivityMethod method = SensitivityMethod::kOneAtATime;
+  objective::ObjectiveSpec objective;
+  // The base point (size n, in [0,1]); empty: the centre (the manual gait for the gait).
+  std::vector<double> base;
+  // How the base was chosen, in words (recorded).
+  std::string base_source;
+  // Parameters by name or index (ParameterIndices); empty: all.
+  std::vector<std::string> parameters;
+  // OAT: values per parameter across [0,1], >= 2.
+  int points = 11;
+  // Morris: trajectories (>= 1), grid levels (even, >= 2), box radius (0, 0.5], seed.
+  int trajectories = 10;
+  int levels = 4;
+  double radius = 0.5;
+  std::uint64_t seed = 1;
+  // Threads, 1..256 (results do not depend on it).
+  int threads = 1;
+  // New folder for the files (refused when it holds files).
+  std::string out;
+  // The command (or call) that started it, for the context block.
+  std::vector<std::string> command;
+
+  // The first problem in words, or nullopt when valid (the folder and parameters are checked
+  // by RunSensitivity).
+  std::optional<std::string> Validate() const;
+};
+
+// What a sensitivity run found: (score, parameter) most sensitive first (OAT: the fitness range
+// over feasible points; Morris: mu*), and the variable names.
+struct SensitivityOutcome {
+  std::vector<std::pair<double, int>> ranking;
+  std::vector<std::string> names;
+};
+
+// The sensitivity command as a library call: validates the spec, evaluates the design, writes
+// out/sensitivity.csv + sensitivity_ranking.csv (OAT) or morris.csv, and sensitivity.json.
+SensitivityOutcome RunSensitivity(const SensitivitySpec& spec);
 
 }  // namespace gaitopt::results

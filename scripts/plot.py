@@ -52,7 +52,7 @@ def load(campaign):
                     continue  # unfinished run
                 curves.append(read_best_feasible(os.path.join(run_dir, "trace.csv")))
         runs[name] = curves
-    return config, runs
+    return manifest, runs
 
 
 def read_best_feasible(path):
@@ -78,9 +78,14 @@ def stack(curves, budget):
 
 
 def plot_campaign(campaign):
-    config, runs = load(campaign)
+    manifest, runs = load(campaign)
+    config = manifest["config"]
     budget = int(config["budget"])
-    maximize = config["objective"] == "gait"
+    if manifest.get("sense") not in ("maximize", "minimize"):
+        sys.stderr.write("%s/manifest.json records no sense (maximize or minimize): it was written by an "
+                         "older gaitopt; rerun the same command to resume it and record it\n" % campaign)
+        return 2
+    maximize = manifest["sense"] == "maximize"
     names = [n for n in config["optimizers"] if runs.get(n)]
     if not names:
         sys.stderr.write("no finished runs in %s\n" % campaign)

@@ -1,0 +1,51 @@
+// The objective factory: what a run is evaluated on, from its name and KEY=VALUE settings.
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "objective/gait_problem.hpp"
+#include "objective/gait_settings.hpp"
+#include "objective/problem.hpp"
+
+namespace gaitopt::objective {
+
+// KEY=VALUE settings as text, in the order given.
+using Settings = std::vector<std::pair<std::string, std::string>>;
+
+// The objective of a run, resolved and validated (by ResolveObjective).
+struct ObjectiveSpec {
+  // "gait" or a test function name.
+  std::string name = "gait";
+  int dimension = kGaitDimension;
+  GaitSettings gait;
+  // Every gait setting as text (for the records); empty for test functions.
+  Settings settings_text;
+};
+
+// Gait settings from the defaults and the pairs whose key starts with "sim." or "objective.";
+// other keys are appended to `rest` (or refused when rest is null). Validated; throws
+// InputError naming the bad key or value.
+GaitSettings GaitSettingsFrom(const Settings& kv, Settings* rest);
+
+// Resolves `name` ("gait", "sphere", "ellipsoid", "rosenbrock", "rastrigin"), the dimension of a
+// test function (default 10; the gait is always 65) and the settings; the settings that are not
+// the objective's (optimizer keys) are appended to `rest`. Throws InputError on bad input.
+ObjectiveSpec ResolveObjective(const std::string& name, std::optional<int> dimension,
+                               const Settings& kv, Settings* rest);
+
+// Builds the Problem of a resolved spec (simulating the manual gait once for the gait). Throws
+// InputError when the gait settings leave no d_m, s_m to normalize by.
+std::unique_ptr<Problem> MakeProblem(const ObjectiveSpec& spec);
+// Builds the gait Problem; InputError when the settings leave no d_m, s_m to normalize by.
+GaitProblem MakeGaitProblem(const GaitSettings& settings);
+
+// "maximize" or "minimize" (as recorded in the files).
+const char* SenseName(Sense sense);
+// The inverse of SenseName; nullopt for any other text.
+std::optional<Sense> ParseSense(const std::string& text);
+
+}  // namespace gaitopt::objective

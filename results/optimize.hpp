@@ -1,0 +1,45 @@
+// One optimizer, one seed, one budget, recorded: the optimize command as a library call.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "objective/objective_factory.hpp"
+#include "optimizers/optimizer.hpp"
+
+namespace gaitopt::results {
+
+// One run: the optimize command's options as values.
+struct OptimizeSpec {
+  // A registry name or an A>B chain.
+  std::string optimizer;
+  // Evaluations, >= 1.
+  long budget = 0;
+  std::uint64_t seed = 1;
+  // Threads for batch evaluation, 1..256 (the record does not depend on it).
+  int threads = 1;
+  objective::ObjectiveSpec objective;
+  // The optimizer's options as NAME.KEY=VALUE (chain.KEY for a chain).
+  optimizers::OptionValues optimizer_settings;
+  // New folder for trace.csv, best.json, run.json (refused when it holds files).
+  std::string out;
+  // The command (or call) that started it, for the context block.
+  std::vector<std::string> command;
+
+  // The first problem in words (budget, threads, optimizer and its options), or nullopt.
+  std::optional<std::string> Validate() const;
+};
+
+// What the run did; `optimizer` is its name with every option resolved.
+struct OptimizeOutcome {
+  std::string optimizer;
+  optimizers::RunResult result;
+};
+
+// Validates, builds the objective and the optimizer, runs it under the exact budget and
+// records it with RecordRun. Throws objective::InputError on bad input (nothing written).
+OptimizeOutcome RunOptimize(const OptimizeSpec& spec);
+
+}  // namespace gaitopt::results

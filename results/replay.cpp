@@ -1,0 +1,105 @@
+#include "results/replay.hpp"
+
+#include <cmath>
+#include <filesystem>
+#include <sstream>
+
+#include "objective/input_error.hpp"
+#include "objective/objective_factory.hpp"
+#include "objective/parse.hpp"
+#include "results/run_files.hpp"
+
+namespace gaitopt::results {
+
+std::optional<std::string> ReplaySpec::Validate() const {
+  if (auto problem = settings.Validate()) return problem;
+  if (static_cast<int>(x.size()) != objective::kGaitDimension)
+    return "the genome has " + std::to_string(x.size()) + " values: expected " +
+           std::to_string(objective::kGaitDimension);
+  for (size_t i = 0; i < x.size(); ++i)
+    if (!(x[i] >= 0.0 && x[i] <= 1.0))
+      return "x[" + std::to_string(i) + "] = " + objective::FormatNumber(x[i]) +
+             " is invalid: expected a finite number in [0, 1]";
+  if (every < 1) return "--every " + std::to_string(every) + " is invalid: expected >= 1";
+  if (out.empty()) return "--out is empty: expected a new folder";
+  return std::nullopt;
+}
+
+std::string TrajectoryCsv(const std::vector<sim::TrajectorySample>& samples) {
+  std::ostringstream traj;
+  traj << "time_s,step";
+  for (const char* body : sim::BodyNames())
+    for (const char* c : {"x", "y", "z", "qw", "qx", "qy", "qz"}) traj << "," << body << "." << c;
+  for (int l = 1; l <= sim::kLegs; ++l) traj << ",foot" << l << ".contact";
+  for (int j = 1; j <= sim::kJoints; ++j) traj << ",joint" << j << ".target,joint" << j << ".angle";
+  traj << "\n";
+  for (const auto& s : samples) {
+    traj << CsvNumber(s.time_s) << "," << s.step + 1;  // steps 1..16 (0 while settling)
+    for (const auto& b : s.bodies)
+      for (double v : b) traj << "," << CsvNumber(v);
+    for (bool c : s.foot_contact) traj << "," << (c ? 1 : 0);
+    for (int j = 0; j < sim::kJoints; ++j)
+      traj << "," << CsvNumber(s.target[j]) << "," << CsvNumber(s.angle[j]);
+    traj << "\n";
+  }
+  return traj.str();
+}
+
+std::string StepsCsv(const sim::WalkResult& walk, const sim::SimSettings& sim) {
+  std::ostringstream steps;
+  steps << "step,lateral_range_m,min_height_m,foot1_contact_fraction,foot2_contact_fraction,foot3_"
+           "contact_fraction\n";
+  const double per_step = sim.PhysicsStepsPerGaitStep();
+  for (size_t i = 0; i < walk.steps.size(); ++i) {
+    const auto& m = walk.steps[i];
+    steps << i + 1 << "," << CsvNumber(m.lateral_range_m) << "," << CsvNumber(m.min_height_m);
+    for (int c : m.foot_contact_steps) steps << "," << CsvNumber(c / per_step);
+    steps << "\n";
+  }
+  return steps.str();
+}
+
+ReplayOutcome RunReplay(const ReplaySpec& spec) {
+  if (auto problem = spec.Validate()) throw objective::InputError(*problem);
+  CheckFreshOutput(spec.out);
+  const objective::GaitProblem problem = objective::MakeGaitProblem(spec.settings);
+  const auto& settings = spec.settings;
+  const sim::Gait gait = problem.Decode(spec.x);
+  std::vector<sim::TrajectorySample> samples;
+  ReplayOutcome outcome;
+  outcome.walk = sim::SimulateWalk(settings.robot, settings.sim, gait, {&samples, spec.every});
+  const objective::Evaluation e = problem.Evaluate(spec.x);
+  outcome.fitness = e.value;
+  outcome.feasible = e.feasible;
+  outcome.samples = samples.size();
+  const sim::WalkResult& walk = outcome.walk;
+
+  std::error_code ec;
+  std::filesystem::create_directories(spec.out, ec);
+  if (ec) throw objective::InputError("cannot create --out '" + spec.out + "': " + ec.message());
+  const nlohmann::json body_geometry = {{"body_circumradius", settings.robot.body_circumradius},
+                                        {"foot_radius", settings.robot.foot_radius}};
+  const nlohmann::json summary = {{"source", spec.source},
+                                  {"x", spec.x},
+                                  {"fitness", JsonNumber(e.value)},
+                                  {"feasible", e.feasible},
+                                  {"distance_m", walk.distance_m},
+                                  {"sway_m", walk.sway_m},
+                                  {"min_height_m", walk.min_height_m},
+                                  {"max_tilt_rad", walk.max_tilt_rad},
+                                  {"flipped", walk.flipped},
+                                  {"failure", sim::FailureName(walk.failure)},
+                                  {"start_position", walk.start_position},
+                                  {"end_position", walk.end_position},
+                                  {"step_time_s", settings.sim.step_time},
+                                  {"settle_time_s", settings.sim.settle_time},
+                                  {"geometry", body_geometry},
+                                  {"gait", GaitJson(gait)},
+                                  {"context", ContextBlock(spec.command)}};
+  WriteFileAtomically(spec.out + "/trajectory.csv", TrajectoryCsv(samples));
+  WriteFileAtomically(spec.out + "/steps.csv", StepsCsv(walk, settings.sim));
+  WriteFileAtomically(spec.out + "/replay.json", summary.dump(2) + "\n");
+  return outcome;
+}
+
+}  // namespace gaitopt::results

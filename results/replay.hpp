@@ -1,0 +1,46 @@
+// Replays: one gait simulated and recorded in full (trajectory, steps) for pictures of the walk.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "objective/gait_settings.hpp"
+#include "sim/walk.hpp"
+
+namespace gaitopt::results {
+
+// A replay: the replay command's options as values.
+struct ReplaySpec {
+  objective::GaitSettings settings;
+  // The genome (65 values in [0,1]) and how it was chosen, in words.
+  std::vector<double> x;
+  std::string source;
+  // Record every N-th physics step, >= 1.
+  int every = 1;
+  // New folder for trajectory.csv, steps.csv, replay.json (refused when it holds files).
+  std::string out;
+  // The command (or call) that started it, for the context block.
+  std::vector<std::string> command;
+
+  // The first problem in words, or nullopt when valid.
+  std::optional<std::string> Validate() const;
+};
+
+// trajectory.csv: time_s, step (1..16, 0 while settling), per body x,y,z and quaternion, foot
+// contacts, per joint target and angle.
+std::string TrajectoryCsv(const std::vector<sim::TrajectorySample>& samples);
+// steps.csv: per gait step the lateral range, lowest height and each foot's contact fraction.
+std::string StepsCsv(const sim::WalkResult& walk, const sim::SimSettings& sim);
+
+// What a replay measured.
+struct ReplayOutcome {
+  sim::WalkResult walk;
+  double fitness = 0;
+  bool feasible = false;
+  size_t samples = 0;
+};
+
+// The replay command as a library call: validates, simulates, writes the three files.
+ReplayOutcome RunReplay(const ReplaySpec& spec);
+
+}  // namespace gaitopt::results

@@ -1,0 +1,118 @@
+#include "results/sweep.hpp"
+
+#include <cctype>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "objective/input_error.hpp"
+#include "objective/parse.hpp"
+#include "results/run_files.hpp"
+
+namespace gaitopt::results {
+
+namespace fs = std::filesystem;
+using objective::InputError;
+
+std::vector<std::string> SweepRange(double a, double b, long long n, bool log) {
+  if (n < 2 || n > 1000)
+    throw InputError("--range has " + std::to_string(n) + " values: expected 2..1000");
+  if (log && (a <= 0 || b <= 0))
+    throw InputError("--range " + objective::FormatNumber(a) + ":" + objective::FormatNumber(b) +
+                     " with --log needs a > 0 and b > 0");
+  std::vector<std::string> out;
+  for (long long i = 0; i < n; ++i) {
+    const double t = static_cast<double>(i) / static_cast<double>(n - 1);
+    const double v =
+        log ? std::exp(std::log(a) + t * (std::log(b) - std::log(a))) : a + t * (b - a);
+    out.push_back(objective::FormatNumber(v));
+  }
+  return out;
+}
+
+std::string SweepFolderName(size_t i, const std::string& value) {
+  std::string safe;
+  for (char c : value)
+    safe += (std::isalnum(static_cast<unsigned char>(c)) || c == '.' || c == '-') ? c : '_';
+  return std::to_string(i + 1) + "_" + safe;
+}
+
+namespace {
+
+nlohmann::json ReadJsonFile(const fs::path& path) {
+  std::ifstream in(path);
+  try {
+    return nlohmann::json::parse(in);
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(path.string() + " is not valid JSON: " + e.what());
+  }
+}
+
+}  // namespace
+
+SweepOutcome RunSweep(const SweepSpec& spec, SweepObserver* observer) {
+  const std::string& key = spec.param;
+  const std::string& out = spec.campaign.out;
+  if (key.empty()) throw InputError("--param is empty: expected a setting or optimizer option");
+  if (spec.values.empty()) throw InputError("the sweep has no values");
+  for (const auto& [k, v] : spec.campaign.settings)
+    if (k == key)
+      throw InputError("--param " + key + " is also given by --set/--config: remove one");
+
+  // Resolve every campaign first: a bad value is refused before anything runs or is written.
+  std::vector<ResolvedCampaign> campaigns;
+  std::vector<std::unique_ptr<objective::Problem>> problems;
+  for (size_t i = 0; i < spec.values.size(); ++i) {
+    CampaignSpec c = spec.campaign;
+    c.settings.emplace_back(key, spec.values[i]);
+    c.out = (fs::path(out) / SweepFolderName(i, spec.values[i])).string();
+    try {
+      campaigns.push_back(ResolveCampaign(c));
+    } catch (const InputError& e) {
+      throw InputError("--param " + key + " value '" + spec.values[i] + "': " + e.what());
+    }
+  }
+  for (size_t i = 0; i < campaigns.size(); ++i) {
+    try {
+      problems.push_back(objective::MakeProblem(campaigns[i].objective));
+    } catch (const InputError& e) {
+      throw InputError("--param " + key + " value '" + spec.values[i] + "': " + e.what());
+    }
+  }
+  const nlohmann::json sweep = {{"param", key},
+                                {"values", spec.values},
+                                {"optimizers", campaigns[0].config.optimizers},
+                                {"objective", campaigns[0].config.objective}};
+  const fs::path sweep_path = fs::path(out) / "sweep.json";
+  if (fs::exists(sweep_path)) {
+    const nlohmann::json existing = ReadJsonFile(sweep_path);
+    if (existing != sweep) {
+      throw InputError("--out '" + out + "' holds another sweep (" + existing.value("param", "?") +
+                       "): use the same options to resume it, or another --out");
+    }
+  } else if (fs::exists(out) && !fs::is_empty(out)) {
+    throw InputError("--out '" + out + "' is not empty and holds no sweep: choose a new folder");
+  }
+  fs::create_directories(out);
+  WriteFileAtomically(sweep_path.string(), sweep.dump(2) + "\n");
+
+  std::ostringstream csv;
+  csv << "value,optimizer,runs,median,iqr,q25,q75,min,max\n";
+  for (size_t i = 0; i < campaigns.size(); ++i) {
+    if (observer) observer->OnValueStarted(i, campaigns.size(), spec.values[i]);
+    const CampaignOutcome outcome = RunCampaign(campaigns[i], *problems[i]);
+    for (const auto& name : campaigns[i].config.optimizers) {
+      const FinalStats st = SummarizeFinals(outcome.report, outcome.runs, name);
+      if (st.runs == 0) continue;
+      csv << spec.values[i] << "," << name << "," << st.runs << "," << CsvNumber(st.median) << ","
+          << CsvNumber(st.iqr) << "," << CsvNumber(st.q25) << "," << CsvNumber(st.q75) << ","
+          << CsvNumber(st.min) << "," << CsvNumber(st.max) << "\n";
+      if (observer) observer->OnOptimizerSummarized(name, st.median);
+    }
+  }
+  WriteFileAtomically(out + "/sweep.csv", csv.str());
+  return {out, csv.str()};
+}
+
+}  // namespace gaitopt::results

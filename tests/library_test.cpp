@@ -1,0 +1,234 @@
+// The command entry points called as a library (no CLI): the same records as the commands, the
+// spec checks, resume, self-validating options, and the one run writer.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "cli_util.hpp"
+#include "objective/input_error.hpp"
+#include "objective/objective_factory.hpp"
+#include "optimizers/cmaes.hpp"
+#include "optimizers/ssga.hpp"
+#include "results/campaign.hpp"
+#include "results/optimize.hpp"
+#include "results/replay.hpp"
+#include "results/sensitivity.hpp"
+#include "results/sweep.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using gaitopt::objective::InputError;
+using gaitopt::testing_util::FreshDir;
+using gaitopt::testing_util::Slurp;
+namespace results = gaitopt::results;
+namespace objective = gaitopt::objective;
+
+results::CampaignSpec SmallSphereCampaign(const std::string& out) {
+  results::CampaignSpec spec;
+  spec.optimizers = {"cmaes", "random"};
+  spec.budget = 30;
+  spec.seeds = 2;
+  spec.objective = "sphere";
+  spec.dimension = 3;
+  spec.out = out;
+  spec.threads = 2;
+  spec.command = {"library_test"};
+  return spec;
+}
+
+// Counts the observer's calls.
+struct CountingObserver : results::CampaignObserver {
+  int started = 0, recorded = 0, ended = 0;
+  bool resuming = false;
+  void OnStarted(const results::CampaignStart& s, results::CampaignProgress&) override {
+    ++started;
+    resuming = s.resuming;
+  }
+  void OnRunRecorded(const std::string&, std::uint64_t) override { ++recorded; }
+  void OnRunsEnded() override { ++ended; }
+};
+
+TEST(Library, RunCampaignWritesTheFolderRecordsTheSenseAndResumesWithoutRerunning) {
+  const std::string dir = FreshDir("lib_campaign");
+  CountingObserver first;
+  const results::CampaignOutcome a = results::RunCampaign(SmallSphereCampaign(dir), &first);
+  EXPECT_EQ(first.started, 1);
+  EXPECT_EQ(first.recorded, 4);
+  EXPECT_EQ(first.ended, 1);
+  EXPECT_FALSE(a.resumed);
+  EXPECT_EQ(a.runs.size(), 4u);
+  EXPECT_EQ(a.runs_executed, 4);
+  EXPECT_EQ(a.evaluations, 4 * 30);
+  EXPECT_EQ(a.report.sense, objective::Sense::kMinimize);
+  const auto manifest = nlohmann::json::parse(Slurp(dir + "/manifest.json"));
+  EXPECT_EQ(manifest["sense"], "minimize");
+  EXPECT_EQ(manifest["status"], "complete");
+  for (const char* f :
+       {"summary.csv", "stats.csv", "runs/cmaes/1/run.json", "runs/random/2/trace.csv"})
+    EXPECT_TRUE(fs::exists(fs::path(dir) / f)) << f;
+
+  CountingObserver second;
+  const results::CampaignOutcome b = results::RunCampaign(SmallSphereCampaign(dir), &second);
+  EXPECT_TRUE(b.resumed);
+  EXPECT_TRUE(second.resuming);
+  EXPECT_EQ(second.recorded, 0);
+  EXPECT_EQ(b.runs_executed, 0);
+  EXPECT_EQ(b.runs.size(), 4u);
+  EXPECT_EQ(b.runs[0].final_best_feasible, a.runs[0].final_best_feasible);
+}
+
+TEST(Library, CampaignWithAnotherConfigurationIsRefusedNamingTheKey) {
+  const std::string dir = FreshDir("lib_other");
+  results::RunCampaign(SmallSphereCampaign(dir));
+  auto spec = SmallSphereCampaign(dir);
+  spec.budget = 31;
+  try {
+    results::RunCampaign(spec);
+    FAIL() << "a different budget was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("(budget differ)"), std::string::npos) << e.what();
+  }
+}
+
+TEST(Library, CampaignSpecValidateNamesTheFirstProblem) {
+  auto spec = SmallSphereCampaign("unused");
+  EXPECT_FALSE(spec.Validate());
+  spec.budget = 0;
+  EXPECT_EQ(spec.Validate().value_or(""), "--budget 0 is invalid: expected >= 1");
+  spec = SmallSphereCampaign("unused");
+  spec.optimizers = {"cmaes", "cmaes"};
+  EXPECT_EQ(spec.Validate().value_or(""), "--optimizers lists 'cmaes' twice");
+  spec = SmallSphereCampaign("unused");
+  spec.settings = {{"cmaes.sigma0", "7"}};
+  EXPECT_NE(spec.Validate().value_or("").find("cmaes.sigma0"), std::string::npos);
+  spec = SmallSphereCampaign("unused");
+  spec.settings = {{"sim.friction", "1"}};
+  EXPECT_EQ(spec.Validate().value_or(""),
+            "setting 'sim.friction' applies to the gait, not to sphere");
+  spec = SmallSphereCampaign("unused");
+  spec.threads = 0;
+  EXPECT_EQ(spec.Validate().value_or(""), "--threads 0 is out of range: expected 1..256");
+}
+
+TEST(Library, OptimizeRecordsTheSameRunAsTheCampaign) {
+  const std::string campaign = FreshDir("lib_same_campaign");
+  results::RunCampaign(SmallSphereCampaign(campaign));
+  results::OptimizeSpec spec;
+  spec.optimizer = "cmaes";
+  spec.budget = 30;
+  spec.seed = 2;
+  spec.objective = objective::ResolveObjective("sphere", 3, {}, nullptr);
+  spec.out = FreshDir("lib_same_run");
+  const results::OptimizeOutcome o = results::RunOptimize(spec);
+  EXPECT_EQ(o.result.evaluations, 30);
+  for (const char* f : {"trace.csv", "best.json"})
+    EXPECT_EQ(Slurp(spec.out + "/" + f), Slurp(campaign + "/runs/cmaes/2/" + f)) << f;
+  // A second call into the same folder is refused: results are never overwritten.
+  EXPECT_THROW(results::RunOptimize(spec), InputError);
+}
+
+TEST(Library, OptimizerOptionsValidateThemselvesOnDirectConstruction) {
+  gaitopt::optimizers::SsgaOptions ssga;
+  ssga.population = 1;
+  EXPECT_EQ(ssga.Validate().value_or(""),
+            "ssga.population = '1' is out of range: expected an integer in [2, 100000]");
+  EXPECT_THROW(gaitopt::optimizers::Ssga{ssga}, std::invalid_argument);
+  gaitopt::optimizers::CmaesOptions cmaes;
+  EXPECT_FALSE(cmaes.Validate());
+  cmaes.sigma0 = -1;
+  EXPECT_TRUE(cmaes.Validate());
+  EXPECT_THROW(gaitopt::optimizers::Cmaes{cmaes}, std::invalid_argument);
+}
+
+TEST(Library, ReportOfAManifestWithoutSenseSaysHowToRecordIt) {
+  const std::string dir = FreshDir("lib_nosense");
+  results::RunCampaign(SmallSphereCampaign(dir));
+  auto manifest = nlohmann::json::parse(Slurp(dir + "/manifest.json"));
+  manifest.erase("sense");
+  std::ofstream(dir + "/manifest.json") << manifest.dump(2);
+  try {
+    results::ReadReportSpec(dir);
+    FAIL() << "a manifest without sense was read";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("records no sense"), std::string::npos) << e.what();
+  }
+  // Resuming (same configuration) records it again.
+  results::RunCampaign(SmallSphereCampaign(dir));
+  EXPECT_EQ(results::ReadReportSpec(dir).sense, objective::Sense::kMinimize);
+}
+
+TEST(Library, OatRankingIsTheRangeOverFeasiblePointsOnly) {
+  std::vector<results::OatPoint> design(4);
+  design[0] = {0, 0.0, {}};
+  design[0].evaluation.value = 1;
+  design[1] = {0, 1.0, {}};
+  design[1].evaluation.value = 3.5;
+  design[2] = {1, 0.0, {}};
+  design[2].evaluation.value = 100;  // infeasible: ignored
+  design[2].evaluation.feasible = false;
+  design[3] = {1, 1.0, {}};
+  design[3].evaluation.value = 2;
+  const auto ranks = results::RankOneAtATime(design, {0, 1});
+  ASSERT_EQ(ranks.size(), 2u);
+  EXPECT_EQ(ranks[0].range, 2.5);
+  EXPECT_EQ(ranks[0].infeasible_points, 0);
+  EXPECT_EQ(ranks[1].range, 0.0);
+  EXPECT_EQ(ranks[1].infeasible_points, 1);
+}
+
+TEST(Library, SensitivitySpecRefusesMorrisPreconditions) {
+  results::SensitivitySpec spec;
+  spec.objective = objective::ResolveObjective("sphere", 4, {}, nullptr);
+  spec.method = results::SensitivityMethod::kMorris;
+  spec.out = "unused";
+  EXPECT_FALSE(spec.Validate());
+  spec.levels = 3;
+  EXPECT_EQ(spec.Validate().value_or(""), "--levels 3 is invalid: expected an even number >= 2");
+  spec.levels = 4;
+  spec.radius = 0.75;
+  EXPECT_EQ(spec.Validate().value_or(""), "--radius 0.75 is out of range: expected (0, 0.5]");
+  spec.radius = 0.5;
+  spec.base = {0.5, 0.5};
+  EXPECT_EQ(spec.Validate().value_or(""), "the base point has 2 values: expected 4");
+}
+
+TEST(Library, SensitivityRanksTheSteepestSphereAxisFirst) {
+  results::SensitivitySpec spec;
+  spec.objective = objective::ResolveObjective("sphere", 3, {}, nullptr);
+  spec.base = {0.5, 0.5, 0.9};  // x2 sits far from the optimum: its profile spans the most
+  spec.points = 3;
+  spec.out = FreshDir("lib_oat");
+  const auto outcome = results::RunSensitivity(spec);
+  ASSERT_EQ(outcome.ranking.size(), 3u);
+  EXPECT_EQ(outcome.ranking[0].second, 2);
+  EXPECT_TRUE(fs::exists(spec.out + "/sensitivity_ranking.csv"));
+}
+
+TEST(Library, SweepRunsOneCampaignPerValueAndRefusesABadValueBeforeWriting) {
+  results::SweepSpec spec;
+  spec.param = "random.batch";
+  spec.values = {"1", "0"};
+  spec.campaign = SmallSphereCampaign(FreshDir("lib_sweep_bad"));
+  spec.campaign.optimizers = {"random"};
+  EXPECT_THROW(results::RunSweep(spec), InputError);
+  EXPECT_FALSE(fs::exists(spec.campaign.out));
+  spec.values = {"1", "4"};
+  spec.campaign.out = FreshDir("lib_sweep");
+  const auto outcome = results::RunSweep(spec);
+  EXPECT_NE(outcome.csv.find("\n1,random,2,"), std::string::npos) << outcome.csv;
+  EXPECT_NE(outcome.csv.find("\n4,random,2,"), std::string::npos) << outcome.csv;
+  EXPECT_TRUE(fs::exists(spec.campaign.out + "/2_4/manifest.json"));
+}
+
+TEST(Library, ReplayRefusesAGenomeOfTheWrongLength) {
+  results::ReplaySpec spec;
+  spec.x = std::vector<double>(64, 0.5);
+  spec.out = FreshDir("lib_replay");
+  EXPECT_THROW(results::RunReplay(spec), InputError);
+  EXPECT_FALSE(fs::exists(spec.out));
+}
+
+}  // namespace
