@@ -33,6 +33,7 @@ add_dependencies(campaign_test gaitopt)
 add_gaitopt_test(sensitivity_test sensitivity_test.cpp LIBS gaitopt::results)
 add_gaitopt_test(evaluation_stream_test evaluation_stream_test.cpp LIBS gaitopt::results)
 add_dependencies(evaluation_stream_test gaitopt)
+add_gaitopt_test(library_test library_test.cpp LIBS gaitopt::results)
 add_gaitopt_test(analysis_cli_test analysis_cli_test.cpp LIBS nlohmann_json::nlohmann_json)
 add_dependencies(analysis_cli_test gaitopt)
 
