@@ -217,3 +217,17 @@ def test_budget_batch_on_two_threads_equals_serial(quickstep_gait):
         assert a[key].tobytes() == b[key].tobytes(), key
     assert serial.best["x"].tobytes() == parallel.best["x"].tobytes()
     assert serial.used == parallel.used == 5
+
+
+def test_type_stub_names_exactly_what_the_module_has():
+    import ast
+    import pathlib
+    stub = ast.parse((pathlib.Path(gaitopt.__file__).parent / "gaitopt.pyi").read_text())
+    classes = {n.name: n for n in stub.body if isinstance(n, ast.ClassDef)}
+    public = {name for name in dir(gaitopt) if not name.startswith("_")}
+    assert set(classes) | {"ode_version"} == public
+    for name, node in classes.items():
+        stub_members = {m.name for m in node.body if isinstance(m, ast.FunctionDef)
+                        and not m.name.startswith("_")}
+        members = {m for m in vars(getattr(gaitopt, name)) if not m.startswith("_")}
+        assert stub_members == members, name
