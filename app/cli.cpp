@@ -71,7 +71,9 @@ bool ParseCommandLine(int argc, char** argv, const po::options_description& opti
   all.add_options()("help,h", "print this help");
   try {
     po::command_line_parser parser(argc, argv);
-    parser.options(all);
+    // No prefix guessing: "--seed" is not silently "--seeds".
+    parser.options(all).style(po::command_line_style::default_style &
+                              ~po::command_line_style::allow_guessing);
     if (positional) parser.positional(*positional);
     po::store(parser.run(), *vm);
     if (vm->count("help")) {
@@ -79,6 +81,13 @@ bool ParseCommandLine(int argc, char** argv, const po::options_description& opti
       return false;
     }
     po::notify(*vm);
+  } catch (const po::unknown_option& e) {
+    std::vector<std::string> names;
+    for (const auto& o : all.options()) names.push_back(o->long_name());
+    std::string name = e.get_option_name();
+    while (!name.empty() && name[0] == '-') name.erase(0, 1);
+    throw UsageError("unrecognised option '" + e.get_option_name() + "'" +
+                     objective::DidYouMean(name, names, "--") + " (see --help)");
   } catch (const po::error& e) {
     throw UsageError(std::string(e.what()) + " (see --help)");
   }

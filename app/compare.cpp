@@ -10,6 +10,7 @@
 #include "app/campaign_command.hpp"
 #include "app/cli.hpp"
 #include "app/commands.hpp"
+#include "app/interrupt.hpp"
 #include "app/run_setup.hpp"
 #include "objective/parse.hpp"
 #include "results/campaign.hpp"
@@ -171,7 +172,8 @@ int RunCompare(int argc, char** argv) {
           &vm, nullptr, SettingsHelp())) {
     return 0;
   }
-  const results::CampaignSpec spec = CampaignSpecFrom(vm, CommandLine(argc, argv, "compare"));
+  results::CampaignSpec spec = CampaignSpecFrom(vm, CommandLine(argc, argv, "compare"));
+  spec.stop = InterruptFlag();
   const bool quiet = vm.count("quiet") > 0;
   ProgressPrinter printer;
   const results::CampaignOutcome outcome = results::RunCampaign(spec, quiet ? nullptr : &printer);

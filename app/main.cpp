@@ -6,6 +6,8 @@
 
 #include "app/cli.hpp"
 #include "app/commands.hpp"
+#include "app/interrupt.hpp"
+#include "results/campaign.hpp"
 
 namespace {
 
@@ -50,6 +52,9 @@ int main(int argc, char** argv) {
               << "': expected evaluate, optimize, list, compare, sweep, sensitivity, replay or "
                  "plot (see gaitopt --help)\n";
     return 2;
+  } catch (const gaitopt::results::Interrupted& e) {
+    std::cerr << "gaitopt: " << e.what() << "\n";
+    return InterruptExitCode();
   } catch (const UsageError& e) {
     std::cerr << "gaitopt: error: " << e.what() << "\n";
     return 2;

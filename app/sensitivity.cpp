@@ -6,6 +6,7 @@
 
 #include "app/cli.hpp"
 #include "app/commands.hpp"
+#include "app/interrupt.hpp"
 #include "app/run_setup.hpp"
 #include "results/run_files.hpp"
 
@@ -66,6 +67,7 @@ int RunSensitivity(int argc, char** argv) {
   } else if (GenomeChosen(vm)) {
     throw UsageError("--manual/--paper-optimized/--genome/--run need --objective gait");
   }
+  spec.stop = InterruptFlag();
   const results::SensitivityOutcome outcome = results::RunSensitivity(spec);
   const auto& order = outcome.ranking;
   const char* what = method == "oat" ? "fitness range over feasible points" : "mu*";

@@ -5,6 +5,7 @@
 
 #include "app/campaign_command.hpp"
 #include "app/commands.hpp"
+#include "app/interrupt.hpp"
 #include "app/run_setup.hpp"
 #include "objective/parse.hpp"
 #include "results/run_files.hpp"
@@ -16,7 +17,18 @@ namespace {
 std::vector<std::string> SweepValues(const po::variables_map& vm) {
   const bool values = vm.count("values") > 0, range = vm.count("range") > 0;
   if (values == range) throw UsageError("give exactly one of --values v1,v2,... and --range a:b:n");
-  if (values) return SplitList(vm["values"].as<std::string>(), "--values");
+  if (values) {
+    std::vector<std::string> items;
+    for (std::string item : SplitList(vm["values"].as<std::string>(), "--values")) {
+      item.erase(0, item.find_first_not_of(" \t"));  // "0.1, 0.2": spaces are not values
+      item.erase(item.find_last_not_of(" \t") + 1);
+      if (item.empty()) throw UsageError("--values has an empty item: expected v1,v2,...");
+      for (const auto& seen : items)
+        if (seen == item) throw UsageError("--values lists '" + item + "' twice");
+      items.push_back(item);
+    }
+    return items;
+  }
   const std::string text = vm["range"].as<std::string>();
   const auto c1 = text.find(':'), c2 = text.rfind(':');
   if (c1 == std::string::npos || c1 == c2)
@@ -70,6 +82,7 @@ int RunSweep(int argc, char** argv) {
   spec.param = vm["param"].as<std::string>();
   spec.values = SweepValues(vm);
   spec.campaign = CampaignSpecFrom(vm, CommandLine(argc, argv, "sweep"));
+  spec.campaign.stop = InterruptFlag();
   const bool quiet = vm.count("quiet") > 0;
   SweepPrinter printer(spec.param);
   const results::SweepOutcome outcome = results::RunSweep(spec, quiet ? nullptr : &printer);

@@ -164,7 +164,9 @@ std::optional<std::string> ApplySetting(GaitSettings& settings, const std::strin
   }
   std::string known;
   for (const auto& k : SettingKeys()) known += (known.empty() ? "" : ", ") + k.key;
-  return "unknown setting '" + key + "': expected one of " + known;
+  std::vector<std::string> keys;
+  for (const auto& k : SettingKeys()) keys.push_back(k.key);
+  return "unknown setting '" + key + "'" + DidYouMean(key, keys) + ": expected one of " + known;
 }
 
 }  // namespace gaitopt::objective

@@ -1,5 +1,7 @@
 #include "objective/parse.hpp"
 
+#include <algorithm>
+#include <cctype>
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
@@ -33,6 +35,49 @@ std::string FormatNumber(double v) {
     if (std::strtod(buf, nullptr) == v) break;
   }
   return buf;
+}
+
+namespace {
+
+size_t EditDistance(const std::string& a, const std::string& b) {
+  std::vector<size_t> row(b.size() + 1);
+  for (size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (size_t i = 1; i <= a.size(); ++i) {
+    size_t diagonal = row[0];
+    row[0] = i;
+    for (size_t j = 1; j <= b.size(); ++j) {
+      const size_t above = row[j];
+      const bool same = std::tolower(static_cast<unsigned char>(a[i - 1])) ==
+                        std::tolower(static_cast<unsigned char>(b[j - 1]));
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (same ? 0 : 1)});
+      diagonal = above;
+    }
+  }
+  return row[b.size()];
+}
+
+}  // namespace
+
+std::string ClosestName(const std::string& text, const std::vector<std::string>& candidates) {
+  std::string best;
+  size_t best_distance = std::string::npos;
+  for (const auto& c : candidates) {
+    if (c == text) return c;
+    const bool prefix = !text.empty() && c.rfind(text, 0) == 0;
+    const size_t d = prefix ? 1 : EditDistance(text, c);
+    if (d < best_distance) {
+      best = c;
+      best_distance = d;
+    }
+  }
+  const size_t limit = std::max<size_t>(2, text.size() / 3);
+  return best_distance <= limit ? best : std::string();
+}
+
+std::string DidYouMean(const std::string& text, const std::vector<std::string>& candidates,
+                       const std::string& prefix) {
+  const std::string closest = ClosestName(text, candidates);
+  return closest.empty() ? std::string() : " (did you mean " + prefix + closest + "?)";
 }
 
 }  // namespace gaitopt::objective

@@ -3,6 +3,7 @@
 
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace gaitopt::objective {
 
@@ -12,5 +13,13 @@ std::optional<double> ParseReal(const std::string& text);
 std::optional<long long> ParseInteger(const std::string& text);
 // Shortest text that parses back to exactly `v` (round-trip, %.17g at most).
 std::string FormatNumber(double v);
+
+// The candidate closest to `text` by edit distance (case-insensitive), when it is close enough
+// to be a likely typo or prefix (distance <= max(2, length / 3), or `text` a prefix of it); ""
+// otherwise.
+std::string ClosestName(const std::string& text, const std::vector<std::string>& candidates);
+// " (did you mean NAME?)" for the closest candidate, or "" when none is close.
+std::string DidYouMean(const std::string& text, const std::vector<std::string>& candidates,
+                       const std::string& prefix = "");
 
 }  // namespace gaitopt::objective

@@ -3,6 +3,7 @@
 #include <functional>
 #include <stdexcept>
 
+#include "objective/parse.hpp"
 #include "optimizers/ceres_refine.hpp"
 #include "optimizers/chain.hpp"
 #include "optimizers/cmaes.hpp"
@@ -30,8 +31,13 @@ O ApplyOptions(const std::string& prefix, const std::vector<OptionField<O>>& fie
     }
     if (!found) {
       std::string known;
-      for (const auto& f : fields) known += (known.empty() ? "" : ", ") + prefix + "." + f.key;
-      throw std::invalid_argument("unknown option '" + key + "': expected one of " + known);
+      std::vector<std::string> keys;
+      for (const auto& f : fields) {
+        known += (known.empty() ? "" : ", ") + prefix + "." + f.key;
+        keys.push_back(prefix + "." + f.key);
+      }
+      throw std::invalid_argument("unknown option '" + key + "'" +
+                                  objective::DidYouMean(key, keys) + ": expected one of " + known);
     }
   }
   if (auto problem = options.Validate()) throw std::invalid_argument(*problem);
@@ -91,7 +97,11 @@ std::string KnownNames() {
 const Registered& Find(const std::string& name) {
   for (const auto& r : Table())
     if (r.entry.name == name) return r;
-  throw std::invalid_argument("unknown optimizer '" + name + "': expected one of " + KnownNames());
+  std::vector<std::string> names;
+  for (const auto& r : Table()) names.push_back(r.entry.name);
+  throw std::invalid_argument("unknown optimizer '" + name + "'" +
+                              objective::DidYouMean(name, names) + ": expected one of " +
+                              KnownNames());
 }
 
 }  // namespace

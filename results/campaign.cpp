@@ -54,10 +54,16 @@ namespace {
 class ProgressSink : public objective::EvaluationSink {
  public:
   ProgressSink(TraceRecorder& trace, CampaignProgress* progress, std::string optimizer,
-               objective::Sense sense)
-      : trace_(trace), progress_(progress), optimizer_(std::move(optimizer)), sense_(sense) {}
+               objective::Sense sense, const std::atomic<bool>* stop)
+      : trace_(trace),
+        progress_(progress),
+        optimizer_(std::move(optimizer)),
+        sense_(sense),
+        stop_(stop) {}
   void OnEvaluation(const objective::BudgetedProblem& source, long index,
                     const std::vector<double>& x, const objective::Evaluation& e) override {
+    // Stops the run at its next evaluation; the run is not recorded.
+    if (stop_ && stop_->load()) throw Interrupted("interrupted", 0, 0);
     trace_.OnEvaluation(source, index, x, e);
     if (!progress_) return;
     ++progress_->evaluations_done;
@@ -76,6 +82,7 @@ class ProgressSink : public objective::EvaluationSink {
   CampaignProgress* progress_;
   std::string optimizer_;
   objective::Sense sense_;
+  const std::atomic<bool>* stop_;
 };
 
 struct Job {
@@ -87,7 +94,8 @@ struct Job {
 
 void RunCampaignGrid(const CampaignConfig& config, const objective::Problem& problem,
                      const std::string& out, int threads, const nlohmann::json& context,
-                     CampaignProgress* progress, CampaignObserver* observer) {
+                     CampaignProgress* progress, CampaignObserver* observer,
+                     const std::atomic<bool>* stop) {
   std::vector<Job> jobs;
   long total = 0;
   // Seed-major order: every optimizer's first repetition finishes early.
@@ -121,11 +129,16 @@ void RunCampaignGrid(const CampaignConfig& config, const objective::Problem& pro
         std::lock_guard<std::mutex> lock(error_mutex);
         if (error) return;
       }
+      if (stop && stop->load()) {
+        std::lock_guard<std::mutex> lock(error_mutex);
+        if (!error) error = std::make_exception_ptr(Interrupted("interrupted", 0, 0));
+        return;
+      }
       try {
         const Job& job = jobs[k];
         const auto optimizer = optimizers::MakeOptimizer(job.optimizer, config.optimizer_settings);
         TraceRecorder trace(problem);
-        ProgressSink sink(trace, progress, job.optimizer, problem.GetSense());
+        ProgressSink sink(trace, progress, job.optimizer, problem.GetSense(), stop);
         objective::BudgetedProblem budgeted(problem, config.budget, &pool, &sink);
         const optimizers::RunResult result = optimizer->Run(budgeted, {job.seed, std::nullopt});
         const RunDescription run{optimizer->Name(),
@@ -172,7 +185,18 @@ nlohmann::json LibraryVersions() {
   return j;
 }
 
-// The first free sibling folder DIR.1, DIR.2, ... (for fresh).
+// The configuration keys that only change the reports (summaries, statistics), not the runs:
+// a campaign resumed with other values recomputes its reports from the runs it has.
+const char* const kReportingKeys[] = {"targets"};
+
+nlohmann::json Identity(nlohmann::json config) {
+  if (config.is_object())
+    for (const char* key : kReportingKeys) config.erase(key);
+  return config;
+}
+
+}  // namespace
+
 std::string FreshSibling(const std::string& out) {
   for (int i = 1;; ++i) {
     const std::string candidate = out + "." + std::to_string(i);
@@ -180,17 +204,28 @@ std::string FreshSibling(const std::string& out) {
   }
 }
 
-// Names the top-level configuration keys that differ.
-std::string ConfigDifference(const nlohmann::json& a, const nlohmann::json& b) {
+std::string ConfigDifference(const nlohmann::json& old_config, const nlohmann::json& new_config) {
+  auto text = [](const nlohmann::json& v) {
+    std::string s = v.is_string() ? v.get<std::string>() : v.dump();
+    return s.size() > 80 ? s.substr(0, 77) + "..." : s;
+  };
   std::string diff;
-  for (const auto& [key, value] : a.items()) {
-    if (!b.contains(key) || b[key] != value) diff += (diff.empty() ? "" : ", ") + key;
+  for (const auto& [key, value] : old_config.items()) {
+    if (!new_config.contains(key)) {
+      diff += (diff.empty() ? "" : "; ") + key + " was " + text(value) + ", now absent";
+    } else if (new_config[key] != value) {
+      diff += (diff.empty() ? "" : "; ") + key + " was " + text(value) + ", now " +
+              text(new_config[key]);
+    }
   }
-  for (const auto& [key, value] : b.items()) {
-    if (!a.contains(key)) diff += (diff.empty() ? "" : ", ") + key;
+  for (const auto& [key, value] : new_config.items()) {
+    if (!old_config.contains(key))
+      diff += (diff.empty() ? "" : "; ") + key + " was absent, now " + text(value);
   }
   return diff;
 }
+
+namespace {
 
 // Calls OnRunsEnded when it goes out of scope, also when an error stops the runs.
 class RunsEndedGuard {
@@ -224,12 +259,14 @@ nlohmann::json PrepareCampaignFolder(std::string* out, const nlohmann::json& con
         throw InputError(manifest_path.string() +
                          " is not valid JSON: the folder is not a readable campaign");
       }
-      if (manifest.value("config", nlohmann::json()) == config) return manifest;  // resume
+      if (Identity(manifest.value("config", nlohmann::json())) == Identity(config))
+        return manifest;  // resume (reporting settings may differ: the reports are recomputed)
       if (!fresh) {
         throw InputError(
             "--out '" + *out + "' holds a campaign with a different configuration (" +
-            ConfigDifference(manifest.value("config", nlohmann::json::object()), config) +
-            " differ): use the same options to resume it, another --out, or --fresh to "
+            ConfigDifference(Identity(manifest.value("config", nlohmann::json::object())),
+                             Identity(config)) +
+            "): use the same options to resume it, another --out, or --fresh to "
             "start afresh in a new folder next to it");
       }
       *out = FreshSibling(*out);
@@ -327,6 +364,7 @@ CampaignOutcome RunCampaign(const ResolvedCampaign& campaign, const objective::P
                 {"start_time", Now()},
                 {"sessions", nlohmann::json::array()}};
   }
+  manifest["config"] = campaign.config_json;  // the reporting settings of this session
   manifest["status"] = "running";
   // The sense of the values, so that reports and plots need not know the objective.
   manifest["sense"] = objective::SenseName(problem.GetSense());
@@ -336,6 +374,7 @@ CampaignOutcome RunCampaign(const ResolvedCampaign& campaign, const objective::P
   WriteFileAtomically(manifest_path, manifest.dump(2) + "\n");
   const auto start = std::chrono::steady_clock::now();
   CampaignProgress progress;
+  bool interrupted = false;
   {
     RunsEndedGuard ended(observer);
     if (observer) {
@@ -343,7 +382,27 @@ CampaignOutcome RunCampaign(const ResolvedCampaign& campaign, const objective::P
                            config.budget, campaign.spec.threads},
                           progress);
     }
-    RunCampaignGrid(config, problem, out, campaign.spec.threads, context, &progress, observer);
+    try {
+      RunCampaignGrid(config, problem, out, campaign.spec.threads, context, &progress, observer,
+                      campaign.spec.stop);
+    } catch (const Interrupted&) {
+      interrupted = true;
+    }
+  }
+  if (interrupted) {
+    // Every finished run is recorded; the ones in progress left no run.json (resume reruns them).
+    const long total = progress.runs_total.load();
+    const long recorded = progress.runs_done.load() + progress.runs_skipped.load();
+    manifest["status"] = "interrupted";
+    manifest["runs_recorded"] = recorded;
+    auto& session = manifest["sessions"].back();
+    session["end_time"] = Now();
+    session["runs_executed"] = progress.runs_done.load();
+    session["interrupted"] = true;
+    WriteFileAtomically(manifest_path, manifest.dump(2) + "\n");
+    throw Interrupted("interrupted: " + std::to_string(recorded) + " of " + std::to_string(total) +
+                          " runs recorded; rerun the same command to resume",
+                      recorded, total);
   }
   outcome.wall_time_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -364,6 +423,7 @@ CampaignOutcome RunCampaign(const ResolvedCampaign& campaign, const objective::P
   }
   const double wall = outcome.wall_time_s;
   manifest["status"] = "complete";
+  manifest.erase("runs_recorded");
   manifest["end_time"] = Now();
   auto& session = manifest["sessions"].back();
   session["end_time"] = Now();

@@ -8,6 +8,7 @@
 #include <mutex>
 #include <nlohmann/json.hpp>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -47,6 +48,20 @@ struct CampaignProgress {
   std::mutex mutex;
   // Best feasible value so far per optimizer (guarded by mutex).
   std::map<std::string, double> best;
+};
+
+// A request to stop (a signal, a user's cancel) ended the work early. What was finished is
+// recorded; nothing is half-written. The message says how much and how to resume.
+class Interrupted : public std::runtime_error {
+ public:
+  Interrupted(const std::string& message, long recorded, long total)
+      : std::runtime_error(message), recorded_(recorded), total_(total) {}
+  // Runs recorded (earlier sessions included) and runs of the whole campaign.
+  long Recorded() const { return recorded_; }
+  long Total() const { return total_; }
+
+ private:
+  long recorded_, total_;
 };
 
 // What a campaign's folder holds when it starts (for an observer).
@@ -105,6 +120,10 @@ struct CampaignSpec {
   bool export_ioh = false;
   // The command (or call) that started it, for the context blocks.
   std::vector<std::string> command;
+  // When set (e.g. from a signal handler), no new run starts and the runs in progress stop at
+  // their next evaluation, unrecorded; RunCampaign then marks the manifest "interrupted" and
+  // throws Interrupted. Null: never stopped.
+  const std::atomic<bool>* stop = nullptr;
 
   // The first problem in words (as ResolveCampaign would throw it), or nullopt when valid.
   std::optional<std::string> Validate() const;
@@ -122,9 +141,15 @@ ResolvedCampaign ResolveCampaign(const CampaignSpec& spec);
 
 // Decides where a campaign with this configuration is written: `*out` itself (new, empty, or
 // holding the same configuration: resumed) or, with fresh, the first free DIR.1, DIR.2, ....
-// Returns the existing manifest when resuming, null otherwise. Throws objective::InputError
-// naming the configuration keys that differ when the folder holds another campaign.
+// Returns the existing manifest when resuming, null otherwise. The reporting settings (targets)
+// are not part of the identity: a campaign resumed with other targets recomputes its reports.
+// Throws objective::InputError naming the keys that differ, with their old and new values.
 nlohmann::json PrepareCampaignFolder(std::string* out, const nlohmann::json& config, bool fresh);
+
+// The first free sibling folder DIR.1, DIR.2, ... of DIR.
+std::string FreshSibling(const std::string& out);
+// The top-level keys whose values differ, with old and new values ("budget was 60, now 61").
+std::string ConfigDifference(const nlohmann::json& old_config, const nlohmann::json& new_config);
 
 // What a finished campaign left in its folder.
 struct CampaignOutcome {
@@ -150,8 +175,10 @@ CampaignOutcome RunCampaign(const ResolvedCampaign& campaign, const objective::P
 // (one run per thread; leftover threads go to batch evaluation inside runs). Each run's files
 // are written atomically when it finishes, run.json last, so an interrupted campaign loses at
 // most the runs in progress. Records do not depend on `threads`.
+// Throws Interrupted (with no counts) when `stop` is set.
 void RunCampaignGrid(const CampaignConfig& config, const objective::Problem& problem,
                      const std::string& out, int threads, const nlohmann::json& context,
-                     CampaignProgress* progress, CampaignObserver* observer = nullptr);
+                     CampaignProgress* progress, CampaignObserver* observer = nullptr,
+                     const std::atomic<bool>* stop = nullptr);
 
 }  // namespace gaitopt::results

@@ -9,6 +9,7 @@
 
 #include "objective/input_error.hpp"
 #include "objective/parse.hpp"
+#include "results/campaign.hpp"
 #include "results/run_files.hpp"
 
 namespace gaitopt::results {
@@ -187,6 +188,28 @@ std::string Metric(const objective::Problem& problem, const objective::Evaluatio
   return "";
 }
 
+// The problem with a stop request checked before each evaluation.
+class StoppableProblem : public objective::Problem {
+ public:
+  StoppableProblem(const objective::Problem& inner, const std::atomic<bool>* stop)
+      : inner_(inner), stop_(stop) {}
+  std::string Name() const override { return inner_.Name(); }
+  int Dimension() const override { return inner_.Dimension(); }
+  objective::Sense GetSense() const override { return inner_.GetSense(); }
+  int NumConstraints() const override { return inner_.NumConstraints(); }
+  std::vector<std::string> MetricNames() const override { return inner_.MetricNames(); }
+  std::string VariableName(int i) const override { return inner_.VariableName(i); }
+  std::vector<double> Centre() const override { return inner_.Centre(); }
+  objective::Evaluation Evaluate(const std::vector<double>& x) const override {
+    if (stop_ && stop_->load()) throw Interrupted("interrupted: nothing written", 0, 0);
+    return inner_.Evaluate(x);
+  }
+
+ private:
+  const objective::Problem& inner_;
+  const std::atomic<bool>* stop_;
+};
+
 }  // namespace
 
 SensitivityOutcome RunSensitivity(const SensitivitySpec& spec) {
@@ -194,7 +217,9 @@ SensitivityOutcome RunSensitivity(const SensitivitySpec& spec) {
   const bool oat = spec.method == SensitivityMethod::kOneAtATime;
   const std::string& out = spec.out;
   CheckFreshOutput(out);
-  const auto problem = objective::MakeProblem(spec.objective);
+  const auto inner = objective::MakeProblem(spec.objective);
+  const StoppableProblem stoppable(*inner, spec.stop);
+  const objective::Problem* problem = &stoppable;
   const std::vector<int> params = ParameterIndices(*problem, spec.parameters);
   const std::vector<double> base =
       spec.base.empty() ? std::vector<double>(spec.objective.dimension, 0.5) : spec.base;

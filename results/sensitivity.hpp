@@ -1,6 +1,7 @@
 // Parameter sensitivity of a Problem: one-at-a-time profiles and Morris elementary effects.
 #pragma once
 
+#include <atomic>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -90,6 +91,9 @@ struct SensitivitySpec {
   std::string out;
   // The command (or call) that started it, for the context block.
   std::vector<std::string> command;
+  // When set (e.g. from a signal handler) the evaluations stop and RunSensitivity throws
+  // Interrupted with nothing written. Null: never stopped.
+  const std::atomic<bool>* stop = nullptr;
 
   // The first problem in words, or nullopt when valid (the folder and parameters are checked
   // by RunSensitivity).

@@ -53,9 +53,12 @@ nlohmann::json ReadJsonFile(const fs::path& path) {
 
 SweepOutcome RunSweep(const SweepSpec& spec, SweepObserver* observer) {
   const std::string& key = spec.param;
-  const std::string& out = spec.campaign.out;
   if (key.empty()) throw InputError("--param is empty: expected a setting or optimizer option");
   if (spec.values.empty()) throw InputError("the sweep has no values");
+  for (size_t i = 0; i < spec.values.size(); ++i)
+    for (size_t j = i + 1; j < spec.values.size(); ++j)
+      if (spec.values[i] == spec.values[j])
+        throw InputError("the sweep lists the value '" + spec.values[i] + "' twice");
   for (const auto& [k, v] : spec.campaign.settings)
     if (k == key)
       throw InputError("--param " + key + " is also given by --set/--config: remove one");
@@ -66,7 +69,7 @@ SweepOutcome RunSweep(const SweepSpec& spec, SweepObserver* observer) {
   for (size_t i = 0; i < spec.values.size(); ++i) {
     CampaignSpec c = spec.campaign;
     c.settings.emplace_back(key, spec.values[i]);
-    c.out = (fs::path(out) / SweepFolderName(i, spec.values[i])).string();
+    c.out = (fs::path(spec.campaign.out) / SweepFolderName(i, spec.values[i])).string();
     try {
       campaigns.push_back(ResolveCampaign(c));
     } catch (const InputError& e) {
@@ -84,24 +87,47 @@ SweepOutcome RunSweep(const SweepSpec& spec, SweepObserver* observer) {
                                 {"values", spec.values},
                                 {"optimizers", campaigns[0].config.optimizers},
                                 {"objective", campaigns[0].config.objective}};
+  // The folder: new, empty, or holding this sweep (resumed); with fresh, DIR.1, ... otherwise.
+  std::string out = spec.campaign.out;
   const fs::path sweep_path = fs::path(out) / "sweep.json";
   if (fs::exists(sweep_path)) {
     const nlohmann::json existing = ReadJsonFile(sweep_path);
     if (existing != sweep) {
-      throw InputError("--out '" + out + "' holds another sweep (" + existing.value("param", "?") +
-                       "): use the same options to resume it, or another --out");
+      if (!spec.campaign.fresh) {
+        throw InputError("--out '" + out + "' holds another sweep (" +
+                         ConfigDifference(existing, sweep) +
+                         "): use the same options to resume it, another --out, or --fresh to "
+                         "start afresh in a new folder next to it");
+      }
+      out = FreshSibling(out);
     }
   } else if (fs::exists(out) && !fs::is_empty(out)) {
-    throw InputError("--out '" + out + "' is not empty and holds no sweep: choose a new folder");
+    if (!spec.campaign.fresh) {
+      throw InputError("--out '" + out +
+                       "' is not empty and holds no sweep: choose a new folder (or --fresh)");
+    }
+    out = FreshSibling(out);
   }
+  for (size_t i = 0; i < campaigns.size(); ++i)
+    campaigns[i].spec.out = (fs::path(out) / SweepFolderName(i, spec.values[i])).string();
   fs::create_directories(out);
-  WriteFileAtomically(sweep_path.string(), sweep.dump(2) + "\n");
+  WriteFileAtomically((fs::path(out) / "sweep.json").string(), sweep.dump(2) + "\n");
 
   std::ostringstream csv;
   csv << "value,optimizer,runs,median,iqr,q25,q75,min,max\n";
   for (size_t i = 0; i < campaigns.size(); ++i) {
     if (observer) observer->OnValueStarted(i, campaigns.size(), spec.values[i]);
-    const CampaignOutcome outcome = RunCampaign(campaigns[i], *problems[i]);
+    CampaignOutcome outcome;
+    try {
+      outcome = RunCampaign(campaigns[i], *problems[i]);
+    } catch (const Interrupted& e) {
+      throw Interrupted("interrupted in campaign " + std::to_string(i + 1) + " of " +
+                            std::to_string(campaigns.size()) + " (" + key + " = " + spec.values[i] +
+                            "): " + std::to_string(e.Recorded()) + " of " +
+                            std::to_string(e.Total()) +
+                            " runs recorded; rerun the same command to resume",
+                        e.Recorded(), e.Total());
+    }
     for (const auto& name : campaigns[i].config.optimizers) {
       const FinalStats st = SummarizeFinals(outcome.report, outcome.runs, name);
       if (st.runs == 0) continue;

@@ -93,6 +93,13 @@ def plot_campaign(campaign):
     colors = plt.rcParams["axes.prop_cycle"].by_key()["color"]
     title = "%s (n = %d), budget %d, %d seeds" % (config["objective"], config["dimension"], budget,
                                                    config["seeds"])
+    recorded = sum(len(runs.get(n, [])) for n in config["optimizers"])
+    total = len(config["optimizers"]) * int(config["seeds"])
+    if recorded < total or manifest.get("status") != "complete":
+        # An unfinished campaign (interrupted or still running): say so, in the output and titles.
+        title += " - unfinished: %d of %d runs" % (recorded, total)
+        print("%s is unfinished (status %s): %d of %d runs recorded" %
+              (campaign, manifest.get("status", "unknown"), recorded, total))
     x = np.arange(1, budget + 1)
 
     # Convergence: median and IQR of the best feasible value so far (missing = not yet feasible).

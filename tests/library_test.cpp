@@ -89,7 +89,7 @@ TEST(Library, CampaignWithAnotherConfigurationIsRefusedNamingTheKey) {
     results::RunCampaign(spec);
     FAIL() << "a different budget was accepted";
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("(budget differ)"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("(budget was 30, now 31)"), std::string::npos) << e.what();
   }
 }
 

@@ -1,0 +1,185 @@
+// What a new user trips over (issue 14): option names, interrupts, reporting settings, sweeps.
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <thread>
+
+#include "cli_util.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using gaitopt::testing_util::FreshDir;
+using gaitopt::testing_util::Outcome;
+using gaitopt::testing_util::RunGaitopt;
+using gaitopt::testing_util::Slurp;
+
+const char* kFastGait = " --set sim.step_time=0.1 --set sim.settle_time=0.1";
+
+void ExpectUsageError(const Outcome& o, const std::string& mentions) {
+  EXPECT_EQ(o.exit_code, 2) << o.err;
+  EXPECT_NE(o.err.find(mentions), std::string::npos) << o.err;
+}
+
+TEST(Newcomer, OptionPrefixesAreNotGuessedAndTheClosestNameIsSuggested) {
+  const std::string dir = FreshDir("prefix");
+  ExpectUsageError(RunGaitopt("compare --seed 2 --budget 5 --out " + dir),
+                   "unrecognised option '--seed' (did you mean --seeds?)");
+  ExpectUsageError(RunGaitopt("compare --thread 2 --budget 5 --out " + dir),
+                   "(did you mean --threads?)");
+  ExpectUsageError(RunGaitopt("compare --optimizer cmaes --budget 5 --out " + dir),
+                   "(did you mean --optimizers?)");
+  ExpectUsageError(RunGaitopt("optimize --optimizer cmaes --budg 5 --out " + dir),
+                   "(did you mean --budget?)");
+  EXPECT_FALSE(fs::exists(dir));  // nothing started
+}
+
+TEST(Newcomer, UnknownSettingOptionAndOptimizerNamesSuggestTheClosest) {
+  const std::string dir = FreshDir("closest");
+  const Outcome setting = RunGaitopt("evaluate --manual --set sim.frction=1");
+  ExpectUsageError(setting, "unknown setting 'sim.frction' (did you mean sim.friction?)");
+  ExpectUsageError(RunGaitopt("optimize --optimizer cmaez --budget 5 --out " + dir),
+                   "unknown optimizer 'cmaez' (did you mean cmaes?)");
+  ExpectUsageError(
+      RunGaitopt("optimize --optimizer cmaes --budget 5 --set cmaes.sigma=0.1 --out " + dir),
+      "unknown option 'cmaes.sigma' (did you mean cmaes.sigma0?)");
+  // Far from every name: no guess, only the list.
+  const Outcome far = RunGaitopt("optimize --optimizer zzzzzzzz --budget 5 --out " + dir);
+  ExpectUsageError(far, "expected one of ssga");
+  EXPECT_EQ(far.err.find("did you mean"), std::string::npos) << far.err;
+}
+
+// Starts `gaitopt args` in a child process; returns its pid.
+pid_t Spawn(const std::string& args) {
+  const pid_t child = fork();
+  if (child == 0) {
+    const std::string command = "exec " + std::string(GAITOPT_BINARY) + " " + args;
+    execl("/bin/sh", "sh", "-c", command.c_str(), static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  return child;
+}
+
+bool AnyRunRecorded(const std::string& dir) {
+  if (!fs::exists(dir + "/runs")) return false;
+  for (const auto& e : fs::recursive_directory_iterator(dir + "/runs"))
+    if (e.path().filename() == "run.json") return true;
+  return false;
+}
+
+TEST(Newcomer, SigtermDuringCompareMarksTheCampaignInterruptedAndTheSameCommandResumes) {
+  const std::string dir = FreshDir("sigterm");
+  const std::string err = dir + ".err";
+  const std::string args =
+      std::string("compare --optimizers random,cmaes --budget 120 --seeds 3 --threads 2 --quiet") +
+      kFastGait + " --out " + dir;
+  const pid_t child = Spawn(args + " 2>" + err);
+  ASSERT_GT(child, 0);
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
+  while (!AnyRunRecorded(dir) && std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  ASSERT_TRUE(AnyRunRecorded(dir));
+  kill(child, SIGTERM);
+  int status = 0;
+  waitpid(child, &status, 0);
+  ASSERT_TRUE(WIFEXITED(status));
+  const auto manifest = nlohmann::json::parse(Slurp(dir + "/manifest.json"));
+  if (WEXITSTATUS(status) == 0) GTEST_SKIP() << "the campaign finished before the signal";
+  EXPECT_EQ(WEXITSTATUS(status), 143);
+  EXPECT_EQ(manifest["status"], "interrupted");
+  const long recorded = manifest["runs_recorded"].get<long>();
+  EXPECT_GE(recorded, 1);
+  EXPECT_LT(recorded, 6);
+  EXPECT_NE(Slurp(err).find("interrupted: " + std::to_string(recorded) +
+                            " of 6 runs recorded; rerun the same command to resume"),
+            std::string::npos)
+      << Slurp(err);
+  EXPECT_FALSE(fs::exists(dir + "/summary.csv"));
+
+  // plot of the unfinished campaign says so.
+  const Outcome plot = RunGaitopt("plot " + dir);
+  EXPECT_EQ(plot.exit_code, 0) << plot.err;
+  EXPECT_NE(plot.out.find("unfinished (status interrupted): " + std::to_string(recorded) +
+                          " of 6 runs recorded"),
+            std::string::npos)
+      << plot.out;
+
+  const Outcome resumed = RunGaitopt(args);
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
+  const auto done = nlohmann::json::parse(Slurp(dir + "/manifest.json"));
+  EXPECT_EQ(done["status"], "complete");
+  EXPECT_EQ(done["sessions"].back()["runs_executed"].get<long>(), 6 - recorded);
+}
+
+TEST(Newcomer, SigintDuringSensitivityWritesNothingAndExits130) {
+  const std::string dir = FreshDir("sigint");
+  const pid_t child = Spawn("sensitivity --method morris --trajectories 200 --threads 2 --out " +
+                            dir + std::string(kFastGait) + " >/dev/null 2>" + dir + ".err");
+  ASSERT_GT(child, 0);
+  std::this_thread::sleep_for(std::chrono::milliseconds(700));
+  kill(child, SIGINT);
+  int status = 0;
+  waitpid(child, &status, 0);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 130);
+  EXPECT_NE(Slurp(dir + ".err").find("interrupted: nothing written"), std::string::npos);
+  EXPECT_FALSE(fs::exists(dir + "/sensitivity.json"));
+}
+
+TEST(Newcomer, ChangingOnlyTheTargetsRecomputesTheReportsFromTheExistingRuns) {
+  const std::string dir = FreshDir("targets");
+  const std::string base =
+      "compare --objective sphere --dim 3 --optimizers random --budget 20 --seeds 2 --quiet "
+      "--out " +
+      dir;
+  ASSERT_EQ(RunGaitopt(base + " --targets 1,0.1").exit_code, 0);
+  const std::string trace = Slurp(dir + "/runs/random/1/trace.csv");
+  const Outcome again = RunGaitopt(base + " --targets 0.5");
+  ASSERT_EQ(again.exit_code, 0) << again.err;
+  const auto manifest = nlohmann::json::parse(Slurp(dir + "/manifest.json"));
+  EXPECT_EQ(manifest["sessions"].back()["runs_executed"].get<long>(), 0);
+  EXPECT_EQ(manifest["config"]["targets"], nlohmann::json({"0.5"}));
+  const std::string summary = Slurp(dir + "/summary.csv");
+  EXPECT_NE(summary.find("success_0.5"), std::string::npos) << summary;
+  EXPECT_EQ(summary.find("success_0.1"), std::string::npos) << summary;
+  EXPECT_EQ(Slurp(dir + "/runs/random/1/trace.csv"), trace);
+  // A setting that changes the runs is still refused, naming old and new values.
+  ExpectUsageError(RunGaitopt(base + " --targets 0.5 --set random.batch=2"),
+                   "optimizer_options was {\"random\":{\"random.batch\":\"16\"}}, now "
+                   "{\"random\":{\"random.batch\":\"2\"}}");
+}
+
+TEST(Newcomer, SweepFreshStartsNextToAnotherSweepAndTheRefusalNamesOldAndNewValues) {
+  const std::string dir = FreshDir("sweep_fresh");
+  const std::string tail =
+      " --objective sphere --dim 2 --optimizers random --budget 6 --seeds 1 --quiet --out " + dir;
+  ASSERT_EQ(RunGaitopt("sweep --param random.batch --values 1,2" + tail).exit_code, 0);
+  const Outcome refused = RunGaitopt("sweep --param random.batch --values 1,3" + tail);
+  ExpectUsageError(refused, "values was [\"1\",\"2\"], now [\"1\",\"3\"]");
+  const Outcome fresh = RunGaitopt("sweep --param random.batch --values 1,3 --fresh" + tail);
+  ASSERT_EQ(fresh.exit_code, 0) << fresh.err;
+  EXPECT_TRUE(fs::exists(dir + ".1/sweep.csv"));
+  EXPECT_TRUE(fs::exists(dir + ".1/2_3/manifest.json"));
+  EXPECT_EQ(nlohmann::json::parse(Slurp(dir + "/sweep.json"))["values"],
+            nlohmann::json({"1", "2"}));  // the old sweep untouched
+}
+
+TEST(Newcomer, SweepValuesAreTrimmedAndDuplicatesRefused) {
+  const std::string dir = FreshDir("sweep_values");
+  const std::string tail =
+      " --objective sphere --dim 2 --optimizers random --budget 4 --seeds 1 --quiet --out " + dir;
+  ExpectUsageError(RunGaitopt("sweep --param random.batch --values '1, 2,1'" + tail),
+                   "--values lists '1' twice");
+  EXPECT_FALSE(fs::exists(dir));
+  ASSERT_EQ(RunGaitopt("sweep --param random.batch --values '1, 2'" + tail).exit_code, 0);
+  EXPECT_EQ(nlohmann::json::parse(Slurp(dir + "/sweep.json"))["values"],
+            nlohmann::json({"1", "2"}));
+  EXPECT_TRUE(fs::exists(dir + "/2_2/manifest.json"));
+}
+
+}  // namespace
