@@ -105,7 +105,7 @@ std::string ReadFile(const std::string& path) {
 nlohmann::json ParseJson(const std::string& text, const std::string& what) {
   try {
     return nlohmann::json::parse(text);
-  } catch (const nlohmann::json::parse_error& e) {
+  } catch (const nlohmann::json::exception& e) {  // also a number that overflows a double
     throw UsageError(what + " is not valid JSON: " + e.what());
   }
 }
@@ -148,14 +148,14 @@ std::string FormatGaitTable(const sim::Gait& gait) {
   std::ostringstream out;
   char buf[32];
   std::snprintf(buf, sizeof buf, "ks = %.4f, kd = %.4f\n", gait.ks, gait.kd);
-  out << buf << "Joint";
+  out << buf << "joint\\step";
   for (int s = 0; s < sim::kSteps; ++s) {
     std::snprintf(buf, sizeof buf, "%7d", s + 1);
     out << buf;
   }
   out << "\n";
   for (int j = 0; j < sim::kJoints; ++j) {
-    std::snprintf(buf, sizeof buf, "%5d", j + 1);
+    std::snprintf(buf, sizeof buf, "%10d", j + 1);
     out << buf;
     for (int s = 0; s < sim::kSteps; ++s) {
       std::snprintf(buf, sizeof buf, "%7.2f", gait.angles[s][j] == 0 ? 0.0 : gait.angles[s][j]);

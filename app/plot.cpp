@@ -55,6 +55,7 @@ int RunPlot(int argc, char** argv) {
   po::positional_options_description positional;
   positional.add("dir", 1);
   po::variables_map vm;
+  if (argc < 2) throw UsageError("plot needs a folder: gaitopt plot DIR (see --help)");
   if (!ParseCommandLine(
           argc, argv, options,
           "Usage: gaitopt plot DIR\n"
@@ -65,6 +66,7 @@ int RunPlot(int argc, char** argv) {
     return 0;
   }
   const std::string dir = vm["dir"].as<std::string>();
+  if (!fs::exists(dir)) throw UsageError("'" + dir + "' does not exist: expected a gaitopt folder");
   bool known = false;
   for (const char* marker : {"manifest.json", "sweep.json", "sensitivity.json", "replay.json"})
     known = known || fs::exists(fs::path(dir) / marker);

@@ -28,7 +28,7 @@ int RunReplay(int argc, char** argv) {
   spec.x = ChooseGenome(vm, spec.settings, &spec.source);
   spec.every = vm["every"].as<int>();
   spec.out = vm["out"].as<std::string>();
-  spec.command = {"gaitopt", "replay"};
+  spec.command = CommandLine(argc, argv, "replay");
   const results::ReplayOutcome r = results::RunReplay(spec);
   std::cout << spec.source << ": distance " << r.walk.distance_m << " m, sway " << r.walk.sway_m
             << " m, min height " << r.walk.min_height_m << " m, fitness " << r.fitness << "\nwrote "

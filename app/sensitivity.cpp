@@ -17,7 +17,8 @@ int RunSensitivity(int argc, char** argv) {
   AddGenomeChoice(options);
   options.add_options()("method", po::value<std::string>()->default_value("oat"), "oat | morris")(
       "params", po::value<std::string>(),
-      "a,b,...: parameters by name (ks, kd, step3.joint5) or index (default all)")(
+      "a,b,...: parameters by name (ks, kd, step3.joint5) or index (default all); Morris still "
+      "moves all n (its design needs them) and reports only these")(
       "points", po::value<int>()->default_value(11),
       "N: values per parameter across [0,1] (oat, >= 2)")(
       "trajectories", po::value<int>()->default_value(10),
@@ -68,6 +69,11 @@ int RunSensitivity(int argc, char** argv) {
     throw UsageError("--manual/--paper-optimized/--genome/--run need --objective gait");
   }
   spec.stop = InterruptFlag();
+  if (spec.method == results::SensitivityMethod::kMorris && !spec.parameters.empty()) {
+    std::cerr << "note: Morris moves all " << spec.objective.dimension << " parameters ("
+              << spec.trajectories * (spec.objective.dimension + 1)
+              << " evaluations); --params only selects the rows of morris.csv\n";
+  }
   const results::SensitivityOutcome outcome = results::RunSensitivity(spec);
   const auto& order = outcome.ranking;
   const char* what = method == "oat" ? "fitness range over feasible points" : "mu*";

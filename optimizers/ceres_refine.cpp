@@ -117,9 +117,12 @@ std::pair<Termination, std::string> CeresRefine::DoRun(objective::BudgetedProble
     for (auto& v : x) v = std::clamp(v + probe(rng), 0.0, 1.0);
     problem.Evaluate(x);
   }
-  return {Termination::kBudgetExhausted, "used the whole budget of " +
-                                             std::to_string(problem.Budget()) +
-                                             " evaluations (last Ceres run: " + report + ")"};
+  return {Termination::kBudgetExhausted,
+          "used the whole budget of " + std::to_string(problem.Budget()) + " evaluations " +
+              (report.empty() ? "(no Ceres run: the budget was smaller than one gradient, " +
+                                    std::to_string(2L * n + 1) +
+                                    " evaluations, and went to probes around the start)"
+                              : "(last Ceres run: " + report + ")")};
 }
 
 }  // namespace gaitopt::optimizers

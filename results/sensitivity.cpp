@@ -269,6 +269,9 @@ SensitivityOutcome RunSensitivity(const SensitivitySpec& spec) {
     meta["radius"] = spec.radius;
     meta["seed"] = spec.seed;
     meta["evaluations"] = m.evaluations;
+    // The design moves every parameter; `parameters` only selects the rows of morris.csv.
+    meta["parameters_moved"] = problem->Dimension();
+    meta["parameters_reported"] = params.size();
   }
   std::error_code ec;
   std::filesystem::create_directories(out, ec);

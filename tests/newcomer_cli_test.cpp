@@ -182,4 +182,68 @@ TEST(Newcomer, SweepValuesAreTrimmedAndDuplicatesRefused) {
   EXPECT_TRUE(fs::exists(dir + "/2_2/manifest.json"));
 }
 
+TEST(Newcomer, GenomeNumberThatOverflowsADoubleIsAUsageError) {
+  for (const std::string& big : std::vector<std::string>{"1e400", std::string(400, '9')}) {
+    std::string x = "[" + big;
+    for (int i = 1; i < 65; ++i) x += ",0.5";
+    const std::string path =
+        gaitopt::testing_util::WriteTemp("overflow.json", "{\"x\": " + x + "]}");
+    const Outcome o = RunGaitopt("evaluate --genome " + path);
+    EXPECT_EQ(o.exit_code, 2) << o.err;
+    EXPECT_NE(o.err.find("gaitopt: error: genome file " + path + " is not valid JSON"),
+              std::string::npos)
+        << o.err;
+    EXPECT_EQ(o.err.find("internal error"), std::string::npos) << o.err;
+  }
+}
+
+TEST(Newcomer, ReplayRecordsItsWholeCommand) {
+  const std::string dir = FreshDir("replay_command");
+  ASSERT_EQ(RunGaitopt("replay --manual --every 50 --out " + dir + kFastGait).exit_code, 0);
+  const auto replay = nlohmann::json::parse(Slurp(dir + "/replay.json"));
+  const auto command = replay["context"]["command"].get<std::vector<std::string>>();
+  ASSERT_GE(command.size(), 6u);
+  EXPECT_EQ(command[2], "--manual");
+  EXPECT_EQ(command[3], "--every");
+  EXPECT_EQ(command[4], "50");
+}
+
+TEST(Newcomer, PlotWithoutAFolderOrWithAMissingOneSaysSo) {
+  ExpectUsageError(RunGaitopt("plot"), "plot needs a folder: gaitopt plot DIR");
+  const std::string missing = FreshDir("plot_missing");
+  ExpectUsageError(RunGaitopt("plot " + missing), "'" + missing + "' does not exist");
+}
+
+TEST(Newcomer, PrintGaitLabelsRowsAsJointsAndColumnsAsSteps) {
+  const Outcome o = RunGaitopt("evaluate --manual --print-gait" + std::string(kFastGait));
+  ASSERT_EQ(o.exit_code, 0) << o.err;
+  EXPECT_NE(o.out.find("joint\\step      1      2"), std::string::npos) << o.out;
+}
+
+TEST(Newcomer, CeresWithoutRoomForOneGradientSaysNoCeresRunTookPlace) {
+  const std::string dir = FreshDir("ceres_small");
+  const Outcome o =
+      RunGaitopt("optimize --optimizer ceres --objective sphere --dim 20 --budget 30 --out " + dir);
+  ASSERT_EQ(o.exit_code, 0) << o.err;
+  EXPECT_NE(o.out.find("(no Ceres run: the budget was smaller than one gradient, 41 evaluations"),
+            std::string::npos)
+      << o.out;
+  EXPECT_EQ(o.out.find("last Ceres run: )"), std::string::npos) << o.out;
+}
+
+TEST(Newcomer, MorrisWithParamsSaysItMovesEveryParameter) {
+  const std::string dir = FreshDir("morris_params");
+  const Outcome o = RunGaitopt(
+      "sensitivity --method morris --objective sphere --dim 6 --trajectories 2 --params 0,1 "
+      "--out " +
+      dir);
+  ASSERT_EQ(o.exit_code, 0) << o.err;
+  EXPECT_NE(o.err.find("Morris moves all 6 parameters (14 evaluations)"), std::string::npos)
+      << o.err;
+  const auto meta = nlohmann::json::parse(Slurp(dir + "/sensitivity.json"));
+  EXPECT_EQ(meta["evaluations"], 14);
+  EXPECT_EQ(meta["parameters_moved"], 6);
+  EXPECT_EQ(meta["parameters_reported"], 2);
+}
+
 }  // namespace
