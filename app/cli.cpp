@@ -71,7 +71,9 @@ bool ParseCommandLine(int argc, char** argv, const po::options_description& opti
   all.add_options()("help,h", "print this help");
   try {
     po::command_line_parser parser(argc, argv);
-    parser.options(all);
+    // No prefix guessing: "--seed" is not silently "--seeds".
+    parser.options(all).style(po::command_line_style::default_style &
+                              ~po::command_line_style::allow_guessing);
     if (positional) parser.positional(*positional);
     po::store(parser.run(), *vm);
     if (vm->count("help")) {
@@ -79,6 +81,13 @@ bool ParseCommandLine(int argc, char** argv, const po::options_description& opti
       return false;
     }
     po::notify(*vm);
+  } catch (const po::unknown_option& e) {
+    std::vector<std::string> names;
+    for (const auto& o : all.options()) names.push_back(o->long_name());
+    std::string name = e.get_option_name();
+    while (!name.empty() && name[0] == '-') name.erase(0, 1);
+    throw UsageError("unrecognised option '" + e.get_option_name() + "'" +
+                     objective::DidYouMean(name, names, "--") + " (see --help)");
   } catch (const po::error& e) {
     throw UsageError(std::string(e.what()) + " (see --help)");
   }
@@ -96,7 +105,7 @@ std::string ReadFile(const std::string& path) {
 nlohmann::json ParseJson(const std::string& text, const std::string& what) {
   try {
     return nlohmann::json::parse(text);
-  } catch (const nlohmann::json::parse_error& e) {
+  } catch (const nlohmann::json::exception& e) {  // also a number that overflows a double
     throw UsageError(what + " is not valid JSON: " + e.what());
   }
 }
@@ -139,14 +148,14 @@ std::string FormatGaitTable(const sim::Gait& gait) {
   std::ostringstream out;
   char buf[32];
   std::snprintf(buf, sizeof buf, "ks = %.4f, kd = %.4f\n", gait.ks, gait.kd);
-  out << buf << "Joint";
+  out << buf << "joint\\step";
   for (int s = 0; s < sim::kSteps; ++s) {
     std::snprintf(buf, sizeof buf, "%7d", s + 1);
     out << buf;
   }
   out << "\n";
   for (int j = 0; j < sim::kJoints; ++j) {
-    std::snprintf(buf, sizeof buf, "%5d", j + 1);
+    std::snprintf(buf, sizeof buf, "%10d", j + 1);
     out << buf;
     for (int s = 0; s < sim::kSteps; ++s) {
       std::snprintf(buf, sizeof buf, "%7.2f", gait.angles[s][j] == 0 ? 0.0 : gait.angles[s][j]);
