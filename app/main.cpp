@@ -22,6 +22,7 @@ Commands:
   sweep      one campaign per value of a setting or optimizer option
   sensitivity  one-at-a-time profiles or Morris elementary effects of the parameters
   replay     record one gait's walk in full (trajectory, steps) for pictures
+  calibrate  fit sim.* settings to measured walks (system identification)
   plot       render the PNG figures of a campaign, sweep, sensitivity or replay folder
 
 Exit codes: 0 success, 2 bad input (nothing written), 1 internal error.
@@ -46,9 +47,10 @@ int main(int argc, char** argv) {
     if (command == "replay") return RunReplay(argc - 1, argv + 1);
     if (command == "sweep") return RunSweep(argc - 1, argv + 1);
     if (command == "sensitivity") return RunSensitivity(argc - 1, argv + 1);
+    if (command == "calibrate") return RunCalibrate(argc - 1, argv + 1);
     std::cerr << "gaitopt: error: unknown command '" << command
-              << "': expected evaluate, optimize, list, compare, sweep, sensitivity, replay or "
-                 "plot (see gaitopt --help)\n";
+              << "': expected evaluate, optimize, list, compare, sweep, sensitivity, calibrate, "
+                 "replay or plot (see gaitopt --help)\n";
     return 2;
   } catch (const UsageError& e) {
     std::cerr << "gaitopt: error: " << e.what() << "\n";

@@ -60,18 +60,22 @@ int RunPlot(int argc, char** argv) {
           "Usage: gaitopt plot DIR\n"
           "Campaign: convergence.png, final.png, ecdf.png. Sweep: sweep.png. Sensitivity:\n"
           "sensitivity_heatmap.png and sensitivity_ranking.png, or morris.png. Replay: gait.png,\n"
-          "path.png, joints.png. From the folder's files alone.",
+          "path.png, joints.png. Calibration: calibration_fit.png, calibration_loss.png. From the\n"
+          "folder's files alone.",
           &vm, &positional)) {
     return 0;
   }
   const std::string dir = vm["dir"].as<std::string>();
   bool known = false;
-  for (const char* marker : {"manifest.json", "sweep.json", "sensitivity.json", "replay.json"})
+  for (const char* marker :
+       {"manifest.json", "sweep.json", "sensitivity.json", "replay.json", "calibration.json"})
     known = known || fs::exists(fs::path(dir) / marker);
   if (!known) {
-    throw UsageError("'" + dir +
-                     "' is not a gaitopt folder: expected a campaign (manifest.json), sweep "
-                     "(sweep.json), sensitivity (sensitivity.json) or replay (replay.json)");
+    throw UsageError(
+        "'" + dir +
+        "' is not a gaitopt folder: expected a campaign (manifest.json), sweep "
+        "(sweep.json), sensitivity (sensitivity.json), replay (replay.json) or calibration "
+        "(calibration.json)");
   }
   const std::string script = PlotScript();
   if (!fs::exists(script))

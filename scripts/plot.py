@@ -16,6 +16,9 @@ A sensitivity folder (sensitivity.json): oat -> sensitivity_heatmap.png (fitness
 A replay folder (replay.json): gait.png (the robot at the end of each of the 16 steps, as the
                  paper's Figure 4), path.png (top view of the body centre's path and the sway per
                  step) and joints.png (target against actual angle of each joint)
+A calibration folder (calibration.json): calibration_fit.png (each measured quantity's target,
+                 with its tolerance band or bound, against the simulated value of the fit) and
+                 calibration_loss.png (best-so-far loss against evaluations, log scale)
 """
 import json
 import os
@@ -394,6 +397,49 @@ def plot_replay(folder):
     return 0
 
 
+def plot_calibration(folder):
+    header, rows = read_csv(os.path.join(folder, "fit.csv"))
+    col = {name: i for i, name in enumerate(header)}
+    fig, ax = plt.subplots(figsize=(max(6.0, 0.9 * len(rows) + 2), 4.2))
+    for i, row in enumerate(rows):
+        target, tol = row[col["target"]], number(row[col["tolerance"]])
+        simulated = number(row[col["simulated"]])
+        if ".." in target:
+            lo, hi = (float(v) for v in target.split(".."))
+            ax.add_patch(plt.Rectangle((i - 0.3, lo), 0.6, hi - lo, color="C0", alpha=0.25))
+        elif target.startswith(">="):
+            lo = float(target[2:])
+            ax.plot([i - 0.3, i + 0.3], [lo, lo], color="C0", lw=2)
+            ax.annotate("", (i, lo + tol), (i, lo), arrowprops=dict(arrowstyle="->", color="C0"))
+        elif target.startswith("<="):
+            hi = float(target[2:])
+            ax.plot([i - 0.3, i + 0.3], [hi, hi], color="C0", lw=2)
+            ax.annotate("", (i, hi - tol), (i, hi), arrowprops=dict(arrowstyle="->", color="C0"))
+        else:
+            ax.errorbar(i, float(target), yerr=tol, fmt="s", color="C0", capsize=4,
+                        label="target +- tolerance" if i == 0 else None)
+        ax.plot(i, simulated, "o", color="C3", label="simulated (fit)" if i == 0 else None)
+    ax.set_xticks(range(len(rows)))
+    ax.set_xticklabels(["%s\n%s" % (r[col["gait"]], r[col["quantity"]]) for r in rows], fontsize=7)
+    ax.set_ylabel("value (m or kg)")
+    ax.set_title("calibration: targets (blue) against the fitted simulation (red)")
+    ax.legend(loc="best", fontsize=8)
+    save(fig, folder, "calibration_fit.png", 120)
+
+    header, rows = read_csv(os.path.join(folder, "trace.csv"))
+    col = {name: i for i, name in enumerate(header)}
+    evals = [int(r[col["evaluation"]]) for r in rows]
+    best = [number(r[col["best"]]) for r in rows]
+    fig, ax = plt.subplots(figsize=(6, 4))
+    ax.plot(evals, best, color="C3")
+    ax.set_yscale("log")
+    ax.set_xlabel("evaluations")
+    ax.set_ylabel("best loss so far")
+    ax.set_title("calibration loss convergence")
+    save(fig, folder, "calibration_loss.png", 120)
+    return 0
+
+
 def main(folder):
     if os.path.exists(os.path.join(folder, "manifest.json")):
         return plot_campaign(folder)
@@ -403,7 +449,9 @@ def main(folder):
         return plot_sensitivity(folder)
     if os.path.exists(os.path.join(folder, "replay.json")):
         return plot_replay(folder)
-    sys.stderr.write("%s is not a gaitopt campaign, sweep, sensitivity or replay folder\n" % folder)
+    if os.path.exists(os.path.join(folder, "calibration.json")):
+        return plot_calibration(folder)
+    sys.stderr.write("%s is not a gaitopt campaign, sweep, sensitivity, replay or calibration folder\n" % folder)
     return 2
 
 

@@ -32,6 +32,8 @@ add_gaitopt_test(campaign_test campaign_test.cpp LIBS nlohmann_json::nlohmann_js
 add_dependencies(campaign_test gaitopt)
 add_gaitopt_test(sensitivity_test sensitivity_test.cpp LIBS gaitopt::results)
 add_gaitopt_test(library_test library_test.cpp LIBS gaitopt::results)
+add_gaitopt_test(calibrate_test calibrate_test.cpp LIBS gaitopt::results)
+add_dependencies(calibrate_test gaitopt)
 add_gaitopt_test(analysis_cli_test analysis_cli_test.cpp LIBS nlohmann_json::nlohmann_json)
 add_dependencies(analysis_cli_test gaitopt)
 

@@ -1,0 +1,211 @@
+// gaitopt calibrate: a known answer recovered from simulated targets, the loss, the records,
+// resume, and bad input refused with exit 2 and nothing written.
+#include "results/calibrate.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "cli_util.hpp"
+#include "objective/gait_encoding.hpp"
+#include "objective/input_error.hpp"
+#include "objective/objective_factory.hpp"
+#include "sim/walk.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+namespace results = gaitopt::results;
+namespace objective = gaitopt::objective;
+using gaitopt::objective::InputError;
+using gaitopt::testing_util::FreshDir;
+using gaitopt::testing_util::RunGaitopt;
+using gaitopt::testing_util::Slurp;
+using gaitopt::testing_util::WriteTemp;
+
+// The settings of the known answer: today's robot with a lower friction.
+constexpr double kTrueFriction = 0.35;
+
+// Targets made by simulating the manual and Table 2 gaits at sim.friction = kTrueFriction.
+nlohmann::json SimulatedTargets() {
+  objective::GaitSettings s;
+  s.robot.friction = kTrueFriction;
+  nlohmann::json gaits = nlohmann::json::array();
+  for (const auto& [label, gait] :
+       {std::pair{"manual", objective::ManualGait()},
+        std::pair{"paper-optimized", objective::PaperOptimizedGait()}}) {
+    const auto w = gaitopt::sim::SimulateWalk(s.robot, s.sim, gait);
+    gaits.push_back({{"gait", label},
+                     {"distance_m", {{"value", w.distance_m}, {"tolerance", 0.001}}},
+                     {"sway_m", {{"value", w.sway_m}, {"tolerance", 0.003}}}});
+  }
+  return {{"gaits", gaits},
+          {"robot", {{"total_mass_kg", {{"min", 0.9}, {"max", 1.1}, {"tolerance", 0.05}}}}}};
+}
+
+results::CalibrateSpec KnownAnswerSpec(const std::string& targets, const std::string& out) {
+  results::CalibrateSpec spec;
+  spec.targets_path = targets;
+  // Starts from today's 0.5 (the box position of the default), not from the answer.
+  spec.fit = {results::ParseFitParameter("sim.friction:0.2:1:log")};
+  spec.budget = 40;
+  spec.seed = 3;
+  spec.threads = 2;
+  spec.out = out;
+  spec.command = {"calibrate_test"};
+  return spec;
+}
+
+TEST(Calibrate, RecoversAKnownFrictionWithinFivePercentFromTodaysRobot) {
+  const std::string targets = WriteTemp("known_targets.json", SimulatedTargets().dump());
+  const std::string out = FreshDir("calib_known");
+  const results::CalibrateOutcome o = results::RunCalibrate(KnownAnswerSpec(targets, out));
+  ASSERT_EQ(o.fitted.size(), 1u);
+  EXPECT_EQ(o.fitted[0].first, "sim.friction");
+  EXPECT_NEAR(o.fitted[0].second, kTrueFriction, 0.05 * kTrueFriction);
+  // Every quantity within about a tolerance (1 mm, 3 mm) of the truth.
+  EXPECT_LT(o.result.best.value, 4.0);
+  EXPECT_EQ(o.result.evaluations, 40);
+
+  // The records: calibration.json loads as --config, fit.csv has one row per quantity.
+  const auto calibration = nlohmann::json::parse(Slurp(out + "/calibration.json"));
+  EXPECT_DOUBLE_EQ(calibration.at("sim.friction").get<double>(), o.fitted[0].second);
+  const std::string csv = Slurp(out + "/fit.csv");
+  EXPECT_EQ(csv.rfind("gait,quantity,target,tolerance,simulated,error,weight\n", 0), 0u);
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 6);  // header + 4 walk + 1 robot
+  EXPECT_NE(csv.find("robot,total_mass_kg,0.9..1.1,0.05,0.97"), std::string::npos) << csv;
+  EXPECT_NE(csv.find(",0,1\n"), std::string::npos) << csv;  // inside the bound: no error
+  for (const char* f : {"trace.csv", "best.json", "run.json", "targets.json"})
+    EXPECT_TRUE(fs::exists(out + "/" + f)) << f;
+  const std::string trace = Slurp(out + "/trace.csv");
+  EXPECT_EQ(std::count(trace.begin(), trace.end(), '\n'), 41);
+
+  // The same calibration again: already complete, nothing rerun or rewritten.
+  const auto before = fs::last_write_time(out + "/fit.csv");
+  const results::CalibrateOutcome again = results::RunCalibrate(KnownAnswerSpec(targets, out));
+  EXPECT_TRUE(again.already_complete);
+  EXPECT_EQ(again.calibration, calibration);
+  EXPECT_EQ(fs::last_write_time(out + "/fit.csv"), before);
+  // A different calibration into the same folder is refused.
+  auto other = KnownAnswerSpec(targets, out);
+  other.seed = 4;
+  EXPECT_THROW(results::RunCalibrate(other), InputError);
+}
+
+TEST(Calibrate, LossIsTheWeightedSumOfSquaredErrorsInTolerances) {
+  nlohmann::json j = {{"gaits",
+                       {{{"gait", "manual"},
+                         {"distance_m", {{"value", 0.05}, {"tolerance", 0.01}, {"weight", 2}}},
+                         {"min_height_m", {{"min", 0.5}, {"tolerance", 0.1}}}}}},
+                      {"robot", {{"standing_height_m", {{"max", 0.1}, {"tolerance", 0.01}}}}}};
+  const results::Targets t = results::ParseTargets(j, "targets", ".");
+  objective::GaitSettings base;
+  const results::CalibrationProblem p(base, {results::ParseFitParameter("sim.friction:0.4:0.6")},
+                                      t);
+  EXPECT_DOUBLE_EQ(p.Centre()[0], 0.5);  // today's friction 0.5
+  const auto e = p.Evaluate({0.5});
+  ASSERT_EQ(e.metrics.size(), 3u);
+  const double d = (e.metrics[0] - 0.05) / 0.01, h = (e.metrics[1] - 0.5) / 0.1,
+               s = (base.robot.StandingHeight() - 0.1) / 0.01;
+  EXPECT_DOUBLE_EQ(e.metrics[2], base.robot.StandingHeight());
+  EXPECT_NEAR(e.value, 2 * d * d + h * h + s * s, 1e-9 * e.value);
+  // A bound that holds costs nothing.
+  EXPECT_EQ(t.gaits[0].quantities[1].Error(0.6), 0.0);
+  EXPECT_DOUBLE_EQ(t.gaits[0].quantities[1].Error(0.3), -2.0);
+}
+
+TEST(Calibrate, LogRangesMapTheUnitIntervalGeometrically) {
+  const auto p = results::ParseFitParameter("sim.contact_stiffness:1e4:1e6:log");
+  EXPECT_TRUE(p.log);
+  EXPECT_DOUBLE_EQ(p.At(0), 1e4);
+  EXPECT_NEAR(p.At(0.5), 1e5, 1e-6);
+  EXPECT_DOUBLE_EQ(p.At(1), 1e6);
+  EXPECT_NEAR(p.Position(1e5), 0.5, 1e-12);
+}
+
+TEST(Calibrate, BadFitParametersAreRefusedByName) {
+  EXPECT_THROW(results::ParseFitParameter("sim.frictio:0.1:1"), InputError);
+  EXPECT_THROW(results::ParseFitParameter("sim.solver:0:1"), InputError);
+  EXPECT_THROW(results::ParseFitParameter("sim.cycles:1:3"), InputError);
+  EXPECT_THROW(results::ParseFitParameter("objective.k_du:1:3"), InputError);
+  EXPECT_THROW(results::ParseFitParameter("sim.friction:0.5:0.5"), InputError);
+  EXPECT_THROW(results::ParseFitParameter("sim.friction:0:1:log"), InputError);
+  EXPECT_THROW(results::ParseFitParameter("sim.friction:0.1"), InputError);
+  EXPECT_THROW(results::ParseFitParameter("sim.friction:a:1"), InputError);
+  try {
+    results::ParseFitParameter("sim.friction:0.8:0.2");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("is empty: expected lo < hi"), std::string::npos);
+  }
+  // A range end the robot cannot have.
+  const results::Targets t = results::ParseTargets(
+      {{"gaits", {{{"gait", "manual"}, {"distance_m", {{"value", 0.1}, {"tolerance", 0.01}}}}}}},
+      "t", ".");
+  EXPECT_THROW(results::CalibrationProblem(objective::GaitSettings{},
+                                           {results::ParseFitParameter("sim.friction:-1:1")}, t),
+               InputError);
+}
+
+TEST(Calibrate, BadTargetsAreRefusedByName) {
+  auto refused = [](const nlohmann::json& j, const std::string& words) {
+    try {
+      results::ParseTargets(j, "t", ".");
+      ADD_FAILURE() << j.dump();
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(words), std::string::npos) << e.what();
+    }
+  };
+  refused({{"gaits", nlohmann::json::array()}}, "is empty");
+  refused({{"gait", "manual"}}, "must be a JSON object with a list \"gaits\"");
+  refused({{"gaits", {{{"gait", "walk"}, {"distance_m", {{"value", 1}, {"tolerance", 1}}}}}}},
+          "neither manual, paper-optimized nor a readable genome file");
+  refused({{"gaits", {{{"gait", "manual"}, {"speed", {{"value", 1}, {"tolerance", 1}}}}}}},
+          "unknown quantity 'speed'");
+  refused({{"gaits", {{{"gait", "manual"}, {"distance_m", {{"value", 1}}}}}}}, "no tolerance");
+  refused({{"gaits", {{{"gait", "manual"}, {"distance_m", {{"value", 1}, {"tolerance", 0}}}}}}},
+          "expected > 0");
+  refused(
+      {{"gaits", {{{"gait", "manual"}, {"sway_m", {{"min", 2}, {"max", 1}, {"tolerance", 1}}}}}}},
+      "min 2 >= max 1");
+  refused({{"gaits", {{{"gait", "manual"}}}}}, "measures nothing");
+  refused({{"gaits", {{{"gait", "manual"}, {"sway_m", {{"value", "x"}, {"tolerance", 1}}}}}}},
+          "expected a finite number");
+}
+
+TEST(CalibrateCli, BadInputExitsTwoWithOneLineAndWritesNothing) {
+  const std::string good = std::string(GAITOPT_SOURCE_DIR) + "/data/paper_targets.json";
+  const std::string bad_json = WriteTemp("bad_targets.json", "{\"gaits\": [");
+  const std::string out = FreshDir("calib_cli_bad");
+  struct Case {
+    std::string args, words;
+  };
+  for (const Case& c : std::vector<Case>{
+           {"--targets " + bad_json + " --fit sim.friction:0.2:1", "is not valid JSON"},
+           {"--targets /nonexistent.json --fit sim.friction:0.2:1", "cannot be read"},
+           {"--targets " + good + " --fit sim.nope:0.2:1", "unknown setting 'sim.nope'"},
+           {"--targets " + good + " --fit sim.friction:1:0.2", "is empty"},
+           {"--targets " + good + " --fit sim.friction:0.2:1 --set sim.dt=-1", "sim.dt"},
+           {"--targets " + good + " --fit sim.friction:0.2:1 --optimizer nope", "nope"},
+       }) {
+    const auto o = RunGaitopt("calibrate " + c.args + " --budget 5 --out " + out);
+    EXPECT_EQ(o.exit_code, 2) << c.args << "\n" << o.err;
+    EXPECT_NE(o.err.find(c.words), std::string::npos) << o.err;
+    EXPECT_EQ(std::count(o.err.begin(), o.err.end(), '\n'), 1) << o.err;
+    EXPECT_FALSE(fs::exists(out)) << c.args;
+  }
+}
+
+TEST(CalibrateCli, ShippedPaperTargetsParse) {
+  const results::Targets t =
+      results::ReadTargets(std::string(GAITOPT_SOURCE_DIR) + "/data/paper_targets.json");
+  ASSERT_EQ(t.gaits.size(), 2u);
+  EXPECT_EQ(t.gaits[0].label, "manual");
+  EXPECT_EQ(t.gaits[1].label, "paper-optimized");
+  EXPECT_EQ(t.robot.size(), 2u);
+}
+
+}  // namespace
