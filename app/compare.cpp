@@ -11,6 +11,7 @@
 #include "app/cli.hpp"
 #include "app/commands.hpp"
 #include "app/run_setup.hpp"
+#include "mpi/mpi_session.hpp"
 #include "objective/parse.hpp"
 #include "results/campaign.hpp"
 #include "results/campaign_report.hpp"
@@ -171,7 +172,10 @@ int RunCompare(int argc, char** argv) {
           &vm, nullptr, SettingsHelp())) {
     return 0;
   }
-  const results::CampaignSpec spec = CampaignSpecFrom(vm, CommandLine(argc, argv, "compare"));
+  results::CampaignSpec spec = CampaignSpecFrom(vm, CommandLine(argc, argv, "compare"));
+  // Under mpirun/srun: the pool over every rank (alone: nullptr, a pool of its own).
+  if (auto* session = mpi::Session::Current(); session && !spec.Validate())
+    spec.evaluator = session->ProcessEvaluator(spec.threads);
   const bool quiet = vm.count("quiet") > 0;
   ProgressPrinter printer;
   const results::CampaignOutcome outcome = results::RunCampaign(spec, quiet ? nullptr : &printer);

@@ -6,6 +6,8 @@
 
 #include "app/cli.hpp"
 #include "app/commands.hpp"
+#include "mpi/mpi_session.hpp"
+#include "results/run_files.hpp"
 
 namespace {
 
@@ -24,13 +26,41 @@ Commands:
   replay     record one gait's walk in full (trajectory, steps) for pictures
   plot       render the PNG figures of a campaign, sweep, sensitivity or replay folder
 
+Under mpirun/srun every rank runs the same command: rank 0 owns it, every rank contributes
+its --threads workers to one evaluation pool (see README "Cluster use").
+
 Exit codes: 0 success, 2 bad input (nothing written), 1 internal error.
 )";
+
+int RunCommand(int argc, char** argv);
 
 }  // namespace
 
 int main(int argc, char** argv) {
+  // Under mpirun/srun: MPI up, same binary and options on every rank; the workers serve.
+  gaitopt::mpi::Session session(argc, argv);
+  if (!session.Mismatch().empty()) {
+    if (session.Rank() == 0) std::cerr << "gaitopt: error: " << session.Mismatch() << "\n";
+    return 2;
+  }
+  if (session.Rank() != 0) return session.ServeAsWorker();
+  const int code = RunCommand(argc, argv);
+  session.Stop();
+  return code;
+}
+
+namespace {
+
+int RunCommand(int argc, char** argv) {
   using namespace gaitopt::app;
+  if (argc >= 2 && !std::strcmp(argv[1], "--version")) {
+    const auto context = gaitopt::results::ContextBlock({});
+    const std::string mpi = gaitopt::mpi::LibraryVersion();
+    std::cout << "gaitopt " << context["gaitopt_version"].get<std::string>() << " ("
+              << context["git_revision"].get<std::string>() << "), "
+              << (mpi.empty() ? "without MPI" : "with MPI: " + mpi) << "\n";
+    return 0;
+  }
   if (argc < 2 || !std::strcmp(argv[1], "--help") || !std::strcmp(argv[1], "-h") ||
       !std::strcmp(argv[1], "help")) {
     std::cout << kUsage;
@@ -58,3 +88,5 @@ int main(int argc, char** argv) {
     return 1;
   }
 }
+
+}  // namespace

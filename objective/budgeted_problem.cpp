@@ -6,9 +6,9 @@
 
 namespace gaitopt::objective {
 
-BudgetedProblem::BudgetedProblem(const Problem& problem, long budget, ThreadPool* pool,
+BudgetedProblem::BudgetedProblem(const Problem& problem, long budget, Evaluator* evaluator,
                                  EvaluationSink* sink)
-    : problem_(problem), budget_(budget), pool_(pool), sink_(sink) {
+    : problem_(problem), budget_(budget), evaluator_(evaluator), sink_(sink) {
   if (budget < 1)
     throw std::invalid_argument("budget = " + std::to_string(budget) + ": expected >= 1");
 }
@@ -41,7 +41,9 @@ Evaluation BudgetedProblem::Evaluate(const std::vector<double>& x) {
   if (Remaining() <= 0) throw BudgetExhausted();
   Check(x);
   const auto start = std::chrono::steady_clock::now();
-  Evaluation e = problem_.Evaluate(x);
+  // Through the evaluator too, so that a run's single evaluations reach every worker.
+  Evaluation e = evaluator_ ? std::move(evaluator_->EvaluateBatch(problem_, {x}, 1).front())
+                            : problem_.Evaluate(x);
   evaluation_seconds_ +=
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   Account(x, e);
@@ -52,13 +54,12 @@ std::vector<Evaluation> BudgetedProblem::EvaluateBatch(const std::vector<std::ve
   const size_t n = std::min<size_t>(xs.size(), static_cast<size_t>(std::max(0L, Remaining())));
   if (n == 0 && !xs.empty()) throw BudgetExhausted();
   for (size_t i = 0; i < n; ++i) Check(xs[i]);
-  std::vector<Evaluation> out(n);
-  auto one = [&](size_t i) { out[i] = problem_.Evaluate(xs[i]); };
   const auto start = std::chrono::steady_clock::now();
-  if (pool_) {
-    pool_->ParallelFor(n, one);
+  std::vector<Evaluation> out;
+  if (evaluator_) {
+    out = evaluator_->EvaluateBatch(problem_, xs, n);
   } else {
-    for (size_t i = 0; i < n; ++i) one(i);
+    out = SerialEvaluator().EvaluateBatch(problem_, xs, n);
   }
   evaluation_seconds_ +=
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -7,6 +7,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "objective/evaluator.hpp"
 #include "objective/problem.hpp"
 #include "objective/thread_pool.hpp"
 
@@ -36,11 +37,12 @@ struct Scored {
 };
 
 // Wraps a Problem with a hard evaluation budget, best-so-far tracking, optional recording and
-// thread-parallel batches. Optimizers receive this, never the bare Problem.
+// batches through an Evaluator (threads or MPI ranks). Optimizers receive this, never the bare
+// Problem.
 class BudgetedProblem {
  public:
-  // budget >= 1; pool may be null (serial); sink may be null.
-  BudgetedProblem(const Problem& problem, long budget, ThreadPool* pool = nullptr,
+  // budget >= 1; evaluator may be null (serial); sink may be null.
+  BudgetedProblem(const Problem& problem, long budget, Evaluator* evaluator = nullptr,
                   EvaluationSink* sink = nullptr);
 
   const Problem& Inner() const { return problem_; }
@@ -81,7 +83,7 @@ class BudgetedProblem {
   long used_ = 0;
   std::optional<long> stage_limit_;
   double evaluation_seconds_ = 0;
-  ThreadPool* pool_;
+  Evaluator* evaluator_;
   EvaluationSink* sink_;
   std::optional<Scored> best_, best_feasible_;
 };

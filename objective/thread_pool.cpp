@@ -1,9 +1,15 @@
 #include "objective/thread_pool.hpp"
 
+#include <stdexcept>
+#include <string>
+
 namespace gaitopt::objective {
 
-ThreadPool::ThreadPool(int threads) {
-  for (int i = 1; i < threads; ++i) workers_.emplace_back([this] { WorkerLoop(); });
+ThreadPool::ThreadPool(int threads) : threads_(threads) {
+  if (threads < 1)
+    throw std::invalid_argument("threads = " + std::to_string(threads) + ": expected >= 1");
+  if (threads > 1)
+    for (int i = 0; i < threads; ++i) workers_.emplace_back([this] { WorkerLoop(); });
 }
 
 ThreadPool::~ThreadPool() {
@@ -15,69 +21,50 @@ ThreadPool::~ThreadPool() {
   for (auto& w : workers_) w.join();
 }
 
-void ThreadPool::RunShare() {
-  // Takes indices one at a time until the job is exhausted.
-  while (true) {
-    std::size_t i;
-    {
-      std::lock_guard<std::mutex> lock(mutex_);
-      if (next_ >= job_size_) return;
-      i = next_++;
-    }
-    try {
-      (*job_)(i);
-    } catch (...) {
-      std::lock_guard<std::mutex> lock(mutex_);
-      if (!error_) error_ = std::current_exception();
-    }
-    std::lock_guard<std::mutex> lock(mutex_);
-    ++finished_;
-  }
-}
-
 void ThreadPool::WorkerLoop() {
-  long seen = 0;
+  std::unique_lock<std::mutex> lock(mutex_);
   while (true) {
-    {
-      std::unique_lock<std::mutex> lock(mutex_);
-      wake_.wait(lock, [&] { return stop_ || generation_ != seen; });
-      if (stop_) return;
-      seen = generation_;
-      ++busy_workers_;
+    wake_.wait(lock, [&] { return stop_ || !open_.empty(); });
+    if (stop_) return;
+    Job* job = open_.front();
+    const std::size_t i = job->next++;
+    if (job->next == job->size) open_.pop_front();
+    lock.unlock();
+    std::exception_ptr error;
+    try {
+      (*job->fn)(i);
+    } catch (...) {
+      error = std::current_exception();
     }
-    RunShare();
-    {
-      std::lock_guard<std::mutex> lock(mutex_);
-      --busy_workers_;
-    }
-    done_.notify_all();
+    lock.lock();
+    if (error && !job->error) job->error = error;
+    if (++job->finished == job->size) done_.notify_all();
   }
 }
 
 void ThreadPool::ParallelFor(std::size_t n, const std::function<void(std::size_t)>& fn) {
   if (n == 0) return;
-  if (workers_.empty() || n == 1) {
+  if (workers_.empty()) {
     for (std::size_t i = 0; i < n; ++i) fn(i);
     return;
   }
-  {
-    std::lock_guard<std::mutex> lock(mutex_);
-    job_ = &fn;
-    job_size_ = n;
-    next_ = finished_ = 0;
-    error_ = nullptr;
-    ++generation_;
-  }
-  wake_.notify_all();
-  RunShare();
-  std::exception_ptr error;
-  {
-    std::unique_lock<std::mutex> lock(mutex_);
-    done_.wait(lock, [&] { return finished_ == job_size_ && busy_workers_ == 0; });
-    job_ = nullptr;
-    error = error_;
-  }
-  if (error) std::rethrow_exception(error);
+  Job job{&fn, n, 0, 0, nullptr};
+  std::unique_lock<std::mutex> lock(mutex_);
+  open_.push_back(&job);
+  if (n == 1)
+    wake_.notify_one();
+  else
+    wake_.notify_all();
+  done_.wait(lock, [&] { return job.finished == job.size; });
+  if (job.error) std::rethrow_exception(job.error);
+}
+
+std::vector<Evaluation> ThreadPool::EvaluateBatch(const Problem& problem,
+                                                  const std::vector<std::vector<double>>& xs,
+                                                  std::size_t n) {
+  std::vector<Evaluation> out(n);
+  ParallelFor(n, [&](std::size_t i) { out[i] = problem.Evaluate(xs[i]); });
+  return out;
 }
 
 }  // namespace gaitopt::objective

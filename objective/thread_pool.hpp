@@ -1,42 +1,55 @@
-// A fixed set of worker threads that run an index range in parallel.
+// A fixed set of worker threads shared by every caller: the Evaluator of one process.
 #pragma once
 
 #include <condition_variable>
 #include <cstddef>
+#include <deque>
 #include <functional>
 #include <mutex>
 #include <thread>
 #include <vector>
 
+#include "objective/evaluator.hpp"
+
 namespace gaitopt::objective {
 
-// Runs fn(0..n-1) on `threads` threads (the caller's thread is one of them). Results must be
-// written by index, so the outcome never depends on scheduling. Not reentrant.
-class ThreadPool {
+// Runs index ranges on `threads` worker threads; several callers may submit at once and the
+// workers take their indices first come, first served. With threads == 1 there is no worker
+// and every call runs inline in its caller. Results must be written by index, so the outcome
+// never depends on scheduling.
+class ThreadPool : public Evaluator {
  public:
-  // threads >= 1; 1 runs everything inline.
+  // threads >= 1.
   explicit ThreadPool(int threads);
-  ~ThreadPool();
+  ~ThreadPool() override;
   ThreadPool(const ThreadPool&) = delete;
   ThreadPool& operator=(const ThreadPool&) = delete;
 
-  int Threads() const { return static_cast<int>(workers_.size()) + 1; }
-  // Calls fn(i) for every i in [0, n); rethrows the first exception after all finished.
+  int Threads() const { return threads_; }
+  int Workers() const override { return threads_; }
+  // Calls fn(i) for every i in [0, n) and waits for them; rethrows the first exception after
+  // all finished.
   void ParallelFor(std::size_t n, const std::function<void(std::size_t)>& fn);
+  std::vector<Evaluation> EvaluateBatch(const Problem& problem,
+                                        const std::vector<std::vector<double>>& xs,
+                                        std::size_t n) override;
+  using Evaluator::EvaluateBatch;
 
  private:
+  struct Job {
+    const std::function<void(std::size_t)>* fn;
+    std::size_t size, next = 0, finished = 0;
+    std::exception_ptr error;
+  };
   void WorkerLoop();
-  void RunShare();
 
+  int threads_;
   std::vector<std::thread> workers_;
   std::mutex mutex_;
   std::condition_variable wake_, done_;
-  const std::function<void(std::size_t)>* job_ = nullptr;
-  std::size_t job_size_ = 0, next_ = 0, finished_ = 0;
-  long generation_ = 0;
-  int busy_workers_ = 0;
+  // Jobs with indices not yet taken, oldest first.
+  std::deque<Job*> open_;
   bool stop_ = false;
-  std::exception_ptr error_;
 };
 
 }  // namespace gaitopt::objective

@@ -7,6 +7,7 @@
 #include <ctime>
 #include <filesystem>
 #include <fstream>
+#include <memory>
 #include <thread>
 
 #include "objective/input_error.hpp"
@@ -87,7 +88,13 @@ struct Job {
 
 void RunCampaignGrid(const CampaignConfig& config, const objective::Problem& problem,
                      const std::string& out, int threads, const nlohmann::json& context,
-                     CampaignProgress* progress, CampaignObserver* observer) {
+                     CampaignProgress* progress, CampaignObserver* observer,
+                     objective::Evaluator* evaluator) {
+  std::unique_ptr<objective::ThreadPool> own_pool;
+  if (!evaluator) {
+    own_pool = std::make_unique<objective::ThreadPool>(threads);
+    evaluator = own_pool.get();
+  }
   std::vector<Job> jobs;
   long total = 0;
   // Seed-major order: every optimizer's first repetition finishes early.
@@ -106,14 +113,14 @@ void RunCampaignGrid(const CampaignConfig& config, const objective::Problem& pro
     progress->runs_total = total;
     progress->evaluations_total = static_cast<long>(jobs.size()) * config.budget;
   }
-  const int workers = std::max(1, std::min<int>(threads, static_cast<int>(jobs.size())));
-  const int threads_per_run = std::max(1, threads / workers);
+  // One run in progress per worker keeps every worker busy even with batches of one.
+  const int workers =
+      std::max(1, std::min<int>(evaluator->Workers(), static_cast<int>(jobs.size())));
   std::atomic<size_t> next{0};
   std::mutex error_mutex, observer_mutex;
   std::exception_ptr error;
 
   auto worker = [&] {
-    objective::ThreadPool pool(threads_per_run);
     while (true) {
       const size_t k = next++;
       if (k >= jobs.size()) return;
@@ -126,7 +133,7 @@ void RunCampaignGrid(const CampaignConfig& config, const objective::Problem& pro
         const auto optimizer = optimizers::MakeOptimizer(job.optimizer, config.optimizer_settings);
         TraceRecorder trace(problem);
         ProgressSink sink(trace, progress, job.optimizer, problem.GetSense());
-        objective::BudgetedProblem budgeted(problem, config.budget, &pool, &sink);
+        objective::BudgetedProblem budgeted(problem, config.budget, evaluator, &sink);
         const optimizers::RunResult result = optimizer->Run(budgeted, {job.seed, std::nullopt});
         const RunDescription run{optimizer->Name(),
                                  optimizer->Options(),
@@ -135,7 +142,7 @@ void RunCampaignGrid(const CampaignConfig& config, const objective::Problem& pro
                                  config.objective_settings,
                                  job.seed,
                                  config.budget,
-                                 threads_per_run};
+                                 threads};
         RecordRun(RunFolder(out, job.optimizer, job.seed), problem, run, trace, result, context);
         if (progress) ++progress->runs_done;
         if (observer) {
@@ -307,6 +314,9 @@ CampaignOutcome RunCampaign(const CampaignSpec& spec, CampaignObserver* observer
   const ResolvedCampaign campaign = ResolveCampaign(spec);
   // Builds the objective (validating its settings) before anything is written.
   const auto problem = objective::MakeProblem(campaign.objective);
+  if (!spec.evaluator) return RunCampaign(campaign, *problem, observer);
+  // Built from the objective factory, so other ranks can rebuild it from the spec.
+  objective::DeclaredProblem declared(*spec.evaluator, *problem, campaign.objective);
   return RunCampaign(campaign, *problem, observer);
 }
 
@@ -331,7 +341,10 @@ CampaignOutcome RunCampaign(const ResolvedCampaign& campaign, const objective::P
   // The sense of the values, so that reports and plots need not know the objective.
   manifest["sense"] = objective::SenseName(problem.GetSense());
   manifest["sessions"].push_back(
-      {{"start_time", Now()}, {"command", context["command"]}, {"threads", campaign.spec.threads}});
+      {{"start_time", Now()},
+       {"command", context["command"]},
+       {"threads", campaign.spec.threads},
+       {"ranks", campaign.spec.evaluator ? campaign.spec.evaluator->Ranks() : 1}});
   const std::string manifest_path = out + "/manifest.json";
   WriteFileAtomically(manifest_path, manifest.dump(2) + "\n");
   const auto start = std::chrono::steady_clock::now();
@@ -343,7 +356,8 @@ CampaignOutcome RunCampaign(const ResolvedCampaign& campaign, const objective::P
                            config.budget, campaign.spec.threads},
                           progress);
     }
-    RunCampaignGrid(config, problem, out, campaign.spec.threads, context, &progress, observer);
+    RunCampaignGrid(config, problem, out, campaign.spec.threads, context, &progress, observer,
+                    campaign.spec.evaluator);
   }
   outcome.wall_time_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "objective/evaluator.hpp"
 #include "objective/objective_factory.hpp"
 #include "objective/problem.hpp"
 #include "optimizers/optimizer.hpp"
@@ -99,6 +100,9 @@ struct CampaignSpec {
   std::string out;
   // Threads shared by the runs, 1..256 (records do not depend on it).
   int threads = 1;
+  // The process's evaluator shared by the runs (a thread pool, or the MPI pool whose every
+  // rank contributes `threads` workers); nullptr: a thread pool of `threads` for this call.
+  objective::Evaluator* evaluator = nullptr;
   // When `out` holds another campaign or other files, start afresh in out.1 (out.2, ...).
   bool fresh = false;
   // Also write the IOHprofiler export (out/ioh).
@@ -146,12 +150,14 @@ CampaignOutcome RunCampaign(const CampaignSpec& spec, CampaignObserver* observer
 CampaignOutcome RunCampaign(const ResolvedCampaign& campaign, const objective::Problem& problem,
                             CampaignObserver* observer = nullptr);
 
-// Runs every (optimizer, seed) pair whose run.json is not yet in `out`, on `threads` threads
-// (one run per thread; leftover threads go to batch evaluation inside runs). Each run's files
-// are written atomically when it finishes, run.json last, so an interrupted campaign loses at
-// most the runs in progress. Records do not depend on `threads`.
+// Runs every (optimizer, seed) pair whose run.json is not yet in `out`, as many at once as the
+// evaluator has workers, every batch of every run going to that one evaluator (nullptr: a
+// thread pool of `threads`). Each run's files are written atomically when it finishes,
+// run.json last, so an interrupted campaign loses at most the runs in progress. Records do not
+// depend on the evaluator; `threads` is recorded in run.json.
 void RunCampaignGrid(const CampaignConfig& config, const objective::Problem& problem,
                      const std::string& out, int threads, const nlohmann::json& context,
-                     CampaignProgress* progress, CampaignObserver* observer = nullptr);
+                     CampaignProgress* progress, CampaignObserver* observer = nullptr,
+                     objective::Evaluator* evaluator = nullptr);
 
 }  // namespace gaitopt::results

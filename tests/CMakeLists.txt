@@ -37,3 +37,23 @@ add_dependencies(analysis_cli_test gaitopt)
 
 # The project's own code follows .clang-format.
 add_test(NAME FormatFollowsClangFormat COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-format.sh)
+
+# MPI (issue 10): the same records alone and under mpirun -n 1, 2, 4.
+if(GAITOPT_MPI_FOUND)
+  find_program(GAITOPT_MPIRUN NAMES mpirun mpiexec)
+  if(GAITOPT_MPIRUN)
+    set(mpi_script ${CMAKE_CURRENT_SOURCE_DIR}/mpi)
+    set(mpi_work ${CMAKE_CURRENT_BINARY_DIR}/mpi_work)
+    foreach(ranks 1 2 4)
+      add_test(NAME MpiCampaignTestFunctionSameRecordsRanks${ranks}
+        COMMAND ${mpi_script}/same_records.sh $<TARGET_FILE:gaitopt> ${mpi_work}/sphere${ranks} ${ranks}
+          -- compare --objective rosenbrock --dim 5 --budget 150 --seeds 2 --out c --quiet --threads 2)
+      add_test(NAME MpiCampaignGaitSameRecordsRanks${ranks}
+        COMMAND ${mpi_script}/same_records.sh $<TARGET_FILE:gaitopt> ${mpi_work}/gait${ranks} ${ranks}
+          -- compare --optimizers cmaes,ssga,crs2 --budget 24 --seeds 2 --set sim.step_time=0.1
+             --out c --quiet --threads 1)
+      set_tests_properties(MpiCampaignTestFunctionSameRecordsRanks${ranks}
+        MpiCampaignGaitSameRecordsRanks${ranks} PROPERTIES PROCESSORS 2 TIMEOUT 120)
+    endforeach()
+  endif()
+endif()

@@ -1,0 +1,74 @@
+// The one way batches of evaluations are run: serially, on a thread pool or on an MPI pool.
+#pragma once
+
+#include <cstddef>
+#include <vector>
+
+#include "objective/problem.hpp"
+
+namespace gaitopt::objective {
+
+struct ObjectiveSpec;
+
+// Evaluates batches of points of a Problem. A process owns one Evaluator and shares it among
+// every run in progress: EvaluateBatch may be called from several threads at once, and each
+// call returns when its own batch is done. Results are by index, so they never depend on how
+// the points were scheduled.
+class Evaluator {
+ public:
+  virtual ~Evaluator() = default;
+  // Workers that evaluate at once (threads of every rank).
+  virtual int Workers() const = 0;
+  // Processes that take part (1 unless MPI).
+  virtual int Ranks() const { return 1; }
+  // Threads per process.
+  virtual int ThreadsPerRank() const { return Workers(); }
+  // Evaluates xs[0..n) of `problem` (points already checked); rethrows the first exception.
+  virtual std::vector<Evaluation> EvaluateBatch(const Problem& problem,
+                                                const std::vector<std::vector<double>>& xs,
+                                                std::size_t n) = 0;
+  std::vector<Evaluation> EvaluateBatch(const Problem& problem,
+                                        const std::vector<std::vector<double>>& xs) {
+    return EvaluateBatch(problem, xs, xs.size());
+  }
+  // Declares that `problem` was built from `spec` by MakeProblem, so that other processes
+  // can rebuild it; an undeclared problem is evaluated in this process only. Must outlive the
+  // batches of the problem; ForgetProblem before destroying it.
+  virtual void DeclareProblem(const Problem& problem, const ObjectiveSpec& spec) {
+    (void)problem;
+    (void)spec;
+  }
+  virtual void ForgetProblem(const Problem& problem) { (void)problem; }
+};
+
+// Evaluates in the calling thread.
+class SerialEvaluator : public Evaluator {
+ public:
+  int Workers() const override { return 1; }
+  std::vector<Evaluation> EvaluateBatch(const Problem& problem,
+                                        const std::vector<std::vector<double>>& xs,
+                                        std::size_t n) override {
+    std::vector<Evaluation> out(n);
+    for (std::size_t i = 0; i < n; ++i) out[i] = problem.Evaluate(xs[i]);
+    return out;
+  }
+  using Evaluator::EvaluateBatch;
+};
+
+// Declares a problem to an evaluator for as long as it lives.
+class DeclaredProblem {
+ public:
+  DeclaredProblem(Evaluator& evaluator, const Problem& problem, const ObjectiveSpec& spec)
+      : evaluator_(evaluator), problem_(problem) {
+    evaluator_.DeclareProblem(problem_, spec);
+  }
+  ~DeclaredProblem() { evaluator_.ForgetProblem(problem_); }
+  DeclaredProblem(const DeclaredProblem&) = delete;
+  DeclaredProblem& operator=(const DeclaredProblem&) = delete;
+
+ private:
+  Evaluator& evaluator_;
+  const Problem& problem_;
+};
+
+}  // namespace gaitopt::objective
