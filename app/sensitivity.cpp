@@ -7,6 +7,7 @@
 #include "app/cli.hpp"
 #include "app/commands.hpp"
 #include "app/run_setup.hpp"
+#include "mpi/mpi_session.hpp"
 #include "results/run_files.hpp"
 
 namespace gaitopt::app {
@@ -66,6 +67,9 @@ int RunSensitivity(int argc, char** argv) {
   } else if (GenomeChosen(vm)) {
     throw UsageError("--manual/--paper-optimized/--genome/--run need --objective gait");
   }
+  // Under mpirun/srun: the pool over every rank (alone: nullptr, a pool of its own).
+  if (auto* session = mpi::Session::Current(); session && !spec.Validate())
+    spec.evaluator = session->ProcessEvaluator(spec.threads);
   const results::SensitivityOutcome outcome = results::RunSensitivity(spec);
   const auto& order = outcome.ranking;
   const char* what = method == "oat" ? "fitness range over feasible points" : "mu*";

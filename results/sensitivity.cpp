@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <memory>
 #include <numeric>
 #include <random>
 #include <sstream>
@@ -15,16 +16,15 @@ namespace gaitopt::results {
 
 std::vector<OatPoint> OneAtATime(const objective::Problem& problem, const std::vector<double>& base,
                                  const std::vector<int>& parameters, int points,
-                                 objective::ThreadPool& pool) {
+                                 objective::Evaluator& pool) {
   std::vector<OatPoint> design;
   for (int p : parameters)
     for (int k = 0; k < points; ++k)
       design.push_back({p, static_cast<double>(k) / (points - 1), {}});
-  pool.ParallelFor(design.size(), [&](size_t i) {
-    std::vector<double> x = base;
-    x[design[i].parameter] = design[i].value;
-    design[i].evaluation = problem.Evaluate(x);
-  });
+  std::vector<std::vector<double>> xs(design.size(), base);
+  for (size_t i = 0; i < design.size(); ++i) xs[i][design[i].parameter] = design[i].value;
+  auto evaluations = pool.EvaluateBatch(problem, xs);
+  for (size_t i = 0; i < design.size(); ++i) design[i].evaluation = std::move(evaluations[i]);
   return design;
 }
 
@@ -38,7 +38,7 @@ double Score(const objective::Evaluation& e) {
 
 MorrisEffects Morris(const objective::Problem& problem, const std::vector<double>& base,
                      double radius, int trajectories, int levels, std::uint64_t seed,
-                     objective::ThreadPool& pool) {
+                     objective::Evaluator& pool) {
   const int n = problem.Dimension();
   std::vector<double> lo(n), width(n);
   for (int j = 0; j < n; ++j) {
@@ -76,8 +76,8 @@ MorrisEffects Morris(const objective::Problem& problem, const std::vector<double
     }
   }
   std::vector<double> values(points.size());
-  pool.ParallelFor(points.size(),
-                   [&](size_t i) { values[i] = Score(problem.Evaluate(points[i])); });
+  const auto evaluations = pool.EvaluateBatch(problem, points);
+  for (size_t i = 0; i < points.size(); ++i) values[i] = Score(evaluations[i]);
 
   MorrisEffects m;
   m.mu_star.assign(n, 0);
@@ -199,7 +199,11 @@ SensitivityOutcome RunSensitivity(const SensitivitySpec& spec) {
   const std::vector<double> base =
       spec.base.empty() ? std::vector<double>(spec.objective.dimension, 0.5) : spec.base;
 
-  objective::ThreadPool pool(spec.threads);
+  // The process's evaluator (MPI pool) or a thread pool of this call's own.
+  std::unique_ptr<objective::ThreadPool> own_pool;
+  if (!spec.evaluator) own_pool = std::make_unique<objective::ThreadPool>(spec.threads);
+  objective::Evaluator& pool = spec.evaluator ? *spec.evaluator : *own_pool;
+  objective::DeclaredProblem declared(pool, *problem, spec.objective);
   nlohmann::json meta = {{"method", oat ? "oat" : "morris"},
                          {"objective", spec.objective.name},
                          {"dimension", spec.objective.dimension},

@@ -7,6 +7,7 @@
 #include <utility>
 #include <vector>
 
+#include "objective/evaluator.hpp"
 #include "objective/objective_factory.hpp"
 #include "objective/problem.hpp"
 #include "objective/thread_pool.hpp"
@@ -21,11 +22,11 @@ struct OatPoint {
 };
 
 // Sweeps each of `parameters` across [0,1] on `points` evenly spaced values (0 and 1 included)
-// with the others fixed at `base`; evaluates the whole design in parallel on `pool`.
+// with the others fixed at `base`; evaluates the whole design as one batch on `pool`.
 // Preconditions: points >= 2, base in [0,1]^n, parameters valid indices.
 std::vector<OatPoint> OneAtATime(const objective::Problem& problem, const std::vector<double>& base,
                                  const std::vector<int>& parameters, int points,
-                                 objective::ThreadPool& pool);
+                                 objective::Evaluator& pool);
 
 // Morris screening statistics per parameter, in units of the problem's value per unit of x.
 struct MorrisEffects {
@@ -43,7 +44,7 @@ struct MorrisEffects {
 // Preconditions: trajectories >= 1, levels >= 2 and even, radius in (0, 0.5].
 MorrisEffects Morris(const objective::Problem& problem, const std::vector<double>& base,
                      double radius, int trajectories, int levels, std::uint64_t seed,
-                     objective::ThreadPool& pool);
+                     objective::Evaluator& pool);
 
 // One parameter's row of the OAT ranking: the range of the value over its feasible points.
 struct OatRank {
@@ -86,6 +87,9 @@ struct SensitivitySpec {
   std::uint64_t seed = 1;
   // Threads, 1..256 (results do not depend on it).
   int threads = 1;
+  // The process's evaluator (the MPI pool over every rank); nullptr: a thread pool of
+  // `threads` for this call.
+  objective::Evaluator* evaluator = nullptr;
   // New folder for the files (refused when it holds files).
   std::string out;
   // The command (or call) that started it, for the context block.

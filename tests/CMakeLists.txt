@@ -57,3 +57,23 @@ if(GAITOPT_MPI_FOUND)
     endforeach()
   endif()
 endif()
+if(GAITOPT_MPI_FOUND AND GAITOPT_MPIRUN)
+  # Sensitivity (OAT on the gait, Morris on a test function) under mpirun -n 3.
+  add_test(NAME MpiSensitivityOatGaitSameOutputRanks3
+    COMMAND ${mpi_script}/same_records.sh $<TARGET_FILE:gaitopt> ${mpi_work}/oat 3
+      -- sensitivity --method oat --points 3 --params 0,1,2,3 --set sim.step_time=0.1 --out c --threads 1)
+  add_test(NAME MpiSensitivityMorrisSameOutputRanks3
+    COMMAND ${mpi_script}/same_records.sh $<TARGET_FILE:gaitopt> ${mpi_work}/morris 3
+      -- sensitivity --method morris --objective rastrigin --dim 6 --trajectories 8 --out c --threads 2)
+  set_tests_properties(MpiSensitivityOatGaitSameOutputRanks3 MpiSensitivityMorrisSameOutputRanks3
+    PROPERTIES PROCESSORS 2 TIMEOUT 120)
+endif()
+if(GAITOPT_MPI_FOUND AND GAITOPT_MPIRUN)
+  # Faults: mismatched ranks refused; a killed worker ends the job, a rerun alone completes it.
+  add_test(NAME MpiMismatchedOptionsOrBinaryRefused
+    COMMAND ${mpi_script}/mismatch.sh $<TARGET_FILE:gaitopt> ${mpi_work}/mismatch)
+  add_test(NAME MpiKilledWorkerThenResumeAloneSameRecords
+    COMMAND ${mpi_script}/kill_worker.sh $<TARGET_FILE:gaitopt> ${mpi_work}/kill)
+  set_tests_properties(MpiMismatchedOptionsOrBinaryRefused MpiKilledWorkerThenResumeAloneSameRecords
+    PROPERTIES PROCESSORS 2 TIMEOUT 120)
+endif()

@@ -9,5 +9,11 @@ here=$(cd "$(dirname "$0")" && pwd)
 rm -rf "$work" && mkdir -p "$work/alone" "$work/mpi"
 (cd "$work/alone" && "$gaitopt" "$@" > stdout.txt)
 (cd "$work/mpi" && mpirun --allow-run-as-root --oversubscribe -n "$ranks" "$gaitopt" "$@" > stdout.txt)
-grep -q '"ranks": '"$ranks" "$work/mpi/c/manifest.json" || { echo "manifest.json does not record $ranks ranks"; exit 1; }
+if [ -f "$work/mpi/c/manifest.json" ]; then
+  # A campaign: its sessions record the ranks (its printed summary holds wall times).
+  grep -q '"ranks": '"$ranks" "$work/mpi/c/manifest.json" || { echo "manifest.json does not record $ranks ranks"; exit 1; }
+else
+  # Other commands print the same lines too.
+  diff "$work/alone/stdout.txt" "$work/mpi/stdout.txt"
+fi
 /usr/bin/python3 "$here/same_records.py" "$work/alone/c" "$work/mpi/c"
