@@ -11,6 +11,23 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(GAITOPT_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(GAITOPT_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(GAITOPT_BUILD_FUZZERS "Build the libFuzzer targets of tests/fuzz (clang++ only)" OFF)
+# Sanitizer builds (CMakePresets.json: asan, tsan): every target, first report fatal.
+set(GAITOPT_SANITIZE "" CACHE STRING "-fsanitize= list for every target: address,undefined | thread")
+
+if(GAITOPT_SANITIZE)
+  add_compile_options(-fsanitize=${GAITOPT_SANITIZE} -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=${GAITOPT_SANITIZE})
+endif()
+if(GAITOPT_BUILD_FUZZERS)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "GAITOPT_BUILD_FUZZERS needs clang++ (libFuzzer): configure with CXX=clang++")
+  endif()
+  # The libraries get coverage instrumentation; only the fuzz targets link libFuzzer's main.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(ODE REQUIRED IMPORTED_TARGET ode)
@@ -50,4 +67,7 @@ if(GAITOPT_BUILD_TESTS)
 endif()
 if(GAITOPT_BUILD_BENCHMARKS)
   add_subdirectory(tests/bench)
+endif()
+if(GAITOPT_BUILD_FUZZERS)
+  add_subdirectory(tests/fuzz)
 endif()

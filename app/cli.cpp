@@ -17,34 +17,44 @@ void AddSettingOptions(po::options_description& options) {
       "FILE: JSON object of settings {\"KEY\": value, ...}, applied before --set");
 }
 
+std::vector<std::pair<std::string, std::string>> ParseConfigText(const std::string& text,
+                                                                 const std::string& path) {
+  const nlohmann::json j = ParseJson(text, "config file " + path);
+  if (!j.is_object())
+    throw UsageError("config file " + path + " must hold a JSON object of KEY: value");
+  std::vector<std::pair<std::string, std::string>> out;
+  for (const auto& [key, value] : j.items()) {
+    if (value.is_string()) {
+      out.emplace_back(key, value.get<std::string>());
+    } else if (value.is_number()) {
+      out.emplace_back(key, objective::FormatNumber(value.get<double>()));
+    } else if (value.is_boolean()) {
+      out.emplace_back(key, value.get<bool>() ? "true" : "false");
+    } else {
+      throw UsageError("config file " + path + ": value of '" + key +
+                       "' must be a number, string or boolean, got " + value.dump());
+    }
+  }
+  return out;
+}
+
+std::pair<std::string, std::string> ParseSetItem(const std::string& item) {
+  const auto eq = item.find('=');
+  if (eq == std::string::npos || eq == 0) {
+    throw UsageError("--set '" + item + "' is malformed: expected KEY=VALUE");
+  }
+  return {item.substr(0, eq), item.substr(eq + 1)};
+}
+
 std::vector<std::pair<std::string, std::string>> CollectSettings(const po::variables_map& vm) {
   std::vector<std::pair<std::string, std::string>> out;
   if (vm.count("config")) {
     const std::string path = vm["config"].as<std::string>();
-    const nlohmann::json j = ParseJson(ReadFile(path), "config file " + path);
-    if (!j.is_object())
-      throw UsageError("config file " + path + " must hold a JSON object of KEY: value");
-    for (const auto& [key, value] : j.items()) {
-      if (value.is_string()) {
-        out.emplace_back(key, value.get<std::string>());
-      } else if (value.is_number()) {
-        out.emplace_back(key, objective::FormatNumber(value.get<double>()));
-      } else if (value.is_boolean()) {
-        out.emplace_back(key, value.get<bool>() ? "true" : "false");
-      } else {
-        throw UsageError("config file " + path + ": value of '" + key +
-                         "' must be a number, string or boolean, got " + value.dump());
-      }
-    }
+    out = ParseConfigText(ReadFile(path), path);
   }
   if (vm.count("set")) {
-    for (const auto& item : vm["set"].as<std::vector<std::string>>()) {
-      const auto eq = item.find('=');
-      if (eq == std::string::npos || eq == 0) {
-        throw UsageError("--set '" + item + "' is malformed: expected KEY=VALUE");
-      }
-      out.emplace_back(item.substr(0, eq), item.substr(eq + 1));
-    }
+    for (const auto& item : vm["set"].as<std::vector<std::string>>())
+      out.push_back(ParseSetItem(item));
   }
   return out;
 }
@@ -131,23 +141,51 @@ void CheckGenome(const std::vector<double>& x, int dim, const std::string& where
   }
 }
 
-std::vector<double> ReadGenomeFile(const std::string& path, int dim) {
-  const nlohmann::json j = ParseJson(ReadFile(path), "genome file " + path);
+std::vector<double> ParseGenomeJson(const std::string& text, int dim, const std::string& where) {
+  const nlohmann::json j = ParseJson(text, where);
   if (!j.is_object() || !j.contains("x") || !j["x"].is_array()) {
-    throw UsageError("genome file " + path + " must hold {\"x\": [" + std::to_string(dim) +
-                     " numbers]}");
+    throw UsageError(where + " must hold {\"x\": [" + std::to_string(dim) + " numbers]}");
   }
   std::vector<double> x;
   for (size_t i = 0; i < j["x"].size(); ++i) {
     const auto& v = j["x"][i];
     if (!v.is_number()) {
-      throw UsageError("genome file " + path + ": x[" + std::to_string(i) + "] = " + v.dump() +
+      throw UsageError(where + ": x[" + std::to_string(i) + "] = " + v.dump() +
                        " is not a number: expected a finite number in [0, 1]");
     }
     x.push_back(v.get<double>());
   }
-  CheckGenome(x, dim, "genome file " + path);
+  CheckGenome(x, dim, where);
   return x;
+}
+
+std::vector<double> ReadGenomeFile(const std::string& path, int dim) {
+  return ParseGenomeJson(ReadFile(path), dim, "genome file " + path);
+}
+
+std::vector<std::vector<double>> ReadGenomeLines(std::istream& in, int dim) {
+  std::vector<std::vector<double>> genomes;
+  std::string line;
+  long number = 0;
+  while (std::getline(in, line)) {
+    ++number;
+    std::istringstream fields(line);
+    std::vector<double> x;
+    std::string token;
+    while (fields >> token) {
+      const auto v = objective::ParseReal(token);
+      if (!v) {
+        throw UsageError("stdin line " + std::to_string(number) + ": value " +
+                         std::to_string(x.size() + 1) + " = '" + token +
+                         "' is not a finite number: expected a number in [0, 1]");
+      }
+      x.push_back(*v);
+    }
+    if (x.empty()) continue;
+    CheckGenome(x, dim, "stdin line " + std::to_string(number));
+    genomes.push_back(std::move(x));
+  }
+  return genomes;
 }
 
 std::string FormatGaitTable(const sim::Gait& gait) {

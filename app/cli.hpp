@@ -2,6 +2,7 @@
 #pragma once
 
 #include <boost/program_options.hpp>
+#include <istream>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 #include <string>
@@ -22,6 +23,12 @@ class UsageError : public std::runtime_error {
 
 // Adds --set and --config to a sub-command's options.
 void AddSettingOptions(po::options_description& options);
+// The KEY: value pairs of a --config file's text (a JSON object of numbers, strings, booleans);
+// UsageError naming `path` otherwise.
+std::vector<std::pair<std::string, std::string>> ParseConfigText(const std::string& text,
+                                                                 const std::string& path);
+// One --set item KEY=VALUE split at the first '='; UsageError when malformed.
+std::pair<std::string, std::string> ParseSetItem(const std::string& item);
 // The "KEY=VALUE" pairs of --config FILE (JSON object) then --set, in that order.
 std::vector<std::pair<std::string, std::string>> CollectSettings(const po::variables_map& vm);
 // Gait settings from defaults + collected pairs whose key starts with "sim." or "objective.";
@@ -43,8 +50,13 @@ std::string ReadFile(const std::string& path);
 nlohmann::json ParseJson(const std::string& text, const std::string& what);
 // Checks a genome: `dim` finite values in [0,1]; UsageError naming the bad value otherwise.
 void CheckGenome(const std::vector<double>& x, int dim, const std::string& where);
+// Parses and checks genome JSON text {"x": [...]}; UsageError naming `where` otherwise.
+std::vector<double> ParseGenomeJson(const std::string& text, int dim, const std::string& where);
 // Reads {"x": [...]} from a file and checks it.
 std::vector<double> ReadGenomeFile(const std::string& path, int dim);
+// Genomes of --stdin: one per line, whitespace-separated numbers, blank lines skipped; every
+// line is checked (UsageError naming the line and value) before any is returned.
+std::vector<std::vector<double>> ReadGenomeLines(std::istream& in, int dim);
 
 // The decoded gait as the paper's table: rows joints 1..9, columns steps 1..16, plus gains.
 std::string FormatGaitTable(const sim::Gait& gait);

@@ -159,10 +159,17 @@ nlohmann::json PrepareCampaignFolder(std::string* out, const nlohmann::json& con
         throw UsageError(manifest_path.string() +
                          " is not valid JSON: the folder is not a readable campaign");
       }
-      if (manifest.value("config", nlohmann::json()) == config) return manifest;  // resume
+      if (!manifest.is_object() || !manifest.contains("config") ||
+          !manifest.value("sessions", nlohmann::json()).is_array()) {
+        throw UsageError(manifest_path.string() +
+                         " lacks the config or sessions of a campaign manifest (edited?): the "
+                         "folder is not a readable campaign");
+      }
+      if (manifest["config"] == config) return manifest;  // resume
       if (!fresh) {
         throw UsageError(
-            "--out '" + *out + "' holds a campaign with a different configuration (" +
+            "--out '" + *out + "' holds a campaign with a different configuration in " +
+            manifest_path.string() + " (" +
             ConfigDifference(manifest.value("config", nlohmann::json::object()), config) +
             " differ): use the same options to resume it, another --out, or --fresh to "
             "start afresh in a new folder next to it");
@@ -290,6 +297,7 @@ std::vector<results::RunRecord> ExecuteCampaign(CampaignRequest& request,
   }
   const double wall =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  for (const auto& line : progress.redone) std::cerr << "gaitopt: redone: " << line << "\n";
 
   const results::ReportSpec spec = results::ReadReportSpec(out);
   auto runs = results::ReadRuns(out, spec);
@@ -309,6 +317,7 @@ std::vector<results::RunRecord> ExecuteCampaign(CampaignRequest& request,
   session["end_time"] = Now();
   session["wall_time_s"] = wall;
   session["runs_executed"] = progress.runs_done.load();
+  if (!progress.redone.empty()) session["runs_redone"] = progress.redone;
   session["evaluations"] = progress.evaluations_done.load();
   session["evaluations_per_s"] =
       wall > 0 ? static_cast<double>(progress.evaluations_done) / wall : 0;

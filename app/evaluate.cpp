@@ -5,7 +5,6 @@
 #include "app/cli.hpp"
 #include "app/commands.hpp"
 #include "app/run_setup.hpp"
-#include "objective/parse.hpp"
 #include "objective/thread_pool.hpp"
 #include "results/run_files.hpp"
 
@@ -45,33 +44,6 @@ std::string EvaluationText(const objective::Evaluation& e) {
   return out.str();
 }
 
-// Reads every genome line of stdin (blank lines skipped), checking each; nothing is evaluated
-// before all input is known to be good.
-std::vector<std::vector<double>> ReadStdinGenomes(int dim) {
-  std::vector<std::vector<double>> genomes;
-  std::string line;
-  long number = 0;
-  while (std::getline(std::cin, line)) {
-    ++number;
-    std::istringstream fields(line);
-    std::vector<double> x;
-    std::string token;
-    while (fields >> token) {
-      const auto v = objective::ParseReal(token);
-      if (!v) {
-        throw UsageError("stdin line " + std::to_string(number) + ": value " +
-                         std::to_string(x.size() + 1) + " = '" + token +
-                         "' is not a finite number: expected a number in [0, 1]");
-      }
-      x.push_back(*v);
-    }
-    if (x.empty()) continue;
-    CheckGenome(x, dim, "stdin line " + std::to_string(number));
-    genomes.push_back(std::move(x));
-  }
-  return genomes;
-}
-
 }  // namespace
 
 int RunEvaluate(int argc, char** argv) {
@@ -105,7 +77,7 @@ int RunEvaluate(int argc, char** argv) {
 
   std::vector<std::vector<double>> genomes;
   if (vm.count("stdin")) {
-    genomes = ReadStdinGenomes(dim);
+    genomes = ReadGenomeLines(std::cin, dim);
   } else {
     std::string source;
     genomes.push_back(ChooseGenome(vm, settings, &source));

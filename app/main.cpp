@@ -6,6 +6,8 @@
 
 #include "app/cli.hpp"
 #include "app/commands.hpp"
+#include "results/campaign_report.hpp"
+#include "results/run_files.hpp"
 
 namespace {
 
@@ -53,6 +55,12 @@ int main(int argc, char** argv) {
   } catch (const UsageError& e) {
     std::cerr << "gaitopt: error: " << e.what() << "\n";
     return 2;
+  } catch (const gaitopt::results::RecordError& e) {  // a damaged record, named
+    std::cerr << "gaitopt: error: " << e.what() << "\n";
+    return 2;
+  } catch (const gaitopt::results::WriteError& e) {  // disk full, permissions: not a bug
+    std::cerr << "gaitopt: error: " << e.what() << "\n";
+    return 1;
   } catch (const std::exception& e) {
     std::cerr << "gaitopt: internal error: " << e.what() << "\n";
     return 1;

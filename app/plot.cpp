@@ -7,6 +7,7 @@
 
 #include "app/cli.hpp"
 #include "app/commands.hpp"
+#include "results/campaign_report.hpp"
 
 namespace gaitopt::app {
 
@@ -72,6 +73,21 @@ int RunPlot(int argc, char** argv) {
     throw UsageError("'" + dir +
                      "' is not a gaitopt folder: expected a campaign (manifest.json), sweep "
                      "(sweep.json), sensitivity (sensitivity.json) or replay (replay.json)");
+  }
+  // The records are checked first: a damaged run is refused with the file named, never drawn.
+  std::vector<fs::path> campaigns;
+  if (fs::exists(fs::path(dir) / "manifest.json")) campaigns.push_back(dir);
+  if (fs::exists(fs::path(dir) / "sweep.json")) {
+    for (const auto& entry : fs::directory_iterator(dir))
+      if (fs::exists(entry.path() / "manifest.json")) campaigns.push_back(entry.path());
+  }
+  for (const auto& campaign : campaigns) {
+    try {
+      results::ReadRuns(campaign.string(), results::ReadReportSpec(campaign.string()));
+    } catch (const results::RecordError& e) {
+      throw UsageError(std::string(e.what()) + ": cannot plot " + campaign.string() +
+                       " (resume the campaign with the same command to redo damaged runs)");
+    }
   }
   const std::string script = PlotScript();
   if (!fs::exists(script))

@@ -1,8 +1,10 @@
 #include "app/run_setup.hpp"
 
+#include <cmath>
 #include <filesystem>
 
 #include "objective/gait_problem.hpp"
+#include "objective/parse.hpp"
 #include "objective/test_functions.hpp"
 
 namespace gaitopt::app {
@@ -109,6 +111,11 @@ std::vector<double> ChooseGenome(const po::variables_map& vm,
     return ReadGenomeFile(vm["genome"].as<std::string>(), objective::kGaitDimension);
   }
   const std::string run = vm["run"].as<std::string>();
+  *source = "best point of run " + run;
+  return ReadBestGenome(run);
+}
+
+std::vector<double> ReadBestGenome(const std::string& run) {
   const fs::path best = fs::path(run) / "best.json";
   if (!fs::exists(best))
     throw UsageError("--run '" + run + "' holds no best.json: expected a run folder");
@@ -116,7 +123,6 @@ std::vector<double> ChooseGenome(const po::variables_map& vm,
   if (j.value("objective", "") != "gait" || !j.contains("x")) {
     throw UsageError(best.string() + " is not the best point of a gait run");
   }
-  *source = "best point of run " + run;
   std::vector<double> x = j["x"].get<std::vector<double>>();
   CheckGenome(x, objective::kGaitDimension, best.string());
   return x;
@@ -156,6 +162,34 @@ std::vector<std::string> SplitList(const std::string& text, const std::string& w
     start = comma + 1;
   }
   return items;
+}
+
+std::vector<std::string> ParseSweepValues(const std::optional<std::string>& values,
+                                          const std::optional<std::string>& range, bool log) {
+  if (values.has_value() == range.has_value())
+    throw UsageError("give exactly one of --values v1,v2,... and --range a:b:n");
+  if (values) return SplitList(*values, "--values");
+  const std::string& text = *range;
+  const auto c1 = text.find(':'), c2 = text.rfind(':');
+  if (c1 == std::string::npos || c1 == c2)
+    throw UsageError("--range '" + text + "' is malformed: expected a:b:n");
+  const auto a = objective::ParseReal(text.substr(0, c1)),
+             b = objective::ParseReal(text.substr(c1 + 1, c2 - c1 - 1));
+  const auto n = objective::ParseInteger(text.substr(c2 + 1));
+  if (!a || !b || !n || *n < 2 || *n > 1000) {
+    throw UsageError("--range '" + text +
+                     "' is malformed: expected numbers a:b and an integer n in 2..1000");
+  }
+  if (log && (*a <= 0 || *b <= 0))
+    throw UsageError("--range '" + text + "' with --log needs a > 0 and b > 0");
+  std::vector<std::string> out;
+  for (long long i = 0; i < *n; ++i) {
+    const double t = static_cast<double>(i) / static_cast<double>(*n - 1);
+    const double v =
+        log ? std::exp(std::log(*a) + t * (std::log(*b) - std::log(*a))) : *a + t * (*b - *a);
+    out.push_back(objective::FormatNumber(v));
+  }
+  return out;
 }
 
 std::vector<std::string> CommandLine(int argc, char** argv, const std::string& command) {

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -44,6 +45,9 @@ bool GenomeChosen(const po::variables_map& vm);
 // The genome they choose (exactly one must be given); `source` describes it in words.
 std::vector<double> ChooseGenome(const po::variables_map& vm,
                                  const objective::GaitSettings& settings, std::string* source);
+// The best point of a gait run folder (its best.json, as --run DIR reads it), checked;
+// UsageError naming the file otherwise.
+std::vector<double> ReadBestGenome(const std::string& run);
 
 // Refuses an --out folder that exists and is not empty (existing results are never overwritten).
 void CheckFreshOutput(const std::string& out);
@@ -51,6 +55,10 @@ void CheckFreshOutput(const std::string& out);
 int CheckThreads(int threads);
 // Splits "a,b,c" into names (no empty items).
 std::vector<std::string> SplitList(const std::string& text, const std::string& what);
+// The values of sweep: exactly one of --values v1,v2,... and --range a:b:n (n values from a to b,
+// logarithmic with `log`), as text; UsageError naming the malformed item.
+std::vector<std::string> ParseSweepValues(const std::optional<std::string>& values,
+                                          const std::optional<std::string>& range, bool log);
 // The command line as a list of words (for the records).
 std::vector<std::string> CommandLine(int argc, char** argv, const std::string& command);
 

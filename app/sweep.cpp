@@ -15,34 +15,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::vector<std::string> SweepValues(const po::variables_map& vm) {
-  const bool values = vm.count("values") > 0, range = vm.count("range") > 0;
-  if (values == range) throw UsageError("give exactly one of --values v1,v2,... and --range a:b:n");
-  if (values) return SplitList(vm["values"].as<std::string>(), "--values");
-  const std::string text = vm["range"].as<std::string>();
-  const auto c1 = text.find(':'), c2 = text.rfind(':');
-  if (c1 == std::string::npos || c1 == c2)
-    throw UsageError("--range '" + text + "' is malformed: expected a:b:n");
-  const auto a = objective::ParseReal(text.substr(0, c1)),
-             b = objective::ParseReal(text.substr(c1 + 1, c2 - c1 - 1));
-  const auto n = objective::ParseInteger(text.substr(c2 + 1));
-  if (!a || !b || !n || *n < 2 || *n > 1000) {
-    throw UsageError("--range '" + text +
-                     "' is malformed: expected numbers a:b and an integer n in 2..1000");
-  }
-  const bool log = vm.count("log") > 0;
-  if (log && (*a <= 0 || *b <= 0))
-    throw UsageError("--range '" + text + "' with --log needs a > 0 and b > 0");
-  std::vector<std::string> out;
-  for (long long i = 0; i < *n; ++i) {
-    const double t = static_cast<double>(i) / static_cast<double>(*n - 1);
-    const double v =
-        log ? std::exp(std::log(*a) + t * (std::log(*b) - std::log(*a))) : *a + t * (*b - *a);
-    out.push_back(objective::FormatNumber(v));
-  }
-  return out;
-}
-
 std::string FolderName(size_t i, const std::string& value) {
   std::string safe;
   for (char c : value)
@@ -71,7 +43,11 @@ int RunSweep(int argc, char** argv) {
     return 0;
   }
   const std::string key = vm["param"].as<std::string>();
-  const std::vector<std::string> values = SweepValues(vm);
+  const std::vector<std::string> values = ParseSweepValues(
+      vm.count("values") ? std::optional<std::string>(vm["values"].as<std::string>())
+                         : std::nullopt,
+      vm.count("range") ? std::optional<std::string>(vm["range"].as<std::string>()) : std::nullopt,
+      vm.count("log") > 0);
   const std::string out = vm["out"].as<std::string>();
   const auto base_kv = CollectSettings(vm);
   for (const auto& [k, v] : base_kv)

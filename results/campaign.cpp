@@ -6,6 +6,7 @@
 
 #include "objective/parse.hpp"
 #include "optimizers/registry.hpp"
+#include "results/campaign_report.hpp"
 #include "results/run_files.hpp"
 
 namespace gaitopt::results {
@@ -71,6 +72,17 @@ class ProgressSink : public objective::EvaluationSink {
   objective::Sense sense_;
 };
 
+// Moves a damaged run folder to DIR/damaged/<optimizer>/<seed> (or <seed>.2, ...): kept, not lost.
+std::string SetAside(const std::string& out, const std::string& optimizer, std::uint64_t seed) {
+  const fs::path from = RunFolder(out, optimizer, seed);
+  const fs::path base = fs::path(out) / "damaged" / from.parent_path().filename();
+  fs::create_directories(base);
+  fs::path to = base / std::to_string(seed);
+  for (int k = 2; fs::exists(to); ++k) to = base / (std::to_string(seed) + "." + std::to_string(k));
+  fs::rename(from, to);
+  return to.string();
+}
+
 struct Job {
   std::string optimizer;
   std::uint64_t seed;
@@ -81,6 +93,7 @@ struct Job {
 void RunCampaign(const CampaignConfig& config, const objective::Problem& problem,
                  const std::string& out, int threads, const nlohmann::json& context,
                  CampaignProgress* progress) {
+  const ReportSpec spec = ReportSpecOf(config);
   std::vector<Job> jobs;
   long total = 0;
   // Seed-major order: every optimizer's first repetition finishes early.
@@ -88,9 +101,20 @@ void RunCampaign(const CampaignConfig& config, const objective::Problem& problem
     for (const auto& name : config.optimizers) {
       const std::uint64_t seed = config.first_seed + static_cast<std::uint64_t>(i);
       ++total;
-      if (fs::exists(fs::path(RunFolder(out, name, seed)) / "run.json")) {
-        if (progress) ++progress->runs_skipped;
-        continue;
+      const std::string folder = RunFolder(out, name, seed);
+      if (fs::exists(fs::path(folder) / "run.json")) {
+        try {
+          ReadRun(folder, spec, name, seed);
+          if (progress) ++progress->runs_skipped;
+          continue;
+        } catch (const RecordError& e) {
+          const std::string kept = SetAside(out, name, seed);
+          if (progress) {
+            std::lock_guard<std::mutex> lock(progress->mutex);
+            progress->redone.push_back(name + " seed " + std::to_string(seed) + ": " + e.what() +
+                                       "; run again (damaged records kept in " + kept + ")");
+          }
+        }
       }
       jobs.push_back({name, seed});
     }

@@ -44,12 +44,16 @@ struct CampaignProgress {
   std::mutex mutex;
   // Best feasible value so far per optimizer (guarded by mutex).
   std::map<std::string, double> best;
+  // One line per finished run found damaged and run again (guarded by mutex).
+  std::vector<std::string> redone;
 };
 
 // Runs every (optimizer, seed) pair whose run.json is not yet in `out`, on `threads` threads
 // (one run per thread; leftover threads go to batch evaluation inside runs). Each run's files
 // are written atomically when it finishes, run.json last, so an interrupted campaign loses at
-// most the runs in progress. Records do not depend on `threads`.
+// most the runs in progress. Records do not depend on `threads`. A finished run whose records
+// are damaged (ReadRun refuses them) is moved to DIR/damaged/<optimizer>/<seed>[.k], named in
+// progress->redone, and run again.
 void RunCampaign(const CampaignConfig& config, const objective::Problem& problem,
                  const std::string& out, int threads, const nlohmann::json& context,
                  CampaignProgress* progress);

@@ -21,14 +21,47 @@ namespace fs = std::filesystem;
 
 namespace {
 
+std::string ReadText(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw RecordError(path.string() + " is missing or not readable");
+  std::ostringstream buf;
+  buf << in.rdbuf();
+  return buf.str();
+}
+
 nlohmann::json ReadJson(const fs::path& path) {
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error("cannot read " + path.string());
+  const std::string text = ReadText(path);
+  if (text.empty()) throw RecordError(path.string() + " is empty");
   try {
-    return nlohmann::json::parse(in);
+    return nlohmann::json::parse(text);
   } catch (const nlohmann::json::exception& e) {
-    throw std::runtime_error(path.string() + " is not valid JSON: " + e.what());
+    throw RecordError(path.string() + " is not valid JSON: " + e.what());
   }
+}
+
+// A field of a record, of the expected JSON type; RecordError naming the file otherwise.
+const nlohmann::json& Field(const nlohmann::json& j, const char* key, nlohmann::json::value_t type,
+                            const fs::path& path) {
+  using V = nlohmann::json::value_t;
+  const auto it = j.is_object() ? j.find(key) : j.end();
+  bool ok = it != j.end();
+  if (ok) {
+    const V t = it->type();
+    if (type == V::number_float) {
+      ok = it->is_number();
+    } else if (type == V::number_unsigned) {
+      ok = it->is_number_unsigned() || (t == V::number_integer && it->get<long long>() >= 0);
+    } else if (type == V::number_integer) {
+      ok = it->is_number_integer();
+    } else {
+      ok = t == type;
+    }
+  }
+  if (!ok) {
+    throw RecordError(path.string() + ": field '" + key + "' is missing or of the wrong type" +
+                      (it != j.end() ? " (" + it->dump() + ")" : ""));
+  }
+  return *it;
 }
 
 // Splits one CSV line (no quoting is ever written by gaitopt).
@@ -107,55 +140,167 @@ double MedianValue(const ReportSpec& spec, std::vector<double> values) {
 }  // namespace
 
 ReportSpec ReadReportSpec(const std::string& out) {
-  const nlohmann::json manifest = ReadJson(fs::path(out) / "manifest.json");
-  const nlohmann::json& c = manifest.at("config");
+  using V = nlohmann::json::value_t;
+  const fs::path path = fs::path(out) / "manifest.json";
+  const nlohmann::json manifest = ReadJson(path);
+  const nlohmann::json& c = Field(manifest, "config", V::object, path);
   ReportSpec spec;
-  spec.optimizers = c.at("optimizers").get<std::vector<std::string>>();
-  spec.budget = c.at("budget").get<long>();
-  spec.objective = c.at("objective").get<std::string>();
-  spec.dimension = c.at("dimension").get<int>();
+  for (const auto& name : Field(c, "optimizers", V::array, path)) {
+    // Names become folder names: registry names and A>B chains only (no path separators).
+    if (!name.is_string() || name.get<std::string>().empty() ||
+        name.get<std::string>().find_first_not_of(
+            "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ"
+            "0123456789_->") != std::string::npos)
+      throw RecordError(path.string() + ": config.optimizers holds " + name.dump());
+    spec.optimizers.push_back(name.get<std::string>());
+  }
+  if (spec.optimizers.empty()) throw RecordError(path.string() + ": config.optimizers is empty");
+  spec.budget = Field(c, "budget", V::number_integer, path).get<long>();
+  if (spec.budget < 1) throw RecordError(path.string() + ": config.budget is not >= 1");
+  spec.objective = Field(c, "objective", V::string, path).get<std::string>();
+  const long long dimension = Field(c, "dimension", V::number_integer, path).get<long long>();
+  if (dimension < 1 || dimension > 100000)
+    throw RecordError(path.string() + ": config.dimension is not in 1..100000");
+  spec.dimension = static_cast<int>(dimension);
   spec.sense = spec.objective == "gait" ? objective::Sense::kMaximize : objective::Sense::kMinimize;
-  for (const auto& t : c.at("targets")) spec.targets.push_back(std::stod(t.get<std::string>()));
+  for (const auto& t : Field(c, "targets", V::array, path)) {
+    const auto v = t.is_string() ? objective::ParseReal(t.get<std::string>()) : std::nullopt;
+    if (!v) throw RecordError(path.string() + ": config.targets holds " + t.dump());
+    spec.targets.push_back(*v);
+  }
   return spec;
+}
+
+ReportSpec ReportSpecOf(const CampaignConfig& config) {
+  ReportSpec spec;
+  spec.optimizers = config.optimizers;
+  spec.budget = config.budget;
+  spec.objective = config.objective;
+  spec.dimension = config.dimension;
+  spec.sense = spec.objective == "gait" ? objective::Sense::kMaximize : objective::Sense::kMinimize;
+  spec.targets = config.targets;
+  return spec;
+}
+
+RunRecord ReadRun(const std::string& folder, const ReportSpec& spec, const std::string& optimizer,
+                  std::uint64_t seed) {
+  using V = nlohmann::json::value_t;
+  const fs::path dir(folder);
+  const fs::path run_path = dir / "run.json";
+  const nlohmann::json run = ReadJson(run_path);
+  RunRecord r;
+  r.optimizer = optimizer;
+  r.seed = seed;
+  const auto recorded_optimizer = Field(run, "optimizer", V::string, run_path).get<std::string>();
+  if (recorded_optimizer != optimizer) {
+    throw RecordError(run_path.string() + ": optimizer '" + recorded_optimizer + "', expected '" +
+                      optimizer + "' (the folder's)");
+  }
+  const auto recorded_seed = Field(run, "seed", V::number_unsigned, run_path).get<std::uint64_t>();
+  if (recorded_seed != seed) {
+    throw RecordError(run_path.string() + ": seed " + std::to_string(recorded_seed) +
+                      ", expected " + std::to_string(seed) + " (the folder's)");
+  }
+  const long budget = Field(run, "budget", V::number_integer, run_path).get<long>();
+  if (budget != spec.budget) {
+    throw RecordError(run_path.string() + ": budget " + std::to_string(budget) +
+                      " differs from manifest.json's " + std::to_string(spec.budget));
+  }
+  if (Field(run, "dimension", V::number_integer, run_path).get<long long>() != spec.dimension ||
+      Field(run, "objective", V::string, run_path).get<std::string>() != spec.objective) {
+    throw RecordError(run_path.string() + ": objective or dimension differs from manifest.json's");
+  }
+  r.evaluations = Field(run, "evaluations", V::number_integer, run_path).get<long>();
+  if (r.evaluations < 0 || r.evaluations > spec.budget) {
+    throw RecordError(run_path.string() + ": evaluations " + std::to_string(r.evaluations) +
+                      " is not in 0.." + std::to_string(spec.budget));
+  }
+  r.wall_time_s = Field(run, "wall_time_s", V::number_float, run_path).get<double>();
+  r.evaluation_time_s =
+      run.contains("evaluation_time_s")
+          ? Field(run, "evaluation_time_s", V::number_float, run_path).get<double>()
+          : 0.0;
+  r.termination = Field(run, "termination", V::string, run_path).get<std::string>();
+
+  // trace.csv: the header, then exactly one complete row per evaluation, numbered 1, 2, ...
+  const fs::path trace_path = dir / "trace.csv";
+  const std::string trace = ReadText(trace_path);
+  if (trace.empty() || trace.back() != '\n')
+    throw RecordError(trace_path.string() + " is truncated (its last line is incomplete)");
+  std::istringstream in(trace);
+  std::string line;
+  std::getline(in, line);
+  const auto header = SplitCsv(line);
+  if (header.size() < 6 || header[0] != "evaluation")
+    throw RecordError(trace_path.string() + ": the header line is not a trace's");
+  const size_t column = static_cast<size_t>(
+      std::find(header.begin(), header.end(), "best_feasible") - header.begin());
+  if (column == header.size())
+    throw RecordError(trace_path.string() + ": the header has no best_feasible column");
+  long row = 0;
+  while (std::getline(in, line)) {
+    ++row;
+    const std::string where = trace_path.string() + " line " + std::to_string(row + 1);
+    const auto cells = SplitCsv(line);
+    if (cells.size() != header.size()) {
+      throw RecordError(where + " has " + std::to_string(cells.size()) + " cells: expected " +
+                        std::to_string(header.size()));
+    }
+    const auto index = objective::ParseInteger(cells[0]);
+    if (!index || *index != row)
+      throw RecordError(where + ": evaluation '" + cells[0] + "', expected " + std::to_string(row));
+    const std::string& cell = cells[column];
+    const auto v = cell.empty() ? std::optional<double>(std::nan("")) : objective::ParseReal(cell);
+    if (!v) throw RecordError(where + ": best_feasible '" + cell + "' is not a number");
+    r.best_feasible.push_back(*v);
+  }
+  if (row != r.evaluations) {
+    throw RecordError(trace_path.string() + " has " + std::to_string(row) + " rows but " +
+                      run_path.string() + " counts " + std::to_string(r.evaluations) +
+                      " evaluations");
+  }
+  r.final_best_feasible = r.best_feasible.empty() ? std::nan("") : r.best_feasible.back();
+
+  // best.json: written before run.json, so a complete run has it.
+  const fs::path best_path = dir / "best.json";
+  const nlohmann::json best = ReadJson(best_path);
+  if (Field(best, "objective", V::string, best_path).get<std::string>() != spec.objective)
+    throw RecordError(best_path.string() + ": objective differs from manifest.json's");
+  if (best.contains("x")) {
+    const auto& x = Field(best, "x", V::array, best_path);
+    if (static_cast<long long>(x.size()) != spec.dimension)
+      throw RecordError(best_path.string() + ": x has " + std::to_string(x.size()) +
+                        " values, expected " + std::to_string(spec.dimension));
+    for (const auto& v : x)
+      if (!v.is_number()) throw RecordError(best_path.string() + ": x holds " + v.dump());
+  }
+  return r;
+}
+
+std::vector<std::uint64_t> FinishedSeeds(const std::string& out, const std::string& optimizer) {
+  const fs::path dir = fs::path(RunFolder(out, optimizer, 0)).parent_path();
+  std::vector<std::uint64_t> seeds;
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec)) return seeds;
+  for (const auto& entry : fs::directory_iterator(dir, ec)) {
+    // Run folders are named by their seed alone; anything else is not a run.
+    const std::string name = entry.path().filename().string();
+    if (name.empty() || name.size() > 20 ||
+        name.find_first_not_of("0123456789") != std::string::npos)
+      continue;
+    if (!fs::exists(entry.path() / "run.json")) continue;  // unfinished: not a record
+    if (const auto seed = objective::ParseInteger(name); seed && *seed >= 0)
+      seeds.push_back(static_cast<std::uint64_t>(*seed));
+  }
+  std::sort(seeds.begin(), seeds.end());
+  return seeds;
 }
 
 std::vector<RunRecord> ReadRuns(const std::string& out, const ReportSpec& spec) {
   std::vector<RunRecord> runs;
-  for (const auto& name : spec.optimizers) {
-    std::string safe = name;
-    std::replace(safe.begin(), safe.end(), '>', '+');
-    const fs::path dir = fs::path(out) / "runs" / safe;
-    if (!fs::exists(dir)) continue;
-    std::vector<std::uint64_t> seeds;
-    for (const auto& entry : fs::directory_iterator(dir)) {
-      if (!fs::exists(entry.path() / "run.json")) continue;  // unfinished: not a record
-      seeds.push_back(std::stoull(entry.path().filename().string()));
-    }
-    std::sort(seeds.begin(), seeds.end());
-    for (std::uint64_t seed : seeds) {
-      const fs::path folder = dir / std::to_string(seed);
-      const nlohmann::json run = ReadJson(folder / "run.json");
-      RunRecord r;
-      r.optimizer = name;
-      r.seed = seed;
-      r.evaluations = run.at("evaluations").get<long>();
-      r.wall_time_s = run.at("wall_time_s").get<double>();
-      r.evaluation_time_s = run.value("evaluation_time_s", 0.0);
-      r.termination = run.at("termination").get<std::string>();
-      std::ifstream trace(folder / "trace.csv");
-      std::string line;
-      std::getline(trace, line);
-      const auto header = SplitCsv(line);
-      const auto column = std::find(header.begin(), header.end(), "best_feasible") - header.begin();
-      while (std::getline(trace, line)) {
-        const auto cells = SplitCsv(line);
-        const std::string& cell = cells.at(column);
-        r.best_feasible.push_back(cell.empty() ? std::nan("") : std::stod(cell));
-      }
-      r.final_best_feasible = r.best_feasible.empty() ? std::nan("") : r.best_feasible.back();
-      runs.push_back(std::move(r));
-    }
-  }
+  for (const auto& name : spec.optimizers)
+    for (std::uint64_t seed : FinishedSeeds(out, name))
+      runs.push_back(ReadRun(RunFolder(out, name, seed), spec, name, seed));
   return runs;
 }
 

@@ -3,10 +3,12 @@
 #pragma once
 
 #include <cstdint>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "objective/problem.hpp"
+#include "results/campaign.hpp"
 
 namespace gaitopt::results {
 
@@ -35,9 +37,27 @@ struct ReportSpec {
   std::vector<double> targets;
 };
 
-// Reads DIR/manifest.json's configuration. Throws std::runtime_error naming what is missing.
+// A damaged or inconsistent campaign record; the message names the file and what is wrong.
+class RecordError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// Reads DIR/manifest.json's configuration. Throws RecordError naming the file when it is
+// missing, not JSON, or lacks a field.
 ReportSpec ReadReportSpec(const std::string& out);
-// Reads every finished run (run.json present) of the campaign in DIR.
+// The spec of a campaign configuration (what ReadReportSpec gives for its manifest).
+ReportSpec ReportSpecOf(const CampaignConfig& config);
+// Reads and checks the finished run of (optimizer, seed) in `folder`: run.json valid JSON with
+// this optimizer, seed, budget, objective and dimension and at most `budget` evaluations;
+// trace.csv complete (header, one whole row per evaluation, numbered, last line ended); best.json
+// valid for the objective. Throws RecordError naming the damaged file: no half-written run is
+// ever returned.
+RunRecord ReadRun(const std::string& folder, const ReportSpec& spec, const std::string& optimizer,
+                  std::uint64_t seed);
+// Seeds of the optimizer's run folders that hold a run.json (finished runs), ascending.
+std::vector<std::uint64_t> FinishedSeeds(const std::string& out, const std::string& optimizer);
+// Reads every finished run (run.json present) of the campaign in DIR with ReadRun.
 std::vector<RunRecord> ReadRuns(const std::string& out, const ReportSpec& spec);
 
 // Statistics of one optimizer's final best feasible values. A run without a feasible point

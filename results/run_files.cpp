@@ -2,9 +2,11 @@
 
 #include <unistd.h>
 
+#include <cerrno>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <ctime>
 #include <filesystem>
 #include <fstream>
@@ -158,18 +160,22 @@ nlohmann::json RunJson(const RunDescription& run, const optimizers::RunResult& r
 
 void WriteFileAtomically(const std::string& path, const std::string& text) {
   const std::string tmp = path + ".tmp." + std::to_string(getpid());
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw std::runtime_error("cannot write '" + tmp + "'");
-    out << text;
-    out.flush();
-    if (!out) throw std::runtime_error("cannot write '" + tmp + "' (disk full?)");
+  std::FILE* out = std::fopen(tmp.c_str(), "wb");
+  if (!out) throw WriteError("cannot write '" + path + "': " + std::strerror(errno));
+  const bool written = std::fwrite(text.data(), 1, text.size(), out) == text.size() &&
+                       std::fflush(out) == 0 && fsync(fileno(out)) == 0;
+  const int write_errno = errno;
+  const bool closed = std::fclose(out) == 0;
+  if (!written || !closed) {
+    const int e = written ? errno : write_errno;
+    std::remove(tmp.c_str());  // nothing half-written is left behind
+    throw WriteError("cannot write '" + path + "': " + std::strerror(e));
   }
   std::error_code ec;
   std::filesystem::rename(tmp, path, ec);
   if (ec) {
     std::filesystem::remove(tmp, ec);
-    throw std::runtime_error("cannot rename into '" + path + "'");
+    throw WriteError("cannot rename into '" + path + "': " + ec.message());
   }
 }
 

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <nlohmann/json.hpp>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -51,8 +52,15 @@ nlohmann::json BestJson(const objective::Problem& problem, const optimizers::Run
 nlohmann::json RunJson(const RunDescription& run, const optimizers::RunResult& result,
                        const nlohmann::json& context);
 
-// Writes text to path through a temporary file in the same folder and a rename, so the file
-// is either absent or complete. Throws std::runtime_error naming the path on failure.
+// A record could not be written (disk full, no permission): names the file and the reason.
+class WriteError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// Writes text to path through a temporary file in the same folder (flushed to disk) and a
+// rename, so the file is either absent or complete; the temporary file is removed on failure.
+// Throws WriteError naming the path and the system's reason.
 void WriteFileAtomically(const std::string& path, const std::string& text);
 
 // The decoded gait as JSON: {"ks", "kd", "angles_rad_joint_by_step": 9 rows (joints) x 16}.

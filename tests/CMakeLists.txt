@@ -1,37 +1,45 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# add_gaitopt_test(name source... LIBS lib...): one GoogleTest executable registered with CTest.
+# add_gaitopt_test(name source... LIBS lib... [LABELS label...]): one GoogleTest executable
+# registered with CTest. LABELS parallel marks the tests that evaluate on several threads (the
+# ThreadSanitizer build runs those: scripts/test.sh --sanitizers).
 function(add_gaitopt_test name)
-  cmake_parse_arguments(ARG "" "" "LIBS" ${ARGN})
+  cmake_parse_arguments(ARG "" "" "LIBS;LABELS" ${ARGN})
   add_executable(${name} ${ARG_UNPARSED_ARGUMENTS})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest_main gaitopt_warnings)
   target_compile_definitions(${name} PRIVATE
     GAITOPT_SOURCE_DIR="${PROJECT_SOURCE_DIR}" GAITOPT_BINARY="$<TARGET_FILE:gaitopt>")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
+  set(properties TIMEOUT 900)
+  if(ARG_LABELS)
+    list(APPEND properties LABELS ${ARG_LABELS})
+  endif()
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ${properties})
 endfunction()
 
 add_gaitopt_test(encoding_test encoding_test.cpp LIBS gaitopt::objective nlohmann_json::nlohmann_json)
 add_gaitopt_test(fitness_test fitness_test.cpp LIBS gaitopt::objective)
 add_gaitopt_test(sim_test sim_test.cpp LIBS gaitopt::objective)
 add_gaitopt_test(sim_accuracy_test sim_accuracy_test.cpp LIBS gaitopt::objective)
-add_gaitopt_test(determinism_test determinism_test.cpp LIBS gaitopt::objective)
-add_gaitopt_test(budget_test budget_test.cpp LIBS gaitopt::objective)
-add_gaitopt_test(cli_test cli_test.cpp LIBS gaitopt::objective)
+add_gaitopt_test(determinism_test determinism_test.cpp LIBS gaitopt::objective LABELS parallel)
+add_gaitopt_test(budget_test budget_test.cpp LIBS gaitopt::objective LABELS parallel)
+add_gaitopt_test(cli_test cli_test.cpp LIBS gaitopt::objective LABELS parallel)
 add_dependencies(cli_test gaitopt)
 
 add_gaitopt_test(cmaes_test cmaes_test.cpp LIBS gaitopt::optimizers)
 add_gaitopt_test(nlopt_test nlopt_test.cpp LIBS gaitopt::optimizers)
 add_gaitopt_test(ssga_test ssga_test.cpp LIBS gaitopt::optimizers)
 add_gaitopt_test(ceres_test ceres_test.cpp LIBS gaitopt::optimizers)
-add_gaitopt_test(budget_contract_test budget_contract_test.cpp LIBS gaitopt::results)
-add_gaitopt_test(gait_optimizers_test gait_optimizers_test.cpp LIBS gaitopt::optimizers)
+add_gaitopt_test(budget_contract_test budget_contract_test.cpp LIBS gaitopt::results LABELS parallel)
+add_gaitopt_test(gait_optimizers_test gait_optimizers_test.cpp LIBS gaitopt::optimizers LABELS parallel)
 add_gaitopt_test(statistics_test statistics_test.cpp LIBS gaitopt::results)
-add_gaitopt_test(campaign_test campaign_test.cpp LIBS nlohmann_json::nlohmann_json)
+add_gaitopt_test(campaign_test campaign_test.cpp LIBS nlohmann_json::nlohmann_json LABELS parallel)
 add_dependencies(campaign_test gaitopt)
-add_gaitopt_test(sensitivity_test sensitivity_test.cpp LIBS gaitopt::results)
+add_gaitopt_test(sensitivity_test sensitivity_test.cpp LIBS gaitopt::results LABELS parallel)
 add_gaitopt_test(analysis_cli_test analysis_cli_test.cpp LIBS nlohmann_json::nlohmann_json)
 add_dependencies(analysis_cli_test gaitopt)
+add_gaitopt_test(damaged_records_test damaged_records_test.cpp LIBS nlohmann_json::nlohmann_json)
+add_dependencies(damaged_records_test gaitopt)
 
 # The project's own code follows .clang-format.
 add_test(NAME FormatFollowsClangFormat COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-format.sh)

@@ -2,3 +2,7 @@ find_package(benchmark REQUIRED)
 
 add_executable(sim_bench sim_bench.cpp)
 target_link_libraries(sim_bench PRIVATE gaitopt::objective benchmark::benchmark gaitopt_warnings)
+
+# Soak over random and extreme genomes: failures by reason, NaN count, slowest evaluation, RSS.
+add_executable(soak soak.cpp)
+target_link_libraries(soak PRIVATE gaitopt::objective gaitopt_warnings)
