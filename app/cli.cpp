@@ -121,7 +121,7 @@ std::string ReadFile(const std::string& path) {
 nlohmann::json ParseJson(const std::string& text, const std::string& what) {
   try {
     return nlohmann::json::parse(text);
-  } catch (const nlohmann::json::parse_error& e) {
+  } catch (const nlohmann::json::exception& e) {  // parse_error, or out_of_range for 1e400
     throw UsageError(what + " is not valid JSON: " + e.what());
   }
 }

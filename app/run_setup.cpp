@@ -185,8 +185,12 @@ std::vector<std::string> ParseSweepValues(const std::optional<std::string>& valu
   std::vector<std::string> out;
   for (long long i = 0; i < *n; ++i) {
     const double t = static_cast<double>(i) / static_cast<double>(*n - 1);
-    const double v =
-        log ? std::exp(std::log(*a) + t * (std::log(*b) - std::log(*a))) : *a + t * (*b - *a);
+    // a + t (b - a); when b - a overflows (ends near the largest double), the weighted mean.
+    const double v = log ? std::exp(std::log(*a) + t * (std::log(*b) - std::log(*a)))
+                     : std::isfinite(*b - *a) ? *a + t * (*b - *a)
+                                              : *a * (1 - t) + *b * t;
+    if (!std::isfinite(v))
+      throw UsageError("--range '" + text + "' gives a value that is not a finite number");
     out.push_back(objective::FormatNumber(v));
   }
   return out;

@@ -9,8 +9,10 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds="${1:-20}"
 shift || true
-cmake --preset fuzz >/dev/null
-cmake --build --preset fuzz
+if [ "${GAITOPT_FUZZ_SKIP_BUILD:-0}" != 1 ]; then  # set when another fuzz.sh just built
+  cmake --preset fuzz >/dev/null
+  cmake --build --preset fuzz
+fi
 targets=("$@")
 if ((${#targets[@]} == 0)); then read -r -a targets <<<"$(tr ';' ' ' <build-fuzz/tests/fuzz/fuzzers.txt)"; fi
 export ASAN_OPTIONS="halt_on_error=1:abort_on_error=1:detect_leaks=1"

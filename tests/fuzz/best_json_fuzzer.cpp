@@ -16,7 +16,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
       std::filesystem::temp_directory_path() / ("gaitopt-fuzz-run-" + std::to_string(getpid()));
   std::filesystem::create_directories(run);
   fuzz::WriteText(run / "best.json", std::string(reinterpret_cast<const char*>(data), size));
-  GAITOPT_FUZZ_EXPECTING(app::UsageError, {
+  fuzz::Expecting<app::UsageError>([&] {
     const auto x = app::ReadBestGenome(run.string());
     fuzz::Expect(x.size() == 65, "wrong size");
     for (double v : x) fuzz::Expect(v >= 0.0 && v <= 1.0, "accepted value outside [0, 1]");

@@ -8,7 +8,7 @@
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   using namespace gaitopt;
   const std::string text(reinterpret_cast<const char*>(data), size);
-  GAITOPT_FUZZ_EXPECTING(app::UsageError,
-                         fuzz::CheckSettings(app::ParseConfigText(text, "config.json")));
+  fuzz::Expecting<app::UsageError>(
+      [&] { fuzz::CheckSettings(app::ParseConfigText(text, "config.json")); });
   return 0;
 }

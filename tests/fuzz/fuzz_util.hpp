@@ -3,6 +3,7 @@
 
 #include <cstdio>
 #include <cstdlib>
+#include <exception>
 #include <string>
 
 namespace gaitopt::fuzz {
@@ -18,14 +19,16 @@ inline void Expect(bool condition, const std::string& what) {
   if (!condition) Fail(what);
 }
 
-}  // namespace gaitopt::fuzz
-
 // Runs `body`; the documented error type `Expected` is a refusal of bad input (fine), any other
 // exception escaping is a finding.
-#define GAITOPT_FUZZ_EXPECTING(Expected, body)                               \
-  try {                                                                      \
-    body;                                                                    \
-  } catch (const Expected&) {                                                \
-  } catch (const std::exception& e) {                                        \
-    ::gaitopt::fuzz::Fail(std::string("unexpected exception: ") + e.what()); \
+template <class Expected, class Body>
+void Expecting(Body&& body) {
+  try {
+    body();
+  } catch (const Expected&) {
+  } catch (const std::exception& e) {
+    Fail(std::string("unexpected exception: ") + e.what());
   }
+}
+
+}  // namespace gaitopt::fuzz

@@ -12,15 +12,16 @@
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   using namespace gaitopt;
   const std::string text(reinterpret_cast<const char*>(data), size);
-  GAITOPT_FUZZ_EXPECTING(app::UsageError, {
+  fuzz::Expecting<app::UsageError>([&] {
     const auto x = app::ParseGenomeJson(text, objective::kGaitDimension, "genome");
     // An accepted genome is 65 values in [0, 1] and decodes to angles within the hinge stops.
     fuzz::Expect(x.size() == static_cast<size_t>(objective::kGaitDimension), "wrong size");
     for (double v : x) fuzz::Expect(v >= 0.0 && v <= 1.0, "accepted value outside [0, 1]");
-    const sim::Gait gait = objective::Decode(x, objective::EncodingSettings{});
+    const double limit = sim::RobotSpec{}.joint_limit;
+    const sim::Gait gait = objective::Decode(x, objective::EncodingSettings{}, limit);
     fuzz::Expect(std::isfinite(gait.ks) && std::isfinite(gait.kd), "gains not finite");
     for (const auto& step : gait.angles)
-      for (double a : step) fuzz::Expect(std::fabs(a) <= M_PI / 3 + 1e-12, "angle past the stops");
+      for (double a : step) fuzz::Expect(std::fabs(a) <= limit, "angle past the stops");
   });
   return 0;
 }

@@ -23,7 +23,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
       return 0;
     }
   }
-  GAITOPT_FUZZ_EXPECTING(std::invalid_argument, {
+  fuzz::Expecting<std::invalid_argument>([&] {
     optimizers::CheckOptimizerSettings({spec}, settings);
     const auto optimizer = optimizers::MakeOptimizer(spec, settings);
     // The resolved options (what run.json records) are accepted again and resolve the same.

@@ -9,7 +9,7 @@
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   using namespace gaitopt;
   std::istringstream in(std::string(reinterpret_cast<const char*>(data), size));
-  GAITOPT_FUZZ_EXPECTING(app::UsageError, {
+  fuzz::Expecting<app::UsageError>([&] {
     std::vector<std::pair<std::string, std::string>> kv;
     std::string line;
     while (std::getline(in, line)) kv.push_back(app::ParseSetItem(line));

@@ -11,7 +11,7 @@
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   using namespace gaitopt;
   std::istringstream in(std::string(reinterpret_cast<const char*>(data), size));
-  GAITOPT_FUZZ_EXPECTING(app::UsageError, {
+  fuzz::Expecting<app::UsageError>([&] {
     for (const auto& x : app::ReadGenomeLines(in, objective::kGaitDimension)) {
       fuzz::Expect(x.size() == static_cast<size_t>(objective::kGaitDimension), "wrong size");
       for (double v : x) fuzz::Expect(v >= 0.0 && v <= 1.0, "accepted value outside [0, 1]");

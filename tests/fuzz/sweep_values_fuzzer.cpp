@@ -14,7 +14,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const char mode = static_cast<char>(data[0]);
   const std::string text(reinterpret_cast<const char*>(data) + 1, size - 1);
   const bool range = mode != 'v';
-  GAITOPT_FUZZ_EXPECTING(app::UsageError, {
+  fuzz::Expecting<app::UsageError>([&] {
     const auto values =
         app::ParseSweepValues(range ? std::nullopt : std::optional(text),
                               range ? std::optional(text) : std::nullopt, mode == 'l');
