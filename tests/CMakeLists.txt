@@ -38,7 +38,7 @@ add_dependencies(campaign_test gaitopt)
 add_gaitopt_test(sensitivity_test sensitivity_test.cpp LIBS gaitopt::results LABELS parallel)
 add_gaitopt_test(analysis_cli_test analysis_cli_test.cpp LIBS nlohmann_json::nlohmann_json)
 add_dependencies(analysis_cli_test gaitopt)
-add_gaitopt_test(damaged_records_test damaged_records_test.cpp LIBS nlohmann_json::nlohmann_json)
+add_gaitopt_test(damaged_records_test damaged_records_test.cpp LIBS nlohmann_json::nlohmann_json LABELS parallel)
 add_gaitopt_test(parser_regression_test parser_regression_test.cpp LIBS gaitopt::cli)
 add_dependencies(damaged_records_test gaitopt)
 
