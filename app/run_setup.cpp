@@ -120,10 +120,18 @@ std::vector<double> ReadBestGenome(const std::string& run) {
   if (!fs::exists(best))
     throw UsageError("--run '" + run + "' holds no best.json: expected a run folder");
   const nlohmann::json j = ParseJson(ReadFile(best.string()), best.string());
-  if (j.value("objective", "") != "gait" || !j.contains("x")) {
+  if (!j.is_object() || j.value("objective", nlohmann::json()) != "gait" || !j.contains("x") ||
+      !j["x"].is_array()) {
     throw UsageError(best.string() + " is not the best point of a gait run");
   }
-  std::vector<double> x = j["x"].get<std::vector<double>>();
+  std::vector<double> x;
+  for (const auto& v : j["x"]) {
+    if (!v.is_number()) {
+      throw UsageError(best.string() + ": x[" + std::to_string(x.size()) + "] = " + v.dump() +
+                       " is not a number: expected a finite number in [0, 1]");
+    }
+    x.push_back(v.get<double>());
+  }
   CheckGenome(x, objective::kGaitDimension, best.string());
   return x;
 }

@@ -1,6 +1,8 @@
 // Inputs the fuzz targets (tests/fuzz) found mishandled, each now refused with a message.
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <fstream>
 #include <sstream>
 
 #include "app/cli.hpp"
@@ -34,6 +36,25 @@ TEST(ParserRegression, SweepRangeWhoseSpanOverflowsGivesFiniteValues) {
   // Ordinary ranges are unchanged: a + t (b - a).
   EXPECT_EQ(ParseSweepValues(std::nullopt, std::string("0.1:0.9:3"), false),
             (std::vector<std::string>{"0.1", "0.5", "0.9"}));
+}
+
+// best_json_fuzzer: a best.json holding a bare number (or an x with a string in it) made
+// nlohmann::json throw type_error from --run DIR, reported as "internal error".
+TEST(ParserRegression, RunFolderWhoseBestJsonIsNotAnObjectIsRefusedNamingIt) {
+  const std::string run = ::testing::TempDir() + "/parser_regression_best_" +
+                          std::to_string(::testing::UnitTest::GetInstance()->random_seed());
+  std::filesystem::create_directories(run);
+  for (const std::string text : {std::string(" 7\0\0\0000.0424 -1.04,", 14), std::string("[0.5]"),
+                                 std::string(R"({"objective": "gait", "x": [0.5, "a"]})"),
+                                 std::string(R"({"objective": 3, "x": {}})")}) {
+    std::ofstream(run + "/best.json", std::ios::binary | std::ios::trunc) << text;
+    try {
+      gaitopt::app::ReadBestGenome(run);
+      ADD_FAILURE() << "accepted " << text;
+    } catch (const UsageError& e) {
+      EXPECT_NE(std::string(e.what()).find("best.json"), std::string::npos) << e.what();
+    }
+  }
 }
 
 }  // namespace

@@ -1,7 +1,23 @@
-// Fuzzes the campaign reader on a damaged manifest (resume, plot and the summaries read it).
+// Fuzzes the readers of a damaged or edited manifest.json: the campaign reader (plot, the
+// summaries) and the resume decision of compare and sweep (PrepareCampaignFolder), which must
+// either refuse naming the file or return a manifest it can extend.
+#include <nlohmann/json.hpp>
+
+#include "app/campaign_command.hpp"
 #include "tests/fuzz/records_fuzz.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
-  gaitopt::fuzz::ReadCampaignWith(gaitopt::fuzz::Record::kManifest, data, size);
+  using namespace gaitopt;
+  fuzz::ReadCampaignWith(fuzz::Record::kManifest, data, size);
+  // The folder now holds the fuzzed manifest; resume it with the template's configuration.
+  static const nlohmann::json config = nlohmann::json::parse(fuzz::kManifest)["config"];
+  std::string out = fuzz::ScratchFolder().string();
+  fuzz::Expecting<app::UsageError>([&] {
+    const nlohmann::json manifest = app::PrepareCampaignFolder(&out, config, false);
+    fuzz::Expect(out == fuzz::ScratchFolder().string(), "resume moved to another folder");
+    fuzz::Expect(
+        manifest.is_object() && manifest["sessions"].is_array() && manifest["config"] == config,
+        "resumed manifest cannot be extended: " + manifest.dump());
+  });
   return 0;
 }

@@ -18,7 +18,8 @@ namespace gaitopt::fuzz {
 
 inline const char* kManifest = R"({"config": {"optimizers": ["random"], "budget": 3, "seeds": 1,
  "first_seed": 1, "objective": "sphere", "dimension": 2, "objective_settings": {},
- "optimizer_options": {"random": {}}, "targets": ["1", "0.01"]}, "status": "complete",
+ "optimizer_options": {"random": {"random.batch": "16"}}, "targets": ["1", "0.01"]},
+ "status": "complete",
  "sessions": []})";
 inline const char* kRun = R"({"optimizer": "random", "options": {}, "objective": "sphere",
  "dimension": 2, "objective_settings": {}, "seed": 1, "budget": 3, "threads": 1,
@@ -38,15 +39,22 @@ inline void WriteText(const std::filesystem::path& path, const std::string& text
   out << text;
 }
 
-// Writes the campaign with `input` as the chosen record and reads it back; only RecordError
-// (naming the damaged file) may come out.
-inline void ReadCampaignWith(Record record, const uint8_t* data, size_t size) {
+// The scratch campaign folder of this process (in /dev/shm when there is one).
+inline const std::filesystem::path& ScratchFolder() {
   namespace fs = std::filesystem;
   static const fs::path root = [] {
     const fs::path shm = "/dev/shm";
     const fs::path base = fs::exists(shm) ? shm : fs::temp_directory_path();
     return base / ("gaitopt-fuzz-" + std::to_string(getpid()));
   }();
+  return root;
+}
+
+// Writes the campaign with `input` as the chosen record and reads it back; only RecordError
+// (naming the damaged file) may come out.
+inline void ReadCampaignWith(Record record, const uint8_t* data, size_t size) {
+  namespace fs = std::filesystem;
+  const fs::path& root = ScratchFolder();
   const fs::path run_dir = root / "runs" / "random" / "1";
   fs::create_directories(run_dir);
   const std::string input(reinterpret_cast<const char*>(data), size);
