@@ -10,6 +10,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "objective/objective_factory.hpp"
 #include "objective/parse.hpp"
 #include "results/campaign.hpp"
 #include "results/run_files.hpp"
@@ -162,7 +163,15 @@ ReportSpec ReadReportSpec(const std::string& out) {
   if (dimension < 1 || dimension > 100000)
     throw RecordError(path.string() + ": config.dimension is not in 1..100000");
   spec.dimension = static_cast<int>(dimension);
-  spec.sense = spec.objective == "gait" ? objective::Sense::kMaximize : objective::Sense::kMinimize;
+  const auto sense = manifest.contains("sense") && manifest["sense"].is_string()
+                         ? objective::ParseSense(manifest["sense"].get<std::string>())
+                         : std::nullopt;
+  if (!sense) {
+    throw RecordError(path.string() +
+                      " records no sense (maximize or minimize): it was written by an "
+                      "older gaitopt; rerun the same command to resume it and record it");
+  }
+  spec.sense = *sense;
   for (const auto& t : Field(c, "targets", V::array, path)) {
     const auto v = t.is_string() ? objective::ParseReal(t.get<std::string>()) : std::nullopt;
     if (!v) throw RecordError(path.string() + ": config.targets holds " + t.dump());
@@ -171,13 +180,13 @@ ReportSpec ReadReportSpec(const std::string& out) {
   return spec;
 }
 
-ReportSpec ReportSpecOf(const CampaignConfig& config) {
+ReportSpec ReportSpecOf(const CampaignConfig& config, objective::Sense sense) {
   ReportSpec spec;
   spec.optimizers = config.optimizers;
   spec.budget = config.budget;
   spec.objective = config.objective;
   spec.dimension = config.dimension;
-  spec.sense = spec.objective == "gait" ? objective::Sense::kMaximize : objective::Sense::kMinimize;
+  spec.sense = sense;
   spec.targets = config.targets;
   return spec;
 }

@@ -8,7 +8,6 @@
 #include <vector>
 
 #include "objective/problem.hpp"
-#include "results/campaign.hpp"
 
 namespace gaitopt::results {
 
@@ -46,8 +45,6 @@ class RecordError : public std::runtime_error {
 // Reads DIR/manifest.json's configuration. Throws RecordError naming the file when it is
 // missing, not JSON, or lacks a field.
 ReportSpec ReadReportSpec(const std::string& out);
-// The spec of a campaign configuration (what ReadReportSpec gives for its manifest).
-ReportSpec ReportSpecOf(const CampaignConfig& config);
 // Reads and checks the finished run of (optimizer, seed) in `folder`: run.json valid JSON with
 // this optimizer, seed, budget, objective and dimension and at most `budget` evaluations;
 // trace.csv complete (header, one whole row per evaluation, numbered, last line ended); best.json

@@ -7,6 +7,7 @@
 
 #include "app/cli.hpp"
 #include "app/run_setup.hpp"
+#include "results/run_files.hpp"
 
 namespace {
 
@@ -49,7 +50,7 @@ TEST(ParserRegression, RunFolderWhoseBestJsonIsNotAnObjectIsRefusedNamingIt) {
                                  std::string(R"({"objective": 3, "x": {}})")}) {
     std::ofstream(run + "/best.json", std::ios::binary | std::ios::trunc) << text;
     try {
-      gaitopt::app::ReadBestGenome(run);
+      gaitopt::results::ReadRunBest(run);
       ADD_FAILURE() << "accepted " << text;
     } catch (const UsageError& e) {
       EXPECT_NE(std::string(e.what()).find("best.json"), std::string::npos) << e.what();

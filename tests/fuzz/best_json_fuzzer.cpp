@@ -7,6 +7,7 @@
 #include <fstream>
 
 #include "app/run_setup.hpp"
+#include "results/run_files.hpp"
 #include "tests/fuzz/records_fuzz.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
@@ -17,7 +18,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   std::filesystem::create_directories(run);
   fuzz::WriteText(run / "best.json", std::string(reinterpret_cast<const char*>(data), size));
   fuzz::Expecting<app::UsageError>([&] {
-    const auto x = app::ReadBestGenome(run.string());
+    const auto x = results::ReadRunBest(run.string());
     fuzz::Expect(x.size() == 65, "wrong size");
     for (double v : x) fuzz::Expect(v >= 0.0 && v <= 1.0, "accepted value outside [0, 1]");
   });

@@ -3,7 +3,8 @@
 // either refuse naming the file or return a manifest it can extend.
 #include <nlohmann/json.hpp>
 
-#include "app/campaign_command.hpp"
+#include "objective/input_error.hpp"
+#include "results/campaign.hpp"
 #include "tests/fuzz/records_fuzz.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
@@ -12,8 +13,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   // The folder now holds the fuzzed manifest; resume it with the template's configuration.
   static const nlohmann::json config = nlohmann::json::parse(fuzz::kManifest)["config"];
   std::string out = fuzz::ScratchFolder().string();
-  fuzz::Expecting<app::UsageError>([&] {
-    const nlohmann::json manifest = app::PrepareCampaignFolder(&out, config, false);
+  fuzz::Expecting<objective::InputError>([&] {
+    const nlohmann::json manifest = results::PrepareCampaignFolder(&out, config, false);
     fuzz::Expect(out == fuzz::ScratchFolder().string(), "resume moved to another folder");
     fuzz::Expect(
         manifest.is_object() && manifest["sessions"].is_array() && manifest["config"] == config,

@@ -19,7 +19,7 @@ namespace gaitopt::fuzz {
 inline const char* kManifest = R"({"config": {"optimizers": ["random"], "budget": 3, "seeds": 1,
  "first_seed": 1, "objective": "sphere", "dimension": 2, "objective_settings": {},
  "optimizer_options": {"random": {"random.batch": "16"}}, "targets": ["1", "0.01"]},
- "status": "complete",
+ "sense": "minimize", "status": "complete",
  "sessions": []})";
 inline const char* kRun = R"({"optimizer": "random", "options": {}, "objective": "sphere",
  "dimension": 2, "objective_settings": {}, "seed": 1, "budget": 3, "threads": 1,
