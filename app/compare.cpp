@@ -181,6 +181,7 @@ int RunCompare(int argc, char** argv) {
   const bool quiet = vm.count("quiet") > 0;
   ProgressPrinter printer;
   const results::CampaignOutcome outcome = results::RunCampaign(spec, quiet ? nullptr : &printer);
+  for (const auto& line : outcome.redone) std::cerr << "gaitopt: redone: " << line << "\n";
   if (!quiet) {
     std::cout << results::RankedTable(outcome.report, outcome.runs) << "wrote " << outcome.out
               << "/{manifest.json,summary.csv,stats.csv,runs/}"

@@ -15,32 +15,10 @@ namespace gaitopt::app {
 namespace {
 
 std::vector<std::string> SweepValues(const po::variables_map& vm) {
-  const bool values = vm.count("values") > 0, range = vm.count("range") > 0;
-  if (values == range) throw UsageError("give exactly one of --values v1,v2,... and --range a:b:n");
-  if (values) {
-    std::vector<std::string> items;
-    for (std::string item : SplitList(vm["values"].as<std::string>(), "--values")) {
-      item.erase(0, item.find_first_not_of(" \t"));  // "0.1, 0.2": spaces are not values
-      item.erase(item.find_last_not_of(" \t") + 1);
-      if (item.empty()) throw UsageError("--values has an empty item: expected v1,v2,...");
-      for (const auto& seen : items)
-        if (seen == item) throw UsageError("--values lists '" + item + "' twice");
-      items.push_back(item);
-    }
-    return items;
-  }
-  const std::string text = vm["range"].as<std::string>();
-  const auto c1 = text.find(':'), c2 = text.rfind(':');
-  if (c1 == std::string::npos || c1 == c2)
-    throw UsageError("--range '" + text + "' is malformed: expected a:b:n");
-  const auto a = objective::ParseReal(text.substr(0, c1)),
-             b = objective::ParseReal(text.substr(c1 + 1, c2 - c1 - 1));
-  const auto n = objective::ParseInteger(text.substr(c2 + 1));
-  if (!a || !b || !n || *n < 2 || *n > 1000) {
-    throw UsageError("--range '" + text +
-                     "' is malformed: expected numbers a:b and an integer n in 2..1000");
-  }
-  return results::SweepRange(*a, *b, *n, vm.count("log") > 0);
+  auto text = [&](const char* name) {
+    return vm.count(name) ? std::optional<std::string>(vm[name].as<std::string>()) : std::nullopt;
+  };
+  return ParseSweepValues(text("values"), text("range"), vm.count("log") > 0);
 }
 
 // Prints which campaign of the sweep runs and each optimizer's median.
@@ -86,6 +64,7 @@ int RunSweep(int argc, char** argv) {
   const bool quiet = vm.count("quiet") > 0;
   SweepPrinter printer(spec.param);
   const results::SweepOutcome outcome = results::RunSweep(spec, quiet ? nullptr : &printer);
+  for (const auto& line : outcome.redone) std::cerr << "gaitopt: redone: " << line << "\n";
   if (!quiet) std::cout << outcome.csv << "wrote " << outcome.out << "/sweep.csv\n";
   return 0;
 }

@@ -13,6 +13,7 @@
 #include "objective/input_error.hpp"
 #include "objective/parse.hpp"
 #include "optimizers/registry.hpp"
+#include "results/campaign_report.hpp"
 #include "results/run_files.hpp"
 #include "sim/ode_runtime.hpp"
 
@@ -86,6 +87,17 @@ class ProgressSink : public objective::EvaluationSink {
   const std::atomic<bool>* stop_;
 };
 
+// Moves a damaged run folder to DIR/damaged/<optimizer>/<seed> (or <seed>.2, ...): kept, not lost.
+std::string SetAside(const std::string& out, const std::string& optimizer, std::uint64_t seed) {
+  const fs::path from = RunFolder(out, optimizer, seed);
+  const fs::path base = fs::path(out) / "damaged" / from.parent_path().filename();
+  fs::create_directories(base);
+  fs::path to = base / std::to_string(seed);
+  for (int k = 2; fs::exists(to); ++k) to = base / (std::to_string(seed) + "." + std::to_string(k));
+  fs::rename(from, to);
+  return to.string();
+}
+
 struct Job {
   std::string optimizer;
   std::uint64_t seed;
@@ -102,6 +114,7 @@ void RunCampaignGrid(const CampaignConfig& config, const objective::Problem& pro
     own_pool = std::make_unique<objective::ThreadPool>(threads);
     evaluator = own_pool.get();
   }
+  const ReportSpec spec = ReportSpecOf(config, problem.GetSense());
   std::vector<Job> jobs;
   long total = 0;
   // Seed-major order: every optimizer's first repetition finishes early.
@@ -109,9 +122,20 @@ void RunCampaignGrid(const CampaignConfig& config, const objective::Problem& pro
     for (const auto& name : config.optimizers) {
       const std::uint64_t seed = config.first_seed + static_cast<std::uint64_t>(i);
       ++total;
-      if (fs::exists(fs::path(RunFolder(out, name, seed)) / "run.json")) {
-        if (progress) ++progress->runs_skipped;
-        continue;
+      const std::string folder = RunFolder(out, name, seed);
+      if (fs::exists(fs::path(folder) / "run.json")) {
+        try {
+          ReadRun(folder, spec, name, seed);
+          if (progress) ++progress->runs_skipped;
+          continue;
+        } catch (const RecordError& e) {
+          const std::string kept = SetAside(out, name, seed);
+          if (progress) {
+            std::lock_guard<std::mutex> lock(progress->mutex);
+            progress->redone.push_back(name + " seed " + std::to_string(seed) + ": " + e.what() +
+                                       "; run again (damaged records kept in " + kept + ")");
+          }
+        }
       }
       jobs.push_back({name, seed});
     }
@@ -265,11 +289,18 @@ nlohmann::json PrepareCampaignFolder(std::string* out, const nlohmann::json& con
         throw InputError(manifest_path.string() +
                          " is not valid JSON: the folder is not a readable campaign");
       }
+      if (!manifest.is_object() || !manifest.contains("config") ||
+          !manifest.value("sessions", nlohmann::json()).is_array()) {
+        throw InputError(manifest_path.string() +
+                         " lacks the config or sessions of a campaign manifest (edited?): the "
+                         "folder is not a readable campaign");
+      }
       if (Identity(manifest.value("config", nlohmann::json())) == Identity(config))
         return manifest;  // resume (reporting settings may differ: the reports are recomputed)
       if (!fresh) {
         throw InputError(
-            "--out '" + *out + "' holds a campaign with a different configuration (" +
+            "--out '" + *out + "' holds a campaign with a different configuration in " +
+            manifest_path.string() + " (" +
             ConfigDifference(Identity(manifest.value("config", nlohmann::json::object())),
                              Identity(config)) +
             "): use the same options to resume it, another --out, or --fresh to "
@@ -420,6 +451,7 @@ CampaignOutcome RunCampaign(const ResolvedCampaign& campaign, const objective::P
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   outcome.runs_executed = progress.runs_done.load();
   outcome.evaluations = progress.evaluations_done.load();
+  outcome.redone = progress.redone;
 
   outcome.report = ReadReportSpec(out);
   outcome.runs = ReadRuns(out, outcome.report);
@@ -441,6 +473,7 @@ CampaignOutcome RunCampaign(const ResolvedCampaign& campaign, const objective::P
   session["end_time"] = Now();
   session["wall_time_s"] = wall;
   session["runs_executed"] = outcome.runs_executed;
+  if (!outcome.redone.empty()) session["runs_redone"] = outcome.redone;
   session["evaluations"] = outcome.evaluations;
   session["evaluations_per_s"] = wall > 0 ? static_cast<double>(outcome.evaluations) / wall : 0;
   // Share of the runs' wall time spent outside the objective (optimizer, bookkeeping).

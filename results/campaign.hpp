@@ -39,6 +39,9 @@ struct CampaignConfig {
   nlohmann::json ToJson() const;
 };
 
+// The report spec of a configuration (what ReadReportSpec gives for its manifest).
+ReportSpec ReportSpecOf(const CampaignConfig& config, objective::Sense sense);
+
 // Folder of one run: DIR/runs/<optimizer with '>' as '+'>/<seed>.
 std::string RunFolder(const std::string& out, const std::string& optimizer, std::uint64_t seed);
 
@@ -49,6 +52,8 @@ struct CampaignProgress {
   std::mutex mutex;
   // Best feasible value so far per optimizer (guarded by mutex).
   std::map<std::string, double> best;
+  // One line per finished run found damaged and run again (guarded by mutex).
+  std::vector<std::string> redone;
 };
 
 // A request to stop (a signal, a user's cancel) ended the work early. What was finished is
@@ -165,6 +170,8 @@ struct CampaignOutcome {
   // Runs executed and evaluations spent by this call; its wall time.
   long runs_executed = 0, evaluations = 0;
   double wall_time_s = 0;
+  // One line per finished run found damaged, set aside and run again (see RunCampaignGrid).
+  std::vector<std::string> redone;
 };
 
 // The compare command as a library call: resolves the spec, builds the objective, decides the
@@ -179,8 +186,9 @@ CampaignOutcome RunCampaign(const ResolvedCampaign& campaign, const objective::P
 // evaluator has workers, every batch of every run going to that one evaluator (nullptr: a
 // thread pool of `threads`). Each run's files are written atomically when it finishes,
 // run.json last, so an interrupted campaign loses at most the runs in progress. Records do not
-// depend on the evaluator; `threads` is recorded in run.json.
-// Throws Interrupted (with no counts) when `stop` is set.
+// depend on the evaluator; `threads` is recorded in run.json. A finished run whose records are
+// damaged (ReadRun refuses them) is moved to DIR/damaged/<optimizer>/<seed>[.k], named in
+// progress->redone, and run again. Throws Interrupted (with no counts) when `stop` is set.
 void RunCampaignGrid(const CampaignConfig& config, const objective::Problem& problem,
                      const std::string& out, int threads, const nlohmann::json& context,
                      CampaignProgress* progress, CampaignObserver* observer = nullptr,

@@ -24,8 +24,14 @@ std::vector<std::string> SweepRange(double a, double b, long long n, bool log) {
   std::vector<std::string> out;
   for (long long i = 0; i < n; ++i) {
     const double t = static_cast<double>(i) / static_cast<double>(n - 1);
-    const double v =
-        log ? std::exp(std::log(a) + t * (std::log(b) - std::log(a))) : a + t * (b - a);
+    // a + t (b - a); when b - a overflows (ends near the largest double), the weighted mean.
+    const double v = log ? std::exp(std::log(a) + t * (std::log(b) - std::log(a)))
+                     : std::isfinite(b - a) ? a + t * (b - a)
+                                            : a * (1 - t) + b * t;
+    if (!std::isfinite(v)) {
+      throw InputError("--range " + objective::FormatNumber(a) + ":" + objective::FormatNumber(b) +
+                       " gives a value that is not a finite number");
+    }
     out.push_back(objective::FormatNumber(v));
   }
   return out;
@@ -115,6 +121,7 @@ SweepOutcome RunSweep(const SweepSpec& spec, SweepObserver* observer) {
 
   std::ostringstream csv;
   csv << "value,optimizer,runs,median,iqr,q25,q75,min,max\n";
+  std::vector<std::string> redone;
   for (size_t i = 0; i < campaigns.size(); ++i) {
     if (observer) observer->OnValueStarted(i, campaigns.size(), spec.values[i]);
     CampaignOutcome outcome;
@@ -128,6 +135,7 @@ SweepOutcome RunSweep(const SweepSpec& spec, SweepObserver* observer) {
                             " runs recorded; rerun the same command to resume",
                         e.Recorded(), e.Total());
     }
+    for (const auto& line : outcome.redone) redone.push_back(outcome.out + ": " + line);
     for (const auto& name : campaigns[i].config.optimizers) {
       const FinalStats st = SummarizeFinals(outcome.report, outcome.runs, name);
       if (st.runs == 0) continue;
@@ -138,7 +146,7 @@ SweepOutcome RunSweep(const SweepSpec& spec, SweepObserver* observer) {
     }
   }
   WriteFileAtomically(out + "/sweep.csv", csv.str());
-  return {out, csv.str()};
+  return {out, csv.str(), redone};
 }
 
 }  // namespace gaitopt::results

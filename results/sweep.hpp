@@ -46,6 +46,8 @@ struct SweepOutcome {
   std::string out;
   // The text of sweep.csv: value,optimizer,runs,median,iqr,q25,q75,min,max.
   std::string csv;
+  // The damaged runs redone, as CampaignOutcome::redone, each after its campaign folder.
+  std::vector<std::string> redone;
 };
 
 // The sweep command as a library call: resolves every campaign and builds every objective

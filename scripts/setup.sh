@@ -9,6 +9,7 @@ packages=(
   libode-dev libeigen3-dev libnlopt-cxx-dev libceres-dev libboost-program-options-dev
   nlohmann-json3-dev libgtest-dev libbenchmark-dev libopenmpi-dev openmpi-bin
   python3-dev pybind11-dev python3-pybind11 python3-scipy python3-deap python3-pytest
+  clang libclang-rt-14-dev
 )
 missing=()
 for p in "${packages[@]}"; do

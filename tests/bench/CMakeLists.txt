@@ -6,3 +6,6 @@ target_link_libraries(sim_bench PRIVATE gaitopt::objective benchmark::benchmark 
 # The C++ baseline of python/bench/overhead.py.
 add_executable(problem_call_bench problem_call_bench.cpp)
 target_link_libraries(problem_call_bench PRIVATE gaitopt::objective benchmark::benchmark gaitopt_warnings)
+# Soak over random and extreme genomes: failures by reason, NaN count, slowest evaluation, RSS.
+add_executable(soak soak.cpp)
+target_link_libraries(soak PRIVATE gaitopt::objective gaitopt_warnings)
