@@ -42,6 +42,7 @@ class ProgressPrinter : public results::CampaignObserver {
     std::cerr << (s.resuming ? "resuming campaign in " : "campaign in ") << s.out << ": "
               << s.optimizers << " optimizers x " << s.seeds << " seeds, budget " << s.budget
               << ", " << s.threads << " threads\n";
+    for (const auto& w : s.warnings) std::cerr << "warning: " << w << "\n";
     progress_ = &progress;
     start_ = std::chrono::steady_clock::now();
     thread_ = std::thread([this] { Loop(); });

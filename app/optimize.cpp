@@ -42,6 +42,7 @@ int RunOptimize(int argc, char** argv) {
   const std::string& out = spec.out;
   const std::uint64_t seed = spec.seed;
   if (!vm.count("quiet")) {
+    for (const auto& w : outcome.warnings) std::cerr << "warning: " << w << "\n";
     std::cout << outcome.optimizer << " on " << choice.name << " (n = " << choice.dimension
               << "), seed " << seed << ": " << result.evaluations << " evaluations, "
               << optimizers::TerminationName(result.termination) << "\n"

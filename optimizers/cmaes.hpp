@@ -41,6 +41,11 @@ class Cmaes : public Optimizer {
   explicit Cmaes(CmaesOptions options) : options_(CheckedOptions(options)) {}
   std::string Name() const override { return "cmaes"; }
   OptionValues Options() const override { return FieldValues("cmaes", CmaesFields(), options_); }
+  // The first generation (lambda offspring): a budget within it never updates the mean.
+  std::optional<long> InitialSampleSize(int dimension, long budget) const override {
+    (void)budget;
+    return ComputeCmaesConstants(dimension, options_.lambda).lambda;
+  }
 
  protected:
   std::pair<Termination, std::string> DoRun(objective::BudgetedProblem& problem,

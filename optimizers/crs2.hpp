@@ -25,6 +25,9 @@ class Crs2 : public Optimizer {
   explicit Crs2(Crs2Options options) : options_(CheckedOptions(options)) {}
   std::string Name() const override { return "crs2"; }
   OptionValues Options() const override { return FieldValues("crs2", Crs2Fields(), options_); }
+  std::optional<long> InitialSampleSize(int dimension, long budget) const override {
+    return Crs2Population(options_, dimension, budget);
+  }
 
  protected:
   std::pair<Termination, std::string> DoRun(objective::BudgetedProblem& problem,

@@ -25,6 +25,9 @@ class Isres : public Optimizer {
   explicit Isres(IsresOptions options) : options_(CheckedOptions(options)) {}
   std::string Name() const override { return "isres"; }
   OptionValues Options() const override { return FieldValues("isres", IsresFields(), options_); }
+  std::optional<long> InitialSampleSize(int dimension, long budget) const override {
+    return IsresPopulation(options_, dimension, budget);
+  }
 
  protected:
   std::pair<Termination, std::string> DoRun(objective::BudgetedProblem& problem,

@@ -59,6 +59,23 @@ std::vector<std::pair<std::string, std::string>> NumericLibraryVersions() {
                     "." + std::to_string(EIGEN_MINOR_VERSION)}};
 }
 
+std::optional<std::string> TinyBudgetWarning(const Optimizer& optimizer, int dimension,
+                                             long budget) {
+  const std::optional<long> sample = optimizer.InitialSampleSize(dimension, budget);
+  if (!sample || budget > *sample) return std::nullopt;
+  // The smallest budget above the sample it makes (sizes may grow with the budget).
+  long needed = *sample + 1;
+  for (int i = 0; i < 100; ++i) {
+    const std::optional<long> at = optimizer.InitialSampleSize(dimension, needed);
+    if (!at || *at < needed) break;
+    needed = *at + 1;
+  }
+  return optimizer.Name() + ": the budget of " + std::to_string(budget) +
+         " is spent on its initial sample (population " + std::to_string(*sample) +
+         "), so the run is a random sample; a budget of at least " + std::to_string(needed) +
+         " does more than sample";
+}
+
 std::uint64_t DeriveSeed(std::uint64_t seed, std::uint64_t stream) {
   std::uint64_t z = seed + 0x9E3779B97F4A7C15ull * (stream + 1);
   z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;

@@ -65,6 +65,14 @@ class Optimizer {
   // Runs until the budget is spent (or the algorithm cannot continue). Never throws
   // BudgetExhausted; other exceptions propagate.
   RunResult Run(objective::BudgetedProblem& problem, const RunContext& context) const;
+  // Evaluations of the initial population or sample the algorithm evaluates before any step
+  // that uses what it saw, in a problem of this dimension under this budget (auto sizes may
+  // depend on the budget); nullopt when it has none (random search, Ceres, chains).
+  virtual std::optional<long> InitialSampleSize(int dimension, long budget) const {
+    (void)dimension;
+    (void)budget;
+    return std::nullopt;
+  }
 
  protected:
   // The algorithm itself; may stop by letting BudgetExhausted escape. Returns how it ended when
@@ -72,6 +80,12 @@ class Optimizer {
   virtual std::pair<Termination, std::string> DoRun(objective::BudgetedProblem& problem,
                                                     const RunContext& context) const = 0;
 };
+
+// When `budget` is spent on the optimizer's initial sample alone (budget <= its size), a
+// one-line warning naming the sample's size and the smallest budget that does more than
+// sample; nullopt otherwise (or when the optimizer has no initial sample).
+std::optional<std::string> TinyBudgetWarning(const Optimizer& optimizer, int dimension,
+                                             long budget);
 
 // Versions of the numerical libraries linked in (NLopt, Ceres, Eigen) as name -> version.
 std::vector<std::pair<std::string, std::string>> NumericLibraryVersions();

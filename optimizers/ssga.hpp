@@ -41,6 +41,11 @@ class Ssga : public Optimizer {
   explicit Ssga(SsgaOptions options) : options_(CheckedOptions(options)) {}
   std::string Name() const override { return "ssga"; }
   OptionValues Options() const override { return FieldValues("ssga", SsgaFields(), options_); }
+  std::optional<long> InitialSampleSize(int dimension, long budget) const override {
+    (void)dimension;
+    (void)budget;
+    return options_.population;
+  }
 
  protected:
   std::pair<Termination, std::string> DoRun(objective::BudgetedProblem& problem,

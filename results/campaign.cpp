@@ -42,6 +42,16 @@ nlohmann::json CampaignConfig::ToJson() const {
           {"targets", target_text}};
 }
 
+std::vector<std::string> TinyBudgetWarnings(const CampaignConfig& config) {
+  std::vector<std::string> warnings;
+  for (const auto& name : config.optimizers) {
+    const auto optimizer = optimizers::MakeOptimizer(name, config.optimizer_settings);
+    if (auto w = optimizers::TinyBudgetWarning(*optimizer, config.dimension, config.budget))
+      warnings.push_back(*w);
+  }
+  return warnings;
+}
+
 std::string RunFolder(const std::string& out, const std::string& optimizer, std::uint64_t seed) {
   std::string safe = optimizer;
   std::replace(safe.begin(), safe.end(), '>', '+');
@@ -379,7 +389,7 @@ CampaignOutcome RunCampaign(const ResolvedCampaign& campaign, const objective::P
     RunsEndedGuard ended(observer);
     if (observer) {
       observer->OnStarted({out, outcome.resumed, config.optimizers.size(), config.seeds,
-                           config.budget, campaign.spec.threads},
+                           config.budget, campaign.spec.threads, TinyBudgetWarnings(config)},
                           progress);
     }
     try {

@@ -38,6 +38,10 @@ struct CampaignConfig {
   nlohmann::json ToJson() const;
 };
 
+// One warning per optimizer of the configuration whose budget does not exceed its initial
+// population or sample (optimizers::TinyBudgetWarning), in the configuration's order.
+std::vector<std::string> TinyBudgetWarnings(const CampaignConfig& config);
+
 // Folder of one run: DIR/runs/<optimizer with '>' as '+'>/<seed>.
 std::string RunFolder(const std::string& out, const std::string& optimizer, std::uint64_t seed);
 
@@ -74,6 +78,8 @@ struct CampaignStart {
   int seeds = 0;
   long budget = 0;
   int threads = 1;
+  // One line per optimizer whose budget is spent on its initial sample alone (TinyBudgetWarnings).
+  std::vector<std::string> warnings;
 };
 
 // Follows a campaign as it runs; every method has a do-nothing default.

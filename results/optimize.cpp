@@ -29,7 +29,10 @@ OptimizeOutcome RunOptimize(const OptimizeSpec& spec) {
   objective::ThreadPool pool(spec.threads);
   TraceRecorder trace(*problem);
   objective::BudgetedProblem budgeted(*problem, spec.budget, &pool, &trace);
-  OptimizeOutcome outcome{optimizer->Name(), optimizer->Run(budgeted, {spec.seed, std::nullopt})};
+  OptimizeOutcome outcome{
+      optimizer->Name(), optimizer->Run(budgeted, {spec.seed, std::nullopt}), {}};
+  if (auto w = optimizers::TinyBudgetWarning(*optimizer, problem->Dimension(), spec.budget))
+    outcome.warnings.push_back(*w);
   const RunDescription run{optimizer->Name(),
                            optimizer->Options(),
                            spec.objective.name,

@@ -36,6 +36,9 @@ struct OptimizeSpec {
 struct OptimizeOutcome {
   std::string optimizer;
   optimizers::RunResult result;
+  // A warning when the budget is spent on the optimizer's initial sample alone (see
+  // optimizers::TinyBudgetWarning); empty otherwise.
+  std::vector<std::string> warnings;
 };
 
 // Validates, builds the objective and the optimizer, runs it under the exact budget and

@@ -246,4 +246,52 @@ TEST(Newcomer, MorrisWithParamsSaysItMovesEveryParameter) {
   EXPECT_EQ(meta["parameters_reported"], 2);
 }
 
+// Issue 14 item 4: n = 65, so crs2's and isres's populations are n + 1 = 66 at budget 40.
+TEST(Newcomer, ABudgetWithinTheInitialPopulationWarnsOncePerOptimizerNamingBoth) {
+  const std::string dir = FreshDir("tiny");
+  const Outcome tiny = RunGaitopt(
+      "compare --objective sphere --dim 65 --optimizers crs2,isres,cmaes --budget 40 --seeds 2 "
+      "--out " +
+      dir);
+  ASSERT_EQ(tiny.exit_code, 0) << tiny.err;
+  for (const char* name : {"crs2", "isres"}) {
+    const std::string line = std::string("warning: ") + name +
+                             ": the budget of 40 is spent on its initial sample (population 66), "
+                             "so the run is a random sample; a budget of at least 67 does more "
+                             "than sample";
+    const size_t at = tiny.err.find(line);
+    EXPECT_NE(at, std::string::npos) << tiny.err;
+    EXPECT_EQ(tiny.err.find(line, at + 1), std::string::npos) << "twice: " << tiny.err;
+  }
+  // cmaes' first generation is 4 + floor(3 ln 65) = 16 < 40: no warning.
+  EXPECT_EQ(tiny.err.find("warning: cmaes"), std::string::npos) << tiny.err;
+
+  const Outcome enough = RunGaitopt(
+      "compare --objective sphere --dim 65 --optimizers crs2,isres --budget 67 --seeds 1 --out " +
+      FreshDir("enough"));
+  ASSERT_EQ(enough.exit_code, 0) << enough.err;
+  EXPECT_EQ(enough.err.find("warning"), std::string::npos) << enough.err;
+
+  // optimize too, and the population option counts (ssga's default population is 20).
+  const Outcome ssga = RunGaitopt(
+      "optimize --optimizer ssga --objective sphere --dim 4 --budget 20 "
+      "--out " +
+      FreshDir("tiny_ssga"));
+  ASSERT_EQ(ssga.exit_code, 0) << ssga.err;
+  EXPECT_NE(ssga.err.find("warning: ssga: the budget of 20 is spent on its initial sample "
+                          "(population 20), so the run is a random sample; a budget of at least "
+                          "21 does more than sample"),
+            std::string::npos)
+      << ssga.err;
+  const Outcome cmaes = RunGaitopt(
+      "optimize --optimizer cmaes --objective sphere --dim 4 --budget 20 --set cmaes.lambda=30 "
+      "--out " +
+      FreshDir("tiny_cmaes"));
+  ASSERT_EQ(cmaes.exit_code, 0) << cmaes.err;
+  EXPECT_NE(cmaes.err.find("warning: cmaes: the budget of 20 is spent on its initial sample "
+                           "(population 30)"),
+            std::string::npos)
+      << cmaes.err;
+}
+
 }  // namespace
