@@ -321,9 +321,18 @@ std::string RankedTable(const ReportSpec& spec, const std::vector<RunRecord>& ru
 
 void ExportIoh(const std::string& out, const ReportSpec& spec, const std::vector<RunRecord>& runs,
                const std::string& version) {
+  // The layout of IOHexperimenter's v1 Analyzer logger (include/ioh/logger/analyzer.hpp) with
+  // its default old data format: a double-quoted .info header, maximization = "T"/"F", run
+  // entries ", instance:evaluations|best", and five space-separated .dat columns with the
+  // header repeated for every run. gaitopt records best-so-far feasible values only, so
+  // "current f(x)" is the improving value on improvement rows and None (IOHexperimenter's
+  // missing value) on the closing row; af(x)+b equals f(x) (no transformation).
   const bool maximize = spec.sense == objective::Sense::kMaximize;
   for (const auto& name : spec.optimizers) {
-    const auto mine = RunsOf(runs, name);
+    std::vector<const RunRecord*> mine;
+    // A run without a feasible value has no best to report (IOHexperimenter logs none).
+    for (const RunRecord* r : RunsOf(runs, name))
+      if (!std::isnan(r->final_best_feasible)) mine.push_back(r);
     if (mine.empty()) continue;
     std::string safe = name;
     std::replace(safe.begin(), safe.end(), '>', '+');
@@ -332,33 +341,32 @@ void ExportIoh(const std::string& out, const ReportSpec& spec, const std::vector
     const std::string dat_name = "IOHprofiler_f1_DIM" + std::to_string(spec.dimension) + ".dat";
     fs::create_directories(dir / data_dir);
     std::ostringstream dat, info;
-    info << "suite = 'gaitopt', funcId = 1, funcName = '" << spec.objective
-         << "', DIM = " << spec.dimension << ", maximization = '" << (maximize ? "T" : "F")
-         << "', algId = '" << name << "', algInfo = 'gaitopt " << version
-         << ", best feasible value'\n%\n"
+    info << "suite = \"gaitopt\", funcId = 1, funcName = \"" << spec.objective
+         << "\", DIM = " << spec.dimension << ", maximization = \"" << (maximize ? 'T' : 'F')
+         << "\", algId = \"" << name << "\", algInfo = \"gaitopt " << version
+         << ", best feasible value\"\n%\n"
          << data_dir << "/" << dat_name;
     for (const RunRecord* r : mine) {
-      // Improvement-triggered rows of the best feasible value, ending with the last evaluation.
-      dat << "\"function evaluation\" \"best-so-far f(x)\"\n";
+      dat << "\"function evaluation\" \"current f(x)\" \"best-so-far f(x)\" \"current af(x)+b\" "
+             "\"best af(x)+b\"\n";
       double last = std::nan("");
       long last_row = 0;
       for (size_t i = 0; i < r->best_feasible.size(); ++i) {
         const double v = r->best_feasible[i];
         if (std::isnan(v) || (!std::isnan(last) && v == last)) continue;
-        char row[64];
-        std::snprintf(row, sizeof row, "%zu %+.10e\n", i + 1, v);
+        char row[160];
+        std::snprintf(row, sizeof row, "%zu %.10e %.10e %.10e %.10e\n", i + 1, v, v, v, v);
         dat << row;
         last = v;
         last_row = static_cast<long>(i) + 1;
       }
-      if (!std::isnan(last) && last_row != r->evaluations) {
-        char row[64];
-        std::snprintf(row, sizeof row, "%ld %+.10e\n", r->evaluations, last);
+      if (last_row != r->evaluations) {
+        char row[160];
+        std::snprintf(row, sizeof row, "%ld None %.10e None %.10e\n", r->evaluations, last, last);
         dat << row;
       }
       char item[96];
-      std::snprintf(item, sizeof item, ", 1:%ld|%.10e", r->evaluations,
-                    std::isnan(last) ? 0.0 : last);
+      std::snprintf(item, sizeof item, ", 1:%ld|%.10e", r->evaluations, last);
       info << item;
     }
     info << "\n";

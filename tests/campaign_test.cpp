@@ -87,7 +87,8 @@ TEST(Campaign, SmallCampaignWritesEveryFileWithTheDocumentedColumns) {
             "a12_magnitude,better");
   EXPECT_TRUE(fs::exists(dir + "/ioh/ssga/IOHprofiler_f1_gait.info"));
   EXPECT_EQ(FirstLine(dir + "/ioh/ssga/data_f1_gait/IOHprofiler_f1_DIM65.dat"),
-            "\"function evaluation\" \"best-so-far f(x)\"");
+            "\"function evaluation\" \"current f(x)\" \"best-so-far f(x)\" \"current af(x)+b\" "
+            "\"best af(x)+b\"");
 }
 
 TEST(Campaign, OneAndTwoThreadsGiveIdenticalRecords) {
