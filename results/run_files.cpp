@@ -173,6 +173,14 @@ void RecordRun(const std::string& folder, const objective::Problem& problem,
 std::vector<double> ReadRunBest(const std::string& run_folder) {
   namespace fs = std::filesystem;
   const fs::path best = fs::path(run_folder) / "best.json";
+  if (!fs::exists(run_folder))
+    throw objective::InputError(
+        "--run '" + run_folder +
+        "' does not exist: expected a run folder (DIR/runs/OPTIMIZER/SEED)");
+  if (!fs::is_directory(run_folder))
+    throw objective::InputError(
+        "--run '" + run_folder +
+        "' is not a folder: expected a run folder (DIR/runs/OPTIMIZER/SEED)");
   if (!fs::exists(best))
     throw objective::InputError("--run '" + run_folder +
                                 "' holds no best.json: expected a run folder");

@@ -31,9 +31,10 @@ except ImportError as error:  # gaitopt plot checks first; this is for direct us
     sys.exit(2)
 
 
-def save(fig, folder, name, dpi):
+def save(fig, folder, name, dpi, metadata=None):
     fig.tight_layout()
-    fig.savefig(os.path.join(folder, name), dpi=dpi)
+    # metadata: PNG text chunks (e.g. Title), so that what a figure claims can be checked.
+    fig.savefig(os.path.join(folder, name), dpi=dpi, metadata=metadata)
     plt.close(fig)
 
 
@@ -328,11 +329,22 @@ def plot_replay(folder):
     def pos(row, body):
         return np.array([row[col[body + "." + c]] for c in ("x", "y", "z")])
 
-    # The robot at the end of each step (the paper's Figure 4).
+    # The robot at the end of each step of the first cycle (the paper's Figure 4); dx from the
+    # start of the gait (the end of settling), where the walk's distance is measured from.
     fig = plt.figure(figsize=(13, 13))
     last_step = max(step.max(), 1)
-    x0 = pos(data[0], "torso")
-    for s in range(1, min(last_step, 16) + 1):
+    settled = np.where(step == 0)[0]
+    x0 = pos(data[settled[-1]] if len(settled) else data[0], "torso")
+    cycles = (last_step + 15) // 16
+    drawn = min(last_step, 16)
+    if cycles > 1:
+        # The figure draws one cycle: its title gives that cycle's distance and the whole walk's.
+        end = data[np.where(step == drawn)[0][-1]]
+        gait_title = "%s: first of %d cycles drawn (steps 1-16): distance %.1f cm; whole walk of %d steps: distance %.1f cm, sway %.1f cm" % (
+            meta["source"], cycles, 100 * (pos(end, "torso")[0] - x0[0]), last_step, 100 * meta["distance_m"], 100 * meta["sway_m"])
+    else:
+        gait_title = what
+    for s in range(1, drawn + 1):
         idx = np.where(step == s)[0]
         if len(idx) == 0:
             continue
@@ -356,8 +368,8 @@ def plot_replay(folder):
         ax.set_title("step %d (t = %.2f s, dx = %.1f cm)" % (s, t[idx[-1]], 100 * (torso[0] - x0[0])), fontsize=9)
         ax.tick_params(labelsize=6)
         ax.view_init(elev=20, azim=-60)
-    fig.suptitle("The robot at the end of each step (legs 1 blue, 2 red, 3 green; walking axis +x)\n" + what)
-    save(fig, folder, "gait.png", 70)
+    fig.suptitle("The robot at the end of each step (legs 1 blue, 2 red, 3 green; walking axis +x)\n" + gait_title)
+    save(fig, folder, "gait.png", 70, {"Title": gait_title, "Description": "panels: steps 1-%d of %d" % (drawn, last_step)})
 
     # Top view of the path and the sway per step.
     fig, (ax, bx) = plt.subplots(1, 2, figsize=(13, 5))

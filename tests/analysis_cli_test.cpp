@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <map>
 #include <nlohmann/json.hpp>
 
 #include "cli_util.hpp"
@@ -101,7 +102,59 @@ TEST(Replay, MissingGenomeOrRunFolderIsRefused) {
   EXPECT_NE(o.err.find("/nonexistent.json"), std::string::npos);
   o = RunGaitopt("replay --run /nonexistent_run --out " + FreshDir("r2"));
   EXPECT_EQ(o.exit_code, 2);
-  EXPECT_NE(o.err.find("/nonexistent_run"), std::string::npos);
+  EXPECT_NE(o.err.find("--run '/nonexistent_run' does not exist: expected a run folder"),
+            std::string::npos)
+      << o.err;
+  EXPECT_EQ(o.err.find("best.json"), std::string::npos) << o.err;
+  // An existing folder without a run's files is told apart from a missing one.
+  const std::string empty = FreshDir("r3");
+  std::filesystem::create_directories(empty);
+  o = RunGaitopt("sensitivity --run " + empty + " --method oat --params ks --out " +
+                 FreshDir("r4"));
+  EXPECT_EQ(o.exit_code, 2);
+  EXPECT_NE(o.err.find("holds no best.json: expected a run folder"), std::string::npos) << o.err;
+}
+
+// Reads a PNG's tEXt chunks (keyword -> text); matplotlib writes its metadata there.
+std::map<std::string, std::string> PngText(const std::string& path) {
+  const std::string png = Slurp(path);
+  std::map<std::string, std::string> text;
+  size_t at = 8;  // signature
+  while (at + 12 <= png.size()) {
+    const auto byte = [&](size_t i) { return static_cast<unsigned char>(png[i]); };
+    const size_t length = (size_t{byte(at)} << 24) | (size_t{byte(at + 1)} << 16) |
+                          (size_t{byte(at + 2)} << 8) | byte(at + 3);
+    const std::string type = png.substr(at + 4, 4);
+    if (type == "tEXt") {
+      const std::string data = png.substr(at + 8, length);
+      const size_t nul = data.find('\0');
+      if (nul != std::string::npos) text[data.substr(0, nul)] = data.substr(nul + 1);
+    }
+    at += 12 + length;
+  }
+  return text;
+}
+
+TEST(Replay, MultiCycleGaitFigureTitlesTheCycleItDrawsAndTheWholeWalk) {
+  const std::string dir = FreshDir("replay_cycles");
+  ASSERT_EQ(RunGaitopt("replay --manual --set sim.cycles=2 --out " + dir).exit_code, 0);
+  const auto replay = nlohmann::json::parse(Slurp(dir + "/replay.json"));
+  ASSERT_EQ(RunGaitopt("plot " + dir).exit_code, 0);
+  const auto text = PngText(dir + "/gait.png");
+  ASSERT_EQ(text.count("Title"), 1u);
+  const std::string& title = text.at("Title");
+  EXPECT_EQ(text.at("Description"), "panels: steps 1-16 of 32");
+  char whole[96];
+  std::snprintf(whole, sizeof whole, "whole walk of 32 steps: distance %.1f cm",
+                100 * replay["distance_m"].get<double>());
+  EXPECT_NE(title.find("first of 2 cycles drawn (steps 1-16): distance "), std::string::npos)
+      << title;
+  EXPECT_NE(title.find(whole), std::string::npos) << title;
+  // One cycle: the title's distance is the walk's, which the 16 panels cover.
+  const std::string one = FreshDir("replay_one");
+  ASSERT_EQ(RunGaitopt("replay --manual --out " + one).exit_code, 0);
+  ASSERT_EQ(RunGaitopt("plot " + one).exit_code, 0);
+  EXPECT_EQ(PngText(one + "/gait.png").at("Description"), "panels: steps 1-16 of 16");
 }
 
 TEST(Sensitivity, OatOnTheGaitNamesParametersAndPlots) {
