@@ -39,5 +39,17 @@ add_dependencies(newcomer_cli_test gaitopt)
 add_gaitopt_test(analysis_cli_test analysis_cli_test.cpp LIBS nlohmann_json::nlohmann_json)
 add_dependencies(analysis_cli_test gaitopt)
 
+# compare --export ioh read by IOHanalyzer's loading rules, re-implemented in Python.
+find_program(GAITOPT_TEST_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(GAITOPT_TEST_PYTHON3)
+  add_test(NAME IohExportLoadsByIohAnalyzerRules
+    COMMAND ${GAITOPT_TEST_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/ioh_analyzer_reader_test.py
+      $<TARGET_FILE:gaitopt> ${CMAKE_CURRENT_BINARY_DIR}/ioh_reader_scratch)
+  # Every command block of README.md, in order, with small budgets (see the script's header).
+  add_test(NAME ReadmeCommandsRunAsWritten
+    COMMAND ${GAITOPT_TEST_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/readme_commands_test.py
+      ${PROJECT_SOURCE_DIR}/README.md ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/readme_scratch)
+endif()
+
 # The project's own code follows .clang-format.
 add_test(NAME FormatFollowsClangFormat COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-format.sh)

@@ -1,0 +1,171 @@
+#!/usr/bin/python3
+"""Runs every command block of README.md, in order, with small budgets (issue 14 item 2).
+
+A command block is a fenced block without a language whose lines start with `build/gaitopt`,
+`scripts/NAME.sh|py` or `flock` (output blocks such as the ranked table are not commands). Each line is
+a shell command (a `#` comment ends it; `a && b` chains run as one line), run by bash in one
+scratch folder, in README order, so that later examples read what earlier ones wrote (the
+sensitivity and replay examples read the first campaign's runs). Every command must exit 0.
+
+Rewriting (only numbers and sizes; the commands, options, paths and order are the README's):
+  * compare, sweep, optimize: --budget N -> SMALL_BUDGET (added when absent); --seeds N (added
+    when absent) -> the highest seed that a README path DIR/runs/OPTIMIZER/SEED reads, so those
+    runs exist;
+  * sweep --range a:b:n -> a:b:2; sensitivity --points N -> 3, --trajectories N -> 2;
+  * on the gait: short simulations through --set sim.step_time=0.1 --set sim.settle_time=0.1
+    (except a key the command sweeps);
+  * `< genomes.txt`: the test writes genomes.txt, two lines of 65 numbers, as the comment says.
+Skipped, with the reason printed:
+  * scripts/setup.sh (installs Debian packages and builds: the test runs inside a build);
+  * scripts/test.sh (runs this whole suite, this test included);
+  * the `flock ... python/bench/overhead.py` benchmark (a timing run, not a check; needs the
+    benchmark programs and minutes);
+  * ```python blocks: API sketches of the Python module (one uses an undefined X); the module
+    is tested by python/tests.
+Usage: readme_commands_test.py README.md BUILD_DIR SCRATCH_DIR
+"""
+import os
+import re
+import shutil
+import subprocess
+import sys
+import time
+
+SMALL_BUDGET = 30
+FAST_GAIT = ['sim.step_time=0.1', 'sim.settle_time=0.1']
+
+
+def command_blocks(readme):
+    blocks, current, language = [], None, None
+    for number, line in enumerate(readme.split('\n'), 1):
+        if line.startswith('```'):
+            if current is None:
+                current, language = [], line[3:].strip()
+            else:
+                blocks.append((language, current))
+                current = None
+            continue
+        if current is not None:
+            current.append((number, line))
+    return blocks
+
+
+def is_command(line):
+    # Not the layout block's "scripts/      setup.sh, ..." (a folder, then prose).
+    return re.match(r'(build/gaitopt|scripts/[\w.-]+\.(sh|py)|flock)(\s|$)', line) is not None
+
+
+def join_continuations(lines):
+    out, pending = [], None
+    for number, line in lines:
+        if pending is not None:
+            pending = (pending[0], pending[1][:-1] + ' ' + line.strip())
+        else:
+            pending = (number, line)
+        if not pending[1].endswith('\\'):
+            out.append(pending)
+            pending = None
+    return out
+
+
+def strip_comment(command):
+    # A '#' preceded by whitespace starts a shell comment (none of the commands quote one).
+    return re.split(r'\s#', command, maxsplit=1)[0].strip()
+
+
+def rewrite_gaitopt(command, seeds):
+    words = command.split()
+    sub = words[1] if len(words) > 1 else ''
+    text = command
+    if sub in ('compare', 'sweep', 'optimize'):
+        if re.search(r'--budget \d+', text):
+            text = re.sub(r'--budget \d+', '--budget %d' % SMALL_BUDGET, text)
+        else:
+            text += ' --budget %d' % SMALL_BUDGET
+    if sub in ('compare', 'sweep'):
+        if re.search(r'--seeds \d+', text):
+            text = re.sub(r'--seeds \d+', '--seeds %d' % seeds, text)
+        else:
+            text += ' --seeds %d' % seeds
+    if sub == 'sweep':
+        text = re.sub(r'--range ([^:\s]+):([^:\s]+):\d+', r'--range \1:\2:2', text)
+    if sub == 'sensitivity':
+        text = re.sub(r'--points \d+', '--points 3', text)
+        text = re.sub(r'--trajectories \d+', '--trajectories 2', text)
+    gait = '--objective' not in text or '--objective gait' in text
+    if sub in ('evaluate', 'optimize', 'compare', 'sweep', 'sensitivity', 'replay') and gait:
+        swept = re.search(r'--param (\S+)', text)
+        for setting in FAST_GAIT:
+            if swept and setting.startswith(swept.group(1) + '='):
+                continue
+            # Before a trailing '< file' redirection.
+            head, redirect, tail = text.partition(' <')
+            text = head + ' --set ' + setting + redirect + tail
+    return text
+
+
+def rewrite(command, seeds):
+    parts = [p.strip() for p in command.split('&&')]
+    return ' && '.join(rewrite_gaitopt(p, seeds) if p.startswith('build/gaitopt') else p
+                       for p in parts)
+
+
+def main():
+    readme_path, build, scratch = sys.argv[1], sys.argv[2], sys.argv[3]
+    with open(readme_path) as f:
+        readme = f.read()
+    seeds = max([int(s) for s in re.findall(r'/runs/[^/\s]+/(\d+)', readme)] + [1])
+    shutil.rmtree(scratch, ignore_errors=True)
+    os.makedirs(scratch)
+    os.symlink(os.path.abspath(build), os.path.join(scratch, 'build'))
+    source = os.path.dirname(os.path.abspath(readme_path))
+    for folder in ('data', 'scripts', 'python'):
+        os.symlink(os.path.join(source, folder), os.path.join(scratch, folder))
+    with open(os.path.join(scratch, 'genomes.txt'), 'w') as f:
+        for value in ('0.5', '0.25'):
+            f.write(' '.join([value] * 65) + '\n')
+
+    failures, ran, skipped = [], 0, 0
+    for language, lines in command_blocks(readme):
+        first = lines[0][0] - 1 if lines else 0
+        if language:
+            print('skip ```%s block at line %d: an API sketch of the Python module, tested by '
+                  'python/tests' % (language, first))
+            skipped += 1
+            continue
+        commands = [(n, l) for n, l in join_continuations(lines) if is_command(l)]
+        for number, line in commands:
+            command = strip_comment(line)
+            parts = [p.strip() for p in command.split('&&')]
+            kept = []
+            for p in parts:
+                if p.startswith('scripts/setup.sh'):
+                    print('skip line %d: scripts/setup.sh installs packages and builds' % number)
+                elif p.startswith('scripts/test.sh'):
+                    print('skip line %d: scripts/test.sh runs this suite' % number)
+                elif p.startswith('flock') and 'bench' in p:
+                    print('skip line %d: a benchmark (timing, minutes), not a check' % number)
+                else:
+                    kept.append(p)
+            if not kept:
+                skipped += 1
+                continue
+            run = rewrite(' && '.join(kept), seeds)
+            start = time.time()
+            result = subprocess.run(['bash', '-c', run], cwd=scratch, stdout=subprocess.PIPE,
+                                    stderr=subprocess.PIPE, universal_newlines=True)
+            print('line %d (%.1f s, exit %d): %s' % (number, time.time() - start,
+                                                     result.returncode, run))
+            ran += 1
+            if result.returncode != 0:
+                failures.append(number)
+                print('  FAILED; stderr:\n' + result.stderr[-2000:])
+    print('%d commands run, %d skipped, %d failed' % (ran, skipped, len(failures)))
+    if ran == 0:
+        print('no command found in README.md')
+        return 1
+    return 1 if failures else 0
+
+
+if __name__ == '__main__':
+    sys.exit(main())
