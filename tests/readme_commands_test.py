@@ -8,12 +8,12 @@ scratch folder, in README order, so that later examples read what earlier ones w
 sensitivity and replay examples read the first campaign's runs). Every command must exit 0.
 
 Rewriting (only numbers and sizes; the commands, options, paths and order are the README's):
-  * compare, sweep, optimize: --budget N -> SMALL_BUDGET (added when absent); --seeds N (added
+  * compare, sweep, optimize, calibrate: --budget N -> SMALL_BUDGET (added when absent); --seeds N (added
     when absent) -> the highest seed that a README path DIR/runs/OPTIMIZER/SEED reads, so those
     runs exist;
   * sweep --range a:b:n -> a:b:2; sensitivity --points N -> 3, --trajectories N -> 2;
   * on the gait: short simulations through --set sim.step_time=0.1 --set sim.settle_time=0.1
-    (except a key the command sweeps);
+    (except a key the command sweeps; not for calibrate, which fits them);
   * `< genomes.txt`: the test writes genomes.txt, two lines of 65 numbers, as the comment says.
 Skipped, with the reason printed:
   * scripts/setup.sh (installs Debian packages and builds: the test runs inside a build);
@@ -77,7 +77,7 @@ def rewrite_gaitopt(command, seeds):
     words = command.split()
     sub = words[1] if len(words) > 1 else ''
     text = command
-    if sub in ('compare', 'sweep', 'optimize'):
+    if sub in ('compare', 'sweep', 'optimize', 'calibrate'):
         if re.search(r'--budget \d+', text):
             text = re.sub(r'--budget \d+', '--budget %d' % SMALL_BUDGET, text)
         else:
