@@ -50,6 +50,18 @@ add_gaitopt_test(damaged_records_test damaged_records_test.cpp LIBS nlohmann_jso
 add_gaitopt_test(parser_regression_test parser_regression_test.cpp LIBS gaitopt::cli)
 add_dependencies(damaged_records_test gaitopt)
 
+# compare --export ioh read by IOHanalyzer's loading rules, re-implemented in Python.
+find_program(GAITOPT_TEST_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(GAITOPT_TEST_PYTHON3)
+  add_test(NAME IohExportLoadsByIohAnalyzerRules
+    COMMAND ${GAITOPT_TEST_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/ioh_analyzer_reader_test.py
+      $<TARGET_FILE:gaitopt> ${CMAKE_CURRENT_BINARY_DIR}/ioh_reader_scratch)
+  # Every command block of README.md, in order, with small budgets (see the script's header).
+  add_test(NAME ReadmeCommandsRunAsWritten
+    COMMAND ${GAITOPT_TEST_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/readme_commands_test.py
+      ${PROJECT_SOURCE_DIR}/README.md ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/readme_scratch)
+endif()
+
 # The project's own code follows .clang-format.
 add_test(NAME FormatFollowsClangFormat COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-format.sh)
 
