@@ -20,6 +20,8 @@ find_package(Ceres REQUIRED)
 find_package(Boost 1.70 REQUIRED COMPONENTS program_options)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(Threads REQUIRED)
+find_package(Pagmo REQUIRED)
+include(GNUInstallDirs)
 
 # Warnings for the project's own targets.
 add_library(gaitopt_warnings INTERFACE)
@@ -43,6 +45,21 @@ add_subdirectory(objective)
 add_subdirectory(optimizers)
 add_subdirectory(results)
 add_subdirectory(app)
+
+# The installed CMake package: find_package(gaitopt) gives gaitopt::sim, ::objective, ::pagmo,
+# ::optimizers and ::results (static libraries carrying their dependencies), plus the CLI.
+include(CMakePackageConfigHelpers)
+install(TARGETS gaitopt_sim gaitopt_objective gaitopt_pagmo gaitopt_optimizers gaitopt_results
+  EXPORT gaitoptTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(TARGETS gaitopt RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+set(GAITOPT_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/gaitopt)
+install(EXPORT gaitoptTargets NAMESPACE gaitopt:: DESTINATION ${GAITOPT_CMAKE_DIR})
+configure_package_config_file(cmake/gaitoptConfig.cmake.in ${PROJECT_BINARY_DIR}/gaitoptConfig.cmake
+  INSTALL_DESTINATION ${GAITOPT_CMAKE_DIR})
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/gaitoptConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/gaitoptConfig.cmake ${PROJECT_BINARY_DIR}/gaitoptConfigVersion.cmake
+  DESTINATION ${GAITOPT_CMAKE_DIR})
 
 if(GAITOPT_BUILD_TESTS)
   enable_testing()

@@ -2,5 +2,14 @@ add_library(gaitopt_objective STATIC
   budgeted_problem.cpp gait_encoding.cpp gait_problem.cpp gait_settings.cpp parse.cpp
   test_functions.cpp thread_pool.cpp)
 add_library(gaitopt::objective ALIAS gaitopt_objective)
-target_include_directories(gaitopt_objective PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(gaitopt_objective PUBLIC gaitopt::sim Threads::Threads PRIVATE gaitopt_warnings)
+target_include_directories(gaitopt_objective PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/gaitopt>)
+target_link_libraries(gaitopt_objective PUBLIC gaitopt::sim Threads::Threads PRIVATE $<BUILD_INTERFACE:gaitopt_warnings>)
+install(FILES budgeted_problem.hpp gait_encoding.hpp gait_problem.hpp gait_settings.hpp parse.hpp
+  problem.hpp test_functions.hpp thread_pool.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/gaitopt/objective)
+
+# The pagmo2 bridge: a Problem as a pagmo UDP, in its own library so only its users link pagmo.
+add_library(gaitopt_pagmo STATIC pagmo/udp.cpp)
+add_library(gaitopt::pagmo ALIAS gaitopt_pagmo)
+target_link_libraries(gaitopt_pagmo PUBLIC gaitopt::objective Pagmo::pagmo PRIVATE $<BUILD_INTERFACE:gaitopt_warnings>)
+install(FILES pagmo/udp.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/gaitopt/objective/pagmo)

@@ -76,6 +76,12 @@ std::pair<Termination, std::string> RunNlopt(const NloptSetup& setup,
     opt.set_lower_bounds(std::vector<double>(n, 0.0));
     opt.set_upper_bounds(std::vector<double>(n, 1.0));
     opt.set_population(static_cast<unsigned>(setup.population));
+    if (setup.xtol_rel > 0) opt.set_xtol_rel(setup.xtol_rel);
+    if (setup.local) {
+      nlopt::opt local(*setup.local, n);
+      local.set_xtol_rel(setup.local_xtol_rel);
+      opt.set_local_optimizer(local);
+    }
     // ftol/xtol stop early on a fixed-budget comparison: rely on maxeval only.
     opt.set_maxeval(static_cast<int>(std::min<long>(problem.Remaining(), 2000000000L)));
     CallbackState state;
@@ -85,7 +91,7 @@ std::pair<Termination, std::string> RunNlopt(const NloptSetup& setup,
     opt.set_min_objective(Objective, &state);
     if (setup.native_constraints) {
       for (int c = 0; c < problem.NumConstraints(); ++c) {
-        if (c > 0) throw std::logic_error("isres: only one inequality constraint is wired");
+        if (c > 0) throw std::logic_error("NLopt runner: only one inequality constraint is wired");
         opt.add_inequality_constraint(Constraint, &state, 0.0);
       }
     }
@@ -98,6 +104,8 @@ std::pair<Termination, std::string> RunNlopt(const NloptSetup& setup,
           "NLopt returned code " + std::to_string(static_cast<int>(opt.last_optimize_result()));
     } catch (const nlopt::forced_stop&) {
       // Our callbacks stopped it: the budget ran out or an error is stored.
+    } catch (const nlopt::roundoff_limited&) {
+      last_message = "NLopt stopped on round-off";  // converged as far as it can: restart
     } catch (const std::runtime_error& e) {
       if (!state.error && !state.budget_exhausted) {
         return {Termination::kFailed, std::string("NLopt failed: ") + e.what()};

@@ -4,7 +4,9 @@
 #include <functional>
 #include <optional>
 #include <sstream>
+#include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "objective/parse.hpp"
@@ -103,6 +105,32 @@ std::vector<std::pair<std::string, std::string>> FieldValues(
   std::vector<std::pair<std::string, std::string>> out;
   for (const auto& f : fields) out.emplace_back(prefix + "." + f.key, f.get(o));
   return out;
+}
+
+// Applies the settings "prefix.KEY" to `options` through its fields, then validates it; throws
+// std::invalid_argument naming an unknown key (with the valid ones) or a bad value (with the
+// expected range). Settings with other prefixes are ignored.
+template <typename O>
+O ApplyFields(const std::string& prefix, const std::vector<OptionField<O>>& fields,
+              const std::vector<std::pair<std::string, std::string>>& settings, O options = O()) {
+  for (const auto& [key, value] : settings) {
+    if (key.rfind(prefix + ".", 0) != 0) continue;
+    const std::string name = key.substr(prefix.size() + 1);
+    bool found = false;
+    for (const auto& f : fields) {
+      if (f.key != name) continue;
+      found = true;
+      if (auto problem = f.set(options, value)) throw std::invalid_argument(key + " = " + *problem);
+    }
+    if (!found) {
+      std::string known;
+      for (const auto& f : fields) known += (known.empty() ? "" : ", ") + prefix + "." + f.key;
+      throw std::invalid_argument("unknown option '" + key + "': expected " +
+                                  (known.empty() ? "none (it has no options)" : "one of " + known));
+    }
+  }
+  if (auto problem = options.Validate()) throw std::invalid_argument(*problem);
+  return options;
 }
 
 }  // namespace gaitopt::optimizers

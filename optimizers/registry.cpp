@@ -8,34 +8,18 @@
 #include "optimizers/cmaes.hpp"
 #include "optimizers/crs2.hpp"
 #include "optimizers/isres.hpp"
+#include "optimizers/nlopt_catalogue.hpp"
+#include "optimizers/pagmo/algorithms.hpp"
 #include "optimizers/random_search.hpp"
 #include "optimizers/ssga.hpp"
 
 namespace gaitopt::optimizers {
 namespace {
 
-// Applies the settings "prefix.KEY" to an options struct O through its fields.
 template <typename O>
 O ApplyOptions(const std::string& prefix, const std::vector<OptionField<O>>& fields,
                const OptionValues& settings) {
-  O options;
-  for (const auto& [key, value] : settings) {
-    if (key.rfind(prefix + ".", 0) != 0) continue;
-    const std::string name = key.substr(prefix.size() + 1);
-    bool found = false;
-    for (const auto& f : fields) {
-      if (f.key != name) continue;
-      found = true;
-      if (auto problem = f.set(options, value)) throw std::invalid_argument(key + " = " + *problem);
-    }
-    if (!found) {
-      std::string known;
-      for (const auto& f : fields) known += (known.empty() ? "" : ", ") + prefix + "." + f.key;
-      throw std::invalid_argument("unknown option '" + key + "': expected one of " + known);
-    }
-  }
-  if (auto problem = options.Validate()) throw std::invalid_argument(*problem);
-  return options;
+  return ApplyFields(prefix, fields, settings);
 }
 
 template <typename O>
@@ -79,7 +63,22 @@ const std::vector<Registered>& Table() {
       Register<RandomSearch>("random", "uniform random search: the floor every optimizer must beat",
                              RandomSearchFields()),
   };
-  return table;
+  // The two families of foreign algorithms, each one adapter with one table.
+  static const std::vector<Registered> all = [] {
+    std::vector<Registered> out = table;
+    for (const auto& entry : PagmoEntries()) {
+      out.push_back({entry, [name = entry.name](const OptionValues& settings) {
+                       return MakePagmoOptimizer(name, settings);
+                     }});
+    }
+    for (const auto& entry : NloptEntries()) {
+      out.push_back({entry, [name = entry.name](const OptionValues& settings) {
+                       return MakeNloptOptimizer(name, settings);
+                     }});
+    }
+    return out;
+  }();
+  return all;
 }
 
 std::string KnownNames() {
@@ -119,14 +118,17 @@ std::unique_ptr<Optimizer> MakeOptimizer(const std::string& spec, const OptionVa
 }
 
 void CheckOptimizerSettings(const std::vector<std::string>& specs, const OptionValues& settings) {
+  // "pagmo.sga.gen" belongs to "pagmo.sga": names may hold dots, so match whole prefixes.
+  auto owns = [](const std::string& name, const std::string& key) {
+    return key.rfind(name + ".", 0) == 0;
+  };
   for (const auto& [key, value] : settings) {
-    const std::string prefix = key.substr(0, key.find('.'));
     bool used = false;
     for (const auto& spec : specs) {
       const auto gt = spec.find('>');
-      if (spec == prefix ||
-          (gt != std::string::npos &&
-           (prefix == "chain" || spec.substr(0, gt) == prefix || spec.substr(gt + 1) == prefix))) {
+      if (gt == std::string::npos ? owns(spec, key)
+                                  : owns("chain", key) || owns(spec.substr(0, gt), key) ||
+                                        owns(spec.substr(gt + 1), key)) {
         used = true;
       }
     }

@@ -1,9 +1,12 @@
 add_library(gaitopt_results STATIC campaign.cpp campaign_report.cpp run_files.cpp sensitivity.cpp statistics.cpp)
 add_library(gaitopt::results ALIAS gaitopt_results)
-target_include_directories(gaitopt_results PUBLIC ${PROJECT_SOURCE_DIR})
+target_include_directories(gaitopt_results PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/gaitopt>)
 target_link_libraries(gaitopt_results
   PUBLIC gaitopt::optimizers nlohmann_json::nlohmann_json
-  PRIVATE gaitopt_warnings)
+  PRIVATE $<BUILD_INTERFACE:gaitopt_warnings>)
 target_compile_definitions(gaitopt_results PRIVATE
   GAITOPT_VERSION="${PROJECT_VERSION}" GAITOPT_GIT_REVISION="${GAITOPT_GIT_REVISION}"
   GAITOPT_BUILD_TYPE="${CMAKE_BUILD_TYPE}")
+install(FILES campaign.hpp campaign_report.hpp run_files.hpp sensitivity.hpp statistics.hpp
+  DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/gaitopt/results)

@@ -1,7 +1,8 @@
 add_library(gaitopt_sim STATIC spec.cpp walk.cpp ode_runtime.cpp)
 add_library(gaitopt::sim ALIAS gaitopt_sim)
-target_include_directories(gaitopt_sim PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(gaitopt_sim PUBLIC PkgConfig::ODE PRIVATE gaitopt_warnings)
+target_include_directories(gaitopt_sim PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/gaitopt>)
+target_link_libraries(gaitopt_sim PUBLIC PkgConfig::ODE PRIVATE $<BUILD_INTERFACE:gaitopt_warnings>)
 # ode_runtime.cpp replaces libode's process-wide dRand stream with a thread-local one; the
 # executable must export these symbols so that libode's PLT calls resolve to them.
 target_link_options(gaitopt_sim INTERFACE
@@ -10,3 +11,4 @@ target_link_options(gaitopt_sim INTERFACE
   "LINKER:--export-dynamic-symbol=dRandGetSeed"
   "LINKER:--export-dynamic-symbol=dRandSetSeed")
 target_compile_definitions(gaitopt_sim PRIVATE GAITOPT_ODE_VERSION="${ODE_VERSION}")
+install(FILES ode_runtime.hpp spec.hpp walk.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/gaitopt/sim)

@@ -35,3 +35,12 @@ add_dependencies(analysis_cli_test gaitopt)
 
 # The project's own code follows .clang-format.
 add_test(NAME FormatFollowsClangFormat COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-format.sh)
+
+# The installed package: cmake --install into a temporary prefix, then the example consumer is
+# configured, built and run against it from an empty build folder.
+add_test(NAME InstalledPackageBuildsAndRunsTheConsumerExample
+  COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/installed_consumer -DCXX_COMPILER=${CMAKE_CXX_COMPILER}
+    -DLAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER}
+    -P ${PROJECT_SOURCE_DIR}/tests/install_consumer_test.cmake)
+set_tests_properties(InstalledPackageBuildsAndRunsTheConsumerExample PROPERTIES TIMEOUT 600)

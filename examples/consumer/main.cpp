@@ -1,0 +1,53 @@
+// Evaluates the manual gait, runs CMA-ES on the gait for a fixed budget and prints the best,
+// using only the installed gaitopt package. Usage: gait_consumer [budget] [KEY=VALUE ...]
+// (settings as in `gaitopt --set`, e.g. sim.step_time=0.1 for a shorter walk).
+#include <cstdlib>
+#include <iostream>
+#include <stdexcept>
+#include <string>
+
+#include "objective/budgeted_problem.hpp"
+#include "objective/gait_problem.hpp"
+#include "objective/gait_settings.hpp"
+#include "objective/thread_pool.hpp"
+#include "optimizers/registry.hpp"
+#include "sim/ode_runtime.hpp"
+
+int main(int argc, char** argv) {
+  namespace objective = gaitopt::objective;
+  namespace optimizers = gaitopt::optimizers;
+  try {
+    const long budget = argc > 1 ? std::stol(argv[1]) : 200;
+    objective::GaitSettings settings;
+    for (int i = 2; i < argc; ++i) {
+      const std::string kv = argv[i];
+      const auto eq = kv.find('=');
+      if (eq == std::string::npos) throw std::invalid_argument("'" + kv + "': expected KEY=VALUE");
+      if (auto problem = objective::ApplySetting(settings, kv.substr(0, eq), kv.substr(eq + 1)))
+        throw std::invalid_argument(*problem);
+    }
+    if (auto problem = settings.Validate()) throw std::invalid_argument(*problem);
+    const objective::GaitProblem gait(settings);
+
+    const objective::Evaluation manual = gait.Evaluate(gait.Centre());
+    std::cout << "manual gait: fitness " << manual.value << " distance "
+              << gait.ManualWalk().distance_m << " m\n";
+
+    objective::ThreadPool pool(2);
+    objective::BudgetedProblem budgeted(gait, budget, &pool);
+    const auto cmaes = optimizers::MakeOptimizer("cmaes", {});
+    const optimizers::RunResult result = cmaes->Run(budgeted, {1, std::nullopt});
+    std::cout << "cmaes: " << result.evaluations << " evaluations, best fitness "
+              << result.best.value << (result.best.feasible ? " (feasible)" : " (infeasible)")
+              << "\n";
+    // libode's QuickStep must draw from gaitopt's per-thread stream (the exported dRand*).
+    std::cout << "ODE random stream thread-local: "
+              << (gaitopt::sim::OdeRandomIsThreadLocal() ? "yes" : "no") << "\n";
+    const bool ok = result.evaluations == budget && manual.feasible &&
+                    gaitopt::sim::OdeRandomIsThreadLocal();
+    return ok ? EXIT_SUCCESS : EXIT_FAILURE;
+  } catch (const std::exception& e) {
+    std::cerr << "gait_consumer: " << e.what() << "\n";
+    return 2;
+  }
+}

@@ -1,0 +1,78 @@
+// A gaitopt Problem as a pagmo2 user-defined problem (UDP): bounds [0,1]^n, fitness with the
+// sense folded in (pagmo minimizes), the problem's constraints as pagmo inequalities, and
+// batch_fitness through gaitopt's parallel batch. Only users of this header link pagmo.
+#pragma once
+
+#include <memory>
+#include <mutex>
+#include <string>
+#include <utility>
+
+#include <pagmo/problem.hpp>
+#include <pagmo/threading.hpp>
+#include <pagmo/types.hpp>
+
+#include "objective/budgeted_problem.hpp"
+#include "objective/problem.hpp"
+#include "objective/thread_pool.hpp"
+
+namespace gaitopt::pagmo_bridge {
+
+// How the problem's inequality constraints reach pagmo.
+enum class ConstraintMode {
+  // fitness = [cost(value), c_1, ..., c_m] with c_i <= 0 feasible; a failed evaluation gives the
+  // penalized cost and its (violated) constraints. For pagmo algorithms that handle constraints.
+  kNative,
+  // fitness = [cost(penalized value)], no constraints: the problem's one penalty rule. For
+  // algorithms that refuse constrained problems.
+  kPenalized,
+};
+
+// The pagmo fitness vector of one gaitopt evaluation (sense folded in: cost = value for a
+// minimized problem, -value for a maximized one).
+pagmo::vector_double FitnessVector(const objective::Evaluation& e, objective::Sense sense,
+                                   ConstraintMode mode);
+
+// A gaitopt Problem as a pagmo UDP. Two ways to build it:
+// - from a shared Problem (pure: any pagmo algorithm, island, archipelago or bfe may call it
+//   from any thread; batch_fitness uses the given ThreadPool, one batch at a time);
+// - from a BudgetedProblem (counted: every evaluation goes through the budget wrapper, which
+//   records it and throws objective::BudgetExhausted when the budget is spent; single-threaded,
+//   as gaitopt's pagmo optimizers use it).
+// Points outside [0,1] (cmaes/xnes without force_bounds) are evaluated clamped into the box.
+class Udp {
+ public:
+  // An empty UDP (pagmo requires default construction); evaluating it throws.
+  Udp() = default;
+  // Pure: wraps `problem`; `pool` (optional) runs batch_fitness in parallel.
+  explicit Udp(std::shared_ptr<const objective::Problem> problem,
+               ConstraintMode mode = ConstraintMode::kNative,
+               std::shared_ptr<objective::ThreadPool> pool = nullptr);
+  // Counted: wraps `budgeted` (not owned; must outlive every copy of this UDP).
+  Udp(objective::BudgetedProblem* budgeted, ConstraintMode mode);
+
+  // pagmo UDP interface.
+  pagmo::vector_double fitness(const pagmo::vector_double& x) const;
+  std::pair<pagmo::vector_double, pagmo::vector_double> get_bounds() const;
+  pagmo::vector_double::size_type get_nic() const;
+  // Evaluates the points concatenated in `xs` (n values each) as one gaitopt batch; in counted
+  // mode a batch cut short by the budget is recorded, then BudgetExhausted is thrown.
+  pagmo::vector_double batch_fitness(const pagmo::vector_double& xs) const;
+  bool has_batch_fitness() const { return true; }
+  pagmo::thread_safety get_thread_safety() const;
+  std::string get_name() const;
+  std::string get_extra_info() const;
+
+ private:
+  const objective::Problem& Inner() const;
+  std::vector<double> Clamped(const double* x) const;
+
+  std::shared_ptr<const objective::Problem> problem_;
+  objective::BudgetedProblem* budgeted_ = nullptr;
+  ConstraintMode mode_ = ConstraintMode::kNative;
+  std::shared_ptr<objective::ThreadPool> pool_;
+  // Serializes batches on pool_ (a ThreadPool runs one job at a time).
+  std::shared_ptr<std::mutex> pool_mutex_ = std::make_shared<std::mutex>();
+};
+
+}  // namespace gaitopt::pagmo_bridge

@@ -1,0 +1,41 @@
+// NLopt's derivative-free algorithms as gaitopt optimizers "nlopt.<NAME>": one adapter, one
+// table (nlopt_catalogue.cpp), all run by the one NLopt runner of crs2 and isres.
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "optimizers/optimizer.hpp"
+#include "optimizers/options.hpp"
+#include "optimizers/registry.hpp"
+
+namespace gaitopt::optimizers {
+
+// Options of one catalogue algorithm; each row uses the subset that applies to it.
+struct NloptOptions {
+  // Population (CRS2, ISRES, ESCH; points per MLSL iteration); auto: NLopt's own default.
+  std::optional<int> population;
+  // Relative x tolerance after which the algorithm returns and the runner restarts it from a
+  // random point; 0: off, only the budget stops it (NLopt's default). [0, 1).
+  double xtol_rel = 0;
+  // Subsidiary local algorithm of MLSL and AUGLAG (a derivative-free NLopt LN_ algorithm).
+  std::string local = "LN_COBYLA";
+  // The local algorithm's relative x tolerance, (0, 1): NLopt has no default, and without one
+  // the first local search would spend the whole budget.
+  double local_xtol_rel = 1e-4;
+
+  std::optional<std::string> Validate() const { return std::nullopt; }
+};
+
+// The registry entries of every catalogue algorithm built into this NLopt ("nlopt.GN_DIRECT_L",
+// ...; GN_AGS only when NLopt was compiled with it).
+const std::vector<OptimizerEntry>& NloptEntries();
+
+// Builds "nlopt.<NAME>" with the settings "nlopt.<NAME>.KEY"; throws std::invalid_argument on an
+// unknown name or key (listing the valid ones) or a bad value (with its range).
+std::unique_ptr<Optimizer> MakeNloptOptimizer(const std::string& name,
+                                              const OptionValues& settings);
+
+}  // namespace gaitopt::optimizers
