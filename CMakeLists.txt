@@ -49,6 +49,9 @@ add_subdirectory(app)
 # The installed CMake package: find_package(gaitopt) gives gaitopt::sim, ::objective, ::pagmo,
 # ::optimizers and ::results (static libraries carrying their dependencies), plus the CLI.
 include(CMakePackageConfigHelpers)
+foreach(layer sim objective pagmo optimizers results)
+  set_target_properties(gaitopt_${layer} PROPERTIES EXPORT_NAME ${layer})
+endforeach()
 install(TARGETS gaitopt_sim gaitopt_objective gaitopt_pagmo gaitopt_optimizers gaitopt_results
   EXPORT gaitoptTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(TARGETS gaitopt RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

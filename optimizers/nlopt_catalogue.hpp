@@ -17,9 +17,11 @@ namespace gaitopt::optimizers {
 struct NloptOptions {
   // Population (CRS2, ISRES, ESCH; points per MLSL iteration); auto: NLopt's own default.
   std::optional<int> population;
-  // Relative x tolerance after which the algorithm returns and the runner restarts it from a
-  // random point; 0: off, only the budget stops it (NLopt's default). [0, 1).
-  double xtol_rel = 0;
+  // Relative x tolerance of the local (LN_) algorithms: once met, the algorithm returns and the
+  // runner restarts it from a random point. NLopt's default is 0 (off), with which a converged
+  // local search grinds on (NEWUOA_BOUND's bounded subproblem then takes seconds per step);
+  // [0, 1), 0: off.
+  double xtol_rel = 1e-6;
   // Subsidiary local algorithm of MLSL and AUGLAG (a derivative-free NLopt LN_ algorithm).
   std::string local = "LN_COBYLA";
   // The local algorithm's relative x tolerance, (0, 1): NLopt has no default, and without one

@@ -7,7 +7,7 @@ cd "$(dirname "$0")/.."
 packages=(
   g++ make cmake pkg-config git clang-format python3 python3-matplotlib python3-numpy
   libode-dev libeigen3-dev libnlopt-cxx-dev libceres-dev libboost-program-options-dev
-  nlohmann-json3-dev libgtest-dev libbenchmark-dev
+  nlohmann-json3-dev libgtest-dev libbenchmark-dev libpagmo-dev
 )
 missing=()
 for p in "${packages[@]}"; do

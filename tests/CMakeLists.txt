@@ -44,3 +44,7 @@ add_test(NAME InstalledPackageBuildsAndRunsTheConsumerExample
     -DLAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER}
     -P ${PROJECT_SOURCE_DIR}/tests/install_consumer_test.cmake)
 set_tests_properties(InstalledPackageBuildsAndRunsTheConsumerExample PROPERTIES TIMEOUT 600)
+add_gaitopt_test(beats_random_test beats_random_test.cpp LIBS gaitopt::optimizers)
+add_gaitopt_test(pagmo_bridge_test pagmo_bridge_test.cpp
+  LIBS gaitopt::pagmo gaitopt::optimizers nlohmann_json::nlohmann_json)
+add_dependencies(pagmo_bridge_test gaitopt)

@@ -40,18 +40,51 @@ TEST_P(EveryOptimizer, SameSeedReproducesTheRunBitForBitOnAnyThreadCount) {
   EXPECT_EQ(a.result.best_x, b.result.best_x);
 }
 
-TEST_P(EveryOptimizer, AnotherSeedGivesAnotherRun) {
-  EXPECT_NE(RunTraced(GetParam(), 7, 300, 1).csv, RunTraced(GetParam(), 8, 300, 1).csv);
+// Algorithms the seed cannot change within 777 evaluations of this problem, and why.
+const char* WhySeedFree(const std::string& name) {
+  if (name == "nlopt.GN_DIRECT" || name == "nlopt.GN_DIRECT_L" ||
+      name == "nlopt.GN_DIRECT_NOSCAL" || name == "nlopt.GN_DIRECT_L_NOSCAL" ||
+      name == "nlopt.GN_ORIG_DIRECT" || name == "nlopt.GN_ORIG_DIRECT_L") {
+    return "DIRECT divides the box by a fixed rule and never returns before the budget ends";
+  }
+  if (name == "nlopt.GN_DIRECT_L_RAND_NOSCAL") {
+    return "its randomized tie-breaking meets no tie here (traces equal up to 3,000 evaluations)";
+  }
+  if (name == "nlopt.GN_MLSL_LDS") {
+    return "Sobol starts and COBYLA local searches are both deterministic";
+  }
+  return nullptr;
 }
 
-INSTANTIATE_TEST_SUITE_P(Registry, EveryOptimizer,
-                         ::testing::Values("ssga", "cmaes", "crs2", "isres", "ceres", "random",
-                                           "ssga>ceres", "cmaes>ceres"),
-                         [](const ::testing::TestParamInfo<std::string>& param_info) {
-                           std::string s = param_info.param;
-                           std::replace(s.begin(), s.end(), '>', '_');
-                           return s;
-                         });
+// 777 evaluations: local NLopt algorithms start from the centre, so the seed shows from their
+// first restart on (Nelder-Mead's comes at evaluation 310 here).
+TEST_P(EveryOptimizer, AnotherSeedGivesAnotherRun) {
+  const bool differ = RunTraced(GetParam(), 7, 777, 1).csv != RunTraced(GetParam(), 8, 777, 1).csv;
+  if (const char* why = WhySeedFree(GetParam())) {
+    EXPECT_FALSE(differ) << GetParam() << " now depends on the seed: update WhySeedFree";
+    GTEST_SKIP() << GetParam() << " is deterministic here: " << why;
+  }
+  EXPECT_TRUE(differ);
+}
+
+// Every registered optimizer (built-ins, pagmo.*, nlopt.*) and two chains.
+std::vector<std::string> EveryName() {
+  std::vector<std::string> names;
+  for (const auto& entry : Registry()) names.push_back(entry.name);
+  names.push_back("ssga>ceres");
+  names.push_back("cmaes>ceres");
+  names.push_back("pagmo.sade>nlopt.LN_BOBYQA");
+  return names;
+}
+
+std::string TestName(const ::testing::TestParamInfo<std::string>& param_info) {
+  std::string s = param_info.param;
+  std::replace(s.begin(), s.end(), '>', '_');
+  std::replace(s.begin(), s.end(), '.', '_');
+  return s;
+}
+
+INSTANTIATE_TEST_SUITE_P(Registry, EveryOptimizer, ::testing::ValuesIn(EveryName()), TestName);
 
 TEST(Registry, UnknownNamesKeysAndValuesAreRejectedWithTheValidOnes) {
   try {

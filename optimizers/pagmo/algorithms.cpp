@@ -338,7 +338,9 @@ const std::vector<PagmoRow>& Table() {
         AutoReal("cmu", 0, 1, "learning rate of the rank-mu update"),
         Real("sigma0", 0.5, 0, 1, "initial step size, in units of the box width", true), Ftol(),
         Xtol(), Memory(),
-        Bool("force_bounds", false, "clip samples to the box (else gaitopt clamps them)")},
+        Bool("force_bounds", true,
+             "keep samples in the box (pagmo's default false lets the search drift out, where "
+             "the clamped fitness is flat; 10-D sphere: median 2.0 vs random's 2.7)")},
        [](const PagmoValues& v, unsigned seed, unsigned gen) {
          return pagmo::algorithm(pagmo::cmaes(gen, v.AutoReal("cc"), v.AutoReal("cs"),
                                               v.AutoReal("c1"), v.AutoReal("cmu"),
