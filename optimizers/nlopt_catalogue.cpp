@@ -42,7 +42,8 @@ const std::vector<NloptRow>& Table() {
        "controlled random search with local mutation (NLopt's population; see also crs2)"},
       {"GN_ISRES", nlopt::GN_ISRES, true, kPopulation,
        "improved stochastic ranking evolution strategy (NLopt's population; see also isres)"},
-      {"GN_ESCH", nlopt::GN_ESCH, false, kPopulation, "ESCH evolutionary algorithm (da Silva Santos)"},
+      {"GN_ESCH", nlopt::GN_ESCH, false, kPopulation,
+       "ESCH evolutionary algorithm (da Silva Santos)"},
       {"GN_MLSL", nlopt::GN_MLSL, false, kPopulation | kLocal,
        "multi-level single-linkage, pseudo-random starts, local searches by `local`"},
       {"GN_MLSL_LDS", nlopt::GN_MLSL_LDS, false, kPopulation | kLocal,
@@ -78,7 +79,8 @@ std::optional<nlopt::algorithm> ParseLocal(const std::string& text) {
 OptionField<NloptOptions> LocalField() {
   std::string choices;
   for (const auto& row : Table())
-    if (std::string(row.name).rfind("LN_", 0) == 0) choices += (choices.empty() ? "" : ", ") + std::string(row.name);
+    if (std::string(row.name).rfind("LN_", 0) == 0)
+      choices += (choices.empty() ? "" : ", ") + std::string(row.name);
   const std::string range = "one of " + choices;
   return {"local", "subsidiary local algorithm", range,
           [](const NloptOptions& o) { return o.local; },
@@ -153,8 +155,9 @@ const std::vector<OptimizerEntry>& NloptEntries() {
       if (!Built(row)) continue;
       OptimizerEntry e;
       e.name = "nlopt." + std::string(row.name);
-      e.summary = std::string("NLopt ") + row.summary +
-                  (row.native_constraints ? "; height constraint native" : "; penalized constraint");
+      e.summary =
+          std::string("NLopt ") + row.summary +
+          (row.native_constraints ? "; height constraint native" : "; penalized constraint");
       for (const auto& f : Fields(row))
         e.options.push_back({f.key, f.get(defaults), f.range, f.description});
       out.push_back(std::move(e));

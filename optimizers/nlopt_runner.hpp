@@ -25,8 +25,8 @@ struct NloptSetup {
 
 // Runs NLopt on [0,1]^n with maxeval = the remaining budget, nlopt::srand(seed) first in this
 // thread. When NLopt returns with budget left (converged, or stopped on round-off), it restarts
-// from a uniform random point with a derived seed. Exceptions never unwind through NLopt: the callbacks store them, force-stop,
-// and they are rethrown here.
+// from a uniform random point with a derived seed. Exceptions never unwind through NLopt: the
+// callbacks store them, force-stop, and they are rethrown here.
 std::pair<Termination, std::string> RunNlopt(const NloptSetup& setup,
                                              objective::BudgetedProblem& problem,
                                              const RunContext& context);

@@ -72,9 +72,9 @@ std::vector<Case> Cases() {
 
 INSTANTIATE_TEST_SUITE_P(Registry, EveryOptimizerAgainstRandom, ::testing::ValuesIn(Cases()),
                          [](const ::testing::TestParamInfo<Case>& param_info) {
-                           std::string s = std::string(objective::TestFunctionName(
-                                               param_info.param.function)) +
-                                           "_" + param_info.param.optimizer;
+                           std::string s =
+                               std::string(objective::TestFunctionName(param_info.param.function)) +
+                               "_" + param_info.param.optimizer;
                            std::replace(s.begin(), s.end(), '.', '_');
                            return s;
                          });

@@ -81,7 +81,8 @@ TEST(PagmoUdp, BatchFitnessThroughBfeEqualsSerialFitness) {
   for (int i = 0; i < points * 65; ++i) dvs.push_back(unit(rng));
   pagmo::vector_double serial;
   for (int i = 0; i < points; ++i) {
-    const auto f = prob.fitness(pagmo::vector_double(dvs.begin() + i * 65, dvs.begin() + (i + 1) * 65));
+    const auto f =
+        prob.fitness(pagmo::vector_double(dvs.begin() + i * 65, dvs.begin() + (i + 1) * 65));
     serial.insert(serial.end(), f.begin(), f.end());
   }
   EXPECT_EQ(pagmo::bfe{}(prob, dvs), serial);  // default_bfe: the UDP's batch_fitness
@@ -103,8 +104,9 @@ TEST(PagmoUdp, CountedModeSpendsExactlyTheBudgetAndStopsEvolveMidGeneration) {
 
 TEST(PagmoOptimizers, RegistryOffersTheFifteenAlgorithmsWithEveryOptionAndPopulation) {
   const std::vector<std::string> wanted = {
-      "sga", "de",   "sade", "de1220", "pso", "pso_gen", "bee_colony", "gaco", "xnes",
-      "cmaes", "sea", "simulated_annealing", "ihs", "gwo", "compass_search"};
+      "sga",        "de",   "sade",          "de1220", "pso", "pso_gen",
+      "bee_colony", "gaco", "xnes",          "cmaes",  "sea", "simulated_annealing",
+      "ihs",        "gwo",  "compass_search"};
   for (const auto& name : wanted) {
     const auto& registry = optimizers::Registry();
     const auto it = std::find_if(registry.begin(), registry.end(),

@@ -43,8 +43,8 @@ int main(int argc, char** argv) {
     // libode's QuickStep must draw from gaitopt's per-thread stream (the exported dRand*).
     std::cout << "ODE random stream thread-local: "
               << (gaitopt::sim::OdeRandomIsThreadLocal() ? "yes" : "no") << "\n";
-    const bool ok = result.evaluations == budget && manual.feasible &&
-                    gaitopt::sim::OdeRandomIsThreadLocal();
+    const bool ok =
+        result.evaluations == budget && manual.feasible && gaitopt::sim::OdeRandomIsThreadLocal();
     return ok ? EXIT_SUCCESS : EXIT_FAILURE;
   } catch (const std::exception& e) {
     std::cerr << "gait_consumer: " << e.what() << "\n";

@@ -5,12 +5,11 @@
 
 #include <memory>
 #include <mutex>
-#include <string>
-#include <utility>
-
 #include <pagmo/problem.hpp>
 #include <pagmo/threading.hpp>
 #include <pagmo/types.hpp>
+#include <string>
+#include <utility>
 
 #include "objective/budgeted_problem.hpp"
 #include "objective/problem.hpp"

@@ -45,7 +45,9 @@ struct PagmoOption {
 };
 
 std::string Interval(double lo, double hi, bool lo_open, bool hi_open) {
-  auto end = [](double v) { return std::isinf(v) ? std::string(v < 0 ? "-inf" : "inf") : FormatNumber(v); };
+  auto end = [](double v) {
+    return std::isinf(v) ? std::string(v < 0 ? "-inf" : "inf") : FormatNumber(v);
+  };
   return (lo_open || std::isinf(lo) ? "(" : "[") + end(lo) + ", " + end(hi) +
          (hi_open || std::isinf(hi) ? ")" : "]");
 }
@@ -141,8 +143,8 @@ PagmoOption UnsignedList(std::string key, const std::vector<unsigned>& def, long
                          std::string description) {
   std::string text;
   for (unsigned v : def) text += (text.empty() ? "" : ",") + std::to_string(v);
-  const std::string range = "comma-separated integers in [" + std::to_string(lo) + ", " +
-                            std::to_string(hi) + "]";
+  const std::string range =
+      "comma-separated integers in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
   return {std::move(key), text, range, std::move(description),
           [=](const std::string& t) -> std::optional<std::string> {
             if (ParseUnsignedList(t, lo, hi)) return std::nullopt;
@@ -203,9 +205,7 @@ PagmoOption Ftol() {
 PagmoOption Xtol() {
   return Real("xtol", 1e-6, 0, kInf, "stop (then restart) when the decision spread is below this");
 }
-PagmoOption Memory() {
-  return Bool("memory", false, "keep the adapted state across evolve calls");
-}
+PagmoOption Memory() { return Bool("memory", false, "keep the adapted state across evolve calls"); }
 std::vector<PagmoOption> PsoOptions() {
   return {Gen("population"),
           Real("omega", 0.7298, 0, 1, "inertia weight (or constriction factor)"),
@@ -213,16 +213,22 @@ std::vector<PagmoOption> PsoOptions() {
           Real("eta2", 2.05, 0, 4, "cognitive component"),
           Real("max_vel", 0.5, 0, 1, "maximum velocity, fraction of the box width", true),
           Unsigned("variant", 5, 1, 6, "pagmo's PSO variant (5: FIPS-like canonical)"),
-          Unsigned("neighb_type", 2, 1, 4, "swarm topology: 1 gbest, 2 lbest, 3 Von Neumann, 4 "
-                                           "adaptive random"),
+          Unsigned("neighb_type", 2, 1, 4,
+                   "swarm topology: 1 gbest, 2 lbest, 3 Von Neumann, 4 "
+                   "adaptive random"),
           Unsigned("neighb_param", 4, 1, 1000000, "neighbourhood size (lbest, adaptive random)"),
           Memory()};
 }
 
 const std::vector<PagmoRow>& Table() {
   static const std::vector<PagmoRow> table = {
-      {"sga", "pagmo simple genetic algorithm (tournament, exponential crossover, polynomial mutation)",
-       false, 20, 2, "gen", GenerationCost::kPopulation,
+      {"sga",
+       "pagmo simple genetic algorithm (tournament, exponential crossover, polynomial mutation)",
+       false,
+       20,
+       2,
+       "gen",
+       GenerationCost::kPopulation,
        {Gen("population"), Real("cr", 0.9, 0, 1, "crossover probability"),
         Real("eta_c", 1.0, 1, 100, "SBX distribution index"),
         Real("m", 0.02, 0, 1, "mutation probability"),
@@ -232,7 +238,8 @@ const std::vector<PagmoRow>& Table() {
         Unsigned("param_s", 2, 1, 1000000, "tournament size, or the truncation count"),
         Choice("crossover", "exponential", {"exponential", "binomial", "single", "sbx"},
                "crossover operator"),
-        Choice("mutation", "polynomial", {"uniform", "gaussian", "polynomial"}, "mutation operator"),
+        Choice("mutation", "polynomial", {"uniform", "gaussian", "polynomial"},
+               "mutation operator"),
         Choice("selection", "tournament", {"tournament", "truncated"}, "selection operator")},
        [](const PagmoValues& v, unsigned seed, unsigned gen) {
          return pagmo::algorithm(pagmo::sga(gen, v.Real("cr"), v.Real("eta_c"), v.Real("m"),
@@ -240,7 +247,12 @@ const std::vector<PagmoRow>& Table() {
                                             v.Text("crossover"), v.Text("mutation"),
                                             v.Text("selection"), seed));
        }},
-      {"de", "pagmo differential evolution (Storn and Price), 10 variants", false, 20, 5, "gen",
+      {"de",
+       "pagmo differential evolution (Storn and Price), 10 variants",
+       false,
+       20,
+       5,
+       "gen",
        GenerationCost::kPopulation,
        {Gen("population"), Real("F", 0.8, 0, 1, "weight coefficient"),
         Real("CR", 0.9, 0, 1, "crossover probability"),
@@ -249,7 +261,12 @@ const std::vector<PagmoRow>& Table() {
          return pagmo::algorithm(pagmo::de(gen, v.Real("F"), v.Real("CR"), v.Unsigned("variant"),
                                            v.Real("ftol"), v.Real("xtol"), seed));
        }},
-      {"sade", "pagmo self-adaptive DE (jDE / iDE adaptation of F and CR)", false, 20, 7, "gen",
+      {"sade",
+       "pagmo self-adaptive DE (jDE / iDE adaptation of F and CR)",
+       false,
+       20,
+       7,
+       "gen",
        GenerationCost::kPopulation,
        {Gen("population"), Unsigned("variant", 2, 1, 18, "mutation variant"),
         Unsigned("variant_adptv", 1, 1, 2, "adaptation scheme: 1 jDE, 2 iDE"), Ftol(), Xtol(),
@@ -259,7 +276,12 @@ const std::vector<PagmoRow>& Table() {
                                              v.Unsigned("variant_adptv"), v.Real("ftol"),
                                              v.Real("xtol"), v.Bool("memory"), seed));
        }},
-      {"de1220", "pagmo DE with self-adaptive variant choice (pDE)", false, 20, 7, "gen",
+      {"de1220",
+       "pagmo DE with self-adaptive variant choice (pDE)",
+       false,
+       20,
+       7,
+       "gen",
        GenerationCost::kPopulation,
        {Gen("population"),
         UnsignedList("allowed_variants", pagmo::de1220_statics<void>::allowed_variants, 1, 18,
@@ -271,8 +293,8 @@ const std::vector<PagmoRow>& Table() {
                                                v.Unsigned("variant_adptv"), v.Real("ftol"),
                                                v.Real("xtol"), v.Bool("memory"), seed));
        }},
-      {"pso", "pagmo particle swarm optimization", false, 20, 2, "gen",
-       GenerationCost::kPopulation, PsoOptions(),
+      {"pso", "pagmo particle swarm optimization", false, 20, 2, "gen", GenerationCost::kPopulation,
+       PsoOptions(),
        [](const PagmoValues& v, unsigned seed, unsigned gen) {
          return pagmo::algorithm(pagmo::pso(gen, v.Real("omega"), v.Real("eta1"), v.Real("eta2"),
                                             v.Real("max_vel"), v.Unsigned("variant"),
@@ -282,21 +304,31 @@ const std::vector<PagmoRow>& Table() {
       {"pso_gen", "pagmo generational PSO (a swarm evaluated as one parallel batch)", false, 20, 2,
        "gen", GenerationCost::kPopulation, PsoOptions(),
        [](const PagmoValues& v, unsigned seed, unsigned gen) {
-         pagmo::pso_gen uda(gen, v.Real("omega"), v.Real("eta1"), v.Real("eta2"),
-                            v.Real("max_vel"), v.Unsigned("variant"), v.Unsigned("neighb_type"),
+         pagmo::pso_gen uda(gen, v.Real("omega"), v.Real("eta1"), v.Real("eta2"), v.Real("max_vel"),
+                            v.Unsigned("variant"), v.Unsigned("neighb_type"),
                             v.Unsigned("neighb_param"), v.Bool("memory"), seed);
          uda.set_bfe(pagmo::bfe(pagmo::member_bfe{}));
          return pagmo::algorithm(uda);
        }},
-      {"bee_colony", "pagmo artificial bee colony (Karaboga)", false, 20, 2, "gen",
+      {"bee_colony",
+       "pagmo artificial bee colony (Karaboga)",
+       false,
+       20,
+       2,
+       "gen",
        GenerationCost::kTwicePopulation,
        {Gen("2 x population"),
         Unsigned("limit", 20, 1, 1000000, "trials before a food source is abandoned")},
        [](const PagmoValues& v, unsigned seed, unsigned gen) {
          return pagmo::algorithm(pagmo::bee_colony(gen, v.Unsigned("limit"), seed));
        }},
-      {"gaco", "pagmo extended ant colony optimization (oracle penalty for constraints)", true, 63,
-       1, "gen", GenerationCost::kPopulation,
+      {"gaco",
+       "pagmo extended ant colony optimization (oracle penalty for constraints)",
+       true,
+       63,
+       1,
+       "gen",
+       GenerationCost::kPopulation,
        {Gen("population"),
         Unsigned("ker", 63, 1, 1000000, "solutions kept in the archive (<= population)"),
         Real("q", 1.0, 0, kInf, "convergence speed"),
@@ -304,8 +336,9 @@ const std::vector<PagmoRow>& Table() {
         Real("acc", 0.01, 0, kInf, "accuracy of the standard deviations"),
         Unsigned("threshold", 1, 1, kMaxUnsigned, "generation from which q is set to 0.01"),
         Unsigned("n_gen_mark", 7, 1, kMaxUnsigned, "convergence speed of the standard deviations"),
-        Unsigned("impstop", 100000, 1, kMaxUnsigned, "stop after this many generations without "
-                                                     "improvement"),
+        Unsigned("impstop", 100000, 1, kMaxUnsigned,
+                 "stop after this many generations without "
+                 "improvement"),
         Unsigned("evalstop", 100000, 1, kMaxUnsigned,
                  "stop after this many evaluations without improvement"),
         Real("focus", 0.0, 0, kInf, "focus on the best solution"), Memory()},
@@ -316,7 +349,12 @@ const std::vector<PagmoRow>& Table() {
          uda.set_bfe(pagmo::bfe(pagmo::member_bfe{}));
          return pagmo::algorithm(uda);
        }},
-      {"xnes", "pagmo exponential natural evolution strategies", false, std::nullopt, 4, "gen",
+      {"xnes",
+       "pagmo exponential natural evolution strategies",
+       false,
+       std::nullopt,
+       4,
+       "gen",
        GenerationCost::kPopulation,
        {Gen("population"), AutoReal("eta_mu", 0, 1, "learning rate of the mean", true),
         AutoReal("eta_sigma", 0, 1, "learning rate of the step size", true),
@@ -330,7 +368,12 @@ const std::vector<PagmoRow>& Table() {
                                              v.Real("ftol"), v.Real("xtol"), v.Bool("memory"),
                                              v.Bool("force_bounds"), seed));
        }},
-      {"cmaes", "pagmo CMA-ES (Hansen), population = lambda", false, std::nullopt, 5, "gen",
+      {"cmaes",
+       "pagmo CMA-ES (Hansen), population = lambda",
+       false,
+       std::nullopt,
+       5,
+       "gen",
        GenerationCost::kPopulation,
        {Gen("population"), AutoReal("cc", 0, 1, "backward time horizon of the evolution path"),
         AutoReal("cs", 0, 1, "makes partly up for the small variance loss of the step size"),
@@ -343,17 +386,28 @@ const std::vector<PagmoRow>& Table() {
              "the clamped fitness is flat; 10-D sphere: median 2.0 vs random's 2.7)")},
        [](const PagmoValues& v, unsigned seed, unsigned gen) {
          return pagmo::algorithm(pagmo::cmaes(gen, v.AutoReal("cc"), v.AutoReal("cs"),
-                                              v.AutoReal("c1"), v.AutoReal("cmu"),
-                                              v.Real("sigma0"), v.Real("ftol"), v.Real("xtol"),
-                                              v.Bool("memory"), v.Bool("force_bounds"), seed));
+                                              v.AutoReal("c1"), v.AutoReal("cmu"), v.Real("sigma0"),
+                                              v.Real("ftol"), v.Real("xtol"), v.Bool("memory"),
+                                              v.Bool("force_bounds"), seed));
        }},
-      {"sea", "pagmo (N+1) simple evolutionary algorithm: one mutant of the best per generation",
-       false, 20, 1, "gen", GenerationCost::kOne, {Gen("1")},
+      {"sea",
+       "pagmo (N+1) simple evolutionary algorithm: one mutant of the best per generation",
+       false,
+       20,
+       1,
+       "gen",
+       GenerationCost::kOne,
+       {Gen("1")},
        [](const PagmoValues&, unsigned seed, unsigned gen) {
          return pagmo::algorithm(pagmo::sea(gen, seed));
        }},
-      {"simulated_annealing", "pagmo Corana's simulated annealing from the population's best",
-       false, 1, 1, "", GenerationCost::kOne,
+      {"simulated_annealing",
+       "pagmo Corana's simulated annealing from the population's best",
+       false,
+       1,
+       1,
+       "",
+       GenerationCost::kOne,
        {Real("Ts", 10.0, 0, kInf, "starting temperature", true),
         Real("Tf", 0.1, 0, kInf, "final temperature (< Ts)", true),
         Unsigned("n_T_adj", 10, 1, 1000000, "temperature adjustments"),
@@ -365,7 +419,12 @@ const std::vector<PagmoRow>& Table() {
              v.Real("Ts"), v.Real("Tf"), v.Unsigned("n_T_adj"), v.Unsigned("n_range_adj"),
              v.Unsigned("bin_size"), v.Real("start_range"), seed));
        }},
-      {"ihs", "pagmo improved harmony search (one evaluation per iteration)", true, 20, 1, "gen",
+      {"ihs",
+       "pagmo improved harmony search (one evaluation per iteration)",
+       true,
+       20,
+       1,
+       "gen",
        GenerationCost::kOne,
        {Gen("1"), Real("phmcr", 0.85, 0, 1, "probability of choosing from the harmony memory"),
         Real("ppar_min", 0.35, 0, 1, "minimum pitch adjustment rate"),
@@ -374,25 +433,35 @@ const std::vector<PagmoRow>& Table() {
         Real("bw_max", 1.0, 0, kInf, "maximum distance bandwidth")},
        [](const PagmoValues& v, unsigned seed, unsigned gen) {
          return pagmo::algorithm(pagmo::ihs(gen, v.Real("phmcr"), v.Real("ppar_min"),
-                                            v.Real("ppar_max"), v.Real("bw_min"),
-                                            v.Real("bw_max"), seed));
+                                            v.Real("ppar_max"), v.Real("bw_min"), v.Real("bw_max"),
+                                            seed));
        }},
-      {"gwo", "pagmo grey wolf optimizer", false, 20, 3, "gen", GenerationCost::kPopulation,
+      {"gwo",
+       "pagmo grey wolf optimizer",
+       false,
+       20,
+       3,
+       "gen",
+       GenerationCost::kPopulation,
        {Gen("population")},
        [](const PagmoValues&, unsigned seed, unsigned gen) {
          return pagmo::algorithm(pagmo::gwo(gen, seed));
        }},
-      {"compass_search", "pagmo compass search from the population's best (deterministic)", true,
-       1, 1, "max_fevals", GenerationCost::kOne,
+      {"compass_search",
+       "pagmo compass search from the population's best (deterministic)",
+       true,
+       1,
+       1,
+       "max_fevals",
+       GenerationCost::kOne,
        {AutoUnsigned("max_fevals", 1, kMaxUnsigned,
                      "evaluations per evolve call (pagmo's default 1); auto: the remaining budget"),
         Real("start_range", 0.1, 0, 1, "starting step, fraction of the box width", true),
         Real("stop_range", 0.01, 0, 1, "stop (then restart) when the step is below this"),
         Real("reduction_coeff", 0.5, 0, 1, "step reduction factor", true, true)},
        [](const PagmoValues& v, unsigned, unsigned gen) {
-         return pagmo::algorithm(pagmo::compass_search(gen, v.Real("start_range"),
-                                                       v.Real("stop_range"),
-                                                       v.Real("reduction_coeff")));
+         return pagmo::algorithm(pagmo::compass_search(
+             gen, v.Real("start_range"), v.Real("stop_range"), v.Real("reduction_coeff")));
        }},
   };
   return table;
@@ -421,7 +490,8 @@ class PagmoOptimizer : public Optimizer {
   std::string Name() const override { return "pagmo." + row_.name; }
   OptionValues Options() const override {
     OptionValues out;
-    for (const auto& o : AllOptions(row_)) out.emplace_back(Name() + "." + o.key, values_.Text(o.key));
+    for (const auto& o : AllOptions(row_))
+      out.emplace_back(Name() + "." + o.key, values_.Text(o.key));
     return out;
   }
 
