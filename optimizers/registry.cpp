@@ -3,6 +3,7 @@
 #include <functional>
 #include <stdexcept>
 
+#include "objective/parse.hpp"
 #include "optimizers/ceres_refine.hpp"
 #include "optimizers/chain.hpp"
 #include "optimizers/cmaes.hpp"
@@ -19,7 +20,29 @@ namespace {
 template <typename O>
 O ApplyOptions(const std::string& prefix, const std::vector<OptionField<O>>& fields,
                const OptionValues& settings) {
-  return ApplyFields(prefix, fields, settings);
+  O options;
+  for (const auto& [key, value] : settings) {
+    if (key.rfind(prefix + ".", 0) != 0) continue;
+    const std::string name = key.substr(prefix.size() + 1);
+    bool found = false;
+    for (const auto& f : fields) {
+      if (f.key != name) continue;
+      found = true;
+      if (auto problem = f.set(options, value)) throw std::invalid_argument(key + " = " + *problem);
+    }
+    if (!found) {
+      std::string known;
+      std::vector<std::string> keys;
+      for (const auto& f : fields) {
+        known += (known.empty() ? "" : ", ") + prefix + "." + f.key;
+        keys.push_back(prefix + "." + f.key);
+      }
+      throw std::invalid_argument("unknown option '" + key + "'" +
+                                  objective::DidYouMean(key, keys) + ": expected one of " + known);
+    }
+  }
+  if (auto problem = options.Validate()) throw std::invalid_argument(*problem);
+  return options;
 }
 
 template <typename O>
@@ -90,7 +113,11 @@ std::string KnownNames() {
 const Registered& Find(const std::string& name) {
   for (const auto& r : Table())
     if (r.entry.name == name) return r;
-  throw std::invalid_argument("unknown optimizer '" + name + "': expected one of " + KnownNames());
+  std::vector<std::string> names;
+  for (const auto& r : Table()) names.push_back(r.entry.name);
+  throw std::invalid_argument("unknown optimizer '" + name + "'" +
+                              objective::DidYouMean(name, names) + ": expected one of " +
+                              KnownNames());
 }
 
 }  // namespace
