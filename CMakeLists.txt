@@ -53,6 +53,8 @@ if(NOT GAITOPT_WITH_MPI STREQUAL "OFF")
   set(GAITOPT_MPI_FOUND ${MPI_CXX_FOUND})
 endif()
 message(STATUS "gaitopt MPI pool: ${GAITOPT_MPI_FOUND}")
+find_package(Pagmo REQUIRED)
+include(GNUInstallDirs)
 
 # Warnings for the project's own targets.
 add_library(gaitopt_warnings INTERFACE)
@@ -77,6 +79,24 @@ add_subdirectory(optimizers)
 add_subdirectory(results)
 add_subdirectory(mpi)
 add_subdirectory(app)
+
+# The installed CMake package: find_package(gaitopt) gives gaitopt::sim, ::objective, ::pagmo,
+# ::optimizers and ::results (static libraries carrying their dependencies), plus the CLI.
+include(CMakePackageConfigHelpers)
+foreach(layer sim objective pagmo optimizers results)
+  set_target_properties(gaitopt_${layer} PROPERTIES EXPORT_NAME ${layer})
+endforeach()
+install(TARGETS gaitopt_sim gaitopt_objective gaitopt_pagmo gaitopt_optimizers gaitopt_results
+  EXPORT gaitoptTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(TARGETS gaitopt RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+set(GAITOPT_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/gaitopt)
+install(EXPORT gaitoptTargets NAMESPACE gaitopt:: DESTINATION ${GAITOPT_CMAKE_DIR})
+configure_package_config_file(cmake/gaitoptConfig.cmake.in ${PROJECT_BINARY_DIR}/gaitoptConfig.cmake
+  INSTALL_DESTINATION ${GAITOPT_CMAKE_DIR})
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/gaitoptConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/gaitoptConfig.cmake ${PROJECT_BINARY_DIR}/gaitoptConfigVersion.cmake
+  DESTINATION ${GAITOPT_CMAKE_DIR})
 
 if(GAITOPT_BUILD_TESTS)
   enable_testing()

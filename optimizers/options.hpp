@@ -6,6 +6,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "objective/parse.hpp"
@@ -122,6 +123,32 @@ std::optional<std::string> ValidateFields(const std::string& prefix,
 // optimizer's constructor checks its options, so direct construction gets the registry's checks).
 template <typename O>
 O CheckedOptions(O options) {
+  if (auto problem = options.Validate()) throw std::invalid_argument(*problem);
+  return options;
+}
+
+// Applies the settings "prefix.KEY" to `options` through its fields, then validates it; throws
+// std::invalid_argument naming an unknown key (with the valid ones) or a bad value (with the
+// expected range). Settings with other prefixes are ignored.
+template <typename O>
+O ApplyFields(const std::string& prefix, const std::vector<OptionField<O>>& fields,
+              const std::vector<std::pair<std::string, std::string>>& settings, O options = O()) {
+  for (const auto& [key, value] : settings) {
+    if (key.rfind(prefix + ".", 0) != 0) continue;
+    const std::string name = key.substr(prefix.size() + 1);
+    bool found = false;
+    for (const auto& f : fields) {
+      if (f.key != name) continue;
+      found = true;
+      if (auto problem = f.set(options, value)) throw std::invalid_argument(key + " = " + *problem);
+    }
+    if (!found) {
+      std::string known;
+      for (const auto& f : fields) known += (known.empty() ? "" : ", ") + prefix + "." + f.key;
+      throw std::invalid_argument("unknown option '" + key + "': expected " +
+                                  (known.empty() ? "none (it has no options)" : "one of " + known));
+    }
+  }
   if (auto problem = options.Validate()) throw std::invalid_argument(*problem);
   return options;
 }

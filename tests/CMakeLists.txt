@@ -104,3 +104,15 @@ if(GAITOPT_MPI_FOUND AND GAITOPT_MPIRUN)
   set_tests_properties(MpiMismatchedOptionsOrBinaryRefused MpiKilledWorkerThenResumeAloneSameRecords
     PROPERTIES PROCESSORS 2 TIMEOUT 120)
 endif()
+# The installed package: cmake --install into a temporary prefix, then the example consumer is
+# configured, built and run against it from an empty build folder.
+add_test(NAME InstalledPackageBuildsAndRunsTheConsumerExample
+  COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/installed_consumer -DCXX_COMPILER=${CMAKE_CXX_COMPILER}
+    -DLAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER}
+    -P ${PROJECT_SOURCE_DIR}/tests/install_consumer_test.cmake)
+set_tests_properties(InstalledPackageBuildsAndRunsTheConsumerExample PROPERTIES TIMEOUT 600)
+add_gaitopt_test(beats_random_test beats_random_test.cpp LIBS gaitopt::optimizers)
+add_gaitopt_test(pagmo_bridge_test pagmo_bridge_test.cpp
+  LIBS gaitopt::pagmo gaitopt::optimizers nlohmann_json::nlohmann_json)
+add_dependencies(pagmo_bridge_test gaitopt)

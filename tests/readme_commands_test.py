@@ -18,6 +18,7 @@ Rewriting (only numbers and sizes; the commands, options, paths and order are th
 Skipped, with the reason printed:
   * scripts/setup.sh (installs Debian packages and builds: the test runs inside a build);
   * scripts/test.sh (runs this whole suite, this test included);
+  * scripts/fuzz.sh and the `cmake --preset` sanitizer builds (minutes each; CI runs them);
   * the `flock ... python/bench/overhead.py` benchmark (a timing run, not a check; needs the
     benchmark programs and minutes);
   * ```python blocks: API sketches of the Python module (one uses an undefined X); the module
@@ -143,6 +144,11 @@ def main():
                     print('skip line %d: scripts/setup.sh installs packages and builds' % number)
                 elif p.startswith('scripts/test.sh'):
                     print('skip line %d: scripts/test.sh runs this suite' % number)
+                elif p.startswith('scripts/fuzz.sh'):
+                    print('skip line %d: scripts/fuzz.sh fuzzes for minutes (CI runs it)' % number)
+                elif p.startswith('cmake --preset') or p.startswith('cmake --build --preset') \
+                        or p.startswith('ctest --preset'):
+                    print('skip line %d: a sanitizer build (minutes; CI runs it)' % number)
                 elif p.startswith('flock') and 'bench' in p:
                     print('skip line %d: a benchmark (timing, minutes), not a check' % number)
                 else:
