@@ -1,5 +1,5 @@
 add_library(gaitopt_results STATIC
-  campaign.cpp campaign_report.cpp evaluation_stream.cpp optimize.cpp replay.cpp run_files.cpp
+  campaign.cpp campaign_report.cpp evaluation_stream.cpp external_run.cpp optimize.cpp replay.cpp run_files.cpp
   sensitivity.cpp statistics.cpp sweep.cpp)
 add_library(gaitopt::results ALIAS gaitopt_results)
 target_include_directories(gaitopt_results PUBLIC ${PROJECT_SOURCE_DIR})

@@ -13,6 +13,7 @@
 #include "objective/objective_factory.hpp"
 #include "objective/parse.hpp"
 #include "results/campaign.hpp"
+#include "results/external_run.hpp"
 #include "results/run_files.hpp"
 #include "results/statistics.hpp"
 
@@ -111,7 +112,7 @@ ReportSpec ReadReportSpec(const std::string& out) {
   const nlohmann::json manifest = ReadJson(fs::path(out) / "manifest.json");
   const nlohmann::json& c = manifest.at("config");
   ReportSpec spec;
-  spec.optimizers = c.at("optimizers").get<std::vector<std::string>>();
+  spec.optimizers = ReportedOptimizers(manifest);  // the external runs after the built-in ones
   spec.budget = c.at("budget").get<long>();
   spec.objective = c.at("objective").get<std::string>();
   spec.dimension = c.at("dimension").get<int>();

@@ -3,6 +3,7 @@
 #include "objective/input_error.hpp"
 #include "objective/thread_pool.hpp"
 #include "optimizers/registry.hpp"
+#include "results/external_run.hpp"
 #include "results/run_files.hpp"
 
 namespace gaitopt::results {
@@ -20,26 +21,44 @@ std::optional<std::string> OptimizeSpec::Validate() const {
   return std::nullopt;
 }
 
+namespace {
+
+OptimizeOutcome Run(const OptimizeSpec& spec, const objective::Problem& problem,
+                    const std::string& objective_name, int dimension,
+                    const objective::Settings& settings_text) {
+  const auto optimizer = optimizers::MakeOptimizer(spec.optimizer, spec.optimizer_settings);
+  if (!spec.out.empty()) CheckFreshOutput(spec.out);
+  objective::ThreadPool pool(spec.threads);
+  TraceRecorder trace(problem);
+  objective::BudgetedProblem budgeted(problem, spec.budget, &pool, &trace);
+  OptimizeOutcome outcome{
+      optimizer->Name(), optimizer->Run(budgeted, {spec.seed, std::nullopt}), {}};
+  outcome.trace = trace.Columns();
+  if (!spec.out.empty()) {
+    const RunDescription run{optimizer->Name(), optimizer->Options(), objective_name,
+                             dimension,         settings_text,        spec.seed,
+                             spec.budget,       spec.threads};
+    RecordRun(spec.out, problem, run, trace, outcome.result, ContextBlock(spec.command));
+  }
+  return outcome;
+}
+
+}  // namespace
+
+OptimizeOutcome RunOptimize(const OptimizeSpec& spec, const objective::Problem& problem) {
+  OptimizeSpec checked = spec;
+  if (checked.out.empty()) checked.out = "-";  // no folder: nothing to check
+  if (auto error = checked.Validate()) throw objective::InputError(*error);
+  return Run(spec, problem, problem.Name(), problem.Dimension(), ObjectiveSettingsText(problem));
+}
+
 OptimizeOutcome RunOptimize(const OptimizeSpec& spec) {
   if (auto problem = spec.Validate()) throw objective::InputError(*problem);
-  const auto optimizer = optimizers::MakeOptimizer(spec.optimizer, spec.optimizer_settings);
+  optimizers::MakeOptimizer(spec.optimizer, spec.optimizer_settings);  // options checked
   CheckFreshOutput(spec.out);
   const auto problem = objective::MakeProblem(spec.objective);
-
-  objective::ThreadPool pool(spec.threads);
-  TraceRecorder trace(*problem);
-  objective::BudgetedProblem budgeted(*problem, spec.budget, &pool, &trace);
-  OptimizeOutcome outcome{optimizer->Name(), optimizer->Run(budgeted, {spec.seed, std::nullopt})};
-  const RunDescription run{optimizer->Name(),
-                           optimizer->Options(),
-                           spec.objective.name,
-                           spec.objective.dimension,
-                           spec.objective.settings_text,
-                           spec.seed,
-                           spec.budget,
-                           spec.threads};
-  RecordRun(spec.out, *problem, run, trace, outcome.result, ContextBlock(spec.command));
-  return outcome;
+  return Run(spec, *problem, spec.objective.name, spec.objective.dimension,
+             spec.objective.settings_text);
 }
 
 }  // namespace gaitopt::results

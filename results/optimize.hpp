@@ -8,6 +8,7 @@
 
 #include "objective/objective_factory.hpp"
 #include "optimizers/optimizer.hpp"
+#include "results/run_files.hpp"
 
 namespace gaitopt::results {
 
@@ -36,10 +37,15 @@ struct OptimizeSpec {
 struct OptimizeOutcome {
   std::string optimizer;
   optimizers::RunResult result;
+  // Every evaluation of the run, as in its trace.csv.
+  TraceColumns trace;
 };
 
 // Validates, builds the objective and the optimizer, runs it under the exact budget and
 // records it with RecordRun. Throws objective::InputError on bad input (nothing written).
 OptimizeOutcome RunOptimize(const OptimizeSpec& spec);
+// The same on a problem built by the caller (spec.objective is ignored; the records describe
+// `problem`). With spec.out empty nothing is written: the outcome holds the run's records.
+OptimizeOutcome RunOptimize(const OptimizeSpec& spec, const objective::Problem& problem);
 
 }  // namespace gaitopt::results

@@ -66,6 +66,11 @@ void TraceRecorder::OnEvaluation(const objective::BudgetedProblem& source, long 
                     (e.feasible ? "1" : "0");
   for (int column : metric_columns_) row += "," + CsvNumber(e.metrics.at(column));
   rows_.push_back(std::move(row));
+  columns_.value.push_back(e.value);
+  columns_.penalized.push_back(e.penalized);
+  columns_.best.push_back(source.Best()->evaluation.penalized);
+  columns_.best_feasible.push_back(feasible ? feasible->evaluation.value : std::nan(""));
+  columns_.feasible.push_back(e.feasible ? 1 : 0);
 }
 
 std::string TraceRecorder::Csv() const {

@@ -11,6 +11,12 @@
 
 namespace gaitopt::results {
 
+// A trace as numbers: one entry per evaluation, in counting order (NaN where the CSV is empty).
+struct TraceColumns {
+  std::vector<double> value, penalized, best, best_feasible;
+  std::vector<char> feasible;
+};
+
 // Records every evaluation as a trace row, in the order the wrapper counted them.
 class TraceRecorder : public objective::EvaluationSink {
  public:
@@ -21,11 +27,14 @@ class TraceRecorder : public objective::EvaluationSink {
   // gait, `distance_m,sway_m,min_height_m`. Numbers in round-trip precision; empty = none yet.
   std::string Csv() const;
   long Rows() const { return static_cast<long>(rows_.size()); }
+  // The same rows as numbers (the columns value, penalized, best, best_feasible, feasible).
+  const TraceColumns& Columns() const { return columns_; }
 
  private:
   std::vector<std::string> metric_names_;
   std::vector<int> metric_columns_;  // indices into Evaluation::metrics written to the CSV
   std::vector<std::string> rows_;
+  TraceColumns columns_;
 };
 
 // Everything describing a run, for run.json.

@@ -1,0 +1,185 @@
+#include "results/external_run.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <filesystem>
+#include <fstream>
+
+#include "objective/gait_problem.hpp"
+#include "objective/gait_settings.hpp"
+#include "objective/input_error.hpp"
+#include "optimizers/registry.hpp"
+#include "results/campaign.hpp"
+
+namespace gaitopt::results {
+
+namespace fs = std::filesystem;
+using objective::InputError;
+
+namespace {
+
+nlohmann::json ReadManifest(const std::string& campaign_dir) {
+  const fs::path path = fs::path(campaign_dir) / "manifest.json";
+  if (!fs::exists(path)) {
+    throw InputError("'" + campaign_dir +
+                     "' holds no manifest.json: expected a campaign folder (gaitopt compare)");
+  }
+  std::ifstream in(path);
+  try {
+    return nlohmann::json::parse(in);
+  } catch (const nlohmann::json::exception&) {
+    throw InputError(path.string() + " is not valid JSON: the folder is not a readable campaign");
+  }
+}
+
+nlohmann::json SettingsJson(const std::vector<std::pair<std::string, std::string>>& settings) {
+  nlohmann::json j = nlohmann::json::object();
+  for (const auto& [k, v] : settings) j[k] = v;
+  return j;
+}
+
+}  // namespace
+
+std::vector<std::pair<std::string, std::string>> ObjectiveSettingsText(
+    const objective::Problem& problem) {
+  std::vector<std::pair<std::string, std::string>> text;
+  if (const auto* gait = dynamic_cast<const objective::GaitProblem*>(&problem)) {
+    for (const auto& k : objective::SettingKeys())
+      text.emplace_back(k.key, k.get(gait->Settings()));
+  }
+  return text;
+}
+
+std::vector<std::string> ReportedOptimizers(const nlohmann::json& manifest) {
+  std::vector<std::string> names =
+      manifest.at("config").at("optimizers").get<std::vector<std::string>>();
+  if (manifest.contains("external")) {
+    for (const auto& name : manifest["external"].get<std::vector<std::string>>())
+      if (std::find(names.begin(), names.end(), name) == names.end()) names.push_back(name);
+  }
+  return names;
+}
+
+ExternalRun::ExternalRun(std::string campaign_dir, std::string name, std::uint64_t seed,
+                         const objective::Problem& problem, long budget, int threads)
+    : campaign_dir_(std::move(campaign_dir)),
+      name_(std::move(name)),
+      seed_(seed),
+      problem_(problem),
+      budget_(budget),
+      threads_(CheckThreads(threads)),
+      trace_(problem) {
+  const nlohmann::json manifest = ReadManifest(campaign_dir_);
+  const nlohmann::json& config = manifest.value("config", nlohmann::json::object());
+  const bool valid_name = !name_.empty() &&
+                          std::all_of(name_.begin(), name_.end(),
+                                      [](unsigned char c) {
+                                        return std::isalnum(c) || c == '_' || c == '-' || c == '.';
+                                      }) &&
+                          name_[0] != '.';
+  if (!valid_name) {
+    throw InputError("optimizer name '" + name_ +
+                     "' is invalid: expected letters, digits, '_', '-' or '.' (not first)");
+  }
+  const auto built_in = config.value("optimizers", std::vector<std::string>());
+  if (std::find(built_in.begin(), built_in.end(), name_) != built_in.end()) {
+    throw InputError("optimizer name '" + name_ +
+                     "' is one of the campaign's built-in optimizers: choose another name");
+  }
+  for (const auto& entry : optimizers::Registry()) {
+    if (entry.name == name_) {
+      throw InputError(
+          "optimizer name '" + name_ +
+          "' is a built-in gaitopt optimizer: choose another name for an external one");
+    }
+  }
+  const std::string objective = config.value("objective", "");
+  if (objective != problem.Name() || config.value("dimension", 0) != problem.Dimension()) {
+    throw InputError("the problem is " + problem.Name() + " in dimension " +
+                     std::to_string(problem.Dimension()) + " but campaign '" + campaign_dir_ +
+                     "' is " + objective + " in dimension " +
+                     std::to_string(config.value("dimension", 0)));
+  }
+  const nlohmann::json settings = SettingsJson(ObjectiveSettingsText(problem));
+  const nlohmann::json campaign_settings =
+      config.value("objective_settings", nlohmann::json::object());
+  if (settings != campaign_settings) {
+    throw InputError("the problem's settings differ from campaign '" + campaign_dir_ + "' (" +
+                     ConfigDifference(campaign_settings, settings) + ")");
+  }
+  if (budget_ != config.value("budget", 0L)) {
+    throw InputError("budget " + std::to_string(budget_) + " differs from campaign '" +
+                     campaign_dir_ + "': expected its budget " +
+                     std::to_string(config.value("budget", 0L)));
+  }
+  folder_ = RunFolder(campaign_dir_, name_, seed_);
+  if (fs::exists(fs::path(folder_) / "run.json")) {
+    throw InputError("'" + folder_ +
+                     "' already holds a run record: existing results are never overwritten "
+                     "(choose another seed or name)");
+  }
+  if (threads_ > 1) pool_ = std::make_unique<objective::ThreadPool>(threads_);
+  budgeted_ = std::make_unique<objective::BudgetedProblem>(problem_, budget_, pool_.get(), &trace_);
+  start_ = std::chrono::steady_clock::now();
+}
+
+optimizers::RunResult ExternalRun::Record(const optimizers::OptionValues& options,
+                                          const std::vector<std::string>& command) {
+  if (recorded_) throw InputError("run '" + folder_ + "' is already recorded");
+  const auto& wrapper = *budgeted_;
+  if (wrapper.Used() == 0 || !wrapper.Best()) {
+    throw InputError("external run '" + name_ + "' seed " + std::to_string(seed_) +
+                     " made no evaluation: nothing recorded");
+  }
+  optimizers::RunResult result;
+  result.best_x = wrapper.Best()->x;
+  result.best = wrapper.Best()->evaluation;
+  if (wrapper.BestFeasible()) {
+    result.best_feasible_x = wrapper.BestFeasible()->x;
+    result.best_feasible = wrapper.BestFeasible()->evaluation;
+  }
+  result.evaluations = wrapper.Used();
+  result.termination = wrapper.Used() >= budget_ ? optimizers::Termination::kBudgetExhausted
+                                                 : optimizers::Termination::kStalled;
+  result.message = "external optimizer '" + name_ + "' used " + std::to_string(wrapper.Used()) +
+                   " of " + std::to_string(budget_) + " evaluations";
+  result.wall_time_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  result.evaluation_time_s = wrapper.EvaluationSeconds();
+  const RunDescription run{
+      name_, options, problem_.Name(), problem_.Dimension(), ObjectiveSettingsText(problem_),
+      seed_, budget_, threads_};
+  RecordRun(folder_, problem_, run, trace_, result, ContextBlock(command));
+  recorded_ = true;
+
+  // The manifest lists the external optimizers outside the configuration, so that the
+  // campaign's identity (resume, --fresh) is unchanged and its reports include them.
+  nlohmann::json manifest = ReadManifest(campaign_dir_);
+  auto external = manifest.value("external", std::vector<std::string>());
+  if (std::find(external.begin(), external.end(), name_) == external.end()) {
+    external.push_back(name_);
+    manifest["external"] = external;
+    WriteFileAtomically(campaign_dir_ + "/manifest.json", manifest.dump(2) + "\n");
+  }
+  return result;
+}
+
+RefreshOutcome RefreshCampaign(const std::string& campaign_dir) {
+  ReadManifest(campaign_dir);  // a clear error when DIR is not a campaign
+  RefreshOutcome outcome;
+  try {
+    outcome.report = ReadReportSpec(campaign_dir);
+    outcome.runs = ReadRuns(campaign_dir, outcome.report);
+  } catch (const std::runtime_error& e) {
+    throw InputError(e.what());
+  }
+  WriteFileAtomically(campaign_dir + "/summary.csv", SummaryCsv(outcome.report, outcome.runs));
+  WriteFileAtomically(campaign_dir + "/stats.csv", StatsCsv(outcome.report, outcome.runs));
+  if (fs::exists(fs::path(campaign_dir) / "ioh")) {
+    ExportIoh(campaign_dir, outcome.report, outcome.runs,
+              ContextBlock({})["gaitopt_version"].get<std::string>());
+  }
+  return outcome;
+}
+
+}  // namespace gaitopt::results
