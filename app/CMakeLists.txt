@@ -1,5 +1,5 @@
 add_library(gaitopt_cli STATIC
-  cli.cpp compare.cpp evaluate.cpp interrupt.cpp optimize.cpp plot.cpp replay.cpp run_setup.cpp sensitivity.cpp sweep.cpp)
+  cli.cpp compare.cpp evaluate.cpp interrupt.cpp optimize.cpp plot.cpp replay.cpp run_setup.cpp sensitivity.cpp summarize.cpp sweep.cpp)
 add_library(gaitopt::cli ALIAS gaitopt_cli)
 target_include_directories(gaitopt_cli PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(gaitopt_cli

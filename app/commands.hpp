@@ -11,5 +11,6 @@ int RunPlot(int argc, char** argv);
 int RunReplay(int argc, char** argv);
 int RunSweep(int argc, char** argv);
 int RunSensitivity(int argc, char** argv);
+int RunSummarize(int argc, char** argv);
 
 }  // namespace gaitopt::app

@@ -24,6 +24,7 @@ Commands:
   sweep      one campaign per value of a setting or optimizer option
   sensitivity  one-at-a-time profiles or Morris elementary effects of the parameters
   replay     record one gait's walk in full (trajectory, steps) for pictures
+  summarize  rewrite a campaign's summaries from its runs (external runs included)
   plot       render the PNG figures of a campaign, sweep, sensitivity or replay folder
 
 Exit codes: 0 success, 2 bad input (nothing written), 1 internal error.
@@ -48,9 +49,10 @@ int main(int argc, char** argv) {
     if (command == "replay") return RunReplay(argc - 1, argv + 1);
     if (command == "sweep") return RunSweep(argc - 1, argv + 1);
     if (command == "sensitivity") return RunSensitivity(argc - 1, argv + 1);
+    if (command == "summarize") return RunSummarize(argc - 1, argv + 1);
     std::cerr << "gaitopt: error: unknown command '" << command
-              << "': expected evaluate, optimize, list, compare, sweep, sensitivity, replay or "
-                 "plot (see gaitopt --help)\n";
+              << "': expected evaluate, optimize, list, compare, sweep, sensitivity, replay, "
+                 "summarize or plot (see gaitopt --help)\n";
     return 2;
   } catch (const gaitopt::results::Interrupted& e) {
     std::cerr << "gaitopt: " << e.what() << "\n";

@@ -37,12 +37,18 @@ def save(fig, folder, name, dpi):
     plt.close(fig)
 
 
+def reported(manifest):
+    """The campaign's optimizers, then its external ones (gaitopt.record_run), each once."""
+    names = list(manifest["config"]["optimizers"])
+    names += [n for n in manifest.get("external", []) if n not in names]
+    return names
+
+
 def load(campaign):
     with open(os.path.join(campaign, "manifest.json")) as f:
         manifest = json.load(f)
-    config = manifest["config"]
     runs = {}
-    for name in config["optimizers"]:
+    for name in reported(manifest):
         folder = os.path.join(campaign, "runs", name.replace(">", "+"))
         curves = []
         if os.path.isdir(folder):
@@ -86,7 +92,7 @@ def plot_campaign(campaign):
                          "older gaitopt; rerun the same command to resume it and record it\n" % campaign)
         return 2
     maximize = manifest["sense"] == "maximize"
-    names = [n for n in config["optimizers"] if runs.get(n)]
+    names = [n for n in reported(manifest) if runs.get(n)]
     if not names:
         sys.stderr.write("no finished runs in %s\n" % campaign)
         return 2

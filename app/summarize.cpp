@@ -1,0 +1,38 @@
+// gaitopt summarize DIR: rewrites a campaign's summary.csv and stats.csv from its run records,
+// external runs (gaitopt.record_run) included, and prints the ranked table.
+#include <filesystem>
+#include <iostream>
+
+#include "app/cli.hpp"
+#include "app/commands.hpp"
+#include "results/campaign_report.hpp"
+#include "results/external_run.hpp"
+
+namespace gaitopt::app {
+
+int RunSummarize(int argc, char** argv) {
+  po::options_description options("gaitopt summarize options");
+  options.add_options()("dir", po::value<std::string>()->required(), "DIR: a campaign folder");
+  po::positional_options_description positional;
+  positional.add("dir", 1);
+  po::variables_map vm;
+  if (argc < 2) throw UsageError("summarize needs a folder: gaitopt summarize DIR (see --help)");
+  if (!ParseCommandLine(argc, argv, options,
+                        "Usage: gaitopt summarize DIR\n"
+                        "Rewrites DIR's summary.csv and stats.csv (and ioh/ when present) from "
+                        "its finished runs,\nthe external ones recorded with gaitopt.record_run "
+                        "included, and prints the ranked table.\nThe runs and the campaign's "
+                        "configuration are untouched.",
+                        &vm, &positional)) {
+    return 0;
+  }
+  const std::string dir = vm["dir"].as<std::string>();
+  if (!std::filesystem::is_directory(dir))
+    throw UsageError("'" + dir + "' is not a folder: expected a campaign folder");
+  const results::RefreshOutcome outcome = results::RefreshCampaign(dir);
+  std::cout << results::RankedTable(outcome.report, outcome.runs) << "wrote " << dir
+            << "/{summary.csv,stats.csv}\n";
+  return 0;
+}
+
+}  // namespace gaitopt::app
