@@ -91,3 +91,44 @@ class Budget:
     @property
     def best_feasible(self) -> Optional[Dict[str, Any]]:
         """Best feasible by value, with 'x'."""
+
+class RecordedRun(Budget):
+    """What record_run yields: a Budget whose every evaluation is traced and, on leaving the
+    with block (normally or through BudgetExhausted, which it swallows), recorded."""
+
+    def __enter__(self) -> "RecordedRun": ...
+    def __exit__(self, type: Any, value: Any, traceback: Any) -> bool: ...
+    def record(self) -> None:
+        """Records the run now (what leaving the with block does); at most once."""
+    @property
+    def recorded(self) -> bool: ...
+    @property
+    def folder(self) -> str:
+        """CAMPAIGN/runs/<name>/<seed>."""
+
+def record_run(campaign_dir: str, name: str, seed: int, problem: Problem, budget: int, *,
+               threads: int = 1, options: Optional[Dict[str, Any]] = None) -> RecordedRun:
+    """An external optimizer's run in a campaign: trace.csv, best.json, run.json written by
+    gaitopt's own writer into campaign_dir/runs/<name>/<seed>; name listed as external in the
+    manifest. problem and budget must be the campaign's."""
+
+# A campaign's records: {'out', 'optimizers', 'runs': [{optimizer, seed, evaluations,
+# termination, final_best_feasible, best_feasible (array), wall_time_s, evaluation_time_s}],
+# 'table': the ranked table} (compare adds 'resumed' and 'runs_executed').
+CampaignDict = Dict[str, Any]
+
+def summarize(campaign_dir: str) -> CampaignDict:
+    """Rewrites summary.csv and stats.csv from the campaign's runs, external ones included."""
+
+def optimize(optimizer: str, problem: Problem, budget: int, seed: int = 1,
+             out: Optional[str] = None, *, threads: int = 1,
+             **options: Union[float, int, str]) -> Dict[str, Any]:
+    """A built-in optimizer's run: {'optimizer', 'evaluations', 'termination', 'message',
+    'best', 'best_feasible', 'trace': {value, penalized, best, best_feasible, feasible arrays},
+    'wall_time_s', 'evaluation_time_s', 'out'}; with out, also the run's folder."""
+
+def compare(optimizers: Sequence[str], problem: Problem, budget: int, seeds: int, out: str, *,
+            first_seed: int = 1, threads: int = 1, fresh: bool = False,
+            targets: Optional[Sequence[float]] = None,
+            **options: Union[float, int, str]) -> CampaignDict:
+    """A campaign as `gaitopt compare` runs it (options as NAME.KEY keywords)."""

@@ -17,6 +17,9 @@
 #include "objective/gait_settings.hpp"
 #include "objective/test_functions.hpp"
 #include "objective/thread_pool.hpp"
+#include "results/campaign.hpp"
+#include "results/external_run.hpp"
+#include "results/optimize.hpp"
 #include "sim/ode_runtime.hpp"
 
 namespace py = pybind11;
@@ -189,34 +192,68 @@ std::shared_ptr<objective::GaitProblem> MakeGaitProblem(const py::kwargs& kwargs
   return std::make_shared<objective::GaitProblem>(settings);
 }
 
-// A Budget: the C++ wrapper with its pool; one Python thread at a time inside it.
+// A Budget: the C++ wrapper with its pool (or an external run's); one Python thread at a time
+// inside it.
 class Budget {
  public:
   Budget(std::shared_ptr<const Problem> problem, long budget, int threads)
       : problem_(std::move(problem)),
         pool_(CheckThreads(threads) > 1 ? std::make_unique<objective::ThreadPool>(threads)
                                         : nullptr),
-        budgeted_(*problem_, budget, pool_.get()) {}
+        own_(std::make_unique<objective::BudgetedProblem>(*problem_, budget, pool_.get())),
+        budgeted_(own_.get()) {}
+  virtual ~Budget() = default;
 
   Evaluation Evaluate(const std::vector<double>& x) {
     py::gil_scoped_release release;
     std::lock_guard<std::mutex> lock(mutex_);
-    return budgeted_.Evaluate(x);
+    return budgeted_->Evaluate(x);
   }
   std::vector<Evaluation> EvaluateBatch(const Points& xs) {
     py::gil_scoped_release release;
     std::lock_guard<std::mutex> lock(mutex_);
-    return budgeted_.EvaluateBatch(xs);
+    return budgeted_->EvaluateBatch(xs);
   }
   const Problem& Inner() const { return *problem_; }
   std::shared_ptr<const Problem> SharedProblem() const { return problem_; }
-  const objective::BudgetedProblem& Wrapper() const { return budgeted_; }
+  const objective::BudgetedProblem& Wrapper() const { return *budgeted_; }
+
+ protected:
+  // For an external run: the wrapper is the run's (it traces every evaluation).
+  Budget(std::shared_ptr<const Problem> problem, objective::BudgetedProblem* budgeted)
+      : problem_(std::move(problem)), budgeted_(budgeted) {}
+  std::mutex mutex_;
 
  private:
   std::shared_ptr<const Problem> problem_;
   std::unique_ptr<objective::ThreadPool> pool_;
-  objective::BudgetedProblem budgeted_;
-  std::mutex mutex_;
+  std::unique_ptr<objective::BudgetedProblem> own_;
+  objective::BudgetedProblem* budgeted_;
+};
+
+// record_run's object: a Budget whose evaluations results::ExternalRun traces and records.
+class RecordedRun : public Budget {
+ public:
+  RecordedRun(std::shared_ptr<const Problem> problem, std::unique_ptr<results::ExternalRun> run,
+              optimizers::OptionValues options, std::vector<std::string> command)
+      : Budget(problem, &run->Budgeted()),
+        run_(std::move(run)),
+        options_(std::move(options)),
+        command_(std::move(command)) {}
+  void Record() {
+    py::gil_scoped_release release;
+    std::lock_guard<std::mutex> lock(mutex_);
+    run_->Record(options_, command_);
+    recorded_ = true;
+  }
+  bool Recorded() const { return recorded_; }
+  const std::string& Folder() const { return run_->Folder(); }
+
+ private:
+  std::unique_ptr<results::ExternalRun> run_;
+  optimizers::OptionValues options_;
+  std::vector<std::string> command_;
+  bool recorded_ = false;
 };
 
 py::object ScoredDict(const Problem& problem, const std::optional<objective::Scored>& s) {
@@ -224,6 +261,51 @@ py::object ScoredDict(const Problem& problem, const std::optional<objective::Sco
   py::dict d = ToDict(problem, s->evaluation);
   d["x"] = ToArray(s->x);
   return std::move(d);
+}
+
+py::array_t<bool> ToBoolArray(const std::vector<char>& v) {
+  py::array_t<bool> a(static_cast<py::ssize_t>(v.size()));
+  for (size_t i = 0; i < v.size(); ++i) a.mutable_at(static_cast<py::ssize_t>(i)) = v[i] != 0;
+  return a;
+}
+
+// Optimizer options as NAME.KEY=VALUE pairs: a key without a dot belongs to `optimizer`.
+optimizers::OptionValues OptionPairs(const std::string& optimizer, const py::dict& options) {
+  optimizers::OptionValues pairs;
+  for (const auto& [key, value] : options) {
+    const std::string k = py::str(key);
+    pairs.emplace_back(k.find('.') == std::string::npos ? optimizer + "." + k : k,
+                       SettingText(value));
+  }
+  return pairs;
+}
+
+// Runs of a campaign folder: one dict per run (best_feasible: the best-so-far curve).
+py::list RunsList(const std::vector<results::RunRecord>& runs) {
+  py::list list;
+  for (const auto& r : runs) {
+    py::dict d;
+    d["optimizer"] = r.optimizer;
+    d["seed"] = r.seed;
+    d["evaluations"] = r.evaluations;
+    d["termination"] = r.termination;
+    d["final_best_feasible"] = r.final_best_feasible;
+    d["best_feasible"] = ToArray(r.best_feasible);
+    d["wall_time_s"] = r.wall_time_s;
+    d["evaluation_time_s"] = r.evaluation_time_s;
+    list.append(d);
+  }
+  return list;
+}
+
+py::dict CampaignDict(const std::string& out, const results::ReportSpec& report,
+                      const std::vector<results::RunRecord>& runs) {
+  py::dict d;
+  d["out"] = out;
+  d["optimizers"] = report.optimizers;
+  d["runs"] = RunsList(runs);
+  d["table"] = results::RankedTable(report, runs);
+  return d;
 }
 
 }  // namespace
@@ -409,4 +491,169 @@ PYBIND11_MODULE(gaitopt, m) {
           "best_feasible",
           [](const Budget& b) { return ScoredDict(b.Inner(), b.Wrapper().BestFeasible()); },
           "Best feasible evaluation by value so far, with its 'x' (None when none yet).");
+
+  py::class_<RecordedRun, Budget>(
+      m, "RecordedRun",
+      "What gaitopt.record_run yields: a Budget whose every evaluation is traced; on leaving\n"
+      "the with block the run is recorded in the campaign (see record_run).")
+      .def(
+          "__enter__", [](RecordedRun& r) -> RecordedRun& { return r; },
+          py::return_value_policy::reference_internal)
+      .def("__exit__",
+           [](RecordedRun& r, const py::object& type, const py::object&, const py::object&) {
+             const py::object exhausted = py::module_::import("gaitopt").attr("BudgetExhausted");
+             const bool budget_end =
+                 !type.is_none() && PyObject_IsSubclass(type.ptr(), exhausted.ptr()) == 1;
+             if (type.is_none() || budget_end) r.Record();
+             return budget_end;  // the budget's end is the normal end of a run
+           })
+      .def("record", &RecordedRun::Record,
+           "Records the run now (what leaving the with block does); at most once.")
+      .def_property_readonly("recorded", &RecordedRun::Recorded, "True once recorded.")
+      .def_property_readonly("folder", &RecordedRun::Folder,
+                             "The run's folder: CAMPAIGN/runs/<name>/<seed>.");
+
+  m.def(
+      "record_run",
+      [](const std::string& campaign_dir, const std::string& name, std::uint64_t seed,
+         std::shared_ptr<Problem> problem, long budget, int threads,
+         std::optional<py::dict> options) {
+        optimizers::OptionValues pairs;
+        if (options) {
+          for (const auto& [key, value] : *options)
+            pairs.emplace_back(py::str(key), SettingText(value));
+        }
+        auto run = std::make_unique<results::ExternalRun>(campaign_dir, name, seed, *problem,
+                                                          budget, threads);
+        const std::vector<std::string> command{"python: gaitopt.record_run", campaign_dir, name,
+                                               std::to_string(seed)};
+        return std::make_unique<RecordedRun>(std::move(problem), std::move(run), std::move(pairs),
+                                             command);
+      },
+      "campaign_dir"_a, "name"_a, "seed"_a, "problem"_a, "budget"_a, py::kw_only(), "threads"_a = 1,
+      "options"_a = py::none(),
+      "Runs an optimizer from outside gaitopt as part of a campaign (gaitopt compare --out "
+      "DIR):\n\n"
+      "    with gaitopt.record_run(DIR, 'deap_ga', 1, problem, 60) as budget:\n"
+      "        ...  # budget.evaluate(x) / budget.cost(x) / budget.evaluate_batch(X)\n\n"
+      "The yielded object is a Budget (same exact budget and counting) that traces every\n"
+      "evaluation. Leaving the block normally or through BudgetExhausted (which it swallows)\n"
+      "writes DIR/runs/<name>/<seed>/{trace.csv,best.json,run.json} with gaitopt's own writer\n"
+      "and lists <name> as external in DIR/manifest.json; another exception records nothing.\n"
+      "Then gaitopt.summarize(DIR) or `gaitopt summarize DIR` rewrites summary.csv and stats.csv\n"
+      "with the external runs, and `gaitopt plot DIR` draws them. `options` (a dict) is stored\n"
+      "as the run's options. Raises ValueError when problem or budget differ from the\n"
+      "campaign's, name is a built-in optimizer or invalid, or the run folder holds a record.");
+
+  m.def(
+      "summarize",
+      [](const std::string& campaign_dir) {
+        const results::RefreshOutcome outcome = results::RefreshCampaign(campaign_dir);
+        return CampaignDict(campaign_dir, outcome.report, outcome.runs);
+      },
+      "campaign_dir"_a,
+      "Rewrites the campaign's summary.csv and stats.csv from its run records, external runs\n"
+      "included (what `gaitopt summarize DIR` does). Returns {'out', 'optimizers', 'runs':\n"
+      "[{optimizer, seed, evaluations, termination, final_best_feasible, best_feasible (array),\n"
+      "wall_time_s, evaluation_time_s}], 'table': the ranked table}.");
+
+  m.def(
+      "optimize",
+      [](const std::string& optimizer, std::shared_ptr<Problem> problem, long budget,
+         std::uint64_t seed, std::optional<std::string> out, int threads,
+         const py::kwargs& options) {
+        results::OptimizeSpec spec;
+        spec.optimizer = optimizer;
+        spec.budget = budget;
+        spec.seed = seed;
+        spec.threads = threads;
+        spec.out = out.value_or("");
+        spec.optimizer_settings = OptionPairs(optimizer, options);
+        spec.command = {"python: gaitopt.optimize", optimizer, std::to_string(budget),
+                        std::to_string(seed)};
+        results::OptimizeOutcome outcome;
+        {
+          py::gil_scoped_release release;
+          outcome = results::RunOptimize(spec, *problem);
+        }
+        const optimizers::RunResult& r = outcome.result;
+        py::dict d;
+        d["optimizer"] = outcome.optimizer;
+        d["evaluations"] = r.evaluations;
+        d["termination"] = optimizers::TerminationName(r.termination);
+        d["message"] = r.message;
+        d["best"] = r.best_x.empty() ? py::object(py::none())
+                                     : ScoredDict(*problem, objective::Scored{r.best_x, r.best});
+        d["best_feasible"] =
+            r.best_feasible
+                ? ScoredDict(*problem, objective::Scored{*r.best_feasible_x, *r.best_feasible})
+                : py::object(py::none());
+        py::dict trace;
+        trace["value"] = ToArray(outcome.trace.value);
+        trace["penalized"] = ToArray(outcome.trace.penalized);
+        trace["best"] = ToArray(outcome.trace.best);
+        trace["best_feasible"] = ToArray(outcome.trace.best_feasible);
+        trace["feasible"] = ToBoolArray(outcome.trace.feasible);
+        d["trace"] = trace;
+        d["wall_time_s"] = r.wall_time_s;
+        d["evaluation_time_s"] = r.evaluation_time_s;
+        d["out"] = out ? py::object(py::str(*out)) : py::object(py::none());
+        return d;
+      },
+      "optimizer"_a, "problem"_a, "budget"_a, "seed"_a = 1, "out"_a = py::none(), py::kw_only(),
+      "threads"_a = 1,
+      "Runs a built-in optimizer (a name of `gaitopt list` or an A>B chain) on problem under the\n"
+      "exact budget, as `gaitopt optimize` does; options are its settings (popsize=20, or\n"
+      "dotted 'chain.split' keys through **{...}). With out, also writes out/{trace.csv,\n"
+      "best.json,run.json} (a new folder). Returns {'optimizer' (with its options resolved),\n"
+      "'evaluations', 'termination', 'message', 'best', 'best_feasible' (dicts of evaluate()\n"
+      "with 'x', or None), 'trace': numpy arrays value, penalized, best, best_feasible,\n"
+      "feasible per evaluation, 'wall_time_s', 'evaluation_time_s', 'out'}. Same numbers as\n"
+      "the CLI for the same seed. Raises ValueError for a bad name, option or budget.");
+
+  m.def(
+      "compare",
+      [](const std::vector<std::string>& optimizers, std::shared_ptr<Problem> problem, long budget,
+         int seeds, const std::string& out, std::uint64_t first_seed, int threads, bool fresh,
+         std::optional<std::vector<double>> targets, const py::kwargs& options) {
+        results::CampaignSpec spec;
+        spec.optimizers = optimizers;
+        spec.budget = budget;
+        spec.seeds = seeds;
+        spec.first_seed = first_seed;
+        spec.objective = problem->Name();
+        if (problem->Name() != "gait") spec.dimension = problem->Dimension();
+        spec.settings = results::ObjectiveSettingsText(*problem);
+        for (const auto& [key, value] : options) {
+          const std::string k = py::str(key);
+          if (k.find('.') == std::string::npos) {
+            throw py::value_error("option '" + k +
+                                  "' names no optimizer: expected NAME.KEY (e.g. "
+                                  "**{'ssga.popsize': 20})");
+          }
+          spec.settings.emplace_back(k, SettingText(value));
+        }
+        spec.targets = targets;
+        spec.out = out;
+        spec.threads = threads;
+        spec.fresh = fresh;
+        spec.command = {"python: gaitopt.compare", out};
+        results::CampaignOutcome outcome;
+        {
+          py::gil_scoped_release release;
+          const results::ResolvedCampaign campaign = results::ResolveCampaign(spec);
+          outcome = results::RunCampaign(campaign, *problem);
+        }
+        py::dict d = CampaignDict(outcome.out, outcome.report, outcome.runs);
+        d["resumed"] = outcome.resumed;
+        d["runs_executed"] = outcome.runs_executed;
+        return d;
+      },
+      "optimizers"_a, "problem"_a, "budget"_a, "seeds"_a, "out"_a, py::kw_only(),
+      "first_seed"_a = 1, "threads"_a = 1, "fresh"_a = false, "targets"_a = py::none(),
+      "A head-to-head campaign as `gaitopt compare` runs it: every optimizer with seeds\n"
+      "first_seed.. under the same budget on problem, written to out (created, or resumed when\n"
+      "it holds the same configuration; fresh=True starts in out.1, ... otherwise). Optimizer\n"
+      "options as dotted keywords: **{'ssga.popsize': 20}. Returns the dict of summarize()\n"
+      "plus 'resumed' and 'runs_executed'.");
 }

@@ -225,7 +225,8 @@ def test_type_stub_names_exactly_what_the_module_has():
     stub = ast.parse((pathlib.Path(gaitopt.__file__).parent / "gaitopt.pyi").read_text())
     classes = {n.name: n for n in stub.body if isinstance(n, ast.ClassDef)}
     public = {name for name in dir(gaitopt) if not name.startswith("_")}
-    assert set(classes) | {"ode_version"} == public
+    functions = {n.name for n in stub.body if isinstance(n, ast.FunctionDef)}
+    assert set(classes) | functions | {"ode_version"} == public
     for name, node in classes.items():
         stub_members = {m.name for m in node.body if isinstance(m, ast.FunctionDef)
                         and not m.name.startswith("_")}
