@@ -12,5 +12,6 @@ int RunReplay(int argc, char** argv);
 int RunSweep(int argc, char** argv);
 int RunSensitivity(int argc, char** argv);
 int RunSummarize(int argc, char** argv);
+int RunCalibrate(int argc, char** argv);
 
 }  // namespace gaitopt::app

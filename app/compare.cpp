@@ -12,6 +12,7 @@
 #include "app/commands.hpp"
 #include "app/interrupt.hpp"
 #include "app/run_setup.hpp"
+#include "mpi/mpi_session.hpp"
 #include "objective/parse.hpp"
 #include "results/campaign.hpp"
 #include "results/campaign_report.hpp"
@@ -174,6 +175,9 @@ int RunCompare(int argc, char** argv) {
   }
   results::CampaignSpec spec = CampaignSpecFrom(vm, CommandLine(argc, argv, "compare"));
   spec.stop = InterruptFlag();
+  // Under mpirun/srun: the pool over every rank (alone: nullptr, a pool of its own).
+  if (auto* session = mpi::Session::Current(); session && !spec.Validate())
+    spec.evaluator = session->ProcessEvaluator(spec.threads);
   const bool quiet = vm.count("quiet") > 0;
   ProgressPrinter printer;
   const results::CampaignOutcome outcome = results::RunCampaign(spec, quiet ? nullptr : &printer);

@@ -8,6 +8,7 @@
 #include "app/commands.hpp"
 #include "app/interrupt.hpp"
 #include "app/run_setup.hpp"
+#include "mpi/mpi_session.hpp"
 #include "results/run_files.hpp"
 
 namespace gaitopt::app {
@@ -74,6 +75,9 @@ int RunSensitivity(int argc, char** argv) {
               << spec.trajectories * (spec.objective.dimension + 1)
               << " evaluations); --params only selects the rows of morris.csv\n";
   }
+  // Under mpirun/srun: the pool over every rank (alone: nullptr, a pool of its own).
+  if (auto* session = mpi::Session::Current(); session && !spec.Validate())
+    spec.evaluator = session->ProcessEvaluator(spec.threads);
   const results::SensitivityOutcome outcome = results::RunSensitivity(spec);
   const auto& order = outcome.ranking;
   const char* what = method == "oat" ? "fitness range over feasible points" : "mu*";

@@ -34,6 +34,8 @@ add_gaitopt_test(sensitivity_test sensitivity_test.cpp LIBS gaitopt::results)
 add_gaitopt_test(evaluation_stream_test evaluation_stream_test.cpp LIBS gaitopt::results)
 add_dependencies(evaluation_stream_test gaitopt)
 add_gaitopt_test(library_test library_test.cpp LIBS gaitopt::results)
+add_gaitopt_test(calibrate_test calibrate_test.cpp LIBS gaitopt::results)
+add_dependencies(calibrate_test gaitopt)
 add_gaitopt_test(newcomer_cli_test newcomer_cli_test.cpp LIBS nlohmann_json::nlohmann_json)
 add_dependencies(newcomer_cli_test gaitopt)
 add_gaitopt_test(analysis_cli_test analysis_cli_test.cpp LIBS nlohmann_json::nlohmann_json)
@@ -41,3 +43,43 @@ add_dependencies(analysis_cli_test gaitopt)
 
 # The project's own code follows .clang-format.
 add_test(NAME FormatFollowsClangFormat COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-format.sh)
+
+# MPI (issue 10): the same records alone and under mpirun -n 1, 2, 4.
+if(GAITOPT_MPI_FOUND)
+  find_program(GAITOPT_MPIRUN NAMES mpirun mpiexec)
+  if(GAITOPT_MPIRUN)
+    set(mpi_script ${CMAKE_CURRENT_SOURCE_DIR}/mpi)
+    set(mpi_work ${CMAKE_CURRENT_BINARY_DIR}/mpi_work)
+    foreach(ranks 1 2 4)
+      add_test(NAME MpiCampaignTestFunctionSameRecordsRanks${ranks}
+        COMMAND ${mpi_script}/same_records.sh $<TARGET_FILE:gaitopt> ${mpi_work}/sphere${ranks} ${ranks}
+          -- compare --objective rosenbrock --dim 5 --budget 150 --seeds 2 --out c --quiet --threads 2)
+      add_test(NAME MpiCampaignGaitSameRecordsRanks${ranks}
+        COMMAND ${mpi_script}/same_records.sh $<TARGET_FILE:gaitopt> ${mpi_work}/gait${ranks} ${ranks}
+          -- compare --optimizers cmaes,ssga,crs2 --budget 24 --seeds 2 --set sim.step_time=0.1
+             --out c --quiet --threads 1)
+      set_tests_properties(MpiCampaignTestFunctionSameRecordsRanks${ranks}
+        MpiCampaignGaitSameRecordsRanks${ranks} PROPERTIES PROCESSORS 2 TIMEOUT 120)
+    endforeach()
+  endif()
+endif()
+if(GAITOPT_MPI_FOUND AND GAITOPT_MPIRUN)
+  # Sensitivity (OAT on the gait, Morris on a test function) under mpirun -n 3.
+  add_test(NAME MpiSensitivityOatGaitSameOutputRanks3
+    COMMAND ${mpi_script}/same_records.sh $<TARGET_FILE:gaitopt> ${mpi_work}/oat 3
+      -- sensitivity --method oat --points 3 --params 0,1,2,3 --set sim.step_time=0.1 --out c --threads 1)
+  add_test(NAME MpiSensitivityMorrisSameOutputRanks3
+    COMMAND ${mpi_script}/same_records.sh $<TARGET_FILE:gaitopt> ${mpi_work}/morris 3
+      -- sensitivity --method morris --objective rastrigin --dim 6 --trajectories 8 --out c --threads 2)
+  set_tests_properties(MpiSensitivityOatGaitSameOutputRanks3 MpiSensitivityMorrisSameOutputRanks3
+    PROPERTIES PROCESSORS 2 TIMEOUT 120)
+endif()
+if(GAITOPT_MPI_FOUND AND GAITOPT_MPIRUN)
+  # Faults: mismatched ranks refused; a killed worker ends the job, a rerun alone completes it.
+  add_test(NAME MpiMismatchedOptionsOrBinaryRefused
+    COMMAND ${mpi_script}/mismatch.sh $<TARGET_FILE:gaitopt> ${mpi_work}/mismatch)
+  add_test(NAME MpiKilledWorkerThenResumeAloneSameRecords
+    COMMAND ${mpi_script}/kill_worker.sh $<TARGET_FILE:gaitopt> ${mpi_work}/kill)
+  set_tests_properties(MpiMismatchedOptionsOrBinaryRefused MpiKilledWorkerThenResumeAloneSameRecords
+    PROPERTIES PROCESSORS 2 TIMEOUT 120)
+endif()
