@@ -28,6 +28,7 @@ Commands:
   sensitivity  one-at-a-time profiles or Morris elementary effects of the parameters
   replay     record one gait's walk in full (trajectory, steps) for pictures
   calibrate  fit sim.* settings to measured walks (system identification)
+  summarize  rewrite a campaign's summaries from its runs (external runs included)
   plot       render the PNG figures of a campaign, sweep, sensitivity or replay folder
 
 Under mpirun/srun every rank runs the same command: rank 0 owns it, every rank contributes
@@ -81,9 +82,10 @@ int RunCommand(int argc, char** argv) {
     if (command == "sweep") return RunSweep(argc - 1, argv + 1);
     if (command == "sensitivity") return RunSensitivity(argc - 1, argv + 1);
     if (command == "calibrate") return RunCalibrate(argc - 1, argv + 1);
+    if (command == "summarize") return RunSummarize(argc - 1, argv + 1);
     std::cerr << "gaitopt: error: unknown command '" << command
               << "': expected evaluate, optimize, list, compare, sweep, sensitivity, calibrate, "
-                 "replay or plot (see gaitopt --help)\n";
+                 "replay, summarize or plot (see gaitopt --help)\n";
     return 2;
   } catch (const gaitopt::results::Interrupted& e) {
     std::cerr << "gaitopt: " << e.what() << "\n";

@@ -1,5 +1,6 @@
 add_library(gaitopt_results STATIC
-  calibrate.cpp campaign.cpp campaign_report.cpp evaluation_stream.cpp optimize.cpp replay.cpp run_files.cpp
+  calibrate.cpp campaign.cpp campaign_report.cpp evaluation_stream.cpp external_run.cpp optimize.cpp
+  replay.cpp run_files.cpp
   sensitivity.cpp statistics.cpp sweep.cpp)
 add_library(gaitopt::results ALIAS gaitopt_results)
 target_include_directories(gaitopt_results PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
@@ -10,6 +11,7 @@ target_link_libraries(gaitopt_results
 target_compile_definitions(gaitopt_results PRIVATE
   GAITOPT_VERSION="${PROJECT_VERSION}" GAITOPT_GIT_REVISION="${GAITOPT_GIT_REVISION}"
   GAITOPT_BUILD_TYPE="${CMAKE_BUILD_TYPE}")
-install(FILES calibrate.hpp campaign.hpp campaign_report.hpp evaluation_stream.hpp optimize.hpp replay.hpp
+install(FILES calibrate.hpp campaign.hpp campaign_report.hpp evaluation_stream.hpp external_run.hpp
+  optimize.hpp replay.hpp
   run_files.hpp sensitivity.hpp statistics.hpp sweep.hpp
   DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/gaitopt/results)

@@ -13,6 +13,7 @@
 #include "objective/objective_factory.hpp"
 #include "objective/parse.hpp"
 #include "results/campaign.hpp"
+#include "results/external_run.hpp"
 #include "results/run_files.hpp"
 #include "results/statistics.hpp"
 
@@ -156,6 +157,7 @@ ReportSpec ReadReportSpec(const std::string& out) {
     spec.optimizers.push_back(name.get<std::string>());
   }
   if (spec.optimizers.empty()) throw RecordError(path.string() + ": config.optimizers is empty");
+  spec.optimizers = ReportedOptimizers(manifest);  // the external runs after the built-in ones
   spec.budget = Field(c, "budget", V::number_integer, path).get<long>();
   if (spec.budget < 1) throw RecordError(path.string() + ": config.budget is not >= 1");
   spec.objective = Field(c, "objective", V::string, path).get<std::string>();
