@@ -152,7 +152,7 @@ ReportSpec ReadReportSpec(const std::string& out) {
     if (!name.is_string() || name.get<std::string>().empty() ||
         name.get<std::string>().find_first_not_of(
             "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ"
-            "0123456789_->") != std::string::npos)
+            "0123456789_->.") != std::string::npos)
       throw RecordError(path.string() + ": config.optimizers holds " + name.dump());
     spec.optimizers.push_back(name.get<std::string>());
   }
