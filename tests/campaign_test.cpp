@@ -91,6 +91,20 @@ TEST(Campaign, SmallCampaignWritesEveryFileWithTheDocumentedColumns) {
             "\"best af(x)+b\"");
 }
 
+// Names with a dot (pagmo.*, nlopt.*) are valid run folders: the summaries read them back.
+TEST(Campaign, PagmoAndNloptOptimizersAreSummarizedAndPlotted) {
+  const std::string dir = FreshDir("dotted");
+  const Outcome o = RunGaitopt(
+      "compare --objective sphere --dim 4 --optimizers pagmo.de,nlopt.LN_SBPLX,random "
+      "--budget 40 --seeds 2 --quiet --out " +
+      dir);
+  ASSERT_EQ(o.exit_code, 0) << o.err;
+  const std::string summary = Slurp(dir + "/summary.csv");
+  EXPECT_NE(summary.find("\npagmo.de,2,"), std::string::npos) << summary;
+  EXPECT_NE(summary.find("\nnlopt.LN_SBPLX,2,"), std::string::npos) << summary;
+  EXPECT_EQ(RunGaitopt("plot " + dir).exit_code, 0);
+}
+
 TEST(Campaign, OneAndTwoThreadsGiveIdenticalRecords) {
   const std::string a = FreshDir("t1"), b = FreshDir("t2");
   const std::string args =
