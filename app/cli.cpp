@@ -157,31 +157,6 @@ std::vector<double> ReadGenomeFile(const std::string& path, int dim) {
   return ParseGenomeJson(ReadFile(path), dim, "genome file " + path);
 }
 
-std::vector<std::vector<double>> ReadGenomeLines(std::istream& in, int dim) {
-  std::vector<std::vector<double>> genomes;
-  std::string line;
-  long number = 0;
-  while (std::getline(in, line)) {
-    ++number;
-    std::istringstream fields(line);
-    std::vector<double> x;
-    std::string token;
-    while (fields >> token) {
-      const auto v = objective::ParseReal(token);
-      if (!v) {
-        throw UsageError("stdin line " + std::to_string(number) + ": value " +
-                         std::to_string(x.size() + 1) + " = '" + token +
-                         "' is not a finite number: expected a number in [0, 1]");
-      }
-      x.push_back(*v);
-    }
-    if (x.empty()) continue;
-    CheckGenome(x, dim, "stdin line " + std::to_string(number));
-    genomes.push_back(std::move(x));
-  }
-  return genomes;
-}
-
 std::string FormatGaitTable(const sim::Gait& gait) {
   std::ostringstream out;
   char buf[32];

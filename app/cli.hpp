@@ -52,9 +52,6 @@ void CheckGenome(const std::vector<double>& x, int dim, const std::string& where
 std::vector<double> ParseGenomeJson(const std::string& text, int dim, const std::string& where);
 // Reads {"x": [...]} from a file and checks it.
 std::vector<double> ReadGenomeFile(const std::string& path, int dim);
-// Genomes of --stdin: one per line, whitespace-separated numbers, blank lines skipped; every
-// line is checked (UsageError naming the line and value) before any is returned.
-std::vector<std::vector<double>> ReadGenomeLines(std::istream& in, int dim);
 
 // The decoded gait as the paper's table: rows joints 1..9, columns steps 1..16, plus gains.
 std::string FormatGaitTable(const sim::Gait& gait);

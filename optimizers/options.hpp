@@ -127,9 +127,24 @@ O CheckedOptions(O options) {
   return options;
 }
 
+// The error for the option `key` under `prefix` that is none of `names` (the option names without
+// the prefix): the closest valid name, then every one.
+inline std::invalid_argument UnknownOption(const std::string& key, const std::string& prefix,
+                                           const std::vector<std::string>& names) {
+  std::string known;
+  std::vector<std::string> keys;
+  for (const auto& n : names) {
+    keys.push_back(prefix + "." + n);
+    known += (known.empty() ? "" : ", ") + keys.back();
+  }
+  return std::invalid_argument("unknown option '" + key + "'" + objective::DidYouMean(key, keys) +
+                               ": expected " +
+                               (known.empty() ? "none (it has no options)" : "one of " + known));
+}
+
 // Applies the settings "prefix.KEY" to `options` through its fields, then validates it; throws
-// std::invalid_argument naming an unknown key (with the valid ones) or a bad value (with the
-// expected range). Settings with other prefixes are ignored.
+// std::invalid_argument naming an unknown key (with the closest and the valid ones) or a bad value
+// (with the expected range). Settings with other prefixes are ignored.
 template <typename O>
 O ApplyFields(const std::string& prefix, const std::vector<OptionField<O>>& fields,
               const std::vector<std::pair<std::string, std::string>>& settings, O options = O()) {
@@ -143,10 +158,9 @@ O ApplyFields(const std::string& prefix, const std::vector<OptionField<O>>& fiel
       if (auto problem = f.set(options, value)) throw std::invalid_argument(key + " = " + *problem);
     }
     if (!found) {
-      std::string known;
-      for (const auto& f : fields) known += (known.empty() ? "" : ", ") + prefix + "." + f.key;
-      throw std::invalid_argument("unknown option '" + key + "': expected " +
-                                  (known.empty() ? "none (it has no options)" : "one of " + known));
+      std::vector<std::string> names;
+      for (const auto& f : fields) names.push_back(f.key);
+      throw UnknownOption(key, prefix, names);
     }
   }
   if (auto problem = options.Validate()) throw std::invalid_argument(*problem);

@@ -18,34 +18,6 @@ namespace gaitopt::optimizers {
 namespace {
 
 template <typename O>
-O ApplyOptions(const std::string& prefix, const std::vector<OptionField<O>>& fields,
-               const OptionValues& settings) {
-  O options;
-  for (const auto& [key, value] : settings) {
-    if (key.rfind(prefix + ".", 0) != 0) continue;
-    const std::string name = key.substr(prefix.size() + 1);
-    bool found = false;
-    for (const auto& f : fields) {
-      if (f.key != name) continue;
-      found = true;
-      if (auto problem = f.set(options, value)) throw std::invalid_argument(key + " = " + *problem);
-    }
-    if (!found) {
-      std::string known;
-      std::vector<std::string> keys;
-      for (const auto& f : fields) {
-        known += (known.empty() ? "" : ", ") + prefix + "." + f.key;
-        keys.push_back(prefix + "." + f.key);
-      }
-      throw std::invalid_argument("unknown option '" + key + "'" +
-                                  objective::DidYouMean(key, keys) + ": expected one of " + known);
-    }
-  }
-  if (auto problem = options.Validate()) throw std::invalid_argument(*problem);
-  return options;
-}
-
-template <typename O>
 std::vector<OptionDoc> Docs(const std::vector<OptionField<O>>& fields) {
   std::vector<OptionDoc> docs;
   const O defaults;
@@ -63,7 +35,7 @@ template <typename Opt, typename O>
 Registered Register(const std::string& name, const std::string& summary,
                     const std::vector<OptionField<O>>& fields) {
   return {{name, summary, Docs(fields)}, [name, &fields](const OptionValues& settings) {
-            return std::unique_ptr<Optimizer>(new Opt(ApplyOptions(name, fields, settings)));
+            return std::unique_ptr<Optimizer>(new Opt(ApplyFields(name, fields, settings)));
           }};
 }
 
@@ -141,7 +113,7 @@ std::unique_ptr<Optimizer> MakeOptimizer(const std::string& spec, const OptionVa
     throw std::invalid_argument("optimizer '" + spec + "': a chain joins exactly two (A>B)");
   }
   return std::make_unique<Chain>(Find(first).make(settings), Find(second).make(settings),
-                                 ApplyOptions("chain", ChainFields(), settings));
+                                 ApplyFields("chain", ChainFields(), settings));
 }
 
 void CheckOptimizerSettings(const std::vector<std::string>& specs, const OptionValues& settings) {

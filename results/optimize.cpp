@@ -32,8 +32,7 @@ OptimizeOutcome Run(const OptimizeSpec& spec, const objective::Problem& problem,
   TraceRecorder trace(problem);
   objective::BudgetedProblem budgeted(problem, spec.budget, &pool, &trace);
   OptimizeOutcome outcome{
-      optimizer->Name(), optimizer->Run(budgeted, {spec.seed, std::nullopt}), {}};
-  outcome.trace = trace.Columns();
+      optimizer->Name(), optimizer->Run(budgeted, {spec.seed, std::nullopt}), {}, trace.Columns()};
   if (auto w = optimizers::TinyBudgetWarning(*optimizer, problem.Dimension(), spec.budget))
     outcome.warnings.push_back(*w);
   if (!spec.out.empty()) {

@@ -45,9 +45,9 @@ TEST(ParserRegression, RunFolderWhoseBestJsonIsNotAnObjectIsRefusedNamingIt) {
   const std::string run = ::testing::TempDir() + "/parser_regression_best_" +
                           std::to_string(::testing::UnitTest::GetInstance()->random_seed());
   std::filesystem::create_directories(run);
-  for (const std::string text : {std::string(" 7\0\0\0000.0424 -1.04,", 14), std::string("[0.5]"),
-                                 std::string(R"({"objective": "gait", "x": [0.5, "a"]})"),
-                                 std::string(R"({"objective": 3, "x": {}})")}) {
+  for (const std::string& text : {std::string(" 7\0\0\0000.0424 -1.04,", 14), std::string("[0.5]"),
+                                  std::string(R"({"objective": "gait", "x": [0.5, "a"]})"),
+                                  std::string(R"({"objective": 3, "x": {}})")}) {
     std::ofstream(run + "/best.json", std::ios::binary | std::ios::trunc) << text;
     try {
       gaitopt::results::ReadRunBest(run);

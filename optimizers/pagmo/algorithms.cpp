@@ -29,6 +29,7 @@
 
 #include "objective/pagmo/udp.hpp"
 #include "objective/parse.hpp"
+#include "optimizers/options.hpp"
 
 namespace gaitopt::optimizers {
 namespace {
@@ -596,9 +597,9 @@ std::unique_ptr<Optimizer> MakePagmoOptimizer(const std::string& name,
       values.Set(o.key, value);
     }
     if (!found) {
-      std::string known;
-      for (const auto& o : options) known += (known.empty() ? "" : ", ") + name + "." + o.key;
-      throw std::invalid_argument("unknown option '" + key + "': expected one of " + known);
+      std::vector<std::string> names;
+      for (const auto& o : options) names.push_back(o.key);
+      throw UnknownOption(key, name, names);
     }
   }
   if (row.name == "gaco" && values.Unsigned("ker") > values.Unsigned("population")) {
