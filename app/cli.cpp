@@ -1,11 +1,13 @@
 #include "app/cli.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
 #include <sstream>
 
+#include "objective/checks.hpp"
 #include "objective/parse.hpp"
 
 namespace gaitopt::app {
@@ -120,19 +122,26 @@ nlohmann::json ParseJson(const std::string& text, const std::string& what) {
   }
 }
 
-void CheckGenome(const std::vector<double>& x, int dim, const std::string& where) {
-  if (static_cast<int>(x.size()) != dim) {
-    throw UsageError(where + " has " + std::to_string(x.size()) + " values: expected " +
-                     std::to_string(dim));
-  }
-  for (size_t i = 0; i < x.size(); ++i) {
-    if (!std::isfinite(x[i]) || x[i] < 0.0 || x[i] > 1.0) {
-      std::ostringstream out;
-      out << where << ": x[" << i << "] = " << x[i]
-          << " is invalid: expected a finite number in [0, 1]";
-      throw UsageError(out.str());
+std::string ForCommandLine(const std::string& message) {
+  // The fields of the library's specs whose names are also flags (an underscore is a dash).
+  static const char* const kFields[] = {
+      "budget", "threads", "out", "seeds", "optimizers", "points", "trajectories", "levels",
+      "radius", "every", "targets", "fit", "param", "params", "range"};
+  for (const char* field : kFields) {
+    const std::string f = field;
+    if (message.compare(0, f.size(), f) != 0 || message.size() == f.size()) continue;
+    const char next = message[f.size()];
+    if (next == ' ' || next == ':') {
+      std::string flag = f;
+      std::replace(flag.begin(), flag.end(), '_', '-');
+      return "--" + flag + message.substr(f.size());
     }
   }
+  return message;
+}
+
+void CheckGenome(const std::vector<double>& x, int dim, const std::string& where) {
+  if (auto problem = objective::PointError(x, dim, where)) throw UsageError(*problem);
 }
 
 std::vector<double> ParseGenomeJson(const std::string& text, int dim, const std::string& where) {

@@ -46,6 +46,9 @@ bool ParseCommandLine(int argc, char** argv, const po::options_description& opti
 std::string ReadFile(const std::string& path);
 // Parses JSON text; UsageError naming `what` on malformed JSON.
 nlohmann::json ParseJson(const std::string& text, const std::string& what);
+// A library error message as the command line says it: a leading field name of a library spec
+// ("budget 0 is invalid ...", "out 'c' holds ...") becomes its flag ("--budget 0 ...").
+std::string ForCommandLine(const std::string& message);
 // Checks a genome: `dim` finite values in [0,1]; UsageError naming the bad value otherwise.
 void CheckGenome(const std::vector<double>& x, int dim, const std::string& where);
 // Parses and checks genome JSON text {"x": [...]}; UsageError naming `where` otherwise.

@@ -6,6 +6,7 @@
 #include "app/cli.hpp"
 #include "app/commands.hpp"
 #include "app/run_setup.hpp"
+#include "objective/checks.hpp"
 #include "objective/evaluation_fields.hpp"
 #include "results/evaluation_stream.hpp"
 #include "results/run_files.hpp"
@@ -58,9 +59,7 @@ int RunEvaluate(int argc, char** argv) {
         "choose exactly one of --manual, --paper-optimized, --genome FILE, --run DIR, --stdin");
   }
   const int threads = vm["threads"].as<int>();
-  if (threads < 1 || threads > 256) {
-    throw UsageError("--threads " + std::to_string(threads) + " is out of range: expected 1..256");
-  }
+  if (auto problem = objective::ThreadsError(threads)) throw UsageError(*problem);
   const objective::GaitSettings settings = GaitSettingsFrom(CollectSettings(vm), nullptr);
 
   const objective::GaitProblem problem = MakeGaitProblem(settings);

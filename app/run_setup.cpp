@@ -51,7 +51,7 @@ std::vector<double> ChooseGenome(const po::variables_map& vm,
   }
   if (vm.count("manual")) {
     *source = "manual gait (Table 1)";
-    return std::vector<double>(objective::kGaitDimension, 0.5);
+    return objective::ManualGenome(settings.encoding);
   }
   if (vm.count("paper-optimized")) {
     *source = "paper-optimized gait (Table 2)";

@@ -15,18 +15,6 @@ BudgetedProblem::BudgetedProblem(const Problem& problem, long budget, Evaluator*
     throw std::invalid_argument("budget = " + std::to_string(budget) + ": expected >= 1");
 }
 
-std::optional<std::string> PointError(const std::vector<double>& x, int dimension) {
-  if (static_cast<int>(x.size()) != dimension)
-    return std::to_string(x.size()) + " values: expected " + std::to_string(dimension);
-  for (size_t i = 0; i < x.size(); ++i) {
-    if (!(x[i] >= 0.0 && x[i] <= 1.0)) {
-      return "x[" + std::to_string(i) + "] = " + FormatNumber(x[i]) +
-             " is invalid: expected a finite number in [0, 1]";
-    }
-  }
-  return std::nullopt;
-}
-
 void BudgetedProblem::Check(const std::vector<double>& x) const {
   if (auto problem = PointError(x, Dimension())) throw std::invalid_argument(*problem);
 }

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "objective/checks.hpp"
 #include "objective/evaluator.hpp"
 #include "objective/problem.hpp"
 #include "objective/thread_pool.hpp"
@@ -21,10 +22,6 @@ class BudgetExhausted : public std::runtime_error {
 };
 
 class BudgetedProblem;
-
-// Why x is not a point of [0,1]^dimension ("64 values: expected 65", "x[3] = 1.5 is invalid:
-// expected a finite number in [0, 1]"), or nullopt when it is one.
-std::optional<std::string> PointError(const std::vector<double>& x, int dimension);
 
 // Receives every evaluation in the order it was counted (1-based index), after `source` has
 // taken it into its best-so-far.

@@ -132,6 +132,10 @@ std::vector<double> Encode(const sim::Gait& gait, const EncodingSettings& settin
   return x;
 }
 
+std::vector<double> ManualGenome(const EncodingSettings& settings) {
+  return Encode(ManualGait(), settings);
+}
+
 std::string GeneName(int i) {
   if (i == 0) return "ks";
   if (i == 1) return "kd";

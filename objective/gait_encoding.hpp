@@ -44,6 +44,9 @@ sim::Gait Decode(const std::vector<double>& x, const EncodingSettings& settings,
                  double joint_limit);
 // The genome whose decoding is closest to `gait` (gains and steps 1..7, clamped to [0,1]).
 std::vector<double> Encode(const sim::Gait& gait, const EncodingSettings& settings);
+// The genome of the manual gait (Table 1) under `settings`: Encode(ManualGait(), settings). It is
+// all 0.5 only when the gain ranges are centred on ks = 10.0 and kd = 0.8 (the defaults).
+std::vector<double> ManualGenome(const EncodingSettings& settings);
 // Name of gene i: "ks", "kd", "step3.joint5", ...
 std::string GeneName(int i);
 

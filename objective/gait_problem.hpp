@@ -45,6 +45,8 @@ class GaitProblem : public Problem {
   // The height constraint, m: "violation_m".
   std::vector<std::string> ConstraintNames() const override { return {"violation_m"}; }
   std::string VariableName(int i) const override { return GeneName(i); }
+  // The manual gait's genome under these settings' encoding (ManualGenome).
+  std::vector<double> Centre() const override { return ManualGenome(settings_.encoding); }
   Evaluation Evaluate(const std::vector<double>& x) const override;
 
   // Evaluates a decoded gait directly (the manual and paper gaits need no genome).

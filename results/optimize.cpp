@@ -1,5 +1,6 @@
 #include "results/optimize.hpp"
 
+#include "objective/checks.hpp"
 #include "objective/input_error.hpp"
 #include "objective/thread_pool.hpp"
 #include "optimizers/registry.hpp"
@@ -9,15 +10,14 @@
 namespace gaitopt::results {
 
 std::optional<std::string> OptimizeSpec::Validate() const {
-  if (budget < 1) return "--budget " + std::to_string(budget) + " is invalid: expected >= 1";
-  if (threads < 1 || threads > 256)
-    return "--threads " + std::to_string(threads) + " is out of range: expected 1..256";
+  if (budget < 1) return "budget " + std::to_string(budget) + " is invalid: expected >= 1";
+  if (auto problem = objective::ThreadsError(threads)) return problem;
   try {
     optimizers::CheckOptimizerSettings({optimizer}, optimizer_settings);
   } catch (const std::invalid_argument& e) {
     return std::string(e.what());
   }
-  if (out.empty()) return "--out is empty: expected a new folder";
+  if (out.empty()) return "out is empty: expected a new folder";
   return std::nullopt;
 }
 

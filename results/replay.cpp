@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <sstream>
 
+#include "objective/checks.hpp"
 #include "objective/input_error.hpp"
 #include "objective/objective_factory.hpp"
 #include "objective/parse.hpp"
@@ -13,15 +14,10 @@ namespace gaitopt::results {
 
 std::optional<std::string> ReplaySpec::Validate() const {
   if (auto problem = settings.Validate()) return problem;
-  if (static_cast<int>(x.size()) != objective::kGaitDimension)
-    return "the genome has " + std::to_string(x.size()) + " values: expected " +
-           std::to_string(objective::kGaitDimension);
-  for (size_t i = 0; i < x.size(); ++i)
-    if (!(x[i] >= 0.0 && x[i] <= 1.0))
-      return "x[" + std::to_string(i) + "] = " + objective::FormatNumber(x[i]) +
-             " is invalid: expected a finite number in [0, 1]";
-  if (every < 1) return "--every " + std::to_string(every) + " is invalid: expected >= 1";
-  if (out.empty()) return "--out is empty: expected a new folder";
+  if (auto problem = objective::PointError(x, objective::kGaitDimension, "the genome"))
+    return problem;
+  if (every < 1) return "every " + std::to_string(every) + " is invalid: expected >= 1";
+  if (out.empty()) return "out is empty: expected a new folder";
   return std::nullopt;
 }
 

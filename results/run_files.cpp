@@ -13,6 +13,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "objective/checks.hpp"
 #include "objective/gait_encoding.hpp"
 #include "objective/gait_problem.hpp"
 #include "objective/input_error.hpp"
@@ -207,18 +208,8 @@ std::vector<double> ReadRunBest(const std::string& run_folder) {
   } catch (const nlohmann::json::exception&) {
     throw objective::InputError(best.string() + ": x is not a list of numbers");
   }
-  if (static_cast<int>(x.size()) != objective::kGaitDimension) {
-    throw objective::InputError(best.string() + " has " + std::to_string(x.size()) +
-                                " values: expected " + std::to_string(objective::kGaitDimension));
-  }
-  for (size_t i = 0; i < x.size(); ++i) {
-    if (!std::isfinite(x[i]) || x[i] < 0.0 || x[i] > 1.0) {
-      std::ostringstream out;
-      out << best.string() << ": x[" << i << "] = " << x[i]
-          << " is invalid: expected a finite number in [0, 1]";
-      throw objective::InputError(out.str());
-    }
-  }
+  if (auto problem = objective::PointError(x, objective::kGaitDimension, best.string()))
+    throw objective::InputError(*problem);
   return x;
 }
 
@@ -237,10 +228,7 @@ void CheckFreshOutput(const std::string& out) {
 }
 
 int CheckThreads(int threads) {
-  if (threads < 1 || threads > 256) {
-    throw objective::InputError("--threads " + std::to_string(threads) +
-                                " is out of range: expected 1..256");
-  }
+  if (auto problem = objective::ThreadsError(threads)) throw objective::InputError(*problem);
   return threads;
 }
 

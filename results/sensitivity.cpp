@@ -8,6 +8,7 @@
 #include <random>
 #include <sstream>
 
+#include "objective/checks.hpp"
 #include "objective/input_error.hpp"
 #include "objective/parse.hpp"
 #include "results/campaign.hpp"
@@ -146,7 +147,7 @@ std::vector<int> ParameterIndices(const objective::Problem& problem,
     }
     if (found < 0) {
       throw objective::InputError(
-          "--params item '" + item + "' is unknown: expected a parameter name (" +
+          "params item '" + item + "' is unknown: expected a parameter name (" +
           problem.VariableName(0) + ", " + problem.VariableName(1) + ", ..., " +
           problem.VariableName(n - 1) + ") or an index 0.." + std::to_string(n - 1));
     }
@@ -156,25 +157,25 @@ std::vector<int> ParameterIndices(const objective::Problem& problem,
 }
 
 std::optional<std::string> SensitivitySpec::Validate() const {
-  if (threads < 1 || threads > 256)
-    return "--threads " + std::to_string(threads) + " is out of range: expected 1..256";
-  if (points < 2) return "--points " + std::to_string(points) + " is invalid: expected >= 2";
-  if (trajectories < 1)
-    return "--trajectories " + std::to_string(trajectories) + " is invalid: expected >= 1";
-  if (levels < 2 || levels % 2)
-    return "--levels " + std::to_string(levels) + " is invalid: expected an even number >= 2";
+  if (auto problem = objective::ThreadsError(threads)) return problem;
+  // The upper bounds keep a design's size (points x parameters, trajectories x (n + 1)) to what
+  // a run can evaluate and record: a million evaluations of the gait take about half a day.
+  if (points < 2 || points > kMaxPoints)
+    return "points " + std::to_string(points) + " is out of range: expected 2.." +
+           std::to_string(kMaxPoints);
+  if (trajectories < 1 || trajectories > kMaxTrajectories)
+    return "trajectories " + std::to_string(trajectories) + " is out of range: expected 1.." +
+           std::to_string(kMaxTrajectories);
+  if (levels < 2 || levels % 2 || levels > kMaxPoints)
+    return "levels " + std::to_string(levels) + " is invalid: expected an even number in 2.." +
+           std::to_string(kMaxPoints);
   if (!(radius > 0 && radius <= 0.5))
-    return "--radius " + objective::FormatNumber(radius) + " is out of range: expected (0, 0.5]";
+    return "radius " + objective::FormatNumber(radius) + " is out of range: expected (0, 0.5]";
   if (!base.empty()) {
-    if (static_cast<int>(base.size()) != objective.dimension)
-      return "the base point has " + std::to_string(base.size()) + " values: expected " +
-             std::to_string(objective.dimension);
-    for (size_t i = 0; i < base.size(); ++i)
-      if (!(base[i] >= 0.0 && base[i] <= 1.0))
-        return "base x[" + std::to_string(i) + "] = " + objective::FormatNumber(base[i]) +
-               " is invalid: expected a finite number in [0, 1]";
+    if (auto problem = objective::PointError(base, objective.dimension, "the base point"))
+      return problem;
   }
-  if (out.empty()) return "--out is empty: expected a new folder";
+  if (out.empty()) return "out is empty: expected a new folder";
   return std::nullopt;
 }
 
@@ -222,7 +223,7 @@ SensitivityOutcome RunSensitivity(const SensitivitySpec& spec) {
   const objective::Problem* problem = &stoppable;
   const std::vector<int> params = ParameterIndices(*problem, spec.parameters);
   const std::vector<double> base =
-      spec.base.empty() ? std::vector<double>(spec.objective.dimension, 0.5) : spec.base;
+      spec.base.empty() ? problem->Centre() : spec.base;
 
   // The process's evaluator (MPI pool) or a thread pool of this call's own.
   std::unique_ptr<objective::ThreadPool> own_pool;

@@ -71,6 +71,11 @@ enum class SensitivityMethod { kOneAtATime, kMorris };
 
 // A sensitivity run: the sensitivity command's options as values.
 struct SensitivitySpec {
+  // Largest OAT `points` per parameter and Morris `levels`.
+  static constexpr int kMaxPoints = 10000;
+  // Largest Morris `trajectories` (each costs n + 1 evaluations).
+  static constexpr int kMaxTrajectories = 10000;
+
   SensitivityMethod method = SensitivityMethod::kOneAtATime;
   objective::ObjectiveSpec objective;
   // The base point (size n, in [0,1]); empty: the centre (the manual gait for the gait).

@@ -35,6 +35,14 @@ TEST(Cli, ManualGaitJsonHasEveryField) {
     EXPECT_NE(o.out.find(field), std::string::npos) << field << " in " << o.out;
 }
 
+TEST(Cli, ManualIsTable1UnderAnyEncoding) {
+  // x = 0.5 would decode to ks = 15 here; --manual is the genome Encode gives for Table 1.
+  const Outcome o = RunGaitopt("evaluate --manual --json --set objective.ks_max=30");
+  ASSERT_EQ(o.exit_code, 0) << o.err;
+  EXPECT_NE(o.out.find("\"fitness\":0.2"), std::string::npos) << o.out;
+  EXPECT_NE(o.out.find("\"ks\":10"), std::string::npos) << o.out;
+}
+
 TEST(Cli, StdinGivesOneJsonLinePerGenomeInOrder) {
   const std::string input =
       Genome(65, "0.5") + "\n\n" + Genome(65, "0.4") + "\n" + Genome(65, "0.5") + "\n";

@@ -23,6 +23,20 @@ TEST(Encoding, ManualGenomeDecodesExactlyToTable1AndManualGains) {
   EXPECT_EQ(gait.angles[8][8], -0.19);  // joint 9, step 9
 }
 
+TEST(Encoding, ManualGenomeDecodesToTable1UnderAnyGainRange) {
+  EncodingSettings wide;
+  wide.ks_max = 30;  // x = 0.5 would be ks = 15, not the manual 10
+  wide.kd_min = 0.2;
+  const std::vector<double> x = ManualGenome(wide);
+  EXPECT_NEAR(x[0], 1.0 / 3.0, 1e-15);
+  const sim::Gait gait = Decode(x, wide, kPiOver3);
+  EXPECT_NEAR(gait.ks, 10.0, 1e-12);
+  EXPECT_NEAR(gait.kd, 0.8, 1e-12);
+  for (int s = 0; s < sim::kSteps; ++s)
+    for (int j = 0; j < sim::kJoints; ++j) EXPECT_EQ(gait.angles[s][j], ManualGait().angles[s][j]);
+  EXPECT_EQ(ManualGenome({}), std::vector<double>(kGaitDimension, 0.5));
+}
+
 TEST(Encoding, ShippedTable2GenomeDecodesToTable2Within5Milliradians) {
   std::ifstream in(std::string(GAITOPT_SOURCE_DIR) + "/data/paper_optimized_genome.json");
   ASSERT_TRUE(in);

@@ -110,7 +110,29 @@ TEST(Library, CampaignSpecValidateNamesTheFirstProblem) {
             "setting 'sim.friction' applies to the gait, not to sphere");
   spec = SmallSphereCampaign("unused");
   spec.threads = 0;
-  EXPECT_EQ(spec.Validate().value_or(""), "--threads 0 is out of range: expected 1..256");
+  EXPECT_EQ(spec.Validate().value_or(""), "threads 0 is out of range: expected 1..256");
+}
+
+TEST(Library, SpecErrorsNameTheFieldNotAFlag) {
+  results::OptimizeSpec optimize;
+  optimize.optimizer = "cmaes";
+  optimize.out = "unused";
+  optimize.budget = 0;
+  EXPECT_EQ(optimize.Validate().value_or(""), "budget 0 is invalid: expected >= 1");
+  optimize.budget = 10;
+  optimize.threads = 257;
+  EXPECT_EQ(optimize.Validate().value_or(""), "threads 257 is out of range: expected 1..256");
+  optimize.threads = 1;
+  optimize.out.clear();
+  EXPECT_EQ(optimize.Validate().value_or(""), "out is empty: expected a new folder");
+  results::SensitivitySpec sensitivity;
+  sensitivity.out = "unused";
+  sensitivity.points = 10001;
+  EXPECT_EQ(sensitivity.Validate().value_or(""), "points 10001 is out of range: expected 2..10000");
+  sensitivity.points = 3;
+  sensitivity.trajectories = 1000000;
+  EXPECT_EQ(sensitivity.Validate().value_or(""),
+            "trajectories 1000000 is out of range: expected 1..10000");
 }
 
 TEST(Library, OptimizeRecordsTheSameRunAsTheCampaign) {
@@ -186,10 +208,10 @@ TEST(Library, SensitivitySpecRefusesMorrisPreconditions) {
   spec.out = "unused";
   EXPECT_FALSE(spec.Validate());
   spec.levels = 3;
-  EXPECT_EQ(spec.Validate().value_or(""), "--levels 3 is invalid: expected an even number >= 2");
+  EXPECT_EQ(spec.Validate().value_or(""), "levels 3 is invalid: expected an even number in 2..10000");
   spec.levels = 4;
   spec.radius = 0.75;
-  EXPECT_EQ(spec.Validate().value_or(""), "--radius 0.75 is out of range: expected (0, 0.5]");
+  EXPECT_EQ(spec.Validate().value_or(""), "radius 0.75 is out of range: expected (0, 0.5]");
   spec.radius = 0.5;
   spec.base = {0.5, 0.5};
   EXPECT_EQ(spec.Validate().value_or(""), "the base point has 2 values: expected 4");
