@@ -1,5 +1,9 @@
 #!/usr/bin/python3
-"""Runs every command block of README.md, in order, with small budgets (issue 14 item 2).
+"""Runs every command block of README.md, in order, with small budgets.
+
+First it checks the README's opening: its first command block is exactly the main job
+(MAIN_JOB: set-up, the default campaign, its plot) and its second exactly the test command
+(TEST_COMMAND), nothing merged into them.
 
 A command block is a fenced block without a language whose lines start with `build/gaitopt`,
 `scripts/NAME.sh|py` or `flock` (output blocks such as the ranked table are not commands). Each line is
@@ -32,6 +36,10 @@ import subprocess
 import sys
 import time
 
+# The README's first two command blocks, line by line.
+MAIN_JOB = ['scripts/setup.sh && build/gaitopt compare --out campaigns/main',
+            'build/gaitopt plot campaigns/main']
+TEST_COMMAND = ['scripts/test.sh']
 SMALL_BUDGET = 30
 FAST_GAIT = ['sim.step_time=0.1', 'sim.settle_time=0.1']
 
@@ -111,10 +119,29 @@ def rewrite(command, seeds):
                        for p in parts)
 
 
+def opening_errors(readme):
+    """What is wrong with the README's first two command blocks ([] when they are right)."""
+    plain = [[line.rstrip() for _, line in lines if line.strip()]
+             for language, lines in command_blocks(readme) if not language]
+    errors = []
+    for index, (what, expected) in enumerate((('main job', MAIN_JOB),
+                                              ('test command', TEST_COMMAND))):
+        got = plain[index] if index < len(plain) else []
+        if got != expected:
+            errors.append('command block %d (the %s) is %r: expected exactly %r'
+                          % (index + 1, what, got, expected))
+    return errors
+
+
 def main():
     readme_path, build, scratch = sys.argv[1], sys.argv[2], sys.argv[3]
     with open(readme_path) as f:
         readme = f.read()
+    errors = opening_errors(readme)
+    for e in errors:
+        print('README opening: ' + e)
+    if errors:
+        return 1
     seeds = max([int(s) for s in re.findall(r'/runs/[^/\s]+/(\d+)', readme)] + [1])
     shutil.rmtree(scratch, ignore_errors=True)
     os.makedirs(scratch)
