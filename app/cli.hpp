@@ -46,6 +46,10 @@ bool ParseCommandLine(int argc, char** argv, const po::options_description& opti
 std::string ReadFile(const std::string& path);
 // Parses JSON text; UsageError naming `what` on malformed JSON.
 nlohmann::json ParseJson(const std::string& text, const std::string& what);
+// What --optimizer accepts, for the help of optimize and calibrate.
+inline constexpr const char* kOptimizerNameHelp =
+    "NAME: a built-in (ssga, cmaes, crs2, isres, ceres, random), pagmo.NAME (pagmo2's "
+    "algorithms), nlopt.NAME (NLopt's), every one listed by gaitopt list; or a chain A>B";
 // A library error message as the command line says it: a leading field name of a library spec
 // ("budget 0 is invalid ...", "out 'c' holds ...") becomes its flag ("--budget 0 ...").
 std::string ForCommandLine(const std::string& message);

@@ -43,6 +43,15 @@ TEST(Cli, ManualIsTable1UnderAnyEncoding) {
   EXPECT_NE(o.out.find("\"ks\":10"), std::string::npos) << o.out;
 }
 
+TEST(Cli, OptimizeAndCalibrateHelpNameEveryOptimizerFamily) {
+  for (const char* command : {"optimize --help", "calibrate --help"}) {
+    const Outcome o = RunGaitopt(command);
+    ASSERT_EQ(o.exit_code, 0) << command << ": " << o.err;
+    for (const char* family : {"ssga", "pagmo.NAME", "nlopt.NAME", "gaitopt list", "A>B"})
+      EXPECT_NE(o.out.find(family), std::string::npos) << command << " lacks " << family;
+  }
+}
+
 TEST(Cli, StdinGivesOneJsonLinePerGenomeInOrder) {
   const std::string input =
       Genome(65, "0.5") + "\n\n" + Genome(65, "0.4") + "\n" + Genome(65, "0.5") + "\n";
