@@ -65,7 +65,7 @@ endif()
 # The project's own code follows .clang-format.
 add_test(NAME FormatFollowsClangFormat COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-format.sh)
 
-# MPI (issue 10): the same records alone and under mpirun -n 1, 2, 4.
+# MPI: the same records alone and under mpirun -n 1, 2, 4.
 if(GAITOPT_MPI_FOUND)
   find_program(GAITOPT_MPIRUN NAMES mpirun mpiexec)
   if(GAITOPT_MPIRUN)

@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""compare --export ioh read as IOHanalyzer reads it (issue 14 item 8).
+"""compare --export ioh read as IOHanalyzer reads it.
 
 The reader below re-implements, step by step, IOHanalyzer's loading path of
 IOHprofiler/IOHAnalyzer master 9be7c73 (DESCRIPTION Version 0.1.5.2; R/readFiles.R and

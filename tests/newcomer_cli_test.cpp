@@ -1,4 +1,4 @@
-// What a new user trips over (issue 14): option names, interrupts, reporting settings, sweeps.
+// What a new user trips over: option names, interrupts, reporting settings, sweeps.
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/wait.h>
@@ -246,7 +246,7 @@ TEST(Newcomer, MorrisWithParamsSaysItMovesEveryParameter) {
   EXPECT_EQ(meta["parameters_reported"], 2);
 }
 
-// Issue 14 item 4: n = 65, so crs2's and isres's populations are n + 1 = 66 at budget 40.
+// n = 65, so crs2's and isres's populations are n + 1 = 66 at budget 40.
 TEST(Newcomer, ABudgetWithinTheInitialPopulationWarnsOncePerOptimizerNamingBoth) {
   const std::string dir = FreshDir("tiny");
   const Outcome tiny = RunGaitopt(
