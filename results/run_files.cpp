@@ -130,7 +130,7 @@ nlohmann::json BestJson(const objective::Problem& problem, const optimizers::Run
   }
   if (result.best_feasible) {
     j["best_feasible"] = PointJson(problem, *result.best_feasible_x, *result.best_feasible);
-    // The headline fields of the issue: the best feasible point at the top level.
+    // The headline fields: the best feasible point at the top level.
     for (const char* key : {"x", "value", "feasible", "metrics", "gait"}) {
       if (j["best_feasible"].contains(key)) j[key] = j["best_feasible"][key];
     }
