@@ -3,12 +3,12 @@
 #
 #   scripts/test.sh [--sanitizers] [--fuzz SECONDS] [ctest options...]
 #
-# --sanitizers  also builds with AddressSanitizer + UndefinedBehaviorSanitizer (build-asan/,
-#               CMake preset asan) and runs the whole suite under it, then with ThreadSanitizer
-#               (build-tsan/, preset tsan) and runs the tests labelled `parallel`. Any report
-#               fails the run (halt_on_error); suppressions: tests/sanitizers/*.supp.
+# --sanitizers  then runs the sanitizer stage, scripts/hardening.sh: the whole suite under
+#               AddressSanitizer + UndefinedBehaviorSanitizer (build-asan/, preset asan), the
+#               tests labelled `parallel` under ThreadSanitizer (build-tsan/, preset tsan).
 #               Also enabled by GAITOPT_SANITIZERS=1.
 # --fuzz S      also runs every fuzz target of tests/fuzz for S seconds (scripts/fuzz.sh S).
+# .ci/run runs scripts/test.sh, then scripts/hardening.sh --fuzz 20.
 # Each stage prints its wall time ("stage NAME: N s").
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -37,13 +37,7 @@ stage() {  # stage NAME command...: runs the command and prints its wall time
 stage setup+build scripts/setup.sh
 stage test ctest --test-dir build -j2 --output-on-failure "${ctest_args[@]}"
 if [ "$sanitizers" = 1 ]; then
-  stage asan-configure cmake --preset asan
-  stage asan-build cmake --build --preset asan
-  stage asan-test ctest --preset asan "${ctest_args[@]}"
-  stage tsan-configure cmake --preset tsan
-  stage tsan-build cmake --build --preset tsan
-  stage tsan-test ctest --preset tsan "${ctest_args[@]}"
-fi
-if [ -n "$fuzz_seconds" ]; then
+  scripts/hardening.sh ${fuzz_seconds:+--fuzz "$fuzz_seconds"} "${ctest_args[@]}"
+elif [ -n "$fuzz_seconds" ]; then
   stage fuzz scripts/fuzz.sh "$fuzz_seconds"
 fi
