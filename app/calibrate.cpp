@@ -42,13 +42,9 @@ int RunCalibrate(int argc, char** argv) {
   spec.seed = vm["seed"].as<unsigned long long>();
   spec.threads = vm["threads"].as<int>();
   spec.out = vm["out"].as<std::string>();
-  for (const auto& [k, v] : CollectSettings(vm)) {
-    if (k.rfind("sim.", 0) == 0 || k.rfind("objective.", 0) == 0) {
-      spec.fixed.emplace_back(k, v);
-    } else {
-      spec.optimizer_settings.emplace_back(k, v);
-    }
-  }
+  auto split = results::SplitCalibrationSettings(CollectSettings(vm));
+  spec.fixed = std::move(split.fixed);
+  spec.optimizer_settings = std::move(split.optimizer_settings);
   spec.command = CommandLine(argc, argv, "calibrate");
   const results::CalibrateOutcome outcome = results::RunCalibrate(spec);
   if (vm.count("quiet")) return 0;

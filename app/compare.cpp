@@ -33,6 +33,12 @@ std::string Duration(double seconds) {
   return buf;
 }
 
+// The line saying that the session before this one failed.
+std::string PreviousFailure(const std::string& error) {
+  return "gaitopt: the previous run of this campaign failed with: " + error +
+         "; resuming (its finished runs are kept)";
+}
+
 // Prints the campaign's progress on stderr while its runs go: redrawn in place on a terminal, a
 // line per finished run otherwise.
 class ProgressPrinter : public results::CampaignObserver {
@@ -44,6 +50,7 @@ class ProgressPrinter : public results::CampaignObserver {
               << s.optimizers << " optimizers x " << s.seeds << " seeds, budget " << s.budget
               << ", " << s.threads << " threads\n";
     for (const auto& w : s.warnings) std::cerr << "warning: " << w << "\n";
+    if (!s.previous_failure.empty()) std::cerr << PreviousFailure(s.previous_failure) << "\n";
     progress_ = &progress;
     start_ = std::chrono::steady_clock::now();
     thread_ = std::thread([this] { Loop(); });
@@ -182,6 +189,8 @@ int RunCompare(int argc, char** argv) {
   const bool quiet = vm.count("quiet") > 0;
   ProgressPrinter printer;
   const results::CampaignOutcome outcome = results::RunCampaign(spec, quiet ? nullptr : &printer);
+  if (quiet && !outcome.previous_failure.empty())
+    std::cerr << PreviousFailure(outcome.previous_failure) << "\n";
   for (const auto& line : outcome.redone) std::cerr << "gaitopt: redone: " << line << "\n";
   if (!quiet) {
     std::cout << results::RankedTable(outcome.report, outcome.runs) << "wrote " << outcome.out

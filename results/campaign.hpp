@@ -17,6 +17,7 @@
 #include "objective/problem.hpp"
 #include "optimizers/optimizer.hpp"
 #include "results/campaign_report.hpp"
+#include "results/folder_identity.hpp"
 
 namespace gaitopt::results {
 
@@ -45,9 +46,6 @@ ReportSpec ReportSpecOf(const CampaignConfig& config, objective::Sense sense);
 // One warning per optimizer of the configuration whose budget does not exceed its initial
 // population or sample (optimizers::TinyBudgetWarning), in the configuration's order.
 std::vector<std::string> TinyBudgetWarnings(const CampaignConfig& config);
-
-// Folder of one run: DIR/runs/<optimizer with '>' as '+'>/<seed>.
-std::string RunFolder(const std::string& out, const std::string& optimizer, std::uint64_t seed);
 
 // Live counters for a progress display (updated from the worker threads).
 struct CampaignProgress {
@@ -86,6 +84,8 @@ struct CampaignStart {
   int threads = 1;
   // One line per optimizer whose budget is spent on its initial sample alone (TinyBudgetWarnings).
   std::vector<std::string> warnings;
+  // The error the previous session of this campaign failed with ("" when it did not fail).
+  std::string previous_failure;
 };
 
 // Follows a campaign as it runs; every method has a do-nothing default.
@@ -161,10 +161,9 @@ ResolvedCampaign ResolveCampaign(const CampaignSpec& spec);
 // Throws objective::InputError naming the keys that differ, with their old and new values.
 nlohmann::json PrepareCampaignFolder(std::string* out, const nlohmann::json& config, bool fresh);
 
-// The first free sibling folder DIR.1, DIR.2, ... of DIR.
-std::string FreshSibling(const std::string& out);
-// The top-level keys whose values differ, with old and new values ("budget was 60, now 61").
-std::string ConfigDifference(const nlohmann::json& old_config, const nlohmann::json& new_config);
+// The part of a configuration's JSON (CampaignConfig::ToJson) that identifies its records: all
+// of it but the reporting settings (targets).
+nlohmann::json CampaignIdentity(nlohmann::json config);
 
 // What a finished campaign left in its folder.
 struct CampaignOutcome {
@@ -178,11 +177,16 @@ struct CampaignOutcome {
   double wall_time_s = 0;
   // One line per finished run found damaged, set aside and run again (see RunCampaignGrid).
   std::vector<std::string> redone;
+  // The error the previous session of this campaign failed with ("" when it did not fail).
+  std::string previous_failure;
 };
 
 // The compare command as a library call: resolves the spec, builds the objective, decides the
 // folder, writes the manifest, runs every missing (optimizer, seed) pair, then writes
-// summary.csv, stats.csv (and ioh/) and marks the manifest complete.
+// summary.csv, stats.csv (and ioh/) and marks the manifest complete. Every manifest change goes
+// through UpdateManifest (an external run recorded meanwhile is kept). An error other than an
+// interrupt marks the manifest "failed" with its message and is rethrown; resuming removes the
+// temporary files of a killed session.
 CampaignOutcome RunCampaign(const CampaignSpec& spec, CampaignObserver* observer = nullptr);
 // The same for a resolved campaign and its objective (a sweep builds every problem first).
 CampaignOutcome RunCampaign(const ResolvedCampaign& campaign, const objective::Problem& problem,

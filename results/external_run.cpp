@@ -10,6 +10,7 @@
 #include "objective/input_error.hpp"
 #include "optimizers/registry.hpp"
 #include "results/campaign.hpp"
+#include "results/manifest.hpp"
 
 namespace gaitopt::results {
 
@@ -17,20 +18,6 @@ namespace fs = std::filesystem;
 using objective::InputError;
 
 namespace {
-
-nlohmann::json ReadManifest(const std::string& campaign_dir) {
-  const fs::path path = fs::path(campaign_dir) / "manifest.json";
-  if (!fs::exists(path)) {
-    throw InputError("'" + campaign_dir +
-                     "' holds no manifest.json: expected a campaign folder (gaitopt compare)");
-  }
-  std::ifstream in(path);
-  try {
-    return nlohmann::json::parse(in);
-  } catch (const nlohmann::json::exception&) {
-    throw InputError(path.string() + " is not valid JSON: the folder is not a readable campaign");
-  }
-}
 
 nlohmann::json SettingsJson(const std::vector<std::pair<std::string, std::string>>& settings) {
   nlohmann::json j = nlohmann::json::object();
@@ -50,16 +37,6 @@ std::vector<std::pair<std::string, std::string>> ObjectiveSettingsText(
   return text;
 }
 
-std::vector<std::string> ReportedOptimizers(const nlohmann::json& manifest) {
-  std::vector<std::string> names =
-      manifest.at("config").at("optimizers").get<std::vector<std::string>>();
-  if (manifest.contains("external")) {
-    for (const auto& name : manifest["external"].get<std::vector<std::string>>())
-      if (std::find(names.begin(), names.end(), name) == names.end()) names.push_back(name);
-  }
-  return names;
-}
-
 ExternalRun::ExternalRun(std::string campaign_dir, std::string name, std::uint64_t seed,
                          const objective::Problem& problem, long budget, int threads)
     : campaign_dir_(std::move(campaign_dir)),
@@ -71,13 +48,8 @@ ExternalRun::ExternalRun(std::string campaign_dir, std::string name, std::uint64
       trace_(problem) {
   const nlohmann::json manifest = ReadManifest(campaign_dir_);
   const nlohmann::json& config = manifest.value("config", nlohmann::json::object());
-  const bool valid_name = !name_.empty() &&
-                          std::all_of(name_.begin(), name_.end(),
-                                      [](unsigned char c) {
-                                        return std::isalnum(c) || c == '_' || c == '-' || c == '.';
-                                      }) &&
-                          name_[0] != '.';
-  if (!valid_name) {
+  if (manifest.contains("external")) ReportedOptimizers(manifest, ManifestPath(campaign_dir_));
+  if (!IsValidRunName(name_)) {
     throw InputError("optimizer name '" + name_ +
                      "' is invalid: expected letters, digits, '_', '-' or '.' (not first)");
   }
@@ -154,13 +126,13 @@ optimizers::RunResult ExternalRun::Record(const optimizers::OptionValues& option
 
   // The manifest lists the external optimizers outside the configuration, so that the
   // campaign's identity (resume, --fresh) is unchanged and its reports include them.
-  nlohmann::json manifest = ReadManifest(campaign_dir_);
-  auto external = manifest.value("external", std::vector<std::string>());
-  if (std::find(external.begin(), external.end(), name_) == external.end()) {
-    external.push_back(name_);
-    manifest["external"] = external;
-    WriteFileAtomically(campaign_dir_ + "/manifest.json", manifest.dump(2) + "\n");
-  }
+  UpdateManifest(campaign_dir_, [&](nlohmann::json& manifest) {
+    ReportedOptimizers(manifest, ManifestPath(campaign_dir_));  // a damaged list is refused
+    nlohmann::json& external = manifest["external"];
+    if (external.is_null()) external = nlohmann::json::array();
+    if (std::find(external.begin(), external.end(), nlohmann::json(name_)) == external.end())
+      external.push_back(name_);
+  });
   return result;
 }
 

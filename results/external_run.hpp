@@ -15,6 +15,7 @@
 #include "objective/thread_pool.hpp"
 #include "optimizers/optimizer.hpp"
 #include "results/campaign_report.hpp"
+#include "results/manifest.hpp"
 #include "results/run_files.hpp"
 
 namespace gaitopt::results {
@@ -42,7 +43,8 @@ class ExternalRun {
 
   // Writes trace.csv, best.json, run.json through RecordRun (optimizer `name`, the given
   // options, termination budget_exhausted when the budget was spent, stalled otherwise) and
-  // adds `name` to the manifest's "external" list. Throws objective::InputError when no
+  // adds `name` to the manifest's "external" list (through UpdateManifest: a campaign running
+  // meanwhile keeps it). Throws objective::InputError when no
   // evaluation was made (nothing written). Returns the run's result.
   optimizers::RunResult Record(const optimizers::OptionValues& options,
                                const std::vector<std::string>& command);
@@ -59,10 +61,6 @@ class ExternalRun {
   std::chrono::steady_clock::time_point start_;
   bool recorded_ = false;
 };
-
-// The optimizers a campaign's reports cover: the configured ones, then the external ones
-// (manifest "external"), each once.
-std::vector<std::string> ReportedOptimizers(const nlohmann::json& manifest);
 
 // Rewrites DIR's summary.csv and stats.csv (and ioh/ when it exists) from the run records it
 // holds, external runs included; the runs and the manifest's configuration are untouched.

@@ -5,6 +5,7 @@
 #include "optimizers/registry.hpp"
 #include "results/external_run.hpp"
 #include "results/run_files.hpp"
+#include "results/run_folder.hpp"
 
 namespace gaitopt::results {
 
@@ -27,7 +28,7 @@ OptimizeOutcome Run(const OptimizeSpec& spec, const objective::Problem& problem,
                     const std::string& objective_name, int dimension,
                     const objective::Settings& settings_text) {
   const auto optimizer = optimizers::MakeOptimizer(spec.optimizer, spec.optimizer_settings);
-  if (!spec.out.empty()) CheckFreshOutput(spec.out);
+  if (!spec.out.empty() && !spec.out_checked) CheckFreshOutput(spec.out);
   objective::ThreadPool pool(spec.threads);
   TraceRecorder trace(problem);
   objective::BudgetedProblem budgeted(problem, spec.budget, &pool, &trace);
@@ -36,9 +37,14 @@ OptimizeOutcome Run(const OptimizeSpec& spec, const objective::Problem& problem,
   if (auto w = optimizers::TinyBudgetWarning(*optimizer, problem.Dimension(), spec.budget))
     outcome.warnings.push_back(*w);
   if (!spec.out.empty()) {
-    const RunDescription run{optimizer->Name(), optimizer->Options(), objective_name,
-                             dimension,         settings_text,        spec.seed,
-                             spec.budget,       spec.threads};
+    const RunDescription run{optimizer->Name(),
+                             optimizer->Options(),
+                             objective_name,
+                             dimension,
+                             spec.recorded_settings.value_or(settings_text),
+                             spec.seed,
+                             spec.budget,
+                             spec.threads};
     RecordRun(spec.out, problem, run, trace, outcome.result, ContextBlock(spec.command));
   }
   return outcome;
@@ -56,7 +62,7 @@ OptimizeOutcome RunOptimize(const OptimizeSpec& spec, const objective::Problem& 
 OptimizeOutcome RunOptimize(const OptimizeSpec& spec) {
   if (auto problem = spec.Validate()) throw objective::InputError(*problem);
   optimizers::MakeOptimizer(spec.optimizer, spec.optimizer_settings);  // options checked
-  CheckFreshOutput(spec.out);
+  if (!spec.out_checked) CheckFreshOutput(spec.out);
   const auto problem = objective::MakeProblem(spec.objective);
   return Run(spec, *problem, spec.objective.name, spec.objective.dimension,
              spec.objective.settings_text);

@@ -26,6 +26,11 @@ struct OptimizeSpec {
   optimizers::OptionValues optimizer_settings;
   // New folder for trace.csv, best.json, run.json (refused when it holds files).
   std::string out;
+  // True when the caller has decided that `out` may be written though it holds files (calibrate:
+  // its folder holds the calibration's identity file).
+  bool out_checked = false;
+  // The objective settings recorded in run.json (nullopt: the objective's own).
+  std::optional<objective::Settings> recorded_settings;
   // The command (or call) that started it, for the context block.
   std::vector<std::string> command;
 

@@ -24,6 +24,9 @@
 #ifndef GAITOPT_GIT_REVISION
 #define GAITOPT_GIT_REVISION "unknown"
 #endif
+#ifndef GAITOPT_COMPILER
+#define GAITOPT_COMPILER "unknown"
+#endif
 #ifndef GAITOPT_BUILD_TYPE
 #define GAITOPT_BUILD_TYPE "unknown"
 #endif
@@ -88,12 +91,13 @@ nlohmann::json ContextBlock(const std::vector<std::string>& command_line) {
   gethostname(host, sizeof host - 1);
   const std::time_t now = std::time(nullptr);
   char date[32];
-  std::strftime(date, sizeof date, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&now));
+  std::tm utc{};
+  std::strftime(date, sizeof date, "%Y-%m-%dT%H:%M:%SZ", gmtime_r(&now, &utc));
   return {{"command", command_line},
           {"gaitopt_version", GAITOPT_VERSION},
           {"git_revision", GAITOPT_GIT_REVISION},
           {"build_type", GAITOPT_BUILD_TYPE},
-          {"compiler", std::string("g++ ") + __VERSION__},
+          {"compiler", GAITOPT_COMPILER},
           {"host", host},
           {"date", date}};
 }
@@ -164,17 +168,6 @@ nlohmann::json RunJson(const RunDescription& run, const optimizers::RunResult& r
           {"wall_time_s", result.wall_time_s},
           {"evaluation_time_s", result.evaluation_time_s},
           {"context", context}};
-}
-
-void RecordRun(const std::string& folder, const objective::Problem& problem,
-               const RunDescription& run, const TraceRecorder& trace,
-               const optimizers::RunResult& result, const nlohmann::json& context) {
-  std::error_code ec;
-  std::filesystem::create_directories(folder, ec);
-  if (ec) throw objective::InputError("cannot create --out '" + folder + "': " + ec.message());
-  WriteFileAtomically(folder + "/trace.csv", trace.Csv());
-  WriteFileAtomically(folder + "/best.json", BestJson(problem, result).dump(2) + "\n");
-  WriteFileAtomically(folder + "/run.json", RunJson(run, result, context).dump(2) + "\n");
 }
 
 std::vector<double> ReadRunBest(const std::string& run_folder) {

@@ -61,13 +61,6 @@ nlohmann::json BestJson(const objective::Problem& problem, const optimizers::Run
 nlohmann::json RunJson(const RunDescription& run, const optimizers::RunResult& result,
                        const nlohmann::json& context);
 
-// Records one finished run in `folder` (created): trace.csv, best.json, then run.json last, each
-// written atomically, so a folder with run.json holds a complete record. The one writer of run
-// records: built-in runs, campaigns and runs driven from outside (Python) all go through it.
-void RecordRun(const std::string& folder, const objective::Problem& problem,
-               const RunDescription& run, const TraceRecorder& trace,
-               const optimizers::RunResult& result, const nlohmann::json& context);
-
 // Reads the best feasible point (or the best point) of a gait run folder (its best.json).
 // Throws objective::InputError when the folder is missing or is not a gait run.
 std::vector<double> ReadRunBest(const std::string& run_folder);

@@ -3,11 +3,11 @@
 #include <cctype>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <sstream>
 
 #include "objective/input_error.hpp"
 #include "objective/parse.hpp"
+#include "results/folder_identity.hpp"
 #include "results/run_files.hpp"
 
 namespace gaitopt::results {
@@ -44,19 +44,6 @@ std::string SweepFolderName(size_t i, const std::string& value) {
   return std::to_string(i + 1) + "_" + safe;
 }
 
-namespace {
-
-nlohmann::json ReadJsonFile(const fs::path& path) {
-  std::ifstream in(path);
-  try {
-    return nlohmann::json::parse(in);
-  } catch (const nlohmann::json::exception& e) {
-    throw InputError(path.string() + " is not valid JSON: " + e.what());
-  }
-}
-
-}  // namespace
-
 SweepOutcome RunSweep(const SweepSpec& spec, SweepObserver* observer) {
   const std::string& key = spec.param;
   if (key.empty()) throw InputError("--param is empty: expected a setting or optimizer option");
@@ -89,34 +76,27 @@ SweepOutcome RunSweep(const SweepSpec& spec, SweepObserver* observer) {
       throw InputError("--param " + key + " value '" + spec.values[i] + "': " + e.what());
     }
   }
-  const nlohmann::json sweep = {{"param", key},
-                                {"values", spec.values},
-                                {"optimizers", campaigns[0].config.optimizers},
-                                {"objective", campaigns[0].config.objective}};
+  // The sweep's identity: the swept values and everything else its campaigns' records depend
+  // on (the first campaign's identity: budget, seeds, optimizers with their options, settings).
+  nlohmann::json sweep = CampaignIdentity(campaigns[0].config_json);
+  sweep["param"] = key;
+  sweep["values"] = spec.values;
   // The folder: new, empty, or holding this sweep (resumed); with fresh, DIR.1, ... otherwise.
   std::string out = spec.campaign.out;
-  const fs::path sweep_path = fs::path(out) / "sweep.json";
-  if (fs::exists(sweep_path)) {
-    const nlohmann::json existing = ReadJsonFile(sweep_path);
-    if (existing != sweep) {
-      if (!spec.campaign.fresh) {
-        throw InputError("--out '" + out + "' holds another sweep (" +
-                         ConfigDifference(existing, sweep) +
-                         "): use the same options to resume it, another --out, or --fresh to "
-                         "start afresh in a new folder next to it");
-      }
-      out = FreshSibling(out);
-    }
-  } else if (fs::exists(out) && !fs::is_empty(out)) {
-    if (!spec.campaign.fresh) {
-      throw InputError("--out '" + out +
-                       "' is not empty and holds no sweep: choose a new folder (or --fresh)");
-    }
-    out = FreshSibling(out);
-  }
-  for (size_t i = 0; i < campaigns.size(); ++i)
+  const FolderKind kind{"sweep", "sweep.json",
+                        [](const nlohmann::json& recorded, const std::string& path) {
+                          if (!recorded.is_object() || !recorded.contains("param"))
+                            throw InputError(path +
+                                             " is not a sweep's: the folder is not a "
+                                             "readable sweep");
+                          return recorded;
+                        }};
+  PrepareResultFolder(&out, sweep, kind, spec.campaign.fresh);
+  for (size_t i = 0; i < campaigns.size(); ++i) {
     campaigns[i].spec.out = (fs::path(out) / SweepFolderName(i, spec.values[i])).string();
-  fs::create_directories(out);
+    // A campaign of this sweep that differs is refused, never nested as DIR/<i>_<value>.1.
+    campaigns[i].spec.fresh = false;
+  }
   WriteFileAtomically((fs::path(out) / "sweep.json").string(), sweep.dump(2) + "\n");
 
   std::ostringstream csv;

@@ -51,8 +51,10 @@ struct SweepOutcome {
 };
 
 // The sweep command as a library call: resolves every campaign and builds every objective
-// first (a bad value is refused before anything runs or is written, naming the value), writes
-// sweep.json, runs (or resumes) each campaign, then sweep.csv.
+// first (a bad value is refused before anything runs or is written, naming the value), decides
+// the folder as a campaign does (PrepareResultFolder: sweep.json holds the sweep's identity,
+// the values and every setting its records depend on), writes sweep.json, runs (or resumes)
+// each campaign, then sweep.csv.
 SweepOutcome RunSweep(const SweepSpec& spec, SweepObserver* observer = nullptr);
 
 }  // namespace gaitopt::results

@@ -40,6 +40,7 @@ add_gaitopt_test(sensitivity_test sensitivity_test.cpp LIBS gaitopt::results LAB
 add_gaitopt_test(evaluation_stream_test evaluation_stream_test.cpp LIBS gaitopt::results)
 add_dependencies(evaluation_stream_test gaitopt)
 add_gaitopt_test(library_test library_test.cpp LIBS gaitopt::results LABELS parallel)
+add_gaitopt_test(records_test records_test.cpp LIBS gaitopt::results LABELS parallel)
 add_gaitopt_test(calibrate_test calibrate_test.cpp LIBS gaitopt::results)
 add_dependencies(calibrate_test gaitopt)
 add_gaitopt_test(newcomer_cli_test newcomer_cli_test.cpp LIBS nlohmann_json::nlohmann_json)

@@ -6,6 +6,7 @@
 
 #include <chrono>
 #include <filesystem>
+#include <fstream>
 #include <nlohmann/json.hpp>
 #include <thread>
 
@@ -113,7 +114,7 @@ TEST(Campaign, OneAndTwoThreadsGiveIdenticalRecords) {
   ASSERT_EQ(RunGaitopt(args + " --threads 1 --out " + a).exit_code, 0);
   ASSERT_EQ(RunGaitopt(args + " --threads 2 --out " + b).exit_code, 0);
   const auto ra = Records(a), rb = Records(b);
-  EXPECT_EQ(ra.size(), 9u * 2 + 2);  // trace + best per run, summary, stats
+  EXPECT_EQ(ra.size(), 9u * 2 + 3);  // trace + best per run, summary, stats, manifest.json.lock
   EXPECT_EQ(ra, rb);
 }
 
@@ -147,15 +148,17 @@ TEST(Campaign, KilledCampaignResumesToRecordsIdenticalToAnUninterruptedOne) {
   waitpid(child, &status, 0);
   ASSERT_TRUE(some_done);
   EXPECT_FALSE(fs::exists(killed + "/summary.csv"));  // killed before the end
+  // What a kill in the middle of a write leaves (Linux pids are below 4194304: a dead one).
+  fs::create_directories(killed + "/runs/ssga/3");
+  std::ofstream(killed + "/runs/ssga/3/trace.csv.tmp.4194305") << "evaluation,val";
 
   const Outcome resumed = RunGaitopt(args + " --out " + killed);
   ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
   const auto manifest = nlohmann::json::parse(Slurp(killed + "/manifest.json"));
   EXPECT_EQ(manifest["sessions"].size(), 2u);
-  auto rw = Records(whole), rk = Records(killed);
-  for (auto it = rk.begin(); it != rk.end();) {  // leftovers of the killed session's temp files
-    it = it->first.find(".tmp.") != std::string::npos ? rk.erase(it) : std::next(it);
-  }
+  const auto rw = Records(whole), rk = Records(killed);
+  for (const auto& [name, text] : rk)  // the killed session's temporary files are removed
+    EXPECT_EQ(name.find(".tmp."), std::string::npos) << name;
   EXPECT_EQ(rw, rk);
 }
 
@@ -204,6 +207,28 @@ TEST(Campaign, BadInputIsRefusedWithExit2AndNothingWritten) {
   EXPECT_TRUE(fs::exists(dir + ".1/manifest.json"));
   EXPECT_EQ(Slurp(dir + "/manifest.json"), before);
   fs::remove_all(dir + ".1");
+}
+
+TEST(Campaign, ResumeOfAFailedCampaignSaysWithWhatItFailed) {
+  const std::string dir = FreshDir("failed");
+  const std::string args =
+      "compare --optimizers random --objective sphere --dim 2 --budget 20 --seeds 1 --out " + dir;
+  ASSERT_EQ(RunGaitopt(args + " --quiet").exit_code, 0);
+  // As a session that failed leaves it (tests/records_test.cpp makes one fail for real).
+  auto manifest = nlohmann::json::parse(Slurp(dir + "/manifest.json"));
+  manifest["status"] = "failed";
+  manifest["error"] = "cannot write 'x': No space left on device";
+  std::ofstream(dir + "/manifest.json") << manifest.dump(2);
+  for (const char* quiet : {" --quiet", ""}) {
+    const Outcome again = RunGaitopt(args + quiet);
+    EXPECT_EQ(again.exit_code, 0) << again.err;
+    const bool first = std::string(quiet).empty() == false;
+    EXPECT_EQ(again.err.find("previous run of this campaign failed with: cannot write 'x': No "
+                             "space left on device") != std::string::npos,
+              first)
+        << again.err;
+  }
+  EXPECT_EQ(nlohmann::json::parse(Slurp(dir + "/manifest.json"))["status"], "complete");
 }
 
 TEST(Campaign, SameCommandAgainSkipsFinishedRuns) {

@@ -217,6 +217,24 @@ TEST(DamagedRecords, ManifestWithoutSessionsOrConfigIsRefusedNamingIt) {
   }
 }
 
+TEST(DamagedRecords, ManifestWithADamagedExternalListIsARecordErrorNamingIt) {
+  std::map<std::string, std::string> original;
+  const std::string dir = FinishedCampaign("manifest_external", &original);
+  auto manifest = nlohmann::json::parse(Slurp(dir + "/manifest.json"));
+  for (const nlohmann::json& external :
+       {nlohmann::json(5), nlohmann::json::array({7}), nlohmann::json::array({"../escape"})}) {
+    manifest["external"] = external;
+    Write(dir + "/manifest.json", manifest.dump(2));
+    for (const std::string& command : {kArgs + dir, "summarize " + dir, "plot " + dir}) {
+      const Outcome o = RunGaitopt(command);
+      EXPECT_EQ(o.exit_code, 2) << command << "\n" << o.err;
+      EXPECT_NE(o.err.find("manifest.json: field 'external'"), std::string::npos) << command << "\n"
+                                                                                  << o.err;
+      EXPECT_EQ(o.err.find("internal error"), std::string::npos) << o.err;
+    }
+  }
+}
+
 // A tmpfs mounted for the test's lifetime (needs root and permission to mount).
 class Tmpfs {
  public:

@@ -21,7 +21,7 @@ check_format -> read_index_file -> DataSet:
     between headers is one run; as.numeric (None -> NA).
   * DataSet: maxRT = pmax(last row's evaluations, info maxRT); finalFV = last row's column 3
     (column 1 for TWO_COL); one block per instance entry.
-Usage: ioh_analyzer_reader_test.py GAITOPT_BINARY SCRATCH_DIR
+Every run is exported, also one without a feasible value; IOHanalyzer's success rates and\nERT then agree with summary.csv.\nUsage: ioh_analyzer_reader_test.py GAITOPT_BINARY SCRATCH_DIR
 """
 import json
 import math
@@ -209,38 +209,58 @@ def reader_rejects_the_old_export(scratch):
         print('old export refused as expected: %s' % e)
 
 
+def summary_rows(path):
+    """summary.csv per optimizer: {target: (success rate, ERT, inf when no run succeeded)}."""
+    with open(path) as f:
+        lines = f.read().splitlines()
+    header = lines[0].split(',')
+    rows = {}
+    for line in lines[1:]:
+        cells = dict(zip(header, line.split(',')))
+        targets = {}
+        for key in header:
+            if key.startswith('success_'):
+                t = key[len('success_'):]
+                ert = cells['ert_' + t]
+                targets[float(t)] = (float(cells[key]), float(ert) if ert else math.inf)
+        rows[cells['optimizer']] = targets
+    return rows
+
+
 def main():
     binary, scratch = sys.argv[1], sys.argv[2]
     shutil.rmtree(scratch, ignore_errors=True)
     os.makedirs(scratch)
     reader_rejects_the_old_export(scratch)
-    for objective, sense in (('sphere', False), ('gait', True)):
-        out = os.path.join(scratch, objective)
+    gait = ['--budget', '12', '--set', 'sim.step_time=0.1', '--set', 'sim.settle_time=0.1']
+    # The last campaign's gaits are all infeasible (no body stays above 0.99 m): exported all the same.
+    for label, objective, sense, budget, extra in (
+            ('sphere', 'sphere', False, 30, ['--objective', 'sphere', '--dim', '3', '--budget', '30']),
+            ('gait', 'gait', True, 12, gait),
+            ('infeasible', 'gait', True, 12, gait + ['--set', 'objective.min_height=0.99']),
+            # Here (today's model) random has one feasible run and one without.
+            ('mixed', 'gait', True, 12,
+             gait + ['--set', 'objective.min_height=0.19', '--targets', '0.1,0.13'])):
+        out = os.path.join(scratch, label)
         args = [binary, 'compare', '--optimizers', 'random,cmaes', '--seeds', '2', '--quiet',
-                '--export', 'ioh', '--out', out]
-        if objective == 'gait':
-            args += ['--budget', '12', '--set', 'sim.step_time=0.1', '--set',
-                     'sim.settle_time=0.1']
-        else:
-            args += ['--objective', 'sphere', '--dim', '3', '--budget', '30']
-        budget = 12 if objective == 'gait' else 30
+                '--export', 'ioh', '--out', out] + extra
         run = subprocess.run(args, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
                              universal_newlines=True)
-        check(run.returncode == 0, '%s campaign failed: %s' % (objective, run.stderr))
+        check(run.returncode == 0, '%s campaign failed: %s' % (label, run.stderr))
+        summary = summary_rows(os.path.join(out, 'summary.csv'))
         for alg in ('random', 'cmaes'):
-            # The runs with a feasible value, by best.json (the export leaves out the others).
+            # Every run, by best.json; one without a feasible value ends at the worst value.
             finals = []
             for seed in (1, 2):
                 with open(os.path.join(out, 'runs', alg, str(seed), 'best.json')) as f:
                     best = json.load(f)
-                if 'best_feasible' in best:
-                    finals.append(best['best_feasible']['value'])
-            if objective == 'sphere':
-                check(len(finals) == 2, 'sphere runs are feasible')
+                worst = -math.inf if sense else math.inf
+                finals.append(best['best_feasible']['value'] if 'best_feasible' in best else worst)
+            if label == 'sphere':
+                check(all(math.isfinite(v) for v in finals), 'sphere runs are feasible')
+            if label == 'infeasible':
+                check(all(math.isinf(v) for v in finals), 'infeasible runs found no feasible value')
             info_path = os.path.join(out, 'ioh', alg, 'IOHprofiler_f1_%s.info' % objective)
-            if not finals:
-                check(not os.path.exists(info_path), 'no feasible run, yet ' + info_path)
-                continue
             if not os.path.exists(info_path):
                 check(False, 'missing ' + info_path)
                 continue
@@ -275,6 +295,21 @@ def main():
                                                           blocks[0]['finalFV'][r]))
                 check(math.isclose(ds['finalFV'][r], finals[r], rel_tol=1e-9),
                       'finalFV %r = best.json %r' % (ds['finalFV'][r], finals[r]))
+            # IOHanalyzer's fixed-target view agrees with summary.csv: success rate and ERT.
+            for target, (success, ert) in summary[alg].items():
+                hits = []
+                for r, run_rows in enumerate(ds['runs']):
+                    reached = [row[0] for row in run_rows
+                               if (row[2] >= target if sense else row[2] <= target)]
+                    hits.append(reached[0] if reached else None)
+                n_hit = sum(h is not None for h in hits)
+                spent = sum(h if h is not None else ds['maxRT'][r] for r, h in enumerate(hits))
+                check(math.isclose(n_hit / len(hits), success),
+                      '%s %s target %g: IOH success %d/%d, summary.csv %g' %
+                      (label, alg, target, n_hit, len(hits), success))
+                ioh_ert = spent / n_hit if n_hit else math.inf
+                check(math.isclose(ioh_ert, ert), '%s %s target %g: IOH ERT %g, summary.csv %g' %
+                      (label, alg, target, ioh_ert, ert))
     if failures:
         print('%d failures' % len(failures))
         return 1

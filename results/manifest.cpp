@@ -1,0 +1,153 @@
+#include "results/manifest.hpp"
+
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+
+#include "objective/input_error.hpp"
+#include "objective/objective_factory.hpp"
+#include "objective/parse.hpp"
+#include "results/record_json.hpp"
+
+namespace gaitopt::results {
+
+namespace fs = std::filesystem;
+
+std::string ManifestPath(const std::string& dir) {
+  return (fs::path(dir) / "manifest.json").string();
+}
+
+nlohmann::json ReadManifest(const std::string& dir) {
+  const fs::path path = ManifestPath(dir);
+  if (!fs::exists(path)) {
+    throw objective::InputError(
+        "'" + dir + "' holds no manifest.json: expected a campaign folder (gaitopt compare)");
+  }
+  std::ifstream in(path);
+  try {
+    return nlohmann::json::parse(in);
+  } catch (const nlohmann::json::exception&) {
+    throw objective::InputError(path.string() +
+                                " is not valid JSON: the folder is not a readable campaign");
+  }
+}
+
+namespace {
+
+// Holds an exclusive flock on a file for its lifetime.
+class FileLock {
+ public:
+  explicit FileLock(const std::string& path)
+      : fd_(open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644)) {
+    if (fd_ < 0) throw WriteError("cannot open the lock '" + path + "': " + std::strerror(errno));
+    while (flock(fd_, LOCK_EX) != 0) {
+      if (errno == EINTR) continue;
+      const int e = errno;
+      close(fd_);
+      throw WriteError("cannot lock '" + path + "': " + std::strerror(e));
+    }
+  }
+  ~FileLock() {
+    flock(fd_, LOCK_UN);
+    close(fd_);
+  }
+  FileLock(const FileLock&) = delete;
+  FileLock& operator=(const FileLock&) = delete;
+
+ private:
+  int fd_;
+};
+
+}  // namespace
+
+void UpdateManifest(const std::string& dir, const std::function<void(nlohmann::json&)>& change) {
+  const std::string path = ManifestPath(dir);
+  FileLock lock(path + ".lock");
+  nlohmann::json manifest;
+  if (fs::exists(path)) manifest = ReadRecordJson(path);
+  change(manifest);
+  WriteFileAtomically(path, manifest.dump(2) + "\n");
+}
+
+bool IsValidRunName(const std::string& name) {
+  return !name.empty() && name[0] != '.' &&
+         std::all_of(name.begin(), name.end(), [](unsigned char c) {
+           return std::isalnum(c) || c == '_' || c == '-' || c == '.';
+         });
+}
+
+std::vector<std::string> ReportedOptimizers(const nlohmann::json& manifest,
+                                            const std::string& path) {
+  using V = nlohmann::json::value_t;
+  const nlohmann::json& config = RecordField(manifest, "config", V::object, path);
+  std::vector<std::string> names;
+  for (const auto& name : RecordField(config, "optimizers", V::array, path)) {
+    if (!name.is_string()) throw RecordError(path + ": config.optimizers holds " + name.dump());
+    names.push_back(name.get<std::string>());
+  }
+  if (manifest.contains("external")) {
+    const nlohmann::json& external = manifest["external"];
+    if (!external.is_array())
+      throw RecordError(path + ": field 'external' is not a list of names (" + external.dump() +
+                        ")");
+    for (const auto& name : external) {
+      if (!name.is_string() || !IsValidRunName(name.get<std::string>()))
+        throw RecordError(path + ": field 'external' holds " + name.dump() +
+                          ": expected names of letters, digits, '_', '-' or '.' (not first)");
+      const std::string text = name.get<std::string>();
+      if (std::find(names.begin(), names.end(), text) == names.end()) names.push_back(text);
+    }
+  }
+  return names;
+}
+
+ReportSpec ReadReportSpec(const std::string& out) {
+  using V = nlohmann::json::value_t;
+  const fs::path path = fs::path(out) / "manifest.json";
+  const nlohmann::json manifest = ReadRecordJson(path);
+  const nlohmann::json& c = RecordField(manifest, "config", V::object, path);
+  ReportSpec spec;
+  for (const auto& name : RecordField(c, "optimizers", V::array, path)) {
+    // Names become folder names: registry names and A>B chains only (no path separators).
+    if (!name.is_string() || name.get<std::string>().empty() ||
+        name.get<std::string>().find_first_not_of(
+            "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ"
+            "0123456789_->.") != std::string::npos)
+      throw RecordError(path.string() + ": config.optimizers holds " + name.dump());
+    spec.optimizers.push_back(name.get<std::string>());
+  }
+  if (spec.optimizers.empty()) throw RecordError(path.string() + ": config.optimizers is empty");
+  spec.optimizers =
+      ReportedOptimizers(manifest, path.string());  // the external runs after the built-in ones
+  spec.budget = RecordField(c, "budget", V::number_integer, path).get<long>();
+  if (spec.budget < 1) throw RecordError(path.string() + ": config.budget is not >= 1");
+  spec.objective = RecordField(c, "objective", V::string, path).get<std::string>();
+  const long long dimension = RecordField(c, "dimension", V::number_integer, path).get<long long>();
+  if (dimension < 1 || dimension > 100000)
+    throw RecordError(path.string() + ": config.dimension is not in 1..100000");
+  spec.dimension = static_cast<int>(dimension);
+  const auto sense = manifest.contains("sense") && manifest["sense"].is_string()
+                         ? objective::ParseSense(manifest["sense"].get<std::string>())
+                         : std::nullopt;
+  if (!sense) {
+    throw RecordError(path.string() +
+                      " records no sense (maximize or minimize): it was written by an "
+                      "older gaitopt; rerun the same command to resume it and record it");
+  }
+  spec.sense = *sense;
+  for (const auto& t : RecordField(c, "targets", V::array, path)) {
+    const auto v = t.is_string() ? objective::ParseReal(t.get<std::string>()) : std::nullopt;
+    if (!v) throw RecordError(path.string() + ": config.targets holds " + t.dump());
+    spec.targets.push_back(*v);
+  }
+  return spec;
+}
+
+}  // namespace gaitopt::results

@@ -1,0 +1,52 @@
+#include "results/ranked_table.hpp"
+
+#include <algorithm>
+#include <cstdio>
+#include <sstream>
+
+#include "results/summary_statistics.hpp"
+
+namespace gaitopt::results {
+
+std::string RankedTable(const ReportSpec& spec, const std::vector<RunRecord>& runs) {
+  struct Row {
+    std::string name;
+    FinalStats stats;
+  };
+  std::vector<Row> rows;
+  for (const auto& name : spec.optimizers) {
+    if (!RunsOf(runs, name).empty()) rows.push_back({name, SummarizeFinals(spec, runs, name)});
+  }
+  std::stable_sort(rows.begin(), rows.end(), [&](const Row& l, const Row& r) {
+    return ReportCost(spec, l.stats.median) < ReportCost(spec, r.stats.median);
+  });
+  const auto pairs = Pairwise(spec, runs);
+  std::ostringstream out;
+  char buf[512];
+  std::snprintf(buf, sizeof buf, "%-4s %-14s %12s %12s %12s %12s %8s  %s\n", "rank", "optimizer",
+                "median", "IQR", "best", "worst", "feasible",
+                "significantly better than (Holm p < 0.05)");
+  out << buf;
+  for (size_t i = 0; i < rows.size(); ++i) {
+    std::string wins;
+    for (const auto& s : pairs) {
+      if (s.p_holm >= 0.05) continue;
+      const bool a_better = s.a12 > 0.5;
+      if ((s.a == rows[i].name && a_better) || (s.b == rows[i].name && !a_better)) {
+        const std::string& other = s.a == rows[i].name ? s.b : s.a;
+        char item[128];
+        std::snprintf(item, sizeof item, "%s%s (p=%.3g, A12=%.2f)", wins.empty() ? "" : ", ",
+                      other.c_str(), s.p_holm, s.a == rows[i].name ? s.a12 : 1 - s.a12);
+        wins += item;
+      }
+    }
+    std::snprintf(buf, sizeof buf, "%-4zu %-14s %12.6g %12.6g %12.6g %12.6g %5zu/%-2zu  %s%s\n",
+                  i + 1, rows[i].name.c_str(), rows[i].stats.median, rows[i].stats.iqr,
+                  rows[i].stats.best, rows[i].stats.worst, rows[i].stats.feasible,
+                  rows[i].stats.runs, wins.empty() ? "" : "* ", wins.c_str());
+    out << buf;
+  }
+  return out.str();
+}
+
+}  // namespace gaitopt::results

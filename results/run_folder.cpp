@@ -1,0 +1,204 @@
+#include "results/run_folder.hpp"
+
+#include <signal.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <filesystem>
+#include <sstream>
+
+#include "objective/input_error.hpp"
+#include "objective/parse.hpp"
+#include "results/record_json.hpp"
+
+namespace gaitopt::results {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// Splits one CSV line (no quoting is ever written by gaitopt).
+std::vector<std::string> SplitCsv(const std::string& line) {
+  std::vector<std::string> cells;
+  std::string cell;
+  std::istringstream in(line);
+  while (std::getline(in, cell, ',')) cells.push_back(cell);
+  if (!line.empty() && line.back() == ',') cells.push_back("");
+  return cells;
+}
+
+}  // namespace
+
+std::string RunFolder(const std::string& out, const std::string& optimizer, std::uint64_t seed) {
+  std::string safe = optimizer;
+  std::replace(safe.begin(), safe.end(), '>', '+');
+  return (fs::path(out) / "runs" / safe / std::to_string(seed)).string();
+}
+
+void RecordRun(const std::string& folder, const objective::Problem& problem,
+               const RunDescription& run, const TraceRecorder& trace,
+               const optimizers::RunResult& result, const nlohmann::json& context) {
+  std::error_code ec;
+  std::filesystem::create_directories(folder, ec);
+  if (ec) throw objective::InputError("cannot create --out '" + folder + "': " + ec.message());
+  WriteFileAtomically(folder + "/trace.csv", trace.Csv());
+  WriteFileAtomically(folder + "/best.json", BestJson(problem, result).dump(2) + "\n");
+  WriteFileAtomically(folder + "/run.json", RunJson(run, result, context).dump(2) + "\n");
+}
+
+RunRecord ReadRun(const std::string& folder, const ReportSpec& spec, const std::string& optimizer,
+                  std::uint64_t seed) {
+  using V = nlohmann::json::value_t;
+  const fs::path dir(folder);
+  const fs::path run_path = dir / "run.json";
+  const nlohmann::json run = ReadRecordJson(run_path);
+  RunRecord r;
+  r.optimizer = optimizer;
+  r.seed = seed;
+  const auto recorded_optimizer =
+      RecordField(run, "optimizer", V::string, run_path).get<std::string>();
+  if (recorded_optimizer != optimizer) {
+    throw RecordError(run_path.string() + ": optimizer '" + recorded_optimizer + "', expected '" +
+                      optimizer + "' (the folder's)");
+  }
+  const auto recorded_seed =
+      RecordField(run, "seed", V::number_unsigned, run_path).get<std::uint64_t>();
+  if (recorded_seed != seed) {
+    throw RecordError(run_path.string() + ": seed " + std::to_string(recorded_seed) +
+                      ", expected " + std::to_string(seed) + " (the folder's)");
+  }
+  const long budget = RecordField(run, "budget", V::number_integer, run_path).get<long>();
+  if (budget != spec.budget) {
+    throw RecordError(run_path.string() + ": budget " + std::to_string(budget) +
+                      " differs from manifest.json's " + std::to_string(spec.budget));
+  }
+  if (RecordField(run, "dimension", V::number_integer, run_path).get<long long>() !=
+          spec.dimension ||
+      RecordField(run, "objective", V::string, run_path).get<std::string>() != spec.objective) {
+    throw RecordError(run_path.string() + ": objective or dimension differs from manifest.json's");
+  }
+  r.evaluations = RecordField(run, "evaluations", V::number_integer, run_path).get<long>();
+  if (r.evaluations < 0 || r.evaluations > spec.budget) {
+    throw RecordError(run_path.string() + ": evaluations " + std::to_string(r.evaluations) +
+                      " is not in 0.." + std::to_string(spec.budget));
+  }
+  r.wall_time_s = RecordField(run, "wall_time_s", V::number_float, run_path).get<double>();
+  r.evaluation_time_s =
+      run.contains("evaluation_time_s")
+          ? RecordField(run, "evaluation_time_s", V::number_float, run_path).get<double>()
+          : 0.0;
+  r.termination = RecordField(run, "termination", V::string, run_path).get<std::string>();
+
+  // trace.csv: the header, then exactly one complete row per evaluation, numbered 1, 2, ...
+  const fs::path trace_path = dir / "trace.csv";
+  const std::string trace = ReadRecordText(trace_path);
+  if (trace.empty() || trace.back() != '\n')
+    throw RecordError(trace_path.string() + " is truncated (its last line is incomplete)");
+  std::istringstream in(trace);
+  std::string line;
+  std::getline(in, line);
+  const auto header = SplitCsv(line);
+  if (header.size() < 6 || header[0] != "evaluation")
+    throw RecordError(trace_path.string() + ": the header line is not a trace's");
+  const size_t column = static_cast<size_t>(
+      std::find(header.begin(), header.end(), "best_feasible") - header.begin());
+  if (column == header.size())
+    throw RecordError(trace_path.string() + ": the header has no best_feasible column");
+  long row = 0;
+  while (std::getline(in, line)) {
+    ++row;
+    const std::string where = trace_path.string() + " line " + std::to_string(row + 1);
+    const auto cells = SplitCsv(line);
+    if (cells.size() != header.size()) {
+      throw RecordError(where + " has " + std::to_string(cells.size()) + " cells: expected " +
+                        std::to_string(header.size()));
+    }
+    const auto index = objective::ParseInteger(cells[0]);
+    if (!index || *index != row)
+      throw RecordError(where + ": evaluation '" + cells[0] + "', expected " + std::to_string(row));
+    const std::string& cell = cells[column];
+    const auto v = cell.empty() ? std::optional<double>(std::nan("")) : objective::ParseReal(cell);
+    if (!v) throw RecordError(where + ": best_feasible '" + cell + "' is not a number");
+    r.best_feasible.push_back(*v);
+  }
+  if (row != r.evaluations) {
+    throw RecordError(trace_path.string() + " has " + std::to_string(row) + " rows but " +
+                      run_path.string() + " counts " + std::to_string(r.evaluations) +
+                      " evaluations");
+  }
+  r.final_best_feasible = r.best_feasible.empty() ? std::nan("") : r.best_feasible.back();
+
+  // best.json: written before run.json, so a complete run has it.
+  const fs::path best_path = dir / "best.json";
+  const nlohmann::json best = ReadRecordJson(best_path);
+  if (RecordField(best, "objective", V::string, best_path).get<std::string>() != spec.objective)
+    throw RecordError(best_path.string() + ": objective differs from manifest.json's");
+  if (best.contains("x")) {
+    const auto& x = RecordField(best, "x", V::array, best_path);
+    if (static_cast<long long>(x.size()) != spec.dimension)
+      throw RecordError(best_path.string() + ": x has " + std::to_string(x.size()) +
+                        " values, expected " + std::to_string(spec.dimension));
+    for (const auto& v : x)
+      if (!v.is_number()) throw RecordError(best_path.string() + ": x holds " + v.dump());
+  }
+  return r;
+}
+
+std::vector<std::uint64_t> FinishedSeeds(const std::string& out, const std::string& optimizer) {
+  const fs::path dir = fs::path(RunFolder(out, optimizer, 0)).parent_path();
+  std::vector<std::uint64_t> seeds;
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec)) return seeds;
+  for (const auto& entry : fs::directory_iterator(dir, ec)) {
+    // Run folders are named by their seed alone; anything else is not a run.
+    const std::string name = entry.path().filename().string();
+    if (name.empty() || name.size() > 20 ||
+        name.find_first_not_of("0123456789") != std::string::npos)
+      continue;
+    if (!fs::exists(entry.path() / "run.json")) continue;  // unfinished: not a record
+    if (const auto seed = objective::ParseInteger(name); seed && *seed >= 0)
+      seeds.push_back(static_cast<std::uint64_t>(*seed));
+  }
+  std::sort(seeds.begin(), seeds.end());
+  return seeds;
+}
+
+std::vector<RunRecord> ReadRuns(const std::string& out, const ReportSpec& spec) {
+  std::vector<RunRecord> runs;
+  for (const auto& name : spec.optimizers)
+    for (std::uint64_t seed : FinishedSeeds(out, name))
+      runs.push_back(ReadRun(RunFolder(out, name, seed), spec, name, seed));
+  return runs;
+}
+
+std::string SetAside(const std::string& out, const std::string& optimizer, std::uint64_t seed) {
+  const fs::path from = RunFolder(out, optimizer, seed);
+  const fs::path base = fs::path(out) / "damaged" / from.parent_path().filename();
+  fs::create_directories(base);
+  fs::path to = base / std::to_string(seed);
+  for (int k = 2; fs::exists(to); ++k) to = base / (std::to_string(seed) + "." + std::to_string(k));
+  fs::rename(from, to);
+  return to.string();
+}
+
+int RemoveStaleTemporaries(const std::string& out) {
+  int removed = 0;
+  std::error_code ec;
+  std::vector<fs::path> stale;
+  for (auto it = fs::recursive_directory_iterator(out, ec); !ec && it != fs::end(it);
+       it.increment(ec)) {
+    const std::string name = it->path().filename().string();
+    const size_t at = name.rfind(".tmp.");
+    if (at == std::string::npos || !it->is_regular_file(ec)) continue;
+    const auto pid = objective::ParseInteger(name.substr(at + 5));
+    if (!pid || *pid <= 0 || *pid > 0x7fffffff) continue;
+    // Alive (or not ours to signal): its file may be in the middle of being written.
+    if (kill(static_cast<pid_t>(*pid), 0) == 0 || errno != ESRCH) continue;
+    stale.push_back(it->path());
+  }
+  for (const auto& path : stale) removed += fs::remove(path, ec) ? 1 : 0;
+  return removed;
+}
+
+}  // namespace gaitopt::results

@@ -1,0 +1,77 @@
+// A run folder, DIR/runs/<optimizer>/<seed>: the one place that writes, reads back and sets
+// aside a run's records (trace.csv, best.json, run.json).
+#pragma once
+
+#include <cstdint>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "objective/problem.hpp"
+#include "optimizers/optimizer.hpp"
+#include "results/run_files.hpp"
+
+namespace gaitopt::results {
+
+// One finished run, as read from its files.
+struct RunRecord {
+  std::string optimizer;
+  std::uint64_t seed = 0;
+  long evaluations = 0;
+  double wall_time_s = 0;
+  std::string termination;
+  // best_feasible[i]: best feasible value after i + 1 evaluations (NaN before the first).
+  std::vector<double> best_feasible;
+  // Final best feasible value (NaN when the run found none).
+  double final_best_feasible = 0;
+  // Part of wall_time_s spent inside the objective's evaluations.
+  double evaluation_time_s = 0;
+};
+
+// What the report needs to know about the campaign (from manifest.json).
+struct ReportSpec {
+  std::vector<std::string> optimizers;
+  long budget = 0;
+  objective::Sense sense = objective::Sense::kMaximize;
+  std::string objective;
+  int dimension = 0;
+  std::vector<double> targets;
+};
+
+// A damaged or inconsistent campaign record; the message names the file and what is wrong.
+class RecordError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// Folder of one run: DIR/runs/<optimizer with '>' as '+'>/<seed>.
+std::string RunFolder(const std::string& out, const std::string& optimizer, std::uint64_t seed);
+
+// Records one finished run in `folder` (created): trace.csv, best.json, then run.json last, each
+// written atomically, so a folder with run.json holds a complete record. The one writer of run
+// records: built-in runs, campaigns and runs driven from outside (Python) all go through it.
+void RecordRun(const std::string& folder, const objective::Problem& problem,
+               const RunDescription& run, const TraceRecorder& trace,
+               const optimizers::RunResult& result, const nlohmann::json& context);
+
+// Reads and checks the finished run of (optimizer, seed) in `folder`: run.json valid JSON with
+// this optimizer, seed, budget, objective and dimension and at most `budget` evaluations;
+// trace.csv complete (header, one whole row per evaluation, numbered, last line ended); best.json
+// valid for the objective. Throws RecordError naming the damaged file: no half-written run is
+// ever returned.
+RunRecord ReadRun(const std::string& folder, const ReportSpec& spec, const std::string& optimizer,
+                  std::uint64_t seed);
+// Seeds of the optimizer's run folders that hold a run.json (finished runs), ascending.
+std::vector<std::uint64_t> FinishedSeeds(const std::string& out, const std::string& optimizer);
+// Reads every finished run (run.json present) of the campaign in DIR with ReadRun.
+std::vector<RunRecord> ReadRuns(const std::string& out, const ReportSpec& spec);
+
+// Moves the damaged run folder of (optimizer, seed) to DIR/damaged/<optimizer>/<seed> (or
+// <seed>.2, ...): kept, not lost. Returns where it went.
+std::string SetAside(const std::string& out, const std::string& optimizer, std::uint64_t seed);
+
+// Removes the temporary files (NAME.tmp.PID, see WriteFileAtomically) that a killed process left
+// anywhere under DIR; those of a process still alive are kept. Returns how many were removed.
+int RemoveStaleTemporaries(const std::string& out);
+
+}  // namespace gaitopt::results

@@ -1,0 +1,185 @@
+#include "results/summary_statistics.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "objective/parse.hpp"
+
+namespace gaitopt::results {
+
+namespace {
+
+// Final values of an optimizer's runs in the cost view (for rank statistics).
+std::vector<double> FinalCosts(const ReportSpec& spec, const std::vector<RunRecord>& runs,
+                               const std::string& name) {
+  std::vector<double> costs;
+  for (const RunRecord* r : RunsOf(runs, name))
+    costs.push_back(ReportCost(spec, r->final_best_feasible));
+  return costs;
+}
+
+bool Reached(const ReportSpec& spec, double value, double target) {
+  return !std::isnan(value) && ReportCost(spec, value) <= objective::ToCost(spec.sense, target);
+}
+
+std::string Num(double v) { return CsvNumber(v); }
+
+// Median of finite values with NaN (no feasible point) counted as the worst.
+double MedianValue(const ReportSpec& spec, std::vector<double> values) {
+  for (auto& v : values) v = ReportCost(spec, v);
+  const double c = Quantile(values, 0.5);
+  return std::isfinite(c) ? objective::ToCost(spec.sense, c) : std::nan("");
+}
+
+}  // namespace
+
+// Cost view of a value: lower is better; a missing (NaN) value is the worst.
+double ReportCost(const ReportSpec& spec, double v) {
+  if (std::isnan(v)) return INFINITY;
+  return objective::ToCost(spec.sense, v);
+}
+
+std::vector<const RunRecord*> RunsOf(const std::vector<RunRecord>& runs, const std::string& name) {
+  std::vector<const RunRecord*> out;
+  for (const auto& r : runs)
+    if (r.optimizer == name) out.push_back(&r);
+  return out;
+}
+
+std::vector<PairStats> Pairwise(const ReportSpec& spec, const std::vector<RunRecord>& runs) {
+  std::vector<PairStats> pairs;
+  for (size_t i = 0; i < spec.optimizers.size(); ++i) {
+    for (size_t j = i + 1; j < spec.optimizers.size(); ++j) {
+      const auto ca = FinalCosts(spec, runs, spec.optimizers[i]);
+      const auto cb = FinalCosts(spec, runs, spec.optimizers[j]);
+      if (ca.empty() || cb.empty()) continue;
+      PairStats s{spec.optimizers[i], spec.optimizers[j], MannWhitneyU(ca, cb)};
+      // A12 on costs negated: the probability that a's result is better than b's.
+      std::vector<double> na, nb;
+      for (double c : ca) na.push_back(-c);
+      for (double c : cb) nb.push_back(-c);
+      s.a12 = VarghaDelaneyA12(na, nb);
+      pairs.push_back(s);
+    }
+  }
+  std::vector<double> p;
+  for (const auto& s : pairs) p.push_back(s.test.p);
+  const auto holm = HolmAdjust(p);
+  for (size_t k = 0; k < pairs.size(); ++k) pairs[k].p_holm = holm[k];
+  return pairs;
+}
+
+FinalStats SummarizeFinals(const ReportSpec& spec, const std::vector<RunRecord>& runs,
+                           const std::string& optimizer) {
+  const bool maximize = spec.sense == objective::Sense::kMaximize;
+  const double worst = maximize ? -INFINITY : INFINITY;
+  std::vector<double> values;
+  FinalStats f;
+  for (const RunRecord* r : RunsOf(runs, optimizer)) {
+    const double v = r->final_best_feasible;
+    values.push_back(std::isnan(v) ? worst : v);
+    f.feasible += !std::isnan(v);
+  }
+  f.runs = values.size();
+  if (values.empty()) return f;
+  auto finite = [](double v) { return std::isfinite(v) ? v : std::nan(""); };
+  f.median = finite(Quantile(values, 0.5));
+  f.q25 = finite(Quantile(values, 0.25));
+  f.q75 = finite(Quantile(values, 0.75));
+  f.iqr = f.q75 - f.q25;
+  const auto [lo, hi] = std::minmax_element(values.begin(), values.end());
+  f.min = finite(*lo);
+  f.max = finite(*hi);
+  f.best = maximize ? f.max : f.min;
+  f.worst = maximize ? f.min : f.max;
+  f.mean = std::nan("");
+  if (f.feasible == f.runs) {
+    f.mean = 0;
+    for (double v : values) f.mean += v / static_cast<double>(f.runs);
+  }
+  return f;
+}
+
+std::string SummaryCsv(const ReportSpec& spec, const std::vector<RunRecord>& runs) {
+  const double fractions[] = {0.1, 0.25, 0.5, 1.0};
+  std::ostringstream out;
+  out << "optimizer,runs,feasible_runs,median,iqr,q25,q75,min,max,mean";
+  for (double f : fractions) out << ",best_at_" << static_cast<int>(f * 100) << "pct";
+  for (double t : spec.targets) {
+    const std::string s = objective::FormatNumber(t);
+    out << ",success_" << s << ",median_evals_" << s << ",ert_" << s;
+  }
+  out << ",median_wall_time_s\n";
+  for (const auto& name : spec.optimizers) {
+    const auto mine = RunsOf(runs, name);
+    if (mine.empty()) continue;
+    std::vector<double> walls;
+    for (const RunRecord* r : mine) walls.push_back(r->wall_time_s);
+    const FinalStats st = SummarizeFinals(spec, runs, name);
+    out << name << "," << st.runs << "," << st.feasible << "," << Num(st.median) << ","
+        << Num(st.iqr) << "," << Num(st.q25) << "," << Num(st.q75) << "," << Num(st.min) << ","
+        << Num(st.max) << "," << Num(st.mean);
+    for (double f : fractions) {
+      const long at =
+          std::max(1L, static_cast<long>(std::ceil(f * static_cast<double>(spec.budget))));
+      std::vector<double> at_checkpoint;
+      for (const RunRecord* r : mine)
+        at_checkpoint.push_back(
+            r->best_feasible.empty()
+                ? std::nan("")
+                : r->best_feasible[std::min<size_t>(at, r->best_feasible.size()) - 1]);
+      out << "," << Num(MedianValue(spec, at_checkpoint));
+    }
+    for (double t : spec.targets) {
+      long successes = 0;
+      double spent = 0;
+      std::vector<double> hits;
+      for (const RunRecord* r : mine) {
+        long hit = 0;
+        for (size_t i = 0; i < r->best_feasible.size(); ++i) {
+          if (Reached(spec, r->best_feasible[i], t)) {
+            hit = static_cast<long>(i) + 1;
+            break;
+          }
+        }
+        if (hit) {
+          ++successes;
+          hits.push_back(static_cast<double>(hit));
+          spent += static_cast<double>(hit);
+        } else {
+          spent += static_cast<double>(r->evaluations);
+        }
+      }
+      // ERT (COCO): evaluations spent by all runs until success or their end, per success.
+      out << "," << Num(static_cast<double>(successes) / static_cast<double>(mine.size())) << ","
+          << (hits.empty() ? "" : Num(Quantile(hits, 0.5))) << ","
+          << (successes ? Num(spent / static_cast<double>(successes)) : "");
+    }
+    out << "," << Num(Quantile(walls, 0.5)) << "\n";
+  }
+  return out.str();
+}
+
+std::string StatsCsv(const ReportSpec& spec, const std::vector<RunRecord>& runs) {
+  std::ostringstream out;
+  out << "optimizer_a,optimizer_b,n_a,n_b,median_a,median_b,u,p,exact,p_holm,significant,a12,"
+         "a12_magnitude,better\n";
+  for (const auto& s : Pairwise(spec, runs)) {
+    std::vector<double> va, vb;
+    for (const RunRecord* r : RunsOf(runs, s.a)) va.push_back(r->final_best_feasible);
+    for (const RunRecord* r : RunsOf(runs, s.b)) vb.push_back(r->final_best_feasible);
+    const bool significant = s.p_holm < 0.05;
+    out << s.a << "," << s.b << "," << va.size() << "," << vb.size() << ","
+        << Num(MedianValue(spec, va)) << "," << Num(MedianValue(spec, vb)) << "," << Num(s.test.u)
+        << "," << Num(s.test.p) << "," << (s.test.exact ? 1 : 0) << "," << Num(s.p_holm) << ","
+        << (significant ? 1 : 0) << "," << Num(s.a12) << "," << A12Magnitude(s.a12) << ","
+        << (s.a12 > 0.5   ? s.a
+            : s.a12 < 0.5 ? s.b
+                          : "")
+        << "\n";
+  }
+  return out.str();
+}
+
+}  // namespace gaitopt::results

@@ -1,0 +1,47 @@
+// The summary statistics reporter: per-optimizer final values (summary.csv) and pairwise tests
+// (stats.csv), computed from a campaign's run records alone, and the statistics other
+// reporters share.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "results/run_folder.hpp"
+#include "results/statistics.hpp"
+
+namespace gaitopt::results {
+
+// Statistics of one optimizer's final best feasible values. A run without a feasible point
+// counts as the worst possible value (-inf when maximizing, +inf when minimizing); a statistic
+// that is not finite is NaN, and the mean needs every run feasible.
+struct FinalStats {
+  size_t runs = 0, feasible = 0;
+  double median = 0, q25 = 0, q75 = 0, iqr = 0, min = 0, max = 0, mean = 0;
+  // min/max in the problem's sense.
+  double best = 0, worst = 0;
+};
+FinalStats SummarizeFinals(const ReportSpec& spec, const std::vector<RunRecord>& runs,
+                           const std::string& optimizer);
+
+// The runs of one optimizer, in the order given.
+std::vector<const RunRecord*> RunsOf(const std::vector<RunRecord>& runs, const std::string& name);
+// Cost view of a value: lower is better; a missing (NaN) value is the worst (+inf).
+double ReportCost(const ReportSpec& spec, double v);
+
+// One pair of optimizers compared on their final best feasible values.
+struct PairStats {
+  std::string a, b;
+  MannWhitney test;
+  double p_holm = 1, a12 = 0.5;
+};
+
+// Every pair (in the spec's order) with runs on both sides: two-sided Mann-Whitney U on the
+// final values, Holm-corrected over the pairs, and A12 (the probability that a beats b).
+std::vector<PairStats> Pairwise(const ReportSpec& spec, const std::vector<RunRecord>& runs);
+
+// Per-optimizer summary table (CSV text); see README for the columns.
+std::string SummaryCsv(const ReportSpec& spec, const std::vector<RunRecord>& runs);
+// Pairwise two-sided Mann-Whitney U on the final best feasible values, Holm-corrected, A12.
+std::string StatsCsv(const ReportSpec& spec, const std::vector<RunRecord>& runs);
+
+}  // namespace gaitopt::results
