@@ -22,8 +22,9 @@ void ExportIoh(const std::string& out, const ReportSpec& spec, const std::vector
   // "current f(x)" is the improving value on improvement rows and None (IOHexperimenter's
   // missing value) on the closing row; af(x)+b equals f(x) (no transformation). Every run is
   // exported: one that never found a feasible value has only its closing row, with the worst
-  // value as its best-so-far (-inf when maximizing, inf when minimizing: IOHexperimenter's
-  // starting best), so that IOHanalyzer's success rates and ERT count it as summary.csv does.
+  // value as its best-so-far (-inf when maximizing, inf when minimizing: the starting best of
+  // IOHexperimenter, its problem's initial_objective_value, printed as fmt prints it), so that
+  // IOHanalyzer's success rates and ERT count it as summary.csv does.
   const bool maximize = spec.sense == objective::Sense::kMaximize;
   for (const auto& name : spec.optimizers) {
     const std::vector<const RunRecord*> mine = RunsOf(runs, name);

@@ -1,6 +1,7 @@
 // Campaign records never lose an update: external runs recorded while a campaign runs, failed
 // sessions, temporary files of a killed session, the recorded compiler, and a sweep's identity.
 #include <gtest/gtest.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <filesystem>
@@ -86,6 +87,28 @@ TEST(Records, ConcurrentManifestUpdatesFromManyThreadsAreAllKept) {
   }
   for (auto& t : threads) t.join();
   EXPECT_EQ(Manifest(dir)["items"].size(), 150u);
+}
+
+TEST(Records, ConcurrentManifestUpdatesFromTwoProcessesAreAllKept) {
+  // As gaitopt.record_run (one process) while compare (another) updates the same manifest.
+  const std::string dir = FreshDir("rec_processes");
+  fs::create_directories(dir);
+  results::UpdateManifest(dir, [](nlohmann::json& m) { m = {{"items", nlohmann::json::array()}}; });
+  auto append = [&](int base) {
+    for (int i = 0; i < 40; ++i)
+      results::UpdateManifest(dir, [&](nlohmann::json& m) { m["items"].push_back(base + i); });
+  };
+  const pid_t child = fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {
+    append(1000);
+    _exit(0);
+  }
+  append(0);
+  int status = 0;
+  waitpid(child, &status, 0);
+  ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0);
+  EXPECT_EQ(Manifest(dir)["items"].size(), 80u);
 }
 
 // Fails the campaign after its first recorded run (as a full disk or a bug would).
