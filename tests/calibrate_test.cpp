@@ -176,6 +176,17 @@ TEST(Calibrate, BadTargetsAreRefusedByName) {
           "expected a finite number");
 }
 
+TEST(Calibrate, SettingsSplitIntoFixedRobotSettingsAndOptimizerOptionsInOrder) {
+  const auto split = results::SplitCalibrationSettings({{"sim.friction", "0.4"},
+                                                        {"cmaes.sigma0", "0.2"},
+                                                        {"objective.angle_range", "0.2"},
+                                                        {"chain.split", "0.5"}});
+  const objective::Settings fixed = {{"sim.friction", "0.4"}, {"objective.angle_range", "0.2"}};
+  const objective::Settings options = {{"cmaes.sigma0", "0.2"}, {"chain.split", "0.5"}};
+  EXPECT_EQ(split.fixed, fixed);
+  EXPECT_EQ(split.optimizer_settings, options);
+}
+
 TEST(CalibrateCli, BadInputExitsTwoWithOneLineAndWritesNothing) {
   const std::string good = std::string(GAITOPT_SOURCE_DIR) + "/data/paper_targets.json";
   const std::string bad_json = WriteTemp("bad_targets.json", "{\"gaits\": [");
