@@ -43,15 +43,15 @@ std::string FitParameter::Text() const {
 CalibrationProblem::CalibrationProblem(GaitSettings base, std::vector<FitParameter> fit,
                                        Targets targets)
     : base_(std::move(base)), fit_(std::move(fit)), targets_(std::move(targets)) {
-  if (fit_.empty()) throw InputError("--fit: no setting to fit: expected at least one");
+  if (fit_.empty()) throw InputError("fit: no setting to fit: expected at least one");
   std::set<std::string> keys;
   for (const auto& p : fit_) {
-    if (!keys.insert(p.key).second) throw InputError("--fit: '" + p.key + "' is fitted twice");
+    if (!keys.insert(p.key).second) throw InputError("fit: '" + p.key + "' is fitted twice");
     for (double end : {p.lo, p.hi}) {
       GaitSettings s = base_;
       ApplySetting(s, p.key, FormatNumber(end));
       if (auto problem = s.Validate()) {
-        throw InputError("--fit '" + p.Text() + "': the range end " + FormatNumber(end) +
+        throw InputError("fit '" + p.Text() + "': the range end " + FormatNumber(end) +
                          " is invalid: " + *problem);
       }
     }

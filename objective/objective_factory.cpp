@@ -32,7 +32,7 @@ ObjectiveSpec ResolveObjective(const std::string& name, std::optional<int> dimen
   spec.name = name;
   if (name == "gait") {
     if (dimension && *dimension != kGaitDimension) {
-      throw InputError("--dim " + std::to_string(*dimension) +
+      throw InputError("dim " + std::to_string(*dimension) +
                        " does not apply to the gait: its dimension is 65");
     }
     spec.dimension = kGaitDimension;
@@ -42,13 +42,13 @@ ObjectiveSpec ResolveObjective(const std::string& name, std::optional<int> dimen
   }
   const auto function = ParseTestFunction(name);
   if (!function) {
-    throw InputError("--objective '" + name +
+    throw InputError("objective '" + name +
                      "' is unknown: expected gait, sphere, ellipsoid, rosenbrock or rastrigin");
   }
   spec.dimension = dimension ? *dimension : 10;
   const int min_dim = *function == TestFunction::kRosenbrock ? 2 : 1;
   if (spec.dimension < min_dim || spec.dimension > 100000) {
-    throw InputError("--dim " + std::to_string(spec.dimension) + " is out of range: expected " +
+    throw InputError("dim " + std::to_string(spec.dimension) + " is out of range: expected " +
                      std::to_string(min_dim) + "..100000 for " + name);
   }
   for (const auto& [key, value] : kv) {

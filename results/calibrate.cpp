@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "objective/checks.hpp"
 #include "objective/gait_settings.hpp"
 #include "objective/input_error.hpp"
 #include "optimizers/registry.hpp"
@@ -19,16 +20,15 @@ namespace fs = std::filesystem;
 }  // namespace
 
 std::optional<std::string> CalibrateSpec::Validate() const {
-  if (budget < 1) return "--budget " + std::to_string(budget) + " is invalid: expected >= 1";
-  if (threads < 1 || threads > 256)
-    return "--threads " + std::to_string(threads) + " is out of range: expected 1..256";
-  if (fit.empty()) return "--fit: no setting to fit: expected at least one KEY:lo:hi";
+  if (budget < 1) return "budget " + std::to_string(budget) + " is invalid: expected >= 1";
+  if (auto problem = objective::ThreadsError(threads)) return problem;
+  if (fit.empty()) return "fit: no setting to fit: expected at least one KEY:lo:hi";
   try {
     optimizers::CheckOptimizerSettings({optimizer}, optimizer_settings);
   } catch (const std::invalid_argument& e) {
     return std::string(e.what());
   }
-  if (out.empty()) return "--out is empty: expected a new folder";
+  if (out.empty()) return "out is empty: expected a new folder";
   return std::nullopt;
 }
 
@@ -69,7 +69,7 @@ CalibrateOutcome RunCalibrate(const CalibrateSpec& spec) {
     } catch (const nlohmann::json::exception&) {
     }
     if (recorded != identity) {
-      throw InputError("--out '" + spec.out +
+      throw InputError("out '" + spec.out +
                        "' holds a different calibration: choose a new folder; existing results "
                        "are never overwritten");
     }

@@ -164,12 +164,12 @@ Targets ParseTargets(const nlohmann::json& j, const std::string& what,
 
 Targets ReadTargets(const std::string& path) {
   std::ifstream in(path);
-  if (!in) throw InputError("--targets '" + path + "' cannot be read");
+  if (!in) throw InputError("targets '" + path + "' cannot be read");
   nlohmann::json j;
   try {
     j = nlohmann::json::parse(in);
   } catch (const nlohmann::json::exception& e) {
-    throw InputError("--targets '" + path + "' is not valid JSON: " + e.what());
+    throw InputError("targets '" + path + "' is not valid JSON: " + e.what());
   }
   return ParseTargets(j, "targets file " + path, fs::path(path).parent_path().string());
 }
@@ -180,31 +180,31 @@ FitParameter ParseFitParameter(const std::string& text) {
   std::istringstream in(text);
   while (std::getline(in, part, ':')) parts.push_back(part);
   if (parts.size() < 3 || parts.size() > 4 || (parts.size() == 4 && parts[3] != "log")) {
-    throw InputError("--fit '" + text + "' is malformed: expected KEY:lo:hi or KEY:lo:hi:log");
+    throw InputError("fit '" + text + "' is malformed: expected KEY:lo:hi or KEY:lo:hi:log");
   }
   FitParameter p;
   p.key = parts[0];
   objective::GaitSettings scratch;
   const auto problem = objective::ApplySetting(scratch, p.key, "0.5");
-  if (problem && problem->rfind("unknown setting", 0) == 0) throw InputError("--fit: " + *problem);
+  if (problem && problem->rfind("unknown setting", 0) == 0) throw InputError("fit: " + *problem);
   if (!IsRealSimKey(p.key)) {
-    throw InputError("--fit '" + text + "': '" + p.key +
+    throw InputError("fit '" + text + "': '" + p.key +
                      "' cannot be fitted: expected a real-valued sim.* setting");
   }
   const auto lo = objective::ParseReal(parts[1]), hi = objective::ParseReal(parts[2]);
   if (!lo || !hi) {
-    throw InputError("--fit '" + text + "': range ends must be finite numbers, got '" + parts[1] +
+    throw InputError("fit '" + text + "': range ends must be finite numbers, got '" + parts[1] +
                      "' and '" + parts[2] + "'");
   }
   p.lo = *lo;
   p.hi = *hi;
   p.log = parts.size() == 4;
   if (!(p.lo < p.hi)) {
-    throw InputError("--fit '" + text + "': the range " + parts[1] + ".." + parts[2] +
+    throw InputError("fit '" + text + "': the range " + parts[1] + ".." + parts[2] +
                      " is empty: expected lo < hi");
   }
   if (p.log && !(p.lo > 0)) {
-    throw InputError("--fit '" + text + "': a log range needs lo > 0, got " + parts[1]);
+    throw InputError("fit '" + text + "': a log range needs lo > 0, got " + parts[1]);
   }
   return p;
 }

@@ -134,17 +134,17 @@ ResolvedCampaign ResolveCampaign(const CampaignSpec& spec) {
   ResolvedCampaign resolved;
   resolved.spec = spec;
   CampaignConfig& config = resolved.config;
-  if (spec.optimizers.empty()) throw InputError("--optimizers is empty: expected a,b,c");
+  if (spec.optimizers.empty()) throw InputError("optimizers is empty: expected a,b,c");
   config.optimizers = spec.optimizers;
   if (spec.budget < 1)
-    throw InputError("--budget " + std::to_string(spec.budget) + " is invalid: expected >= 1");
+    throw InputError("budget " + std::to_string(spec.budget) + " is invalid: expected >= 1");
   config.budget = spec.budget;
   if (spec.seeds < 1)
-    throw InputError("--seeds " + std::to_string(spec.seeds) + " is invalid: expected >= 1");
+    throw InputError("seeds " + std::to_string(spec.seeds) + " is invalid: expected >= 1");
   config.seeds = spec.seeds;
   config.first_seed = spec.first_seed;
   CheckThreads(spec.threads);
-  if (spec.out.empty()) throw InputError("--out is empty: expected a campaign folder");
+  if (spec.out.empty()) throw InputError("out is empty: expected a campaign folder");
   resolved.objective = objective::ResolveObjective(spec.objective, spec.dimension, spec.settings,
                                                    &config.optimizer_settings);
   config.objective = resolved.objective.name;
@@ -153,7 +153,7 @@ ResolvedCampaign ResolveCampaign(const CampaignSpec& spec) {
   if (spec.targets) {
     for (double t : *spec.targets) {
       if (!std::isfinite(t))
-        throw InputError("--targets item " + objective::FormatNumber(t) + " is not finite");
+        throw InputError("targets item " + objective::FormatNumber(t) + " is not finite");
     }
     config.targets = *spec.targets;
   } else {
@@ -163,7 +163,7 @@ ResolvedCampaign ResolveCampaign(const CampaignSpec& spec) {
   for (size_t i = 0; i < config.optimizers.size(); ++i)
     for (size_t j = i + 1; j < config.optimizers.size(); ++j)
       if (config.optimizers[i] == config.optimizers[j])
-        throw InputError("--optimizers lists '" + config.optimizers[i] + "' twice");
+        throw InputError("optimizers lists '" + config.optimizers[i] + "' twice");
   try {
     optimizers::CheckOptimizerSettings(config.optimizers, config.optimizer_settings);
     resolved.config_json = config.ToJson();

@@ -176,14 +176,13 @@ std::vector<double> ReadRunBest(const std::string& run_folder) {
   const fs::path best = fs::path(run_folder) / "best.json";
   if (!fs::exists(run_folder))
     throw objective::InputError(
-        "--run '" + run_folder +
-        "' does not exist: expected a run folder (DIR/runs/OPTIMIZER/SEED)");
+        "run '" + run_folder + "' does not exist: expected a run folder (DIR/runs/OPTIMIZER/SEED)");
   if (!fs::is_directory(run_folder))
     throw objective::InputError(
-        "--run '" + run_folder +
+        "run '" + run_folder +
         "' is not a folder: expected a run folder (DIR/runs/OPTIMIZER/SEED)");
   if (!fs::exists(best))
-    throw objective::InputError("--run '" + run_folder +
+    throw objective::InputError("run '" + run_folder +
                                 "' holds no best.json: expected a run folder");
   std::ifstream in(best);
   nlohmann::json j;
@@ -211,9 +210,9 @@ void CheckFreshOutput(const std::string& out) {
   std::error_code ec;
   if (fs::exists(out, ec)) {
     if (!fs::is_directory(out, ec))
-      throw objective::InputError("--out '" + out + "' exists and is not a folder");
+      throw objective::InputError("out '" + out + "' exists and is not a folder");
     if (!fs::is_empty(out, ec)) {
-      throw objective::InputError("--out '" + out + "' already holds files" +
+      throw objective::InputError("out '" + out + "' already holds files" +
                                   (fs::exists(fs::path(out) / "run.json") ? " (another run)" : "") +
                                   ": choose a new folder; existing results are never overwritten");
     }

@@ -222,8 +222,7 @@ SensitivityOutcome RunSensitivity(const SensitivitySpec& spec) {
   const StoppableProblem stoppable(*inner, spec.stop);
   const objective::Problem* problem = &stoppable;
   const std::vector<int> params = ParameterIndices(*problem, spec.parameters);
-  const std::vector<double> base =
-      spec.base.empty() ? problem->Centre() : spec.base;
+  const std::vector<double> base = spec.base.empty() ? problem->Centre() : spec.base;
 
   // The process's evaluator (MPI pool) or a thread pool of this call's own.
   std::unique_ptr<objective::ThreadPool> own_pool;

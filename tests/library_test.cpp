@@ -97,10 +97,10 @@ TEST(Library, CampaignSpecValidateNamesTheFirstProblem) {
   auto spec = SmallSphereCampaign("unused");
   EXPECT_FALSE(spec.Validate());
   spec.budget = 0;
-  EXPECT_EQ(spec.Validate().value_or(""), "--budget 0 is invalid: expected >= 1");
+  EXPECT_EQ(spec.Validate().value_or(""), "budget 0 is invalid: expected >= 1");
   spec = SmallSphereCampaign("unused");
   spec.optimizers = {"cmaes", "cmaes"};
-  EXPECT_EQ(spec.Validate().value_or(""), "--optimizers lists 'cmaes' twice");
+  EXPECT_EQ(spec.Validate().value_or(""), "optimizers lists 'cmaes' twice");
   spec = SmallSphereCampaign("unused");
   spec.settings = {{"cmaes.sigma0", "7"}};
   EXPECT_NE(spec.Validate().value_or("").find("cmaes.sigma0"), std::string::npos);
@@ -208,7 +208,8 @@ TEST(Library, SensitivitySpecRefusesMorrisPreconditions) {
   spec.out = "unused";
   EXPECT_FALSE(spec.Validate());
   spec.levels = 3;
-  EXPECT_EQ(spec.Validate().value_or(""), "levels 3 is invalid: expected an even number in 2..10000");
+  EXPECT_EQ(spec.Validate().value_or(""),
+            "levels 3 is invalid: expected an even number in 2..10000");
   spec.levels = 4;
   spec.radius = 0.75;
   EXPECT_EQ(spec.Validate().value_or(""), "radius 0.75 is out of range: expected (0, 0.5]");
