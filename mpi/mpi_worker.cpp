@@ -1,0 +1,120 @@
+// A worker rank: rebuilds each declared Problem from its spec with the objective factory and
+// returns the values of the points rank 0 sends, on `threads` threads when it says so.
+#include "mpi/mpi_worker.hpp"
+
+#include <condition_variable>
+#include <cstdint>
+#include <deque>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <stdexcept>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "mpi/mpi_transport.hpp"
+
+namespace gaitopt::mpi {
+
+namespace {
+
+// The answer to one point: (kResult, evaluation) or (kError, message).
+std::pair<int, Buffer> Evaluate(std::uint64_t key, const objective::Problem& problem,
+                                const std::vector<double>& x) {
+  try {
+    return {kResult, EncodeResult(key, problem.Evaluate(x))};
+  } catch (const std::exception& error) {
+    return {kError, EncodeError(key, error.what())};
+  }
+}
+
+}  // namespace
+
+int ServeRankZero() {
+  std::map<int, std::unique_ptr<objective::Problem>> problems;
+  // With several threads: points wait in `tasks`, answers in `answers` for the MPI thread.
+  std::mutex mutex;
+  std::condition_variable wake;
+  std::deque<std::pair<std::uint64_t, std::pair<const objective::Problem*, std::vector<double>>>>
+      tasks;
+  std::vector<std::pair<int, Buffer>> answers;
+  bool stop = false;
+  std::vector<std::thread> pool;
+  auto work = [&] {
+    std::unique_lock<std::mutex> lock(mutex);
+    while (true) {
+      wake.wait(lock, [&] { return stop || !tasks.empty(); });
+      if (tasks.empty()) return;
+      auto task = std::move(tasks.front());
+      tasks.pop_front();
+      lock.unlock();
+      auto answer = Evaluate(task.first, *task.second.first, task.second.second);
+      lock.lock();
+      answers.push_back(std::move(answer));
+    }
+  };
+  bool running = true;
+  while (running) {
+    std::vector<std::pair<int, Buffer>> ready;
+    {
+      std::lock_guard<std::mutex> lock(mutex);
+      ready.swap(answers);
+    }
+    for (const auto& [tag, b] : ready) Send(b, 0, tag);
+    int flag = 0;
+    MPI_Status status;
+    MPI_Iprobe(0, MPI_ANY_TAG, MPI_COMM_WORLD, &flag, &status);
+    if (!flag) {
+      if (ready.empty()) std::this_thread::sleep_for(kIdle);
+      continue;
+    }
+    std::vector<char> bytes = Receive(status);
+    switch (status.MPI_TAG) {
+      case kStart: {
+        const int threads = DecodeStart(std::move(bytes));
+        if (threads > 1)
+          for (int i = 0; i < threads; ++i) pool.emplace_back(work);
+        break;
+      }
+      case kProblem: {
+        const ProblemMessage message = DecodeProblem(std::move(bytes));
+        problems[message.id] = BuildProblem(message);
+        break;
+      }
+      case kForget:
+        // Every point of a problem is answered before rank 0 forgets it.
+        problems.erase(DecodeForget(std::move(bytes)));
+        break;
+      case kTask: {
+        TaskMessage task = DecodeTask(std::move(bytes));
+        const objective::Problem& problem = *problems.at(task.problem);
+        if (pool.empty()) {
+          const auto [tag, answer] = Evaluate(task.key, problem, task.x);
+          Send(answer, 0, tag);
+        } else {
+          {
+            std::lock_guard<std::mutex> lock(mutex);
+            tasks.push_back({task.key, {&problem, std::move(task.x)}});
+          }
+          wake.notify_one();
+        }
+        break;
+      }
+      case kStop:
+        running = false;
+        break;
+      default:
+        throw std::logic_error("unexpected MPI message tag " + std::to_string(status.MPI_TAG));
+    }
+  }
+  {
+    std::lock_guard<std::mutex> lock(mutex);
+    stop = true;
+  }
+  wake.notify_all();
+  for (auto& t : pool) t.join();
+  return 0;
+}
+
+}  // namespace gaitopt::mpi
