@@ -1,8 +1,6 @@
 #include "app/run_setup.hpp"
 
 #include "objective/gait_encoding.hpp"
-#include "objective/parse.hpp"
-#include "results/sweep.hpp"
 
 namespace gaitopt::app {
 
@@ -80,36 +78,6 @@ std::vector<std::string> SplitList(const std::string& text, const std::string& w
     start = comma + 1;
   }
   return items;
-}
-
-std::vector<std::string> ParseSweepValues(const std::optional<std::string>& values,
-                                          const std::optional<std::string>& range, bool log) {
-  if (values.has_value() == range.has_value())
-    throw UsageError("give exactly one of --values v1,v2,... and --range a:b:n");
-  if (values) {
-    std::vector<std::string> items;
-    for (std::string item : SplitList(*values, "--values")) {
-      item.erase(0, item.find_first_not_of(" \t"));  // "0.1, 0.2": spaces are not values
-      item.erase(item.find_last_not_of(" \t") + 1);
-      if (item.empty()) throw UsageError("--values has an empty item: expected v1,v2,...");
-      for (const auto& seen : items)
-        if (seen == item) throw UsageError("--values lists '" + item + "' twice");
-      items.push_back(item);
-    }
-    return items;
-  }
-  const std::string& text = *range;
-  const auto c1 = text.find(':'), c2 = text.rfind(':');
-  if (c1 == std::string::npos || c1 == c2)
-    throw UsageError("--range '" + text + "' is malformed: expected a:b:n");
-  const auto a = objective::ParseReal(text.substr(0, c1)),
-             b = objective::ParseReal(text.substr(c1 + 1, c2 - c1 - 1));
-  const auto n = objective::ParseInteger(text.substr(c2 + 1));
-  if (!a || !b || !n || *n < 2 || *n > 1000) {
-    throw UsageError("--range '" + text +
-                     "' is malformed: expected numbers a:b and an integer n in 2..1000");
-  }
-  return results::SweepRange(*a, *b, *n, log);
 }
 
 std::vector<std::string> CommandLine(int argc, char** argv, const std::string& command) {

@@ -41,10 +41,6 @@ std::vector<double> ChooseGenome(const po::variables_map& vm,
 
 // Splits "a,b,c" into names (no empty items).
 std::vector<std::string> SplitList(const std::string& text, const std::string& what);
-// The values of sweep: exactly one of --values v1,v2,... and --range a:b:n (n values from a to b,
-// logarithmic with `log`), as text; UsageError naming the malformed item.
-std::vector<std::string> ParseSweepValues(const std::optional<std::string>& values,
-                                          const std::optional<std::string>& range, bool log);
 // The command line as a list of words (for the records).
 std::vector<std::string> CommandLine(int argc, char** argv, const std::string& command);
 

@@ -9,6 +9,7 @@
 #include "app/run_setup.hpp"
 #include "objective/parse.hpp"
 #include "results/run_files.hpp"
+#include "results/sweep_values.hpp"
 
 namespace gaitopt::app {
 
@@ -18,7 +19,7 @@ std::vector<std::string> SweepValues(const po::variables_map& vm) {
   auto text = [&](const char* name) {
     return vm.count(name) ? std::optional<std::string>(vm[name].as<std::string>()) : std::nullopt;
   };
-  return ParseSweepValues(text("values"), text("range"), vm.count("log") > 0);
+  return results::ParseSweepValues(text("values"), text("range"), vm.count("log") > 0);
 }
 
 // Prints which campaign of the sweep runs and each optimizer's median.

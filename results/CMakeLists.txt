@@ -1,7 +1,7 @@
 add_library(gaitopt_results STATIC
   calibrate.cpp campaign.cpp campaign_report.cpp evaluation_stream.cpp external_run.cpp optimize.cpp
   replay.cpp run_files.cpp
-  sensitivity.cpp statistics.cpp sweep.cpp)
+  sensitivity.cpp statistics.cpp sweep.cpp sweep_values.cpp)
 add_library(gaitopt::results ALIAS gaitopt_results)
 target_include_directories(gaitopt_results PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/gaitopt>)
@@ -13,5 +13,5 @@ target_compile_definitions(gaitopt_results PRIVATE
   GAITOPT_BUILD_TYPE="${CMAKE_BUILD_TYPE}")
 install(FILES calibrate.hpp campaign.hpp campaign_report.hpp evaluation_stream.hpp external_run.hpp
   optimize.hpp replay.hpp
-  run_files.hpp sensitivity.hpp statistics.hpp sweep.hpp
+  run_files.hpp sensitivity.hpp statistics.hpp sweep.hpp sweep_values.hpp
   DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/gaitopt/results)

@@ -4,8 +4,9 @@
 #include <cstdint>
 #include <string>
 
-#include "app/run_setup.hpp"
+#include "objective/input_error.hpp"
 #include "objective/parse.hpp"
+#include "results/sweep_values.hpp"
 #include "tests/fuzz/fuzz_util.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
@@ -14,10 +15,10 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const char mode = static_cast<char>(data[0]);
   const std::string text(reinterpret_cast<const char*>(data) + 1, size - 1);
   const bool range = mode != 'v';
-  fuzz::Expecting<app::UsageError>([&] {
+  fuzz::Expecting<objective::InputError>([&] {
     const auto values =
-        app::ParseSweepValues(range ? std::nullopt : std::optional(text),
-                              range ? std::optional(text) : std::nullopt, mode == 'l');
+        results::ParseSweepValues(range ? std::nullopt : std::optional(text),
+                                  range ? std::optional(text) : std::nullopt, mode == 'l');
     fuzz::Expect(!values.empty(), "no values");
     for (const auto& v : values) {
       fuzz::Expect(!v.empty(), "empty value");
