@@ -1,6 +1,7 @@
 // The wire format of the MPI pool (see mpi_wire.hpp).
 #include "mpi/mpi_wire.hpp"
 
+#include <algorithm>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <stdexcept>

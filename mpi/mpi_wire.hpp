@@ -2,8 +2,8 @@
 // C++ (no MPI), so that it is tested alone; a damaged message is refused, never half-read.
 #pragma once
 
-#include <algorithm>
 #include <cstdint>
+#include <cstring>
 #include <memory>
 #include <string>
 #include <vector>
@@ -28,8 +28,9 @@ class Buffer {
   explicit Buffer(std::vector<char> bytes) : bytes_(std::move(bytes)) {}
   template <typename T>
   void Put(const T& v) {
-    const char* p = reinterpret_cast<const char*>(&v);
-    bytes_.insert(bytes_.end(), p, p + sizeof(T));
+    const std::size_t at = bytes_.size();
+    bytes_.resize(at + sizeof(T));
+    std::memcpy(bytes_.data() + at, &v, sizeof(T));
   }
   void PutDoubles(const std::vector<double>& v);
   void PutString(const std::string& s);
@@ -37,7 +38,7 @@ class Buffer {
   T Get() {
     T v;
     Need(sizeof(T));
-    std::copy(bytes_.data() + at_, bytes_.data() + at_ + sizeof(T), reinterpret_cast<char*>(&v));
+    std::memcpy(&v, bytes_.data() + at_, sizeof(T));
     at_ += sizeof(T);
     return v;
   }
