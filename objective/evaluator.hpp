@@ -1,4 +1,7 @@
-// The one way batches of evaluations are run: serially, on a thread pool or on an MPI pool.
+// How batches of evaluations are run: serially, on a thread pool or on an MPI pool. Every batch
+// of a run (BudgetedProblem::EvaluateBatch) and Python's evaluate_batch go through an Evaluator;
+// only the streaming protocol (results::EvaluateStream) evaluates lines one by one, as they
+// arrive, on threads of its own.
 #pragma once
 
 #include <cstddef>

@@ -125,10 +125,20 @@ def optimize(optimizer: str, problem: Problem, budget: int, seed: int = 1,
              **options: Union[float, int, str]) -> Dict[str, Any]:
     """A built-in optimizer's run: {'optimizer', 'evaluations', 'termination', 'message',
     'best', 'best_feasible', 'trace': {value, penalized, best, best_feasible, feasible arrays},
-    'wall_time_s', 'evaluation_time_s', 'out'}; with out, also the run's folder."""
+    'wall_time_s', 'evaluation_time_s', 'out'}; with out, also the run's folder. Ctrl-C stops it
+    (nothing written) and raises KeyboardInterrupt."""
 
 def compare(optimizers: Sequence[str], problem: Problem, budget: int, seeds: int, out: str, *,
             first_seed: int = 1, threads: int = 1, fresh: bool = False,
             targets: Optional[Sequence[float]] = None,
             **options: Union[float, int, str]) -> CampaignDict:
-    """A campaign as `gaitopt compare` runs it (options as NAME.KEY keywords)."""
+    """A campaign as `gaitopt compare` runs it (options as NAME.KEY keywords, e.g.
+    **{'ssga.population': 20}). Ctrl-C: KeyboardInterrupt, the manifest says "interrupted"."""
+
+def sweep(param: str, optimizers: Sequence[str], problem: Problem, budget: int, seeds: int,
+          out: str, *, values: Union[str, Sequence[Union[float, int, str]], None] = None,
+          range: Optional[str] = None, log: bool = False, first_seed: int = 1,
+          threads: int = 1, fresh: bool = False, targets: Optional[Sequence[float]] = None,
+          **options: Union[float, int, str]) -> Dict[str, Any]:
+    """A sweep as `gaitopt sweep` runs it: one campaign per value of param (values 'v1,v2,...'
+    or a list, or range 'a:b:n'): {'out', 'values', 'csv' (sweep.csv), 'redone'}."""

@@ -3,6 +3,7 @@
 #include "objective/input_error.hpp"
 #include "objective/thread_pool.hpp"
 #include "optimizers/registry.hpp"
+#include "results/campaign.hpp"
 #include "results/external_run.hpp"
 #include "results/run_files.hpp"
 
@@ -23,6 +24,23 @@ std::optional<std::string> OptimizeSpec::Validate() const {
 
 namespace {
 
+// The run's trace, stopping the run at its next evaluation once `stop` is set.
+class StoppableTrace : public objective::EvaluationSink {
+ public:
+  StoppableTrace(TraceRecorder& trace, const std::atomic<bool>* stop)
+      : trace_(trace), stop_(stop) {}
+  void OnEvaluation(const objective::BudgetedProblem& source, long index,
+                    const std::vector<double>& x, const objective::Evaluation& e) override {
+    if (stop_ && stop_->load())
+      throw Interrupted("interrupted: the run was stopped, unrecorded", 0, 1);
+    trace_.OnEvaluation(source, index, x, e);
+  }
+
+ private:
+  TraceRecorder& trace_;
+  const std::atomic<bool>* stop_;
+};
+
 OptimizeOutcome Run(const OptimizeSpec& spec, const objective::Problem& problem,
                     const std::string& objective_name, int dimension,
                     const objective::Settings& settings_text) {
@@ -30,7 +48,8 @@ OptimizeOutcome Run(const OptimizeSpec& spec, const objective::Problem& problem,
   if (!spec.out.empty()) CheckFreshOutput(spec.out);
   objective::ThreadPool pool(spec.threads);
   TraceRecorder trace(problem);
-  objective::BudgetedProblem budgeted(problem, spec.budget, &pool, &trace);
+  StoppableTrace sink(trace, spec.stop);
+  objective::BudgetedProblem budgeted(problem, spec.budget, &pool, &sink);
   OptimizeOutcome outcome{
       optimizer->Name(), optimizer->Run(budgeted, {spec.seed, std::nullopt}), {}, trace.Columns()};
   if (auto w = optimizers::TinyBudgetWarning(*optimizer, problem.Dimension(), spec.budget))

@@ -1,6 +1,7 @@
 // One optimizer, one seed, one budget, recorded: the optimize command as a library call.
 #pragma once
 
+#include <atomic>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -28,6 +29,9 @@ struct OptimizeSpec {
   std::string out;
   // The command (or call) that started it, for the context block.
   std::vector<std::string> command;
+  // When set (e.g. from a signal handler), the run stops at its next evaluation, unrecorded,
+  // and RunOptimize throws Interrupted (results/campaign.hpp). Null: never stopped.
+  const std::atomic<bool>* stop = nullptr;
 
   // The first problem in words (budget, threads, optimizer and its options), or nullopt.
   std::optional<std::string> Validate() const;

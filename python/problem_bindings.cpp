@@ -1,0 +1,173 @@
+// Bindings of the problems: Problem (evaluate, evaluate_batch), GaitProblem, TestProblem.
+#include <pybind11/stl.h>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "objective/evaluation_fields.hpp"
+#include "objective/gait_encoding.hpp"
+#include "objective/gait_problem.hpp"
+#include "objective/gait_settings.hpp"
+#include "objective/test_functions.hpp"
+#include "objective/thread_pool.hpp"
+#include "python/conversions.hpp"
+
+namespace gaitopt::python {
+
+using namespace pybind11::literals;
+using objective::Evaluation;
+using objective::Problem;
+
+namespace {
+
+// The points evaluated on `threads` threads (the Evaluator every batch goes through), GIL
+// released.
+std::vector<Evaluation> EvaluateAll(const Problem& problem, const Points& points, int threads) {
+  py::gil_scoped_release release;
+  objective::ThreadPool pool(threads);
+  return pool.EvaluateBatch(problem, points);
+}
+
+// GaitProblem(**settings): every key a setting (ValueError naming a bad one).
+std::shared_ptr<objective::GaitProblem> MakeGaitProblem(const py::kwargs& kwargs) {
+  objective::GaitSettings settings;
+  for (const auto& [key, value] : kwargs) {
+    const std::string name = SettingKey(py::str(key));
+    if (auto error = objective::ApplySetting(settings, name, SettingText(value)))
+      throw py::value_error(*error);
+  }
+  py::gil_scoped_release release;  // simulates the manual gait once
+  return std::make_shared<objective::GaitProblem>(settings);
+}
+
+}  // namespace
+
+void BindProblems(py::module_& m) {
+  py::class_<Problem, std::shared_ptr<Problem>>(
+      m, "Problem", "A black-box objective on the unit box [0,1]^n (the gait or a test function).")
+      .def_property_readonly("name", &Problem::Name, "Short name: 'gait', 'sphere', ...")
+      .def_property_readonly("dimension", &Problem::Dimension, "Number of variables n.")
+      .def_property_readonly(
+          "bounds",
+          [](const Problem& p) {
+            const auto n = static_cast<size_t>(p.Dimension());
+            return py::make_tuple(ToArray(std::vector<double>(n, 0.0)),
+                                  ToArray(std::vector<double>(n, 1.0)));
+          },
+          "(lower, upper): two arrays of n zeros and n ones.")
+      .def_property_readonly(
+          "sense",
+          [](const Problem& p) {
+            return p.GetSense() == objective::Sense::kMaximize ? "maximize" : "minimize";
+          },
+          "'maximize' (the gait's fitness) or 'minimize' (test functions).")
+      .def_property_readonly("metric_names", &Problem::MetricNames,
+                             "Names of the extra measurements of an evaluation.")
+      .def_property_readonly("constraint_names", &Problem::ConstraintNames,
+                             "Names of the inequality constraints (feasible when <= 0).")
+      .def_property_readonly("field_names", &objective::FixedFieldNames,
+                             "Keys every evaluate() dict has (failure and infeasible_reason "
+                             "are added when not empty).")
+      .def(
+          "evaluate",
+          [](const Problem& p, const Array& x) {
+            const std::vector<double> point = ToPoint(p, x);
+            Evaluation e;
+            {
+              py::gil_scoped_release release;
+              e = p.Evaluate(point);
+            }
+            return ToDict(p, e);
+          },
+          "x"_a,
+          "Evaluates x (n numbers in [0, 1]) and returns the fields of `gaitopt evaluate --json`:\n"
+          "fitness, penalized, feasible, the constraints (violation_m), the metrics (f_d, f_s,\n"
+          "distance_m, sway_m, min_height_m, ks, kd for the gait), and failure /\n"
+          "infeasible_reason when there is one. Non-finite numbers (JSON null) are NaN.\n"
+          "Uncounted: use Budget for budgeted runs. Raises ValueError for a bad x.\n\n"
+          ">>> gaitopt.TestProblem('sphere', dim=2).evaluate([0.75, 0.75])\n"
+          "{'fitness': 0.0, 'penalized': 0.0, 'feasible': True}")
+      .def(
+          "evaluate_batch",
+          [](const Problem& p, const Array& xs, int threads) {
+            const Points points = ToPoints(p, xs);
+            return ToColumns(p, EvaluateAll(p, points, CheckThreads(threads)));
+          },
+          "X"_a, py::kw_only(), "threads"_a = 1,
+          "Evaluates the rows of X (a (k, n) array) on `threads` threads with the GIL released;\n"
+          "returns one numpy array of length k per field (str arrays for failure and\n"
+          "infeasible_reason, '' when none). Same values on any thread count.\n\n"
+          ">>> columns = gaitopt.TestProblem('sphere', dim=2).evaluate_batch(\n"
+          "...     [[0.75, 0.75], [0.5, 0.5], [0.25, 0.75]], threads=2)\n"
+          ">>> columns['fitness'].tolist(), columns['feasible'].tolist()\n"
+          "([0.0, 2.0, 4.0], [True, True, True])");
+
+  py::class_<objective::GaitProblem, Problem, std::shared_ptr<objective::GaitProblem>>(
+      m, "GaitProblem",
+      "The paper's gait fitness (eqs. 2-4, maximized) with its height constraint on [0,1]^65.\n\n"
+      "GaitProblem(**settings) takes every `gaitopt --set` key of the simulation and the\n"
+      "objective, dotted (GaitProblem(**{'sim.friction': 0.8})) or with an underscore\n"
+      "(GaitProblem(sim_friction=0.8)). Constructing it simulates the manual gait once.\n"
+      "Raises ValueError for an unknown key or an invalid value.\n\n"
+      ">>> gait = gaitopt.GaitProblem(sim_friction=0.8)\n"
+      ">>> gait.dimension, gait.sense, gait.settings['sim.friction']\n"
+      "(65, 'maximize', '0.8')\n"
+      ">>> round(gaitopt.GaitProblem().evaluate(gait.manual_genome)['fitness'], 6)\n"
+      "0.2\n"
+      ">>> gait.decode(gait.manual_genome)['angles'].shape\n"
+      "(16, 9)")
+      .def(py::init(&MakeGaitProblem))
+      .def(
+          "decode",
+          [](const objective::GaitProblem& p, const Array& x) {
+            const sim::Gait gait = p.Decode(ToPoint(p, x));
+            py::array_t<double> angles({sim::kSteps, sim::kJoints});
+            for (int s = 0; s < sim::kSteps; ++s)
+              for (int j = 0; j < sim::kJoints; ++j) angles.mutable_at(s, j) = gait.angles[s][j];
+            py::dict d;
+            d["angles"] = angles;
+            d["ks"] = gait.ks;
+            d["kd"] = gait.kd;
+            return d;
+          },
+          "x"_a,
+          "The gait x encodes: {'angles': (16, 9) array of target angles in rad (step by joint),\n"
+          "'ks': proportional gain 1/s, 'kd': derivative gain}.")
+      .def_property_readonly(
+          "manual_genome",
+          [](const objective::GaitProblem& p) {
+            return ToArray(objective::Encode(objective::ManualGait(), p.Settings().encoding));
+          },
+          "The genome of the manual gait of Table 1 (all 0.5 under the default encoding).")
+      .def_property_readonly(
+          "paper_optimized_genome",
+          [](const objective::GaitProblem& p) {
+            return ToArray(
+                objective::Encode(objective::PaperOptimizedGait(), p.Settings().encoding));
+          },
+          "The genome closest to the paper's GA-optimized gait of Table 2.")
+      .def_property_readonly(
+          "settings",
+          [](const objective::GaitProblem& p) {
+            py::dict d;
+            for (const auto& k : objective::SettingKeys()) d[k.key.c_str()] = k.get(p.Settings());
+            return d;
+          },
+          "Every setting as text, keyed like `--set`.");
+
+  py::class_<objective::TestProblem, Problem, std::shared_ptr<objective::TestProblem>>(
+      m, "TestProblem",
+      "A standard test function on [0,1]^dim, minimized, optimum f* = 0 at x = 0.75:\n"
+      "TestProblem('sphere' | 'ellipsoid' | 'rosenbrock' | 'rastrigin', dim=10).\n\n"
+      ">>> rastrigin = gaitopt.TestProblem('rastrigin', dim=4)\n"
+      ">>> rastrigin.sense, rastrigin.evaluate([0.75] * 4)['fitness']\n"
+      "('minimize', 0.0)")
+      .def(py::init([](const std::string& function, int dim) {
+             return std::make_shared<objective::TestProblem>(
+                 objective::MakeTestProblem(function, dim));
+           }),
+           "function"_a, "dim"_a = 10);
+}
+
+}  // namespace gaitopt::python

@@ -1,0 +1,211 @@
+// Bindings of the library's runs: optimize, compare and sweep, each stopped by Ctrl-C.
+#include <pybind11/stl.h>
+
+#include <atomic>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "python/conversions.hpp"
+#include "python/interruptible.hpp"
+#include "results/campaign.hpp"
+#include "results/external_run.hpp"
+#include "results/optimize.hpp"
+#include "results/sweep.hpp"
+#include "results/sweep_values.hpp"
+
+namespace gaitopt::python {
+
+using namespace pybind11::literals;
+using objective::Problem;
+
+namespace {
+
+// The campaign of compare and sweep: `problem`'s objective and settings (but the setting a
+// sweep sets, `swept`), optimizer options as NAME.KEY keywords.
+results::CampaignSpec CampaignSpecOf(const std::vector<std::string>& optimizers,
+                                     const Problem& problem, long budget, int seeds,
+                                     const std::string& out, std::uint64_t first_seed, int threads,
+                                     bool fresh, const std::optional<std::vector<double>>& targets,
+                                     const py::kwargs& options, const std::string& swept = "") {
+  results::CampaignSpec spec;
+  spec.optimizers = optimizers;
+  spec.budget = budget;
+  spec.seeds = seeds;
+  spec.first_seed = first_seed;
+  spec.objective = problem.Name();
+  if (problem.Name() != "gait") spec.dimension = problem.Dimension();
+  for (auto& [key, value] : results::ObjectiveSettingsText(problem))
+    if (key != swept) spec.settings.emplace_back(key, value);
+  for (const auto& [key, value] : options) {
+    const std::string k = py::str(key);
+    if (k.find('.') == std::string::npos) {
+      throw py::value_error("option '" + k +
+                            "' names no optimizer: expected NAME.KEY (e.g. "
+                            "**{'ssga.population': 20})");
+    }
+    spec.settings.emplace_back(k, SettingText(value));
+  }
+  spec.targets = targets;
+  spec.out = out;
+  spec.threads = threads;
+  spec.fresh = fresh;
+  return spec;
+}
+
+// sweep's values: "v1,v2,..." or a sequence of values (each as in a setting).
+std::optional<std::string> SweepValuesText(const py::object& values) {
+  if (values.is_none()) return std::nullopt;
+  if (py::isinstance<py::str>(values)) return values.cast<std::string>();
+  std::string text;
+  for (const py::handle item : values) text += (text.empty() ? "" : ",") + SettingText(item);
+  return text;
+}
+
+}  // namespace
+
+void BindRuns(py::module_& m) {
+  m.def(
+      "optimize",
+      [](const std::string& optimizer, std::shared_ptr<Problem> problem, long budget,
+         std::uint64_t seed, std::optional<std::string> out, int threads,
+         const py::kwargs& options) {
+        results::OptimizeSpec spec;
+        spec.optimizer = optimizer;
+        spec.budget = budget;
+        spec.seed = seed;
+        spec.threads = threads;
+        spec.out = out.value_or("");
+        spec.optimizer_settings = OptionPairs(optimizer, options);
+        spec.command = {"python: gaitopt.optimize", optimizer, std::to_string(budget),
+                        std::to_string(seed)};
+        std::atomic<bool> stop{false};
+        spec.stop = &stop;
+        const results::OptimizeOutcome outcome =
+            RunInterruptible(stop, [&] { return results::RunOptimize(spec, *problem); });
+        const optimizers::RunResult& r = outcome.result;
+        py::dict d;
+        d["optimizer"] = outcome.optimizer;
+        d["evaluations"] = r.evaluations;
+        d["termination"] = optimizers::TerminationName(r.termination);
+        d["message"] = r.message;
+        d["best"] = r.best_x.empty() ? py::object(py::none())
+                                     : ScoredDict(*problem, objective::Scored{r.best_x, r.best});
+        d["best_feasible"] =
+            r.best_feasible
+                ? ScoredDict(*problem, objective::Scored{*r.best_feasible_x, *r.best_feasible})
+                : py::object(py::none());
+        py::dict trace;
+        trace["value"] = ToArray(outcome.trace.value);
+        trace["penalized"] = ToArray(outcome.trace.penalized);
+        trace["best"] = ToArray(outcome.trace.best);
+        trace["best_feasible"] = ToArray(outcome.trace.best_feasible);
+        trace["feasible"] = ToBoolArray(outcome.trace.feasible);
+        d["trace"] = trace;
+        d["wall_time_s"] = r.wall_time_s;
+        d["evaluation_time_s"] = r.evaluation_time_s;
+        d["out"] = out ? py::object(py::str(*out)) : py::object(py::none());
+        return d;
+      },
+      "optimizer"_a, "problem"_a, "budget"_a, "seed"_a = 1, "out"_a = py::none(), py::kw_only(),
+      "threads"_a = 1,
+      "Runs a built-in optimizer (a name of `gaitopt list` or an A>B chain) on problem under the\n"
+      "exact budget, as `gaitopt optimize` does; options are its settings (population=10, or\n"
+      "dotted 'chain.split' keys through **{...}). With out, also writes out/{trace.csv,\n"
+      "best.json,run.json} (a new folder). Returns {'optimizer' (with its options resolved),\n"
+      "'evaluations', 'termination', 'message', 'best', 'best_feasible' (dicts of evaluate()\n"
+      "with 'x', or None), 'trace': numpy arrays value, penalized, best, best_feasible,\n"
+      "feasible per evaluation, 'wall_time_s', 'evaluation_time_s', 'out'}. Same numbers as\n"
+      "the CLI for the same seed. Raises ValueError for a bad name, option or budget;\n"
+      "Ctrl-C stops the run (nothing is written) and raises KeyboardInterrupt.\n\n"
+      ">>> sphere = gaitopt.TestProblem('sphere', dim=5)\n"
+      ">>> run = gaitopt.optimize('ssga', sphere, 40, seed=1, population=10)\n"
+      ">>> run['optimizer'].split(':')[0], run['evaluations'], run['trace']['value'].shape\n"
+      "('ssga', 40, (40,))\n"
+      ">>> bool(run['best_feasible']['fitness'] == run['trace']['best_feasible'][-1])\n"
+      "True");
+
+  m.def(
+      "compare",
+      [](const std::vector<std::string>& optimizers, std::shared_ptr<Problem> problem, long budget,
+         int seeds, const std::string& out, std::uint64_t first_seed, int threads, bool fresh,
+         std::optional<std::vector<double>> targets, const py::kwargs& options) {
+        results::CampaignSpec spec = CampaignSpecOf(optimizers, *problem, budget, seeds, out,
+                                                    first_seed, threads, fresh, targets, options);
+        spec.command = {"python: gaitopt.compare", out};
+        std::atomic<bool> stop{false};
+        spec.stop = &stop;
+        const results::CampaignOutcome outcome = RunInterruptible(stop, [&] {
+          const results::ResolvedCampaign campaign = results::ResolveCampaign(spec);
+          return results::RunCampaign(campaign, *problem);
+        });
+        py::dict d = CampaignDict(outcome.out, outcome.report, outcome.runs);
+        d["resumed"] = outcome.resumed;
+        d["runs_executed"] = outcome.runs_executed;
+        return d;
+      },
+      "optimizers"_a, "problem"_a, "budget"_a, "seeds"_a, "out"_a, py::kw_only(),
+      "first_seed"_a = 1, "threads"_a = 1, "fresh"_a = false, "targets"_a = py::none(),
+      "A head-to-head campaign as `gaitopt compare` runs it: every optimizer with seeds\n"
+      "first_seed.. under the same budget on problem, written to out (created, or resumed when\n"
+      "it holds the same configuration; fresh=True starts in out.1, ... otherwise). Optimizer\n"
+      "options as dotted keywords: **{'ssga.population': 20}. Returns the dict of summarize()\n"
+      "plus 'resumed' and 'runs_executed'. Ctrl-C stops it: the finished runs stay recorded,\n"
+      "manifest.json says \"interrupted\", KeyboardInterrupt is raised, and the same call\n"
+      "resumes.\n\n"
+      ">>> import os, tempfile\n"
+      ">>> out = os.path.join(tempfile.mkdtemp(), 'c')\n"
+      ">>> sphere = gaitopt.TestProblem('sphere', dim=5)\n"
+      ">>> c = gaitopt.compare(['ssga', 'cmaes'], sphere, 40, 2, out, **{'ssga.population': 10})\n"
+      ">>> c['runs_executed'], sorted(r['optimizer'] for r in c['runs'])\n"
+      "(4, ['cmaes', 'cmaes', 'ssga', 'ssga'])\n"
+      ">>> gaitopt.compare(['ssga', 'cmaes'], sphere, 40, 2, out,\n"
+      "...                 **{'ssga.population': 10})['resumed']\n"
+      "True");
+
+  m.def(
+      "sweep",
+      [](const std::string& param, const std::vector<std::string>& optimizers,
+         std::shared_ptr<Problem> problem, long budget, int seeds, const std::string& out,
+         const py::object& values, std::optional<std::string> range, bool log,
+         std::uint64_t first_seed, int threads, bool fresh,
+         std::optional<std::vector<double>> targets, const py::kwargs& options) {
+        results::SweepSpec spec;
+        spec.param = param;
+        spec.values = results::ParseSweepValues(SweepValuesText(values), range, log);
+        spec.campaign = CampaignSpecOf(optimizers, *problem, budget, seeds, out, first_seed,
+                                       threads, fresh, targets, options, param);
+        spec.campaign.command = {"python: gaitopt.sweep", param, out};
+        std::atomic<bool> stop{false};
+        spec.campaign.stop = &stop;
+        const results::SweepOutcome outcome =
+            RunInterruptible(stop, [&] { return results::RunSweep(spec); });
+        py::dict d;
+        d["out"] = outcome.out;
+        d["values"] = spec.values;
+        d["csv"] = outcome.csv;
+        d["redone"] = outcome.redone;
+        return d;
+      },
+      "param"_a, "optimizers"_a, "problem"_a, "budget"_a, "seeds"_a, "out"_a, py::kw_only(),
+      "values"_a = py::none(), "range"_a = py::none(), "log"_a = false, "first_seed"_a = 1,
+      "threads"_a = 1, "fresh"_a = false, "targets"_a = py::none(),
+      "A sweep as `gaitopt sweep` runs it: one campaign of compare() per value of param (a\n"
+      "setting such as 'sim.friction' or an optimizer option such as 'ssga.pmutation'), each\n"
+      "in out/<i>_<value> (resumable), then out/sweep.csv. Exactly one of values ('v1,v2,...'\n"
+      "or a list) and range ('a:b:n': n values from a to b, logarithmic with log=True).\n"
+      "Other keywords as in compare(). Returns {'out', 'values' (as text), 'csv': the text of\n"
+      "sweep.csv (value,optimizer,runs,median,iqr,q25,q75,min,max), 'redone'}. Raises\n"
+      "ValueError for bad values (before anything runs); Ctrl-C as in compare().\n\n"
+      ">>> import os, tempfile\n"
+      ">>> out = os.path.join(tempfile.mkdtemp(), 's')\n"
+      ">>> sphere = gaitopt.TestProblem('sphere', dim=3)\n"
+      ">>> s = gaitopt.sweep('ssga.population', ['ssga'], sphere, 30, 1, out, values=[6, 10])\n"
+      ">>> s['values'], sorted(os.listdir(out))\n"
+      "(['6', '10'], ['1_6', '2_10', 'sweep.csv', 'sweep.json'])\n"
+      ">>> s['csv'].splitlines()[0]\n"
+      "'value,optimizer,runs,median,iqr,q25,q75,min,max'");
+}
+
+}  // namespace gaitopt::python
