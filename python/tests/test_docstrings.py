@@ -6,6 +6,7 @@ import doctest
 import inspect
 import os
 import re
+import tempfile
 
 import pytest
 
@@ -53,7 +54,8 @@ def test_the_public_calls_have_examples():
 
 
 @pytest.mark.parametrize("name,doc", EXAMPLES, ids=[name for name, _ in EXAMPLES])
-def test_docstring_example_runs_as_written(name, doc):
+def test_docstring_example_runs_as_written(name, doc, tmp_path, monkeypatch):
+    monkeypatch.setattr(tempfile, "tempdir", str(tmp_path))  # the examples' folders
     test = doctest.DocTestParser().get_doctest(doc, {"gaitopt": gaitopt}, name, None, 0)
     runner = doctest.DocTestRunner(optionflags=FLAGS)
     output = []
