@@ -1,6 +1,6 @@
 add_library(gaitopt_optimizers STATIC
   ceres_refine.cpp chain.cpp cmaes.cpp crs2.cpp isres.cpp nlopt_catalogue.cpp nlopt_runner.cpp
-  optimizer.cpp pagmo/algorithms.cpp random_search.cpp registry.cpp ssga.cpp)
+  optimizer.cpp pagmo/algorithms.cpp pagmo/table.cpp random_search.cpp registry.cpp ssga.cpp)
 add_library(gaitopt::optimizers ALIAS gaitopt_optimizers)
 target_include_directories(gaitopt_optimizers PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/gaitopt>)

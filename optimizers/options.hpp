@@ -1,6 +1,8 @@
 // Declaring an options struct's fields once: key, meaning, range, parsing and printing.
 #pragma once
 
+#include <algorithm>
+#include <cmath>
 #include <functional>
 #include <optional>
 #include <sstream>
@@ -25,75 +27,183 @@ struct OptionField {
   std::function<std::optional<std::string>(O&, const std::string&)> set;
 };
 
+// Where a field's value of type T lives in O: a data member (`&O::member`), or a reader and a
+// writer (options held by key, as pagmo's are).
+template <typename O, typename T>
+struct FieldSlot {
+  FieldSlot(T O::*member)  // NOLINT(google-explicit-constructor): a member is the usual slot
+      : read([member](const O& o) { return o.*member; }),
+        write([member](O& o, T v) { o.*member = std::move(v); }) {}
+  FieldSlot(std::function<T(const O&)> reader, std::function<void(O&, T)> writer)
+      : read(std::move(reader)), write(std::move(writer)) {}
+  std::function<T(const O&)> read;
+  std::function<void(O&, T)> write;
+};
+
+// T itself, in a parameter that template argument deduction skips (so that `&O::member` converts
+// to a FieldSlot whose T is the default or given one).
+template <typename T>
+struct NotDeduced {
+  using type = T;
+};
+
+// "[lo, hi]", "(lo, hi)", ...; an infinite end is always open ("[0, inf)").
+inline std::string IntervalText(double lo, double hi, bool lo_open, bool hi_open) {
+  return (lo_open || std::isinf(lo) ? "(" : "[") + objective::FormatNumber(lo) + ", " +
+         objective::FormatNumber(hi) + (hi_open || std::isinf(hi) ? ")" : "]");
+}
+
+// Whether v lies in [lo, hi] (an end excluded when open).
+inline bool InInterval(double v, double lo, double hi, bool lo_open, bool hi_open) {
+  return !(lo_open ? v <= lo : v < lo) && !(hi_open ? v >= hi : v > hi);
+}
+
 // A real field with lo <= v <= hi (open ends when lo_open/hi_open).
 template <typename O>
-OptionField<O> RealField(std::string key, std::string description, double O::*member, double lo,
-                         double hi, bool lo_open = false, bool hi_open = false) {
-  std::ostringstream range;
-  range << (lo_open ? "(" : "[") << objective::FormatNumber(lo) << ", "
-        << objective::FormatNumber(hi) << (hi_open ? ")" : "]");
-  const std::string r = range.str();
-  return {key, std::move(description), r,
-          [member](const O& o) { return objective::FormatNumber(o.*member); },
+OptionField<O> RealField(std::string key, std::string description, FieldSlot<O, double> slot,
+                         double lo, double hi, bool lo_open = false, bool hi_open = false) {
+  const std::string r = IntervalText(lo, hi, lo_open, hi_open);
+  return {std::move(key), std::move(description), r,
+          [slot](const O& o) { return objective::FormatNumber(slot.read(o)); },
           [=](O& o, const std::string& text) -> std::optional<std::string> {
             const auto v = objective::ParseReal(text);
-            if (!v || (lo_open ? *v <= lo : *v < lo) || (hi_open ? *v >= hi : *v > hi)) {
+            if (!v || !InInterval(*v, lo, hi, lo_open, hi_open)) {
               return "'" + text + "' is out of range: expected a number in " + r;
             }
-            o.*member = *v;
+            slot.write(o, *v);
             return std::nullopt;
           }};
 }
 
-// An integer field in [lo, hi].
+// An optional real field in [lo, hi] or "auto" (derived automatically).
 template <typename O>
-OptionField<O> IntField(std::string key, std::string description, int O::*member, int lo, int hi) {
+OptionField<O> AutoRealField(std::string key, std::string description,
+                             FieldSlot<O, std::optional<double>> slot, double lo, double hi,
+                             bool lo_open = false, bool hi_open = false) {
+  const std::string r = "auto or a number in " + IntervalText(lo, hi, lo_open, hi_open);
+  return {std::move(key), std::move(description), r,
+          [slot](const O& o) {
+            const std::optional<double> v = slot.read(o);
+            return v ? objective::FormatNumber(*v) : std::string("auto");
+          },
+          [=](O& o, const std::string& text) -> std::optional<std::string> {
+            if (text == "auto") {
+              slot.write(o, std::nullopt);
+              return std::nullopt;
+            }
+            const auto v = objective::ParseReal(text);
+            if (!v || !InInterval(*v, lo, hi, lo_open, hi_open)) {
+              return "'" + text + "' is out of range: expected " + r;
+            }
+            slot.write(o, *v);
+            return std::nullopt;
+          }};
+}
+
+// An integer field (int, or e.g. unsigned for pagmo) in [lo, hi].
+template <typename O, typename T = int>
+OptionField<O> IntField(std::string key, std::string description,
+                        typename NotDeduced<FieldSlot<O, T>>::type slot, long lo, long hi) {
   const std::string r = "integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
-  return {key, std::move(description), r,
-          [member](const O& o) { return std::to_string(o.*member); },
+  return {std::move(key), std::move(description), r,
+          [slot](const O& o) { return std::to_string(slot.read(o)); },
           [=](O& o, const std::string& text) -> std::optional<std::string> {
             const auto v = objective::ParseInteger(text);
             if (!v || *v < lo || *v > hi) return "'" + text + "' is out of range: expected an " + r;
-            o.*member = static_cast<int>(*v);
+            slot.write(o, static_cast<T>(*v));
             return std::nullopt;
           }};
 }
 
 // An optional integer field in [lo, hi] or "auto" (derived automatically).
-template <typename O>
-OptionField<O> AutoIntField(std::string key, std::string description, std::optional<int> O::*member,
-                            int lo, int hi) {
+template <typename O, typename T = int>
+OptionField<O> AutoIntField(std::string key, std::string description,
+                            typename NotDeduced<FieldSlot<O, std::optional<T>>>::type slot, long lo,
+                            long hi) {
   const std::string r =
       "auto or integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
-  return {key, std::move(description), r,
-          [member](const O& o) {
-            return (o.*member) ? std::to_string(*(o.*member)) : std::string("auto");
+  return {std::move(key), std::move(description), r,
+          [slot](const O& o) {
+            const std::optional<T> v = slot.read(o);
+            return v ? std::to_string(*v) : std::string("auto");
           },
           [=](O& o, const std::string& text) -> std::optional<std::string> {
             if (text == "auto") {
-              o.*member = std::nullopt;
+              slot.write(o, std::nullopt);
               return std::nullopt;
             }
             const auto v = objective::ParseInteger(text);
             if (!v || *v < lo || *v > hi) return "'" + text + "' is out of range: expected " + r;
-            o.*member = static_cast<int>(*v);
+            slot.write(o, static_cast<T>(*v));
             return std::nullopt;
           }};
 }
 
 // A boolean field ("true"/"false", "1"/"0").
 template <typename O>
-OptionField<O> BoolField(std::string key, std::string description, bool O::*member) {
-  return {key, std::move(description), "true or false",
-          [member](const O& o) { return std::string(o.*member ? "true" : "false"); },
+OptionField<O> BoolField(std::string key, std::string description, FieldSlot<O, bool> slot) {
+  return {std::move(key), std::move(description), "true or false",
+          [slot](const O& o) { return std::string(slot.read(o) ? "true" : "false"); },
           [=](O& o, const std::string& text) -> std::optional<std::string> {
             if (text == "true" || text == "1") {
-              o.*member = true;
+              slot.write(o, true);
             } else if (text == "false" || text == "0") {
-              o.*member = false;
+              slot.write(o, false);
             } else {
               return "'" + text + "' is invalid: expected true or false";
             }
+            return std::nullopt;
+          }};
+}
+
+// A text field that is one of `choices` (a mode kept as text because a library takes it so).
+template <typename O>
+OptionField<O> ChoiceField(std::string key, std::string description, FieldSlot<O, std::string> slot,
+                           std::vector<std::string> choices) {
+  std::string r;
+  for (const auto& c : choices) r += (r.empty() ? "" : ", ") + c;
+  r = "one of " + r;
+  return {std::move(key), std::move(description), r, [slot](const O& o) { return slot.read(o); },
+          [=](O& o, const std::string& text) -> std::optional<std::string> {
+            if (std::find(choices.begin(), choices.end(), text) == choices.end())
+              return "'" + text + "' is invalid: expected " + r;
+            slot.write(o, text);
+            return std::nullopt;
+          }};
+}
+
+// The integers of a comma-separated list, each in [lo, hi]; nullopt when one is not, or when
+// the list is empty.
+inline std::optional<std::vector<unsigned>> ParseUnsignedList(const std::string& text, long lo,
+                                                              long hi) {
+  std::vector<unsigned> out;
+  std::stringstream in(text);
+  std::string item;
+  while (std::getline(in, item, ',')) {
+    const auto v = objective::ParseInteger(item);
+    if (!v || *v < lo || *v > hi) return std::nullopt;
+    out.push_back(static_cast<unsigned>(*v));
+  }
+  if (out.empty()) return std::nullopt;
+  return out;
+}
+
+// A non-empty comma-separated list of integers in [lo, hi] ("1,2,7").
+template <typename O>
+OptionField<O> UnsignedListField(std::string key, std::string description,
+                                 FieldSlot<O, std::vector<unsigned>> slot, long lo, long hi) {
+  const std::string r =
+      "comma-separated integers in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
+  return {std::move(key), std::move(description), r,
+          [slot](const O& o) {
+            std::string text;
+            for (unsigned v : slot.read(o)) text += (text.empty() ? "" : ",") + std::to_string(v);
+            return text;
+          },
+          [=](O& o, const std::string& text) -> std::optional<std::string> {
+            auto v = ParseUnsignedList(text, lo, hi);
+            if (!v) return "'" + text + "' is invalid: expected " + r;
+            slot.write(o, std::move(*v));
             return std::nullopt;
           }};
 }
@@ -108,13 +218,15 @@ std::vector<std::pair<std::string, std::string>> FieldValues(
 }
 
 // Checks every field's value against its range (the same check as setting it from text);
-// returns "prefix.KEY = ..." for the first out of range, or nullopt.
+// returns "prefix.KEY = ..." (or "KEY = ..." when prefix is empty) for the first out of range,
+// or nullopt.
 template <typename O>
 std::optional<std::string> ValidateFields(const std::string& prefix,
                                           const std::vector<OptionField<O>>& fields, const O& o) {
   for (const auto& f : fields) {
     O copy = o;
-    if (auto problem = f.set(copy, f.get(o))) return prefix + "." + f.key + " = " + *problem;
+    if (auto problem = f.set(copy, f.get(o)))
+      return (prefix.empty() ? "" : prefix + ".") + f.key + " = " + *problem;
   }
   return std::nullopt;
 }
