@@ -1,14 +1,15 @@
 add_library(gaitopt_optimizers STATIC
-  ceres_refine.cpp chain.cpp cmaes.cpp crs2.cpp isres.cpp nlopt_catalogue.cpp nlopt_runner.cpp
-  optimizer.cpp pagmo/algorithms.cpp pagmo/table.cpp random_search.cpp registry.cpp ssga.cpp)
+  ceres_refine.cpp chain.cpp cmaes.cpp nlopt_catalogue.cpp nlopt_runner.cpp optimizer.cpp
+  pagmo/algorithms.cpp pagmo/table.cpp random_search.cpp registry.cpp ssga.cpp)
 add_library(gaitopt::optimizers ALIAS gaitopt_optimizers)
 target_include_directories(gaitopt_optimizers PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/gaitopt>)
 target_link_libraries(gaitopt_optimizers
   PUBLIC gaitopt::objective
   PRIVATE gaitopt::pagmo Eigen3::Eigen NLopt::nlopt Ceres::ceres $<BUILD_INTERFACE:gaitopt_warnings>)
-# Public headers (nlopt_runner.hpp is private: it needs NLopt's headers).
-install(FILES ceres_refine.hpp chain.hpp cmaes.hpp crs2.hpp isres.hpp nlopt_catalogue.hpp
+# Public headers (nlopt_runner.hpp and pagmo/table.hpp are private: they need NLopt's and pagmo's
+# headers).
+install(FILES ceres_refine.hpp chain.hpp cmaes.hpp nlopt_catalogue.hpp
   optimizer.hpp options.hpp random_search.hpp registry.hpp ssga.hpp
   DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/gaitopt/optimizers)
 install(FILES pagmo/algorithms.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/gaitopt/optimizers/pagmo)

@@ -24,6 +24,11 @@ class Chain : public Optimizer {
       : first_(std::move(first)), second_(std::move(second)), options_(CheckedOptions(options)) {}
   std::string Name() const override { return first_->Name() + ">" + second_->Name(); }
   OptionValues Options() const override;
+  // The first optimizer's problem with the dimension, else the second's.
+  std::optional<std::string> CheckDimension(int dimension) const override {
+    if (auto problem = first_->CheckDimension(dimension)) return problem;
+    return second_->CheckDimension(dimension);
+  }
 
  protected:
   std::pair<Termination, std::string> DoRun(objective::BudgetedProblem& problem,

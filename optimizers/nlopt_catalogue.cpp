@@ -1,5 +1,6 @@
 #include "optimizers/nlopt_catalogue.hpp"
 
+#include <algorithm>
 #include <cstring>
 #include <stdexcept>
 
@@ -64,69 +65,137 @@ const std::vector<NloptRow>& Table() {
   return table;
 }
 
+// A catalogue row run under a gaitopt name with gaitopt's population.
+struct GaitoptRow {
+  const char* name;
+  // The catalogue row (NLopt's name) it runs.
+  const char* algorithm;
+  const char* summary;
+  // Auto population: min(per_dimension (n + 1), budget / budget_share), never below n + 1.
+  long per_dimension;
+  long budget_share;
+};
+
+// crs2 and isres: NLopt's 10 (n + 1) and 20 (n + 1) would spend most of a 1,000 budget at n = 65
+// on the initial sample, so the budget caps them (at least 80 % of it left to iterations for
+// CRS2, at least 10 generations for ISRES).
+const std::vector<GaitoptRow>& GaitoptTable() {
+  static const std::vector<GaitoptRow> table = {
+      {"crs2", "GN_CRS2_LM", "NLopt GN_CRS2_LM controlled random search (penalized constraint)", 10,
+       5},
+      {"isres", "GN_ISRES", "NLopt GN_ISRES evolution strategy with native inequality constraint",
+       20, 10},
+  };
+  return table;
+}
+
 // Whether this NLopt was built with the algorithm (Debian's lacks AGS).
 bool Built(const NloptRow& row) {
   return std::strstr(nlopt::algorithm_name(row.algorithm), "NOT COMPILED") == nullptr;
 }
 
+const NloptRow& CatalogueRow(const std::string& nlopt_name) {
+  for (const auto& row : Table())
+    if (nlopt_name == row.name) return row;
+  throw std::logic_error("NLopt catalogue has no " + nlopt_name);
+}
+
 // The derivative-free local algorithms that may serve MLSL and AUGLAG.
-std::optional<nlopt::algorithm> ParseLocal(const std::string& text) {
+std::vector<std::string> LocalNames() {
+  std::vector<std::string> names;
+  for (const auto& row : Table())
+    if (std::string(row.name).rfind("LN_", 0) == 0) names.push_back(row.name);
+  return names;
+}
+
+nlopt::algorithm ParseLocal(const std::string& text) {
   for (const auto& row : Table())
     if (text == row.name && text.rfind("LN_", 0) == 0) return row.algorithm;
-  return std::nullopt;
+  throw std::logic_error("NLopt local algorithm '" + text + "' passed validation");
 }
 
+OptionField<NloptOptions> PopulationField() {
+  return AutoIntField<NloptOptions>("population", "population (auto: NLopt's default)",
+                                    &NloptOptions::population, 1, 10000000);
+}
+OptionField<NloptOptions> XtolField() {
+  return RealField<NloptOptions>(
+      "xtol_rel", "relative x tolerance; when it is met the runner restarts (0: off)",
+      &NloptOptions::xtol_rel, 0, 1, false, true);
+}
 OptionField<NloptOptions> LocalField() {
-  std::string choices;
-  for (const auto& row : Table())
-    if (std::string(row.name).rfind("LN_", 0) == 0)
-      choices += (choices.empty() ? "" : ", ") + std::string(row.name);
-  const std::string range = "one of " + choices;
-  return {"local", "subsidiary local algorithm", range,
-          [](const NloptOptions& o) { return o.local; },
-          [range](NloptOptions& o, const std::string& text) -> std::optional<std::string> {
-            if (!ParseLocal(text)) return "'" + text + "' is invalid: expected " + range;
-            o.local = text;
-            return std::nullopt;
-          }};
+  return ChoiceField<NloptOptions>("local", "subsidiary local algorithm", &NloptOptions::local,
+                                   LocalNames());
+}
+OptionField<NloptOptions> LocalXtolField() {
+  return RealField<NloptOptions>("local_xtol_rel", "relative x tolerance ending each local search",
+                                 &NloptOptions::local_xtol_rel, 0, 1, true, true);
 }
 
-// The fields a row uses.
-std::vector<OptionField<NloptOptions>> Fields(const NloptRow& row) {
+// The fields a row uses (a gaitopt row: its population only).
+std::vector<OptionField<NloptOptions>> Fields(const NloptRow& row, const GaitoptRow* gaitopt) {
+  if (gaitopt) {
+    const std::string per = std::to_string(gaitopt->per_dimension);
+    const std::string share = std::to_string(gaitopt->budget_share);
+    return {AutoIntField<NloptOptions>(
+        "population", "population (auto: min(" + per + "(n+1), budget/" + share + "), >= n+1)",
+        &NloptOptions::population, 2, 10000000)};
+  }
   std::vector<OptionField<NloptOptions>> fields;
-  if (row.uses & kPopulation) {
-    fields.push_back(AutoIntField<NloptOptions>("population", "population (auto: NLopt's default)",
-                                                &NloptOptions::population, 1, 10000000));
-  }
-  if (row.uses & kXtol) {
-    fields.push_back(RealField<NloptOptions>(
-        "xtol_rel", "relative x tolerance; when it is met the runner restarts (0: off)",
-        &NloptOptions::xtol_rel, 0, 1, false, true));
-  }
+  if (row.uses & kPopulation) fields.push_back(PopulationField());
+  if (row.uses & kXtol) fields.push_back(XtolField());
   if (row.uses & kLocal) {
     fields.push_back(LocalField());
-    fields.push_back(RealField<NloptOptions>("local_xtol_rel",
-                                             "relative x tolerance ending each local search",
-                                             &NloptOptions::local_xtol_rel, 0, 1, true, true));
+    fields.push_back(LocalXtolField());
   }
   return fields;
 }
 
-// One adapter for every row.
+// The population a run of dimension n and this budget uses; 0: NLopt's default.
+int Population(const NloptOptions& options, const GaitoptRow* gaitopt, int n, long budget) {
+  if (options.population || !gaitopt) return options.population.value_or(0);
+  return static_cast<int>(std::max<long>(
+      n + 1, std::min<long>(gaitopt->per_dimension * (n + 1), budget / gaitopt->budget_share)));
+}
+
+// One adapter for every row, under its catalogue name or a gaitopt name.
 class NloptOptimizer : public Optimizer {
  public:
-  NloptOptimizer(const NloptRow& row, NloptOptions options) : row_(row), options_(options) {}
-  std::string Name() const override { return std::string("nlopt.") + row_.name; }
-  OptionValues Options() const override { return FieldValues(Name(), Fields(row_), options_); }
+  NloptOptimizer(const NloptRow& row, const GaitoptRow* gaitopt, NloptOptions options)
+      : row_(row), gaitopt_(gaitopt), options_(CheckedOptions(options)) {}
+  std::string Name() const override {
+    return gaitopt_ ? gaitopt_->name : std::string("nlopt.") + row_.name;
+  }
+  OptionValues Options() const override {
+    return FieldValues(Name(), Fields(row_, gaitopt_), options_);
+  }
+  std::optional<long> InitialSampleSize(int dimension, long budget) const override {
+    if (!gaitopt_) return std::nullopt;
+    return Population(options_, gaitopt_, dimension, budget);
+  }
+  // CRS2 needs a simplex: at least n + 1 points (NLopt refuses fewer).
+  std::optional<std::string> CheckDimension(int dimension) const override {
+    if (row_.algorithm != nlopt::GN_CRS2_LM || !options_.population ||
+        *options_.population >= dimension + 1) {
+      return std::nullopt;
+    }
+    const std::string minimum = std::to_string(dimension + 1);
+    return Name() + ".population = " + std::to_string(*options_.population) +
+           " < n + 1 = " + minimum + " (n = " + std::to_string(dimension) +
+           ", the problem's dimension): expected auto or an integer >= " + minimum +
+           ", the simplex CRS2 needs";
+  }
 
  protected:
   std::pair<Termination, std::string> DoRun(objective::BudgetedProblem& problem,
                                             const RunContext& context) const override {
     NloptSetup setup;
     setup.algorithm = row_.algorithm;
-    setup.population = options_.population.value_or(0);
+    setup.population = Population(options_, gaitopt_, problem.Dimension(), problem.Remaining());
     setup.native_constraints = row_.native_constraints && problem.NumConstraints() > 0;
-    setup.xtol_rel = options_.xtol_rel;
+    // Catalogue rows pass xtol_rel (its default where the row does not list it; DIRECT, CRS2,
+    // ISRES, ... may then stop and restart); crs2 and isres run without one.
+    if (!gaitopt_) setup.xtol_rel = options_.xtol_rel;
     if (row_.uses & kLocal) {
       setup.local = ParseLocal(options_.local);
       setup.local_xtol_rel = options_.local_xtol_rel;
@@ -136,32 +205,48 @@ class NloptOptimizer : public Optimizer {
 
  private:
   const NloptRow& row_;
+  // Set for crs2 and isres.
+  const GaitoptRow* gaitopt_;
   NloptOptions options_;
 };
 
-const NloptRow& FindRow(const std::string& name) {
-  for (const auto& row : Table())
-    if (Built(row) && "nlopt." + std::string(row.name) == name) return row;
-  throw std::invalid_argument("unknown optimizer '" + name + "'");
+OptimizerEntry Entry(const std::string& name, const std::string& summary,
+                     const std::vector<OptionField<NloptOptions>>& fields) {
+  OptimizerEntry e{name, summary, {}};
+  const NloptOptions defaults;
+  for (const auto& f : fields)
+    e.options.push_back({f.key, f.get(defaults), f.range, f.description});
+  return e;
 }
 
 }  // namespace
 
+std::optional<std::string> NloptOptions::Validate() const {
+  return ValidateFields("", {PopulationField(), XtolField(), LocalField(), LocalXtolField()},
+                        *this);
+}
+
 const std::vector<OptimizerEntry>& NloptEntries() {
   static const std::vector<OptimizerEntry> entries = [] {
     std::vector<OptimizerEntry> out;
-    const NloptOptions defaults;
     for (const auto& row : Table()) {
       if (!Built(row)) continue;
-      OptimizerEntry e;
-      e.name = "nlopt." + std::string(row.name);
-      e.summary =
+      out.push_back(Entry(
+          "nlopt." + std::string(row.name),
           std::string("NLopt ") + row.summary +
-          (row.native_constraints ? "; height constraint native" : "; penalized constraint");
-      for (const auto& f : Fields(row))
-        e.options.push_back({f.key, f.get(defaults), f.range, f.description});
-      out.push_back(std::move(e));
+              (row.native_constraints ? "; height constraint native" : "; penalized constraint"),
+          Fields(row, nullptr)));
     }
+    return out;
+  }();
+  return entries;
+}
+
+const std::vector<OptimizerEntry>& GaitoptNloptEntries() {
+  static const std::vector<OptimizerEntry> entries = [] {
+    std::vector<OptimizerEntry> out;
+    for (const auto& g : GaitoptTable())
+      out.push_back(Entry(g.name, g.summary, Fields(CatalogueRow(g.algorithm), &g)));
     return out;
   }();
   return entries;
@@ -169,9 +254,17 @@ const std::vector<OptimizerEntry>& NloptEntries() {
 
 std::unique_ptr<Optimizer> MakeNloptOptimizer(const std::string& name,
                                               const OptionValues& settings) {
-  const NloptRow& row = FindRow(name);
-  const NloptOptions options = ApplyFields(name, Fields(row), settings);
-  return std::make_unique<NloptOptimizer>(row, options);
+  for (const auto& g : GaitoptTable()) {
+    if (name != g.name) continue;
+    const NloptRow& row = CatalogueRow(g.algorithm);
+    return std::make_unique<NloptOptimizer>(row, &g, ApplyFields(name, Fields(row, &g), settings));
+  }
+  for (const auto& row : Table()) {
+    if (!Built(row) || "nlopt." + std::string(row.name) != name) continue;
+    return std::make_unique<NloptOptimizer>(row, nullptr,
+                                            ApplyFields(name, Fields(row, nullptr), settings));
+  }
+  throw std::invalid_argument("unknown optimizer '" + name + "'");
 }
 
 }  // namespace gaitopt::optimizers

@@ -1,5 +1,6 @@
-// NLopt's derivative-free algorithms as gaitopt optimizers "nlopt.<NAME>": one adapter, one
-// table (nlopt_catalogue.cpp), all run by the one NLopt runner of crs2 and isres.
+// NLopt's derivative-free algorithms as gaitopt optimizers "nlopt.<NAME>", and crs2 and isres
+// (two of them with gaitopt's populations): one adapter, one table (nlopt_catalogue.cpp), all
+// run by the one NLopt runner (nlopt_runner.hpp).
 #pragma once
 
 #include <memory>
@@ -15,7 +16,8 @@ namespace gaitopt::optimizers {
 
 // Options of one catalogue algorithm; each row uses the subset that applies to it.
 struct NloptOptions {
-  // Population (CRS2, ISRES, ESCH; points per MLSL iteration); auto: NLopt's own default.
+  // Population (CRS2, ISRES, ESCH; points per MLSL iteration), >= 1 (CRS2: >= n + 1, checked
+  // against the problem's dimension n); auto: NLopt's own default (crs2, isres: gaitopt's).
   std::optional<int> population;
   // Relative x tolerance of the local (LN_) algorithms: once met, the algorithm returns and the
   // runner restarts it from a random point. NLopt's default is 0 (off), with which a converged
@@ -28,15 +30,21 @@ struct NloptOptions {
   // the first local search would spend the whole budget.
   double local_xtol_rel = 1e-4;
 
-  std::optional<std::string> Validate() const { return std::nullopt; }
+  // The first field out of its range (named with its value and the expected range), or
+  // nullopt. Every field is checked, also those a row does not use.
+  std::optional<std::string> Validate() const;
 };
 
 // The registry entries of every catalogue algorithm built into this NLopt ("nlopt.GN_DIRECT_L",
 // ...; GN_AGS only when NLopt was compiled with it).
 const std::vector<OptimizerEntry>& NloptEntries();
+// The registry entries of crs2 and isres: GN_CRS2_LM and GN_ISRES of the catalogue with
+// populations sized by gaitopt for the budget.
+const std::vector<OptimizerEntry>& GaitoptNloptEntries();
 
-// Builds "nlopt.<NAME>" with the settings "nlopt.<NAME>.KEY"; throws std::invalid_argument on an
-// unknown name or key (listing the valid ones) or a bad value (with its range).
+// Builds "nlopt.<NAME>", "crs2" or "isres" with the settings "<that name>.KEY"; throws
+// std::invalid_argument on an unknown name or key (listing the valid ones) or a bad value (with
+// its range).
 std::unique_ptr<Optimizer> MakeNloptOptimizer(const std::string& name,
                                               const OptionValues& settings);
 

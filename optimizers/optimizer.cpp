@@ -6,6 +6,8 @@
 #include <chrono>
 #include <nlopt.hpp>
 
+#include "objective/input_error.hpp"
+
 namespace gaitopt::optimizers {
 
 const char* TerminationName(Termination t) {
@@ -21,6 +23,8 @@ const char* TerminationName(Termination t) {
 }
 
 RunResult Optimizer::Run(objective::BudgetedProblem& problem, const RunContext& context) const {
+  if (auto problem_text = CheckDimension(problem.Dimension()))
+    throw objective::InputError(*problem_text);
   const auto start = std::chrono::steady_clock::now();
   const long used_before = problem.Used();
   const double evaluation_before = problem.EvaluationSeconds();

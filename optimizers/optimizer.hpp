@@ -63,8 +63,16 @@ class Optimizer {
   // Every option with its value (defaults filled in), keys prefixed by the name ("cmaes.sigma0").
   virtual OptionValues Options() const = 0;
   // Runs until the budget is spent (or the algorithm cannot continue). Never throws
-  // BudgetExhausted; other exceptions propagate.
+  // BudgetExhausted; throws objective::InputError before any evaluation when CheckDimension
+  // refuses the problem's dimension; other exceptions propagate.
   RunResult Run(objective::BudgetedProblem& problem, const RunContext& context) const;
+  // What makes the options unfit for a problem of this dimension (e.g. a population smaller
+  // than the n + 1 points CRS2 needs), naming the option, its value and what was expected; nullopt
+  // when they fit. Options are validated without a problem; this is the part that needs one.
+  virtual std::optional<std::string> CheckDimension(int dimension) const {
+    (void)dimension;
+    return std::nullopt;
+  }
   // Evaluations of the initial population or sample the algorithm evaluates before any step
   // that uses what it saw, in a problem of this dimension under this budget (auto sizes may
   // depend on the budget); nullopt when it has none (random search, Ceres, chains).

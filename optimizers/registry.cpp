@@ -7,8 +7,6 @@
 #include "optimizers/ceres_refine.hpp"
 #include "optimizers/chain.hpp"
 #include "optimizers/cmaes.hpp"
-#include "optimizers/crs2.hpp"
-#include "optimizers/isres.hpp"
 #include "optimizers/nlopt_catalogue.hpp"
 #include "optimizers/pagmo/algorithms.hpp"
 #include "optimizers/random_search.hpp"
@@ -39,38 +37,37 @@ Registered Register(const std::string& name, const std::string& summary,
           }};
 }
 
+// The entries of a family of foreign algorithms, each built by `make` from its name.
+void Append(std::vector<Registered>& out, const std::vector<OptimizerEntry>& entries,
+            std::unique_ptr<Optimizer> (*make)(const std::string&, const OptionValues&)) {
+  for (const auto& entry : entries) {
+    out.push_back({entry, [name = entry.name, make](const OptionValues& settings) {
+                     return make(name, settings);
+                   }});
+  }
+}
+
 const std::vector<Registered>& Table() {
-  static const std::vector<Registered> table = {
-      Register<Ssga>(
-          "ssga",
-          "GALib steady-state GA (the paper's): roulette, uniform crossover, Gaussian mutation",
-          SsgaFields()),
-      Register<Cmaes>("cmaes",
-                      "CMA-ES, Hansen's tutorial defaults, mirrored box, optional IPOP restarts",
-                      CmaesFields()),
-      Register<Crs2>("crs2", "NLopt GN_CRS2_LM controlled random search (penalized constraint)",
-                     Crs2Fields()),
-      Register<Isres>("isres",
-                      "NLopt GN_ISRES evolution strategy with native inequality constraint",
-                      IsresFields()),
-      Register<CeresRefine>(
-          "ceres", "Ceres L-BFGS line search, central differences, sine-mapped box", CeresFields()),
-      Register<RandomSearch>("random", "uniform random search: the floor every optimizer must beat",
-                             RandomSearchFields()),
-  };
-  // The two families of foreign algorithms, each one adapter with one table.
   static const std::vector<Registered> all = [] {
-    std::vector<Registered> out = table;
-    for (const auto& entry : PagmoEntries()) {
-      out.push_back({entry, [name = entry.name](const OptionValues& settings) {
-                       return MakePagmoOptimizer(name, settings);
-                     }});
-    }
-    for (const auto& entry : NloptEntries()) {
-      out.push_back({entry, [name = entry.name](const OptionValues& settings) {
-                       return MakeNloptOptimizer(name, settings);
-                     }});
-    }
+    std::vector<Registered> out = {
+        Register<Ssga>(
+            "ssga",
+            "GALib steady-state GA (the paper's): roulette, uniform crossover, Gaussian mutation",
+            SsgaFields()),
+        Register<Cmaes>("cmaes",
+                        "CMA-ES, Hansen's tutorial defaults, mirrored box, optional IPOP restarts",
+                        CmaesFields()),
+    };
+    // crs2 and isres: two rows of the NLopt catalogue with gaitopt's populations.
+    Append(out, GaitoptNloptEntries(), MakeNloptOptimizer);
+    out.push_back(Register<CeresRefine>(
+        "ceres", "Ceres L-BFGS line search, central differences, sine-mapped box", CeresFields()));
+    out.push_back(Register<RandomSearch>(
+        "random", "uniform random search: the floor every optimizer must beat",
+        RandomSearchFields()));
+    // The two families of foreign algorithms, each one adapter with one table.
+    Append(out, PagmoEntries(), MakePagmoOptimizer);
+    Append(out, NloptEntries(), MakeNloptOptimizer);
     return out;
   }();
   return all;
@@ -116,7 +113,8 @@ std::unique_ptr<Optimizer> MakeOptimizer(const std::string& spec, const OptionVa
                                  ApplyFields("chain", ChainFields(), settings));
 }
 
-void CheckOptimizerSettings(const std::vector<std::string>& specs, const OptionValues& settings) {
+void CheckOptimizerSettings(const std::vector<std::string>& specs, const OptionValues& settings,
+                            std::optional<int> dimension) {
   // "pagmo.sga.gen" belongs to "pagmo.sga": names may hold dots, so match whole prefixes.
   auto owns = [](const std::string& name, const std::string& key) {
     return key.rfind(name + ".", 0) == 0;
@@ -138,7 +136,11 @@ void CheckOptimizerSettings(const std::vector<std::string>& specs, const OptionV
                                   "); keys start with sim., objective., or an optimizer's name");
     }
   }
-  for (const auto& spec : specs) MakeOptimizer(spec, settings);  // validates keys and values
+  for (const auto& spec : specs) {
+    const auto optimizer = MakeOptimizer(spec, settings);  // validates keys and values
+    if (!dimension) continue;
+    if (auto problem = optimizer->CheckDimension(*dimension)) throw std::invalid_argument(*problem);
+  }
 }
 
 }  // namespace gaitopt::optimizers

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -22,7 +23,9 @@ struct OptimizerEntry {
   std::vector<OptionDoc> options;
 };
 
-// Every optimizer, in a stable order (ssga, cmaes, crs2, isres, ceres, random).
+// Every optimizer, in a stable order: the six built-ins (ssga, cmaes, crs2, isres, ceres, random),
+// the 15 pagmo.* in the pagmo table's order, then the nlopt.* of the NLopt catalogue that this
+// NLopt was built with (21 with Debian's NLopt 2.7, which lacks GN_AGS: 42 in all).
 const std::vector<OptimizerEntry>& Registry();
 // Options of chains ("A>B").
 std::vector<OptionDoc> ChainOptionDocs();
@@ -34,7 +37,10 @@ std::vector<OptionDoc> ChainOptionDocs();
 std::unique_ptr<Optimizer> MakeOptimizer(const std::string& spec, const OptionValues& settings);
 
 // Checks that every "X.KEY" setting names an optimizer of `specs` (or "chain" when one is a
-// chain) and one of its keys; throws std::invalid_argument otherwise.
-void CheckOptimizerSettings(const std::vector<std::string>& specs, const OptionValues& settings);
+// chain) and one of its keys, with a valid value, and, when the problem's `dimension` is given,
+// that each optimizer can run at that dimension (Optimizer::CheckDimension); throws
+// std::invalid_argument otherwise.
+void CheckOptimizerSettings(const std::vector<std::string>& specs, const OptionValues& settings,
+                            std::optional<int> dimension = std::nullopt);
 
 }  // namespace gaitopt::optimizers

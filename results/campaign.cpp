@@ -370,7 +370,8 @@ ResolvedCampaign ResolveCampaign(const CampaignSpec& spec) {
       if (config.optimizers[i] == config.optimizers[j])
         throw InputError("--optimizers lists '" + config.optimizers[i] + "' twice");
   try {
-    optimizers::CheckOptimizerSettings(config.optimizers, config.optimizer_settings);
+    optimizers::CheckOptimizerSettings(config.optimizers, config.optimizer_settings,
+                                       config.dimension);
     resolved.config_json = config.ToJson();
   } catch (const std::invalid_argument& e) {
     throw InputError(e.what());

@@ -29,6 +29,7 @@ add_dependencies(cli_test gaitopt)
 
 add_gaitopt_test(cmaes_test cmaes_test.cpp LIBS gaitopt::optimizers)
 add_gaitopt_test(nlopt_test nlopt_test.cpp LIBS gaitopt::optimizers)
+add_dependencies(nlopt_test gaitopt)
 add_gaitopt_test(ssga_test ssga_test.cpp LIBS gaitopt::optimizers)
 add_gaitopt_test(ceres_test ceres_test.cpp LIBS gaitopt::optimizers)
 add_gaitopt_test(budget_contract_test budget_contract_test.cpp LIBS gaitopt::results LABELS parallel)

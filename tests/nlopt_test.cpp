@@ -1,14 +1,18 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
+#include <limits>
 
+#include "cli_util.hpp"
+#include "objective/input_error.hpp"
 #include "optimizer_test_util.hpp"
-#include "optimizers/crs2.hpp"
-#include "optimizers/isres.hpp"
+#include "optimizers/nlopt_catalogue.hpp"
 
 namespace gaitopt::optimizers {
 namespace {
 
+using testing_util::ConstrainedSphere;
 using testing_util::EvaluationsToTarget;
 
 TEST(Crs2, SolvesSphere10DWithin8000Evaluations) {
@@ -25,50 +29,110 @@ TEST(Isres, SolvesSphere10DWithin80000Evaluations) {
   std::printf("isres sphere-10: %ld evaluations\n", *hit);
 }
 
-// Sphere with its optimum at x = 0.75 and the constraint sum(x) <= 0.5 n: the constrained
-// optimum is x = 0.5 everywhere (projection of 0.75 onto the half-space).
-class ConstrainedSphere : public objective::Problem {
- public:
-  explicit ConstrainedSphere(int n) : n_(n) {}
-  std::string Name() const override { return "constrained_sphere"; }
-  int Dimension() const override { return n_; }
-  objective::Sense GetSense() const override { return objective::Sense::kMinimize; }
-  int NumConstraints() const override { return 1; }
-  objective::Evaluation Evaluate(const std::vector<double>& x) const override {
-    objective::Evaluation e;
-    double sum = 0;
-    e.value = 0;
-    for (double v : x) {
-      e.value += (v - 0.75) * (v - 0.75);
-      sum += v;
-    }
-    const double g = sum - 0.5 * n_;
-    e.constraints = {g};
-    e.feasible = g <= 0;
-    e.penalized = e.value + 1e3 * std::max(0.0, g);
-    return e;
-  }
-
- private:
-  int n_;
-};
-
 TEST(Isres, HonoursAConstraintAndFindsTheConstrainedOptimum) {
   const ConstrainedSphere problem(3);
   objective::BudgetedProblem budgeted(problem, 60000);
   const RunResult r = MakeOptimizer("isres", {})->Run(budgeted, {1, std::nullopt});
   ASSERT_TRUE(r.best_feasible.has_value());
-  const double optimum = 3 * 0.25 * 0.25;  // f at x = 0.5
-  EXPECT_NEAR(r.best_feasible->value, optimum, 1e-3);
+  EXPECT_NEAR(r.best_feasible->value, problem.Optimum(), 1e-3);
   for (double v : *r.best_feasible_x) EXPECT_NEAR(v, 0.5, 0.03);
 }
 
 TEST(Nlopt, DefaultPopulationsFitTheBudget) {
-  EXPECT_EQ(Crs2Population({}, 65, 1000), 200);
-  EXPECT_EQ(Crs2Population({}, 10, 8000), 110);  // NLopt's own 10(n+1)
-  EXPECT_EQ(IsresPopulation({}, 65, 1000), 100);
-  EXPECT_EQ(IsresPopulation({}, 10, 80000), 220);  // NLopt's own 20(n+1)
-  EXPECT_EQ(Crs2Population({}, 65, 100), 66);      // never below n+1
+  auto sample = [](const std::string& name, int n, long budget) {
+    return MakeOptimizer(name, {})->InitialSampleSize(n, budget);
+  };
+  EXPECT_EQ(sample("crs2", 65, 1000), 200);
+  EXPECT_EQ(sample("crs2", 10, 8000), 110);  // NLopt's own 10(n+1)
+  EXPECT_EQ(sample("isres", 65, 1000), 100);
+  EXPECT_EQ(sample("isres", 10, 80000), 220);  // NLopt's own 20(n+1)
+  EXPECT_EQ(sample("crs2", 65, 100), 66);      // never below n+1
+  EXPECT_EQ(MakeOptimizer("isres", {{"isres.population", "7"}})->InitialSampleSize(65, 1000), 7);
+}
+
+// crs2 and isres are rows of the NLopt catalogue: the same algorithm as nlopt.GN_CRS2_LM and
+// nlopt.GN_ISRES, run by the same adapter, given the same population, gives the same run.
+TEST(Nlopt, Crs2AndIsresAreTheCatalogueRowsWithGaitoptPopulations) {
+  const objective::TestProblem sphere(objective::TestFunction::kSphere, 4);
+  auto best = [&](const std::string& name, const OptionValues& settings) {
+    objective::BudgetedProblem budgeted(sphere, 300);
+    return MakeOptimizer(name, settings)->Run(budgeted, {4, std::nullopt}).best_x;
+  };
+  EXPECT_EQ(best("crs2", {{"crs2.population", "12"}}),
+            best("nlopt.GN_CRS2_LM", {{"nlopt.GN_CRS2_LM.population", "12"}}));
+  EXPECT_EQ(best("isres", {{"isres.population", "30"}}),
+            best("nlopt.GN_ISRES", {{"nlopt.GN_ISRES.population", "30"}}));
+}
+
+TEST(NloptOptions, ValidateNamesEveryBadFieldWithItsValueAndRange) {
+  EXPECT_EQ(NloptOptions().Validate(), std::nullopt);
+  auto problem = [](auto change) {
+    NloptOptions o;
+    change(o);
+    return o.Validate().value_or("(accepted)");
+  };
+  EXPECT_EQ(problem([](NloptOptions& o) { o.population = 0; }),
+            "population = '0' is out of range: expected auto or integer in [1, 10000000]");
+  EXPECT_EQ(problem([](NloptOptions& o) { o.xtol_rel = 1; }),
+            "xtol_rel = '1' is out of range: expected a number in [0, 1)");
+  EXPECT_EQ(problem([](NloptOptions& o) { o.xtol_rel = -1e-3; }),
+            "xtol_rel = '-0.001' is out of range: expected a number in [0, 1)");
+  EXPECT_EQ(problem([](NloptOptions& o) { o.local = "GN_DIRECT"; }),
+            "local = 'GN_DIRECT' is invalid: expected one of LN_COBYLA, LN_BOBYQA, LN_NEWUOA, "
+            "LN_NEWUOA_BOUND, LN_PRAXIS, LN_NELDERMEAD, LN_SBPLX");
+  EXPECT_EQ(problem([](NloptOptions& o) { o.local_xtol_rel = 0; }),
+            "local_xtol_rel = '0' is out of range: expected a number in (0, 1)");
+  EXPECT_EQ(
+      problem([](NloptOptions& o) { o.local_xtol_rel = std::numeric_limits<double>::quiet_NaN(); }),
+      "local_xtol_rel = 'nan' is out of range: expected a number in (0, 1)");
+}
+
+// CRS2 needs n + 1 points for its simplex: an explicit smaller population used to be raised
+// silently (crs2) or to end in NLopt's exception (nlopt.GN_CRS2_LM) while run.json recorded the
+// requested value. It is refused, naming the population, n + 1 and what was expected.
+TEST(Nlopt, Crs2RefusesAPopulationBelowDimensionPlusOne) {
+  const objective::TestProblem sphere(objective::TestFunction::kSphere, 4);
+  for (const std::string name : {"crs2", "nlopt.GN_CRS2_LM"}) {
+    const auto optimizer = MakeOptimizer(name, {{name + ".population", "4"}});
+    const std::string expected = name +
+                                 ".population = 4 < n + 1 = 5 (n = 4, the problem's dimension): "
+                                 "expected auto or an integer >= 5, the simplex CRS2 needs";
+    EXPECT_EQ(optimizer->CheckDimension(4), expected);
+    EXPECT_EQ(optimizer->CheckDimension(3), std::nullopt);
+    objective::BudgetedProblem budgeted(sphere, 50);
+    try {
+      optimizer->Run(budgeted, {1, std::nullopt});
+      ADD_FAILURE() << name << " ran with a population below n + 1";
+    } catch (const objective::InputError& e) {
+      EXPECT_EQ(e.what(), expected);
+    }
+    EXPECT_EQ(budgeted.Used(), 0) << name;
+    EXPECT_THROW(CheckOptimizerSettings({name}, {{name + ".population", "4"}}, 4),
+                 std::invalid_argument);
+    EXPECT_THROW(CheckOptimizerSettings({"random>" + name}, {{name + ".population", "4"}}, 4),
+                 std::invalid_argument);
+    EXPECT_NO_THROW(CheckOptimizerSettings({name}, {{name + ".population", "5"}}, 4));
+    // At n + 1 it runs with exactly that population.
+    objective::BudgetedProblem enough(sphere, 50);
+    const auto r = MakeOptimizer(name, {{name + ".population", "5"}})->Run(enough, {1, {}});
+    EXPECT_EQ(r.evaluations, 50) << name;
+  }
+  // ISRES takes any population >= 1.
+  EXPECT_EQ(MakeOptimizer("isres", {{"isres.population", "2"}})->CheckDimension(65), std::nullopt);
+}
+
+TEST(Nlopt, CommandLineRefusesACrs2PopulationBelowDimensionPlusOneAndWritesNothing) {
+  const std::string out =
+      ::testing::TempDir() + "/crs2_small_population_" + std::to_string(getpid());
+  for (const std::string command : {"optimize --optimizer crs2", "compare --optimizers crs2"}) {
+    const auto outcome = testing_util::RunGaitopt(
+        command + " --objective sphere --dim 4 --budget 30 --set crs2.population=3 --quiet --out " +
+        out);
+    EXPECT_EQ(outcome.exit_code, 2) << command << "\n" << outcome.err;
+    EXPECT_NE(outcome.err.find("crs2.population = 3 < n + 1 = 5"), std::string::npos)
+        << outcome.err;
+    EXPECT_FALSE(std::filesystem::exists(out)) << command;
+  }
 }
 
 }  // namespace

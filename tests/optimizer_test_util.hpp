@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "objective/budgeted_problem.hpp"
@@ -36,6 +37,41 @@ inline std::optional<long> EvaluationsToTarget(const std::string& optimizer,
   optimizers::MakeOptimizer(optimizer, settings)->Run(budgeted, {seed, std::nullopt});
   return hits.Hit();
 }
+
+// Sphere with its optimum at x = 0.75 and the constraint x_0 + ... + x_{k-1} <= 0.5 k on its
+// first k coordinates (k = n unless given): the constrained optimum is x_i = 0.5 for i < k and
+// 0.75 for the others (projection of 0.75 onto the half-space), f = k / 16. The penalized value
+// adds penalty * max(0, g); with penalty 0 only an optimizer that sees the constraint itself can
+// tell feasible from infeasible.
+class ConstrainedSphere : public objective::Problem {
+ public:
+  explicit ConstrainedSphere(int n, double penalty = 1e3, int k = 0)
+      : n_(n), k_(k > 0 ? k : n), penalty_(penalty) {}
+  std::string Name() const override { return "constrained_sphere"; }
+  int Dimension() const override { return n_; }
+  objective::Sense GetSense() const override { return objective::Sense::kMinimize; }
+  int NumConstraints() const override { return 1; }
+  objective::Evaluation Evaluate(const std::vector<double>& x) const override {
+    objective::Evaluation e;
+    double sum = 0;
+    e.value = 0;
+    for (int i = 0; i < n_; ++i) {
+      e.value += (x[i] - 0.75) * (x[i] - 0.75);
+      if (i < k_) sum += x[i];
+    }
+    const double g = sum - 0.5 * k_;
+    e.constraints = {g};
+    e.feasible = g <= 0;
+    e.penalized = e.value + penalty_ * std::max(0.0, g);
+    return e;
+  }
+  // f at the constrained optimum.
+  double Optimum() const { return k_ / 16.0; }
+
+ private:
+  int n_, k_;
+  double penalty_;
+};
 
 // Median of values (upper median for even counts); budget+1 stands for "not reached".
 inline double Median(std::vector<double> v) {
