@@ -2,6 +2,8 @@
 #include <gtest/gtest.h>
 
 #include "objective/test_functions.hpp"
+#include "optimizer_test_util.hpp"
+#include "optimizers/nlopt_catalogue.hpp"
 #include "optimizers/registry.hpp"
 #include "results/run_files.hpp"
 
@@ -85,6 +87,79 @@ std::string TestName(const ::testing::TestParamInfo<std::string>& param_info) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Registry, EveryOptimizer, ::testing::ValuesIn(EveryName()), TestName);
+
+// Every evaluation a run made, in order.
+class EvaluationLog : public objective::EvaluationSink {
+ public:
+  void OnEvaluation(const objective::BudgetedProblem&, long index, const std::vector<double>& x,
+                    const objective::Evaluation& e) override {
+    indices.push_back(index);
+    points.push_back({x, e});
+  }
+  std::vector<long> indices;
+  std::vector<objective::Scored> points;
+};
+
+// The optimizers that pass the problem's constraint natively (gaitopt list says so).
+std::vector<std::string> NativeNames() {
+  std::vector<std::string> names;
+  for (const auto& e : Registry())
+    if (e.summary.find("native") != std::string::npos) names.push_back(e.name);
+  return names;
+}
+
+TEST(NativeConstraints, TheNativePathsOfNloptAndPagmoAreAllCovered) {
+  const auto names = NativeNames();
+  for (const char* name :
+       {"isres", "pagmo.gaco", "pagmo.ihs", "pagmo.compass_search", "nlopt.GN_ISRES",
+        "nlopt.LN_COBYLA", "nlopt.AUGLAG", "nlopt.GN_ORIG_DIRECT", "nlopt.GN_ORIG_DIRECT_L"}) {
+    EXPECT_NE(std::find(names.begin(), names.end(), name), names.end()) << name;
+  }
+}
+
+class NativeConstraint : public ::testing::TestWithParam<std::string> {};
+
+// The budget ends in the middle of the run (inside a generation, a local search, a DIRECT
+// division) of a constrained problem whose penalty is 0, so the best by the penalized value is
+// infeasible and the best feasible must be tracked apart: the run uses exactly the budget, the
+// recorder sees each evaluation once, and the best feasible is the trace's.
+TEST_P(NativeConstraint, BudgetEndingMidRunIsExactAndTheBestFeasibleIsTheTraces) {
+  const testing_util::ConstrainedSphere problem(5, /*penalty=*/0);
+  const long budget = 173;
+  EvaluationLog log;
+  objective::BudgetedProblem budgeted(problem, budget, nullptr, &log);
+  const RunResult r = MakeOptimizer(GetParam(), {})->Run(budgeted, {5, std::nullopt});
+  EXPECT_EQ(r.evaluations, budget);
+  EXPECT_EQ(r.termination, Termination::kBudgetExhausted) << r.message;
+  ASSERT_EQ(log.indices.size(), static_cast<size_t>(budget));
+  for (long i = 0; i < budget; ++i) EXPECT_EQ(log.indices[i], i + 1);
+  const objective::Scored* best_feasible = nullptr;
+  for (const auto& p : log.points)
+    if (p.evaluation.feasible &&
+        (!best_feasible || p.evaluation.value < best_feasible->evaluation.value))
+      best_feasible = &p;
+  ASSERT_NE(best_feasible, nullptr);
+  ASSERT_TRUE(r.best_feasible.has_value());
+  EXPECT_EQ(r.best_feasible->value, best_feasible->evaluation.value);
+  EXPECT_EQ(*r.best_feasible_x, best_feasible->x);
+  EXPECT_TRUE(problem.Evaluate(*r.best_feasible_x).feasible);
+  EXPECT_GE(r.best_feasible->value, problem.Optimum() - 1e-12);
+}
+
+INSTANTIATE_TEST_SUITE_P(Registry, NativeConstraint, ::testing::ValuesIn(NativeNames()), TestName);
+
+// The order registry.hpp states: six built-ins, 15 pagmo.*, then the NLopt catalogue as built.
+TEST(Registry, ListsTheSixBuiltInsThenFifteenPagmoThenTheBuiltNloptCatalogue) {
+  const auto& registry = Registry();
+  ASSERT_EQ(registry.size(), 6 + 15 + NloptEntries().size());
+  const std::vector<std::string> built_in = {"ssga", "cmaes", "crs2", "isres", "ceres", "random"};
+  for (size_t i = 0; i < registry.size(); ++i) {
+    const std::string& name = registry[i].name;
+    if (i < 6) EXPECT_EQ(name, built_in[i]);
+    if (i >= 6 && i < 21) EXPECT_EQ(name.rfind("pagmo.", 0), 0u) << name;
+    if (i >= 21) EXPECT_EQ(name, NloptEntries()[i - 21].name);
+  }
+}
 
 TEST(Registry, UnknownNamesKeysAndValuesAreRejectedWithTheValidOnes) {
   try {

@@ -1,6 +1,9 @@
 // The pagmo2 bridge: a gaitopt Problem as a pagmo UDP, and pagmo's algorithms as optimizers.
 #include <gtest/gtest.h>
 
+#include <chrono>
+#include <condition_variable>
+#include <mutex>
 #include <nlohmann/json.hpp>
 #include <pagmo/algorithm.hpp>
 #include <pagmo/algorithms/ihs.hpp>
@@ -11,11 +14,14 @@
 #include <pagmo/population.hpp>
 #include <pagmo/problem.hpp>
 #include <random>
+#include <thread>
 
 #include "cli_util.hpp"
 #include "objective/gait_problem.hpp"
 #include "objective/pagmo/udp.hpp"
 #include "objective/test_functions.hpp"
+#include "objective/thread_pool.hpp"
+#include "optimizer_test_util.hpp"
 #include "optimizers/registry.hpp"
 
 namespace gaitopt::pagmo_bridge {
@@ -140,11 +146,110 @@ TEST(PagmoOptimizers, OptionsAreForwardedAndCheckedWithTheirRanges) {
                std::invalid_argument);
 }
 
-TEST(PagmoOptimizers, ConstrainedAlgorithmsSeeTheHeightConstraintNatively) {
-  // gaco, ihs and compass_search get the constraint; sga would refuse a constrained problem, so
-  // it sees the penalized value. Both spend the budget on the gait.
+// A problem whose evaluations wait (up to 10 s) until two are in progress at once.
+class MeetingProblem : public objective::Problem {
+ public:
+  std::string Name() const override { return "meeting"; }
+  int Dimension() const override { return 2; }
+  objective::Sense GetSense() const override { return objective::Sense::kMinimize; }
+  objective::Evaluation Evaluate(const std::vector<double>& x) const override {
+    std::unique_lock<std::mutex> lock(mutex_);
+    ++in_progress_;
+    met_ = met_ || in_progress_ >= 2;
+    changed_.notify_all();
+    changed_.wait_for(lock, std::chrono::seconds(10), [&] { return met_; });
+    --in_progress_;
+    objective::Evaluation e;
+    e.value = e.penalized = x[0] + x[1];
+    return e;
+  }
+  bool Met() const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return met_;
+  }
+
+ private:
+  mutable std::mutex mutex_;
+  mutable std::condition_variable changed_;
+  mutable int in_progress_ = 0;
+  mutable bool met_ = false;
+};
+
+// Two threads (two islands, a thread_bfe) calling batch_fitness at once share the evaluator:
+// neither waits for the other's batch.
+TEST(PagmoUdp, BatchesFromTwoThreadsRunAtOnceOnTheSharedEvaluator) {
+  const auto meeting = std::make_shared<const MeetingProblem>();
+  const Udp udp(meeting, ConstraintMode::kNative, std::make_shared<objective::ThreadPool>(2));
+  const auto start = std::chrono::steady_clock::now();
+  pagmo::vector_double a, b;
+  std::thread other([&] { a = udp.batch_fitness({0.25, 0.5}); });
+  b = udp.batch_fitness({0.5, 0.5});
+  other.join();
+  EXPECT_TRUE(meeting->Met());
+  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 5.0);
+  EXPECT_EQ(a, pagmo::vector_double{0.75});
+  EXPECT_EQ(b, pagmo::vector_double{1.0});
+}
+
+// The pagmo algorithms gaitopt lists as handling the constraint natively.
+std::vector<std::string> NativePagmoNames() {
+  std::vector<std::string> names;
+  for (const auto& e : optimizers::Registry())
+    if (e.name.rfind("pagmo.", 0) == 0 && e.summary.find("constraint native") != std::string::npos)
+      names.push_back(e.name);
+  return names;
+}
+
+TEST(PagmoUdp, CountedModeHasTheProblemsInequalityConstraintsOnlyWhenNative) {
+  const testing_util::ConstrainedSphere constrained(3);
+  objective::BudgetedProblem budgeted(constrained, 10);
+  EXPECT_EQ(pagmo::problem(Udp(&budgeted, ConstraintMode::kNative)).get_nic(), 1u);
+  EXPECT_EQ(pagmo::problem(Udp(&budgeted, ConstraintMode::kPenalized)).get_nic(), 0u);
+  const objective::TestProblem sphere(objective::TestFunction::kSphere, 3);
+  objective::BudgetedProblem unconstrained(sphere, 10);
+  EXPECT_EQ(pagmo::problem(Udp(&unconstrained, ConstraintMode::kNative)).get_nic(), 0u);
+}
+
+// With no penalty in the penalized value, only an algorithm that gets the constraint itself
+// (get_nic() == 1) can keep to x_0 <= 0.5 and find the constrained optimum of the 8-D sphere
+// centred at 0.75 (x_0 = 0.5, f = 0.0625); one that sees the penalized value runs to the
+// infeasible x = 0.75. Measured with 1,500 evaluations, seeds 1-3: gaco, ihs and compass_search
+// end at most 0.023 above the optimum; sga 0.041-0.27, de 0.018-0.086, random 0.19-0.20 above.
+TEST(PagmoOptimizers, NativelyConstrainedAlgorithmsFindTheFeasibleOptimumThePenaltyHides) {
+  EXPECT_EQ(NativePagmoNames(),
+            (std::vector<std::string>{"pagmo.gaco", "pagmo.ihs", "pagmo.compass_search"}));
+  const testing_util::ConstrainedSphere problem(8, /*penalty=*/0, /*k=*/1);
+  auto run = [&](const std::string& name) {
+    objective::BudgetedProblem budgeted(problem, 1500);
+    return optimizers::MakeOptimizer(name, {})->Run(budgeted, {3, std::nullopt});
+  };
+  const double slack = 0.03;
+  for (const auto& name : NativePagmoNames()) {
+    const auto r = run(name);
+    EXPECT_EQ(r.evaluations, 1500) << name;
+    ASSERT_TRUE(r.best_feasible.has_value()) << name;
+    std::printf("%-22s best feasible %.5f (optimum %.5f)\n", name.c_str(), r.best_feasible->value,
+                problem.Optimum());
+    EXPECT_LT(r.best_feasible->value, problem.Optimum() + slack) << name;
+    EXPECT_LE((*r.best_feasible_x)[0], 0.5) << name;
+  }
+  // The penalized path, for contrast: the best is the infeasible unconstrained optimum, and the
+  // best feasible point is only what the search met on its way.
+  for (const std::string name : {"pagmo.sga", "random"}) {
+    const auto r = run(name);
+    EXPECT_FALSE(r.best.feasible) << name;
+    ASSERT_TRUE(r.best_feasible.has_value()) << name;
+    EXPECT_GT(r.best_feasible->value, problem.Optimum() + slack) << name;
+  }
+}
+
+TEST(PagmoOptimizers, ConstrainedAlgorithmsSpendTheBudgetOnTheGait) {
+  // gaco, ihs and compass_search get the height constraint; sga would refuse a constrained
+  // problem, so it sees the penalized value. Each spends the budget on the gait.
   const auto gait = FastGait();
-  for (const std::string name : {"pagmo.ihs", "pagmo.sga"}) {
+  std::vector<std::string> names = NativePagmoNames();
+  names.push_back("pagmo.sga");
+  for (const auto& name : names) {
     objective::BudgetedProblem budgeted(*gait, 30);
     const auto r = optimizers::MakeOptimizer(name, {})->Run(budgeted, {2, std::nullopt});
     EXPECT_EQ(r.evaluations, 30) << name;

@@ -17,8 +17,8 @@ pagmo::vector_double FitnessVector(const objective::Evaluation& e, objective::Se
 }
 
 Udp::Udp(std::shared_ptr<const objective::Problem> problem, ConstraintMode mode,
-         std::shared_ptr<objective::ThreadPool> pool)
-    : problem_(std::move(problem)), mode_(mode), pool_(std::move(pool)) {
+         std::shared_ptr<objective::Evaluator> evaluator)
+    : problem_(std::move(problem)), mode_(mode), evaluator_(std::move(evaluator)) {
   if (!problem_) throw std::invalid_argument("pagmo UDP: null problem");
 }
 
@@ -72,15 +72,10 @@ pagmo::vector_double Udp::batch_fitness(const pagmo::vector_double& xs) const {
   if (budgeted_) {
     evaluations = budgeted_->EvaluateBatch(points);
     if (evaluations.size() < points.size()) throw objective::BudgetExhausted();
+  } else if (evaluator_) {
+    evaluations = evaluator_->EvaluateBatch(inner, points);
   } else {
-    evaluations.resize(points.size());
-    auto one = [&](std::size_t i) { evaluations[i] = inner.Evaluate(points[i]); };
-    if (pool_) {
-      const std::lock_guard<std::mutex> lock(*pool_mutex_);
-      pool_->ParallelFor(points.size(), one);
-    } else {
-      for (std::size_t i = 0; i < points.size(); ++i) one(i);
-    }
+    evaluations = objective::SerialEvaluator().EvaluateBatch(inner, points);
   }
   pagmo::vector_double out;
   for (const auto& e : evaluations) {

@@ -1,10 +1,9 @@
 // A gaitopt Problem as a pagmo2 user-defined problem (UDP): bounds [0,1]^n, fitness with the
 // sense folded in (pagmo minimizes), the problem's constraints as pagmo inequalities, and
-// batch_fitness through gaitopt's parallel batch. Only users of this header link pagmo.
+// batch_fitness through gaitopt's batch evaluation. Only users of this header link pagmo.
 #pragma once
 
 #include <memory>
-#include <mutex>
 #include <pagmo/problem.hpp>
 #include <pagmo/threading.hpp>
 #include <pagmo/types.hpp>
@@ -12,8 +11,8 @@
 #include <utility>
 
 #include "objective/budgeted_problem.hpp"
+#include "objective/evaluator.hpp"
 #include "objective/problem.hpp"
-#include "objective/thread_pool.hpp"
 
 namespace gaitopt::pagmo_bridge {
 
@@ -34,7 +33,8 @@ pagmo::vector_double FitnessVector(const objective::Evaluation& e, objective::Se
 
 // A gaitopt Problem as a pagmo UDP. Two ways to build it:
 // - from a shared Problem (pure: any pagmo algorithm, island, archipelago or bfe may call it
-//   from any thread; batch_fitness uses the given ThreadPool, one batch at a time);
+//   from any thread; batch_fitness runs on the given Evaluator, e.g. a ThreadPool, which takes
+//   batches from several threads at once);
 // - from a BudgetedProblem (counted: every evaluation goes through the budget wrapper, which
 //   records it and throws objective::BudgetExhausted when the budget is spent; single-threaded,
 //   as gaitopt's pagmo optimizers use it).
@@ -43,10 +43,10 @@ class Udp {
  public:
   // An empty UDP (pagmo requires default construction); evaluating it throws.
   Udp() = default;
-  // Pure: wraps `problem`; `pool` (optional) runs batch_fitness in parallel.
+  // Pure: wraps `problem`; `evaluator` (optional; else serial) runs batch_fitness.
   explicit Udp(std::shared_ptr<const objective::Problem> problem,
                ConstraintMode mode = ConstraintMode::kNative,
-               std::shared_ptr<objective::ThreadPool> pool = nullptr);
+               std::shared_ptr<objective::Evaluator> evaluator = nullptr);
   // Counted: wraps `budgeted` (not owned; must outlive every copy of this UDP).
   Udp(objective::BudgetedProblem* budgeted, ConstraintMode mode);
 
@@ -69,9 +69,7 @@ class Udp {
   std::shared_ptr<const objective::Problem> problem_;
   objective::BudgetedProblem* budgeted_ = nullptr;
   ConstraintMode mode_ = ConstraintMode::kNative;
-  std::shared_ptr<objective::ThreadPool> pool_;
-  // Serializes batches on pool_ (a ThreadPool runs one job at a time).
-  std::shared_ptr<std::mutex> pool_mutex_ = std::make_shared<std::mutex>();
+  std::shared_ptr<objective::Evaluator> evaluator_;
 };
 
 }  // namespace gaitopt::pagmo_bridge
