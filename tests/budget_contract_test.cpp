@@ -155,9 +155,13 @@ TEST(Registry, ListsTheSixBuiltInsThenFifteenPagmoThenTheBuiltNloptCatalogue) {
   const std::vector<std::string> built_in = {"ssga", "cmaes", "crs2", "isres", "ceres", "random"};
   for (size_t i = 0; i < registry.size(); ++i) {
     const std::string& name = registry[i].name;
-    if (i < 6) EXPECT_EQ(name, built_in[i]);
-    if (i >= 6 && i < 21) EXPECT_EQ(name.rfind("pagmo.", 0), 0u) << name;
-    if (i >= 21) EXPECT_EQ(name, NloptEntries()[i - 21].name);
+    if (i < 6) {
+      EXPECT_EQ(name, built_in[i]);
+    } else if (i < 21) {
+      EXPECT_EQ(name.rfind("pagmo.", 0), 0u) << name;
+    } else {
+      EXPECT_EQ(name, NloptEntries()[i - 21].name);
+    }
   }
 }
 
