@@ -3,6 +3,7 @@
 
 #include <pybind11/stl.h>
 
+#include "objective/checks.hpp"
 #include "objective/evaluation_fields.hpp"
 
 namespace gaitopt::python {
@@ -125,12 +126,9 @@ py::dict ToColumns(const Problem& problem, const std::vector<Evaluation>& es) {
   return d;
 }
 
-// threads, checked: 1..256 (ValueError otherwise).
+// threads, checked by the library's rule (ValueError otherwise).
 int CheckThreads(int threads) {
-  if (threads < 1 || threads > 256) {
-    throw py::value_error("threads = " + std::to_string(threads) + " is out of range: expected " +
-                          "1..256");
-  }
+  if (auto problem = objective::ThreadsError(threads)) throw py::value_error(*problem);
   return threads;
 }
 

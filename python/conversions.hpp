@@ -37,7 +37,7 @@ py::dict ToColumns(const objective::Problem& problem, const std::vector<objectiv
 // A scored point as the dict of ToDict with its 'x' (None when there is none).
 py::object ScoredDict(const objective::Problem& problem, const std::optional<objective::Scored>& s);
 
-// threads, checked: 1..256 (ValueError otherwise).
+// threads, checked by objective::ThreadsError (ValueError otherwise).
 int CheckThreads(int threads);
 // The text a Python value stands for in a KEY=VALUE setting (TypeError for a bool).
 std::string SettingText(const py::handle& value);

@@ -159,8 +159,11 @@ def test_optimize_passes_options_and_refuses_bad_ones(tmp_path):
     assert record["options"]["ssga.population"] == "10"
     with pytest.raises(ValueError, match="nosuch"):
         gaitopt.optimize("ssga", sphere, 40, 1, nosuch=3)
-    with pytest.raises(ValueError, match="budget"):
+    # The library's words, naming the argument (the CLI says "--budget 0 ...").
+    with pytest.raises(ValueError, match="^budget 0 is invalid: expected >= 1$"):
         gaitopt.optimize("ssga", sphere, 0, 1)
+    with pytest.raises(ValueError, match="^threads 0 is out of range: expected 1..256$"):
+        gaitopt.optimize("ssga", sphere, 40, 1, threads=0)
 
 
 def test_compare_runs_a_campaign_and_returns_its_records(tmp_path):

@@ -114,7 +114,7 @@ def test_bad_points_are_refused_naming_the_value(gait):
         gait.evaluate(bad)
     with pytest.raises(ValueError, match=r"row 1: x\[3\]"):
         gait.evaluate_batch(np.vstack([np.full(65, 0.5), bad]))
-    with pytest.raises(ValueError, match="threads = 0"):
+    with pytest.raises(ValueError, match="threads 0 is out of range: expected 1..256"):
         gait.evaluate_batch(np.full((1, 65), 0.5), threads=0)
 
 
