@@ -21,7 +21,8 @@ double Fitness(double f_d, double f_s, const FitnessSettings& f) {
 
 GaitProblem::GaitProblem(const GaitSettings& settings) : settings_(settings) {
   if (auto problem = settings_.Validate()) throw std::invalid_argument(*problem);
-  manual_ = sim::SimulateWalk(settings_.robot, settings_.sim, ManualGait());
+  model_ = sim::BuildRobotModel(settings_.robot, settings_.sim);
+  manual_ = sim::SimulateWalk(model_, ManualGait());
   if (manual_.failure != sim::Failure::kNone) {
     throw std::invalid_argument("the manual gait's simulation failed under these settings (" +
                                 manual_.failure_reason + "): no d_m, s_m to normalize by");
@@ -45,7 +46,7 @@ sim::Gait GaitProblem::Decode(const std::vector<double>& x) const {
 GaitEvaluation GaitProblem::EvaluateGait(const sim::Gait& gait) const {
   const FitnessSettings& f = settings_.fitness;
   GaitEvaluation e;
-  e.walk = sim::SimulateWalk(settings_.robot, settings_.sim, gait);
+  e.walk = sim::SimulateWalk(model_, gait);
   if (e.walk.failure != sim::Failure::kNone) {
     e.f_d = e.f_s = e.fitness = std::numeric_limits<double>::quiet_NaN();
     e.violation = 1.0;

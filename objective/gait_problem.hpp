@@ -56,6 +56,8 @@ class GaitProblem : public Problem {
 
  private:
   GaitSettings settings_;
+  // Built once from the settings, shared read-only by every evaluation and thread.
+  sim::RobotModel model_;
   sim::WalkResult manual_;
 };
 

@@ -1,6 +1,7 @@
 #include "objective/gait_settings.hpp"
 
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 #include "objective/parse.hpp"
@@ -70,6 +71,12 @@ SettingKey Integer(std::string key, std::string unit, std::string description,
   k.set = [access, key](GaitSettings& s, const std::string& text) -> std::optional<std::string> {
     const auto v = ParseInteger(text);
     if (!v) return key + " = '" + text + "' is not an integer: expected a whole number";
+    constexpr long long kMin = std::numeric_limits<int>::min();
+    constexpr long long kMax = std::numeric_limits<int>::max();
+    if (*v < kMin || *v > kMax) {
+      return key + " = " + text + " is out of range: expected an integer in [" +
+             std::to_string(kMin) + ", " + std::to_string(kMax) + "]";
+    }
     access(s) = static_cast<int>(*v);
     return std::nullopt;
   };

@@ -1,6 +1,8 @@
 #include "sim/spec.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 namespace gaitopt::sim {
@@ -15,6 +17,18 @@ std::optional<std::string> Check(const char* name, double value, double lo, doub
   out << name << " = " << value << " is out of range: expected " << (lo_inclusive ? "[" : "(") << lo
       << ", " << hi << "]" << (unit[0] ? " " : "") << unit;
   return out.str();
+}
+
+// duration / dt rounded to the nearest whole number of steps, saturated to [0, INT_MAX] (0 for
+// NaN): lround of a ratio beyond the range of long is undefined, and a narrowing cast of one
+// beyond int wraps.
+int StepCount(double duration, double dt) {
+  const double steps = std::round(duration / dt);
+  if (!(steps > 0)) return 0;
+  if (steps >= static_cast<double>(std::numeric_limits<int>::max())) {
+    return std::numeric_limits<int>::max();
+  }
+  return static_cast<int>(steps);
 }
 
 }  // namespace
@@ -70,7 +84,7 @@ double RobotSpec::StandingHeight() const {
 }
 
 std::optional<std::string> SimSettings::Validate() const {
-  if (auto p = Check("dt", dt, 0.0, 0.02, false, "s")) return p;
+  if (auto p = Check("dt", dt, kMinDt, 0.02, true, "s")) return p;
   if (quickstep_iterations < 1 || quickstep_iterations > 1000) {
     return "quickstep_iterations = " + std::to_string(quickstep_iterations) +
            " is out of range: expected an integer in [1, 1000]";
@@ -104,14 +118,12 @@ std::optional<std::string> SimSettings::Validate() const {
   return std::nullopt;
 }
 
-int SimSettings::PhysicsStepsPerGaitStep() const {
-  return std::max(1, static_cast<int>(std::lround(step_time / dt)));
-}
+int SimSettings::PhysicsStepsPerGaitStep() const { return std::max(1, StepCount(step_time, dt)); }
 
 int SimSettings::PhysicsStepsPerControl() const {
-  return std::max(1, static_cast<int>(std::lround(control_period / dt)));
+  return std::max(1, StepCount(control_period, dt));
 }
 
-int SimSettings::SettleSteps() const { return static_cast<int>(std::lround(settle_time / dt)); }
+int SimSettings::SettleSteps() const { return StepCount(settle_time, dt); }
 
 }  // namespace gaitopt::sim

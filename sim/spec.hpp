@@ -100,10 +100,19 @@ enum class Model {
   kJointed,
 };
 
+// Smallest physics time step, s. The fastest motion of the default robot, a 40 g shin and foot
+// on the 5e4 N/m contact spring, has a period of 2 pi sqrt(m / k) = 5.6 ms: 1e-5 s resolves it
+// with 560 steps, where 6.25 ms is already within 5 % of 1.5625 ms (tests/sim_accuracy_test.cpp),
+// so a smaller step adds no physics, only cost. It also bounds the step counts: the longest walk
+// the settings allow (10 s settling + 100 cycles of 16 steps of 10 s) is 1.6e9 physics steps at
+// 1e-5 s, which an int still holds (2.1e9).
+inline constexpr double kMinDt = 1e-5;
+
 // How a walk is simulated and measured.
 struct SimSettings {
-  // Physics time step, s, (0, 0.02]. Default: the exact solver at 6.25 ms stays within 5 % of the
-  // same solver at 1.5625 ms on the manual gait's distance and sway (tests/sim_accuracy_test.cpp).
+  // Physics time step, s, [kMinDt = 1e-5, 0.02]. Default: the exact solver at 6.25 ms stays within
+  // 5 % of the same solver at 1.5625 ms on the manual gait's distance and sway
+  // (tests/sim_accuracy_test.cpp).
   double dt = 0.00625;
   // Period of the servo loop that applies eq. (1), s; a whole multiple of dt, (0, 0.05].
   // Fixed so that the controller (and its derivative term) does not change with dt.
@@ -129,11 +138,13 @@ struct SimSettings {
 
   // First problem in words, or nullopt when valid.
   std::optional<std::string> Validate() const;
+  // The step counts below round duration / dt and saturate at INT_MAX (0 for NaN), so they are
+  // defined for any settings; within Validate()'s ranges they are at most 1e6.
   // Number of physics steps per gait step (step_time / dt, rounded, at least 1).
   int PhysicsStepsPerGaitStep() const;
-  // Number of settling physics steps.
+  // Number of settling physics steps (settle_time / dt, rounded).
   int SettleSteps() const;
-  // Physics steps per servo update (control_period / dt, rounded).
+  // Physics steps per servo update (control_period / dt, rounded, at least 1).
   int PhysicsStepsPerControl() const;
 };
 

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "sim/model.hpp"
 #include "sim/spec.hpp"
 
 namespace gaitopt::sim {
@@ -70,11 +71,6 @@ struct TrajectorySample {
   std::array<bool, kLegs> foot_contact{};
 };
 
-// Number of ODE bodies and joints of the model, and the body names in order.
-inline constexpr int kBodies = 16;
-inline constexpr int kOdeJoints = 15;
-const std::array<const char*, kBodies>& BodyNames();
-
 // Options for SimulateWalk beyond the physics.
 struct WalkRecording {
   // When non-null, one sample per `every` physics steps (and the last) is appended here.
@@ -83,10 +79,15 @@ struct WalkRecording {
   int every = 10;
 };
 
-// Simulates settling in the zero pose, then `settings.cycles` cycles of the gait, and measures
-// the walk. A pure function of its arguments: builds a fresh world, reseeds the solver's random
+// Simulates settling in the zero pose, then `model.settings.cycles` cycles of the gait, and
+// measures the walk. A pure function of its arguments: builds a fresh world from the model (which
+// it only reads, so one model serves any number of threads at once), reseeds the solver's random
 // stream, and never throws on a physical failure (reported in the result). Thread-safe.
-// Preconditions: spec.Validate() and settings.Validate() returned nullopt.
+WalkResult SimulateWalk(const RobotModel& model, const Gait& gait,
+                        const WalkRecording& recording = {});
+
+// The same walk with a model built for this call: BuildRobotModel(spec, settings). Bit-identical
+// to the overload above. Preconditions: spec.Validate() and settings.Validate() returned nullopt.
 WalkResult SimulateWalk(const RobotSpec& spec, const SimSettings& settings, const Gait& gait,
                         const WalkRecording& recording = {});
 

@@ -27,6 +27,7 @@ std::vector<std::vector<double>> RandomGenomes(int count, unsigned seed) {
   return xs;
 }
 
+// The problem's one robot model serves both threads at once.
 void CheckSerialEqualsParallel(const GaitSettings& settings) {
   const GaitProblem problem(settings);
   const auto xs = RandomGenomes(6, 11);
@@ -56,9 +57,10 @@ TEST(Determinism, SameGaitTwiceAndOnTwoThreadsIsBitIdenticalQuickStep) {
   settings.sim.solver = sim::Solver::kQuickStep;
   settings.sim.dt = 0.003125;  // half the servo period
   const auto xs = RandomGenomes(6, 12);
+  // One model, read by both threads at once.
+  const sim::RobotModel model = sim::BuildRobotModel(settings.robot, settings.sim);
   auto walk = [&](size_t i) {
-    return sim::SimulateWalk(settings.robot, settings.sim,
-                             Decode(xs[i], settings.encoding, settings.robot.joint_limit));
+    return sim::SimulateWalk(model, Decode(xs[i], settings.encoding, settings.robot.joint_limit));
   };
   std::vector<sim::WalkResult> serial, parallel(xs.size());
   for (size_t i = 0; i < xs.size(); ++i) serial.push_back(walk(i));

@@ -1,8 +1,11 @@
 // The fused model (10 ODE bodies) against the literal jointed one (16 bodies, 6 fixed joints).
+#include "sim/model.hpp"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <random>
 #include <vector>
 
@@ -106,6 +109,54 @@ TEST(Model, FusedModelRecordsAll16PartsRigidlyPlaced) {
   }
   // The torso recorded in the trajectory is the one the measurement uses.
   EXPECT_NEAR(samples.front().bodies[0][0], walk.start_position[0], 0.01);
+}
+
+// The const model holds the robot's structure: 10 bodies and 9 hinges fused, 16 bodies and 9
+// hinges + 6 fixed joints jointed; 16 geoms, 3 of them feet, and the spec's total mass.
+TEST(Model, BuiltModelHasTheBodiesJointsAndMassOfTheSpec) {
+  const RobotSpec spec;
+  for (const Model kind : {Model::kFused, Model::kJointed}) {
+    const RobotModel model = BuildRobotModel(spec, WithModel(kind));
+    const bool fused = kind == Model::kFused;
+    EXPECT_EQ(model.bodies.size(), fused ? 10u : static_cast<size_t>(kBodies));
+    EXPECT_EQ(model.joints.size(), fused ? 9u : static_cast<size_t>(kOdeJoints));
+    EXPECT_EQ(std::count_if(model.joints.begin(), model.joints.end(),
+                            [](const JointModel& j) { return j.hinge; }),
+              kJoints);
+    EXPECT_EQ(model.geoms.size(), static_cast<size_t>(kBodies));
+    EXPECT_EQ(std::count_if(model.geoms.begin(), model.geoms.end(),
+                            [](const GeomModel& g) { return g.foot_of_leg >= 0; }),
+              kLegs);
+    double mass = 0;
+    for (const BodyModel& b : model.bodies) {
+      mass += b.mass;
+      // ODE needs each body's centre of mass at its origin.
+      for (int k = 0; k < 3; ++k) EXPECT_NEAR(b.com[k], 0, 1e-15);
+    }
+    EXPECT_NEAR(mass, spec.TotalMass(), 1e-12);
+    EXPECT_EQ(model.steps_per_gait_step, 40);
+    EXPECT_EQ(model.settle_steps, 32);
+  }
+}
+
+// One model, built once and walked many times (also from two threads in
+// tests/determinism_test.cpp), gives bit for bit the walks of a model built per walk.
+TEST(Model, SharedModelWalksBitIdenticallyToAModelBuiltPerWalk) {
+  for (const Model kind : {Model::kFused, Model::kJointed}) {
+    const SimSettings settings = WithModel(kind);
+    const RobotModel model = BuildRobotModel(RobotSpec{}, settings);
+    for (const Gait& gait : {objective::ManualGait(), objective::PaperOptimizedGait()}) {
+      for (int repeat = 0; repeat < 2; ++repeat) {
+        const WalkResult shared = SimulateWalk(model, gait);
+        const WalkResult fresh = SimulateWalk(RobotSpec{}, settings, gait);
+        ASSERT_EQ(shared.failure, Failure::kNone);
+        EXPECT_EQ(std::memcmp(&shared.distance_m, &fresh.distance_m, sizeof(double)), 0);
+        EXPECT_EQ(std::memcmp(&shared.sway_m, &fresh.sway_m, sizeof(double)), 0);
+        EXPECT_EQ(shared.end_position, fresh.end_position);
+        EXPECT_EQ(shared.max_tilt_rad, fresh.max_tilt_rad);
+      }
+    }
+  }
 }
 
 }  // namespace

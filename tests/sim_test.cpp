@@ -1,9 +1,11 @@
 #include <gtest/gtest.h>
 
+#include <climits>
 #include <cmath>
 
 #include "objective/gait_encoding.hpp"
 #include "objective/gait_problem.hpp"
+#include "objective/gait_settings.hpp"
 #include "sim/ode_runtime.hpp"
 #include "sim/walk.hpp"
 
@@ -144,6 +146,53 @@ TEST(Robot, SettingsValidationNamesTheBadValue) {
   RobotSpec r;
   r.friction = -0.1;
   EXPECT_NE(r.Validate()->find("friction"), std::string::npos);
+}
+
+TEST(Robot, TimeStepBelow10MicrosecondsIsRefusedWithTheRange) {
+  SimSettings s;
+  s.dt = 1e-6;
+  s.control_period = 1e-4;  // a whole multiple of dt: only dt itself is wrong
+  ASSERT_TRUE(s.Validate().has_value());
+  EXPECT_NE(s.Validate()->find("dt = 1e-06"), std::string::npos) << *s.Validate();
+  EXPECT_NE(s.Validate()->find("[1e-05, 0.02] s"), std::string::npos) << *s.Validate();
+  s.dt = kMinDt;
+  s.control_period = 1e-4;
+  EXPECT_FALSE(s.Validate().has_value()) << *s.Validate();
+}
+
+TEST(Robot, StepCountsSaturateInsteadOfOverflowing) {
+  SimSettings s;  // step_time 0.25 s, settle_time 0.2 s, control_period 6.25 ms
+  s.dt = 1e-12;   // step_time / dt = 2.5e11: wraps to a wrong count through an int
+  EXPECT_EQ(s.PhysicsStepsPerGaitStep(), INT_MAX);
+  EXPECT_EQ(s.SettleSteps(), INT_MAX);
+  EXPECT_EQ(s.PhysicsStepsPerControl(), INT_MAX);
+  s.dt = 1e-300;  // beyond the range of lround's long
+  EXPECT_EQ(s.PhysicsStepsPerGaitStep(), INT_MAX);
+  EXPECT_EQ(s.SettleSteps(), INT_MAX);
+  s.dt = std::nan("");
+  EXPECT_EQ(s.PhysicsStepsPerGaitStep(), 1);
+  EXPECT_EQ(s.SettleSteps(), 0);
+  s = SimSettings{};
+  EXPECT_EQ(s.PhysicsStepsPerGaitStep(), 40);
+  EXPECT_EQ(s.SettleSteps(), 32);
+  EXPECT_EQ(s.PhysicsStepsPerControl(), 1);
+}
+
+TEST(Settings, IntegerSettingBeyondIntRangeIsRefusedNamingKeyAndValue) {
+  objective::GaitSettings settings;
+  // 2^32 + 1: a narrowing cast made it 1, a valid cycle count.
+  const auto problem = objective::ApplySetting(settings, "sim.cycles", "4294967297");
+  ASSERT_TRUE(problem.has_value());
+  EXPECT_NE(problem->find("sim.cycles = 4294967297"), std::string::npos) << *problem;
+  EXPECT_NE(problem->find("2147483647"), std::string::npos) << *problem;
+  EXPECT_EQ(settings.sim.cycles, 1);
+  const auto low = objective::ApplySetting(settings, "sim.quickstep_iterations", "-2147483649");
+  ASSERT_TRUE(low.has_value());
+  EXPECT_NE(low->find("sim.quickstep_iterations = -2147483649"), std::string::npos) << *low;
+  EXPECT_EQ(settings.sim.quickstep_iterations, 20);
+  EXPECT_FALSE(objective::ApplySetting(settings, "sim.cycles", "2147483647").has_value());
+  EXPECT_EQ(settings.sim.cycles, INT_MAX);
+  EXPECT_NE(settings.Validate()->find("cycles = 2147483647"), std::string::npos);
 }
 
 }  // namespace

@@ -76,6 +76,35 @@ BENCHMARK(BM_BatchOnThreads)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 
+// Building the const robot model alone: what every evaluation paid before GaitProblem built it
+// once. Arg 1 fused, 0 jointed.
+void BM_BuildRobotModel(benchmark::State& state) {
+  const GaitSettings settings = WithModel(static_cast<int>(state.range(0)));
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(gaitopt::sim::BuildRobotModel(settings.robot, settings.sim));
+  }
+  state.SetLabel(state.range(0) ? "fused (10 bodies)" : "jointed (16 bodies)");
+}
+BENCHMARK(BM_BuildRobotModel)->ArgName("fused")->Arg(1)->Arg(0)->Unit(benchmark::kMicrosecond);
+
+// One manual-gait walk (default cycle) from a model built once (shared = 1) or built for every
+// walk (shared = 0); fused or jointed.
+void BM_WalkModelOnceOrPerWalk(benchmark::State& state) {
+  const GaitSettings settings = WithModel(static_cast<int>(state.range(0)));
+  const auto gait = gaitopt::objective::ManualGait();
+  const auto model = gaitopt::sim::BuildRobotModel(settings.robot, settings.sim);
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(state.range(1)
+                                 ? gaitopt::sim::SimulateWalk(model, gait)
+                                 : gaitopt::sim::SimulateWalk(settings.robot, settings.sim, gait));
+  }
+}
+BENCHMARK(BM_WalkModelOnceOrPerWalk)
+    ->ArgNames({"fused", "shared"})
+    ->ArgsProduct({{1, 0}, {1, 0}})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+
 // The accuracy reference of tests/sim_accuracy_test.cpp: the exact solver at a 4x smaller step,
 // default (fused) model, manual gait.
 const gaitopt::sim::WalkResult& ReferenceWalk() {

@@ -1,0 +1,214 @@
+#include "sim/world.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+namespace gaitopt::sim {
+namespace {
+
+// Maximum contacts per geom against the ground.
+constexpr int kMaxContacts = 4;
+// Beyond these a body has blown up.
+constexpr double kExplosionSpeed = 50.0;     // m/s
+constexpr double kExplosionDistance = 50.0;  // m
+
+dGeomID CreateGeom(const GeomModel& g) {
+  switch (g.shape) {
+    case Shape::kBox:
+      return dCreateBox(nullptr, g.size[0], g.size[1], g.size[2]);
+    case Shape::kCylinder:
+      return dCreateCylinder(nullptr, g.size[0], g.size[1]);
+    case Shape::kSphere:
+      break;
+  }
+  return dCreateSphere(nullptr, g.size[0]);
+}
+
+}  // namespace
+
+World::World(const RobotModel& model) : model_(model) {
+  const RobotSpec& spec = model.spec;
+  const SimSettings& settings = model.settings;
+  world_.reset(dWorldCreate());
+  dWorldID w = world_.get();
+  // Each world gets its own stepping implementation: in ODE 0.16 every world shares one global
+  // implementation by default, and two worlds stepped at once from two threads trip its
+  // assertions (threading_impl_templates.h).
+  threading_ = dThreadingAllocateSelfThreadedImplementation();
+  dWorldSetStepThreadingImplementation(w, dThreadingImplementationGetFunctions(threading_),
+                                       threading_);
+  dWorldSetGravity(w, 0, 0, -spec.gravity);
+  dWorldSetERP(w, 0.2);
+  dWorldSetCFM(w, 1e-5);
+  dWorldSetQuickStepNumIterations(w, settings.quickstep_iterations);
+  dWorldSetQuickStepW(w, settings.quickstep_sor);
+  dWorldSetContactSurfaceLayer(w, 0.0005);
+  dWorldSetAutoDisableFlag(w, 0);
+  contacts_.reset(dJointGroupCreate(0));
+  ground_.reset(dCreatePlane(nullptr, 0, 0, 1, 0));
+
+  for (const BodyModel& b : model.bodies) {
+    dMass mass;
+    mass.mass = b.mass;
+    std::copy(b.com.begin(), b.com.end(), mass.c);
+    std::copy(b.inertia.begin(), b.inertia.end(), mass.I);
+    dBodyID body = dBodyCreate(w);
+    dBodySetMass(body, &mass);
+    dBodySetPosition(body, b.position[0], b.position[1], b.position[2]);
+    dBodySetRotation(body, b.rotation.data());
+    bodies_.push_back(body);
+  }
+  for (const GeomModel& g : model.geoms) {
+    dGeomID geom = CreateGeom(g);
+    dGeomSetBody(geom, bodies_[g.body]);
+    if (g.has_offset) {
+      dGeomSetOffsetPosition(geom, g.offset[0], g.offset[1], g.offset[2]);
+      dGeomSetOffsetRotation(geom, g.rotation.data());
+    }
+    geoms_.emplace_back(geom);
+  }
+  // Joints in the model's order: each body's joint list, and so ODE's traversal, is as built.
+  int hinge = 0;
+  for (const JointModel& j : model.joints) {
+    if (!j.hinge) {
+      dJointID fixed = dJointCreateFixed(w, nullptr);
+      dJointAttach(fixed, bodies_[j.parent], bodies_[j.child]);
+      dJointSetFixed(fixed);
+      continue;
+    }
+    dJointID h = dJointCreateHinge(w, nullptr);
+    dJointAttach(h, bodies_[j.parent], bodies_[j.child]);
+    dJointSetHingeAnchor(h, j.anchor[0], j.anchor[1], j.anchor[2]);
+    dJointSetHingeAxis(h, j.axis[0], j.axis[1], j.axis[2]);
+    dJointSetHingeParam(h, dParamLoStop, -spec.joint_limit);
+    dJointSetHingeParam(h, dParamHiStop, spec.joint_limit);
+    dJointSetHingeParam(h, dParamFMax, spec.servo_max_torque);
+    dJointSetHingeParam(h, dParamVel, 0);
+    hinges_[hinge++] = h;
+  }
+}
+
+World::~World() {
+  // Detach the world's threading implementation before destroying either.
+  dWorldSetStepThreadingImplementation(world_.get(), nullptr, nullptr);
+  contacts_.reset();
+  geoms_.clear();
+  ground_.reset();
+  world_.reset();  // destroys bodies and joints
+  dThreadingFreeImplementation(threading_);
+}
+
+std::array<double, 3> World::TorsoPosition() const { return PositionOf(0); }
+
+std::array<double, 3> World::PositionOf(int part) const {
+  const PartPlacement& place = model_.parts[part];
+  if (place.identity) {
+    const dReal* p = dBodyGetPosition(bodies_[place.body]);
+    return {p[0], p[1], p[2]};
+  }
+  dVector3 p;
+  dBodyGetRelPointPos(bodies_[place.body], place.offset[0], place.offset[1], place.offset[2], p);
+  return {p[0], p[1], p[2]};
+}
+
+std::array<double, 7> World::PartPose(int part) const {
+  const PartPlacement& place = model_.parts[part];
+  dBodyID body = bodies_[place.body];
+  if (place.identity) {
+    const dReal* p = dBodyGetPosition(body);
+    const dReal* q = dBodyGetQuaternion(body);
+    return {p[0], p[1], p[2], q[0], q[1], q[2], q[3]};
+  }
+  const std::array<double, 3> p = PositionOf(part);
+  dMatrix3 world_rot;
+  dMultiply0_333(world_rot, dBodyGetRotation(body), place.rotation.data());
+  dQuaternion q;
+  dQfromR(q, world_rot);
+  return {p[0], p[1], p[2], q[0], q[1], q[2], q[3]};
+}
+
+void World::Collide() {
+  const RobotSpec& spec = model_.spec;
+  dJointGroupEmpty(contacts_.get());
+  foot_contact_.fill(false);
+  dContactGeom found[kMaxContacts];
+  // Only robot-ground pairs are collided; no two robot parts are ever tested against each other.
+  // Parts joined by a hinge overlap around it by construction (colliding them would jam the
+  // joint), and the legs are not tested against each other or the torso either: a leg can pass
+  // through another leg or the body plate unhindered. With 16 geoms and one plane no space or
+  // broad phase is needed. A geom whose bounding sphere is above the ground cannot touch it: it
+  // is skipped, which gives the same contacts (most geoms are high above the floor in every step
+  // of a walk).
+  for (size_t g = 0; g < geoms_.size(); ++g) {
+    const GeomModel& geom = model_.geoms[g];
+    if (dGeomGetPosition(geoms_[g].get())[2] > geom.reach) continue;
+    const int n =
+        dCollide(geoms_[g].get(), ground_.get(), kMaxContacts, found, sizeof(dContactGeom));
+    if (n > 0 && geom.foot_of_leg >= 0) foot_contact_[geom.foot_of_leg] = true;
+    for (int i = 0; i < n; ++i) {
+      dContact contact{};
+      contact.surface.mode = dContactApprox1 | dContactSoftERP | dContactSoftCFM;
+      if (spec.contact_slip > 0) {
+        contact.surface.mode |= dContactSlip1 | dContactSlip2 | dContactFDir1;
+        contact.surface.slip1 = contact.surface.slip2 = spec.contact_slip;
+        // Fixed world-aligned friction directions (x), so both slip directions are defined.
+        contact.fdir1[0] = 1;
+        contact.fdir1[1] = 0;
+        contact.fdir1[2] = 0;
+      }
+      contact.surface.mu = spec.friction;
+      contact.surface.soft_erp = model_.contact_erp;
+      contact.surface.soft_cfm = model_.contact_cfm;
+      contact.geom = found[i];
+      dJointID cj = dJointCreateContact(world_.get(), contacts_.get(), &contact);
+      dJointAttach(cj, dGeomGetBody(geoms_[g].get()), nullptr);
+    }
+  }
+}
+
+bool World::Step(const std::array<double, kJoints>& targets, double ks, double kd,
+                 bool update_servos) {
+  const double vmax = model_.spec.servo_max_speed;
+  for (int j = 0; update_servos && j < kJoints; ++j) {
+    const double angle = dJointGetHingeAngle(hinges_[j]);
+    const double rate = dJointGetHingeAngleRate(hinges_[j]);
+    // Eq. (1): V = ks (theta_d - theta) - kd dtheta/dt, limited by the servo's speed; the
+    // servo's torque limit is the motor's FMax.
+    filtered_rate_[j] += model_.filter_gain * (rate - filtered_rate_[j]);
+    const double v = ks * (targets[j] - angle) - kd * filtered_rate_[j];
+    dJointSetHingeParam(hinges_[j], dParamVel, std::clamp(v, -vmax, vmax));
+  }
+  Collide();
+  const SimSettings& settings = model_.settings;
+  const int ok = settings.solver == Solver::kQuickStep ? dWorldQuickStep(world_.get(), settings.dt)
+                                                       : dWorldStep(world_.get(), settings.dt);
+  return ok != 0;
+}
+
+Failure World::Check(std::string* reason) const {
+  for (size_t i = 0; i < bodies_.size(); ++i) {
+    const dReal* p = dBodyGetPosition(bodies_[i]);
+    const dReal* v = dBodyGetLinearVel(bodies_[i]);
+    const dReal* q = dBodyGetQuaternion(bodies_[i]);
+    bool finite = true;
+    for (int k = 0; k < 3; ++k) finite = finite && std::isfinite(p[k]) && std::isfinite(v[k]);
+    for (int k = 0; k < 4; ++k) finite = finite && std::isfinite(q[k]);
+    const char* name = BodyNames()[model_.bodies[i].first_part];
+    if (!finite) {
+      *reason = std::string("non-finite state of body ") + name;
+      return Failure::kNonFinite;
+    }
+    const double speed = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+    const double dist = std::sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]);
+    if (speed > kExplosionSpeed || dist > kExplosionDistance) {
+      std::ostringstream out;
+      out << "body " << name << " exploded (speed " << speed << " m/s, distance " << dist << " m)";
+      *reason = out.str();
+      return Failure::kExplosion;
+    }
+  }
+  return Failure::kNone;
+}
+
+}  // namespace gaitopt::sim

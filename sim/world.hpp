@@ -1,0 +1,73 @@
+// The per-rollout state of a walk (MuJoCo's mjData): one ODE world built from a const
+// RobotModel, stepped by one thread. Internal to the sim library (includes ODE).
+#pragma once
+
+#include <ode/ode.h>
+
+#include <array>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "sim/model.hpp"
+#include "sim/walk.hpp"
+
+namespace gaitopt::sim {
+
+struct OdeWorldDeleter {
+  void operator()(dxWorld* w) const { dWorldDestroy(w); }
+};
+struct OdeJointGroupDeleter {
+  void operator()(dxJointGroup* g) const { dJointGroupDestroy(g); }
+};
+struct OdeGeomDeleter {
+  void operator()(dxGeom* g) const { dGeomDestroy(g); }
+};
+
+// A tripod in the zero pose in its own ODE world: bodies, joints, geoms, contacts and the
+// servos' filter state. The model must outlive the world.
+class World {
+ public:
+  explicit World(const RobotModel& model);
+  ~World();
+  World(const World&) = delete;
+  World& operator=(const World&) = delete;
+
+  // Commands every servo toward `targets` by eq. (1) (when `update_servos`) and advances the
+  // world by one step. Returns false when the stepper reports trouble.
+  bool Step(const std::array<double, kJoints>& targets, double ks, double kd, bool update_servos);
+
+  // Position of the torso plate's centre, m (in the fused model the torso body's centre of mass
+  // lies below it, among the servo mounts).
+  std::array<double, 3> TorsoPosition() const;
+  // Rotation of the torso plate (the torso is the reference frame of its body: no offset).
+  const dReal* TorsoRotation() const { return dBodyGetRotation(bodies_[0]); }
+  // Checks every body for non-finite or exploding state; describes the first problem.
+  Failure Check(std::string* reason) const;
+  // Per foot: touching the ground in the last step.
+  const std::array<bool, kLegs>& FootContact() const { return foot_contact_; }
+  // Angle of hinge j (leg * 3 + k), rad.
+  double JointAngle(int j) const { return dJointGetHingeAngle(hinges_[j]); }
+  // Pose of part `part` (0..kBodies-1, BodyNames() order): position and quaternion (w, x, y, z).
+  std::array<double, 7> PartPose(int part) const;
+
+ private:
+  // Position of part `part`'s origin, world frame, m.
+  std::array<double, 3> PositionOf(int part) const;
+  void Collide();
+
+  const RobotModel& model_;
+  std::unique_ptr<dxWorld, OdeWorldDeleter> world_;
+  dThreadingImplementationID threading_ = nullptr;
+  std::unique_ptr<dxJointGroup, OdeJointGroupDeleter> contacts_;
+  std::unique_ptr<dxGeom, OdeGeomDeleter> ground_;
+  std::vector<dBodyID> bodies_;
+  // In RobotModel::geoms order.
+  std::vector<std::unique_ptr<dxGeom, OdeGeomDeleter>> geoms_;
+  std::array<dJointID, kJoints> hinges_{};
+  std::array<bool, kLegs> foot_contact_{};
+  // Filtered joint velocity seen by the derivative term of eq. (1).
+  std::array<double, kJoints> filtered_rate_{};
+};
+
+}  // namespace gaitopt::sim
