@@ -133,13 +133,14 @@ void World::Collide() {
   dJointGroupEmpty(contacts_.get());
   foot_contact_.fill(false);
   dContactGeom found[kMaxContacts];
-  // Only robot-ground pairs are collided; no two robot parts are ever tested against each other.
-  // Parts joined by a hinge overlap around it by construction (colliding them would jam the
-  // joint), and the legs are not tested against each other or the torso either: a leg can pass
-  // through another leg or the body plate unhindered. With 16 geoms and one plane no space or
-  // broad phase is needed. A geom whose bounding sphere is above the ground cannot touch it: it
-  // is skipped, which gives the same contacts (most geoms are high above the floor in every step
-  // of a walk).
+  // Only robot-ground pairs are collided: no two robot parts are ever tested against each other.
+  // Parts joined by a hinge overlap at it by construction (colliding them would jam the joint);
+  // within a leg the thigh and the foot overlap by up to 1.7 mm when the knee bends (the shin is
+  // 2 cm long, the foot 1.2 cm in radius); and a leg would pass through another leg or the torso
+  // unhindered (on the manual gait and 20 uniform random genomes no such pair ever overlapped).
+  // With 16 geoms and one plane no space or broad phase is needed. A geom whose bounding sphere
+  // is above the ground cannot touch it: it is skipped, which gives the same contacts (most geoms
+  // are high above the floor in every step of a walk).
   for (size_t g = 0; g < geoms_.size(); ++g) {
     const GeomModel& geom = model_.geoms[g];
     if (dGeomGetPosition(geoms_[g].get())[2] > geom.reach) continue;
@@ -194,16 +195,16 @@ Failure World::Check(std::string* reason) const {
     bool finite = true;
     for (int k = 0; k < 3; ++k) finite = finite && std::isfinite(p[k]) && std::isfinite(v[k]);
     for (int k = 0; k < 4; ++k) finite = finite && std::isfinite(q[k]);
-    const char* name = BodyNames()[model_.bodies[i].first_part];
     if (!finite) {
-      *reason = std::string("non-finite state of body ") + name;
+      *reason = std::string("non-finite state of body ") + BodyNames()[model_.bodies[i].first_part];
       return Failure::kNonFinite;
     }
     const double speed = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
     const double dist = std::sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]);
     if (speed > kExplosionSpeed || dist > kExplosionDistance) {
       std::ostringstream out;
-      out << "body " << name << " exploded (speed " << speed << " m/s, distance " << dist << " m)";
+      out << "body " << BodyNames()[model_.bodies[i].first_part] << " exploded (speed " << speed
+          << " m/s, distance " << dist << " m)";
       *reason = out.str();
       return Failure::kExplosion;
     }
