@@ -5,6 +5,7 @@
 
 #include "app/cli.hpp"
 #include "app/commands.hpp"
+#include "app/interrupt.hpp"
 #include "app/run_setup.hpp"
 #include "optimizers/registry.hpp"
 
@@ -35,6 +36,7 @@ int RunOptimize(int argc, char** argv) {
   spec.out = vm["out"].as<std::string>();
   spec.objective = ResolveObjective(vm, &spec.optimizer_settings);
   spec.command = CommandLine(argc, argv, "optimize");
+  spec.stop = InterruptFlag();  // Ctrl-C: nothing is written
   const results::OptimizeOutcome outcome = results::RunOptimize(spec);
   const optimizers::RunResult& result = outcome.result;
   const ObjectiveChoice& choice = spec.objective;

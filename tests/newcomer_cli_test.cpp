@@ -131,6 +131,30 @@ TEST(Newcomer, SigintDuringSensitivityWritesNothingAndExits130) {
   EXPECT_FALSE(fs::exists(dir + "/sensitivity.json"));
 }
 
+TEST(Newcomer, SigintDuringOptimizeWritesNothingAndExits130) {
+  const std::string dir = FreshDir("sigint_optimize");
+  const pid_t child = Spawn("optimize --optimizer random --budget 100000 --out " + dir +
+                            std::string(kFastGait) + " >/dev/null 2>" + dir + ".err");
+  ASSERT_GT(child, 0);
+  std::this_thread::sleep_for(std::chrono::milliseconds(700));
+  kill(child, SIGINT);
+  int status = 0;
+  waitpid(child, &status, 0);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 130);
+  EXPECT_NE(Slurp(dir + ".err").find("interrupted"), std::string::npos) << Slurp(dir + ".err");
+  EXPECT_FALSE(fs::exists(dir + "/run.json"));
+  EXPECT_FALSE(fs::exists(dir + "/trace.csv"));
+}
+
+TEST(Newcomer, SweepValuesErrorsNameTheFlag) {
+  const Outcome o = RunGaitopt(
+      "sweep --param random.batch --values 2,2 --objective sphere --dim 2 --optimizers random "
+      "--budget 6 --seeds 1 --quiet --out " +
+      FreshDir("sweep_flag"));
+  ExpectUsageError(o, "--values lists '2' twice");
+}
+
 TEST(Newcomer, ChangingOnlyTheTargetsRecomputesTheReportsFromTheExistingRuns) {
   const std::string dir = FreshDir("targets");
   const std::string base =

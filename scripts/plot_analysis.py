@@ -1,0 +1,217 @@
+"""The figures of a sensitivity, replay or calibration folder (plot.py dispatches here)."""
+import json
+import os
+
+from plot_common import np, plt, number, read_csv, save
+
+
+def plot_sensitivity(folder):
+    with open(os.path.join(folder, "sensitivity.json")) as f:
+        meta = json.load(f)
+    what = "%s around %s" % (meta["objective"], meta["base_source"])
+    if meta["method"] == "oat":
+        header, rows = read_csv(os.path.join(folder, "sensitivity.csv"))
+        col = {h: i for i, h in enumerate(header)}
+        names = []
+        for r in rows:
+            if r[col["parameter"]] not in names:
+                names.append(r[col["parameter"]])
+        points = meta["points"]
+        grid = np.full((len(names), points), np.nan)
+        values = np.linspace(0, 1, points)
+        for r in rows:
+            i = names.index(r[col["parameter"]])
+            j = int(round(float(r[col["value"]]) * (points - 1)))
+            if r[col["feasible"]] == "1":  # infeasible points stay blank
+                grid[i, j] = number(r[col["fitness"]])
+        fig, ax = plt.subplots(figsize=(7, max(4, 0.16 * len(names) + 1.5)))
+        image = ax.imshow(grid, aspect="auto", cmap="viridis", extent=(-0.5 / (points - 1), 1 + 0.5 / (points - 1),
+                                                                        len(names) - 0.5, -0.5))
+        ax.set_yticks(range(len(names)))
+        ax.set_yticklabels(names, fontsize=6 if len(names) > 20 else 9)
+        ax.set_xlabel("parameter value x (others at the base point; blank = infeasible)")
+        fig.colorbar(image, ax=ax, label="fitness" if meta["objective"] == "gait" else "value")
+        ax.set_title("One-at-a-time sensitivity, " + what, fontsize=10)
+        save(fig, folder, "sensitivity_heatmap.png", 110)
+        with np.errstate(all="ignore"):
+            ranges = np.nan_to_num(np.nanmax(grid, axis=1) - np.nanmin(grid, axis=1))
+        order = np.argsort(-ranges)
+        top = order[: min(25, len(order))]
+        fig, ax = plt.subplots(figsize=(8, 5))
+        ax.bar(range(len(top)), ranges[top])
+        ax.set_xticks(range(len(top)))
+        ax.set_xticklabels([names[i] for i in top], rotation=70, ha="right", fontsize=8)
+        ax.set_ylabel("range of feasible fitness across [0, 1]")
+        ax.set_title("Parameters ranked by the fitness range they cause (top %d of %d)\n%s" % (len(top), len(names), what),
+                     fontsize=10)
+        ax.grid(alpha=0.3, axis="y")
+        save(fig, folder, "sensitivity_ranking.png", 110)
+        print("wrote %s/{sensitivity_heatmap,sensitivity_ranking}.png" % folder)
+    else:
+        header, rows = read_csv(os.path.join(folder, "morris.csv"))
+        col = {h: i for i, h in enumerate(header)}
+        names = [r[col["parameter"]] for r in rows]
+        mu_star = np.array([number(r[col["mu_star"]]) for r in rows])
+        sigma = np.array([number(r[col["sigma"]]) for r in rows])
+        fig, ax = plt.subplots(figsize=(7, 6))
+        ax.scatter(mu_star, sigma, s=18)
+        for i in np.argsort(-mu_star)[:10]:
+            ax.annotate(names[i], (mu_star[i], sigma[i]), fontsize=8, xytext=(3, 3), textcoords="offset points")
+        top = max(np.nanmax(mu_star), np.nanmax(sigma), 1e-12)
+        ax.plot([0, top], [0, top], color="gray", linestyle=":", linewidth=1, label="sigma = mu*")
+        ax.set_xlabel("mu* (mean |elementary effect|)")
+        ax.set_ylabel("sigma (std of elementary effects)")
+        ax.set_title("Morris screening, %d trajectories, %s" % (meta["trajectories"], what), fontsize=10)
+        ax.legend()
+        ax.grid(alpha=0.3)
+        save(fig, folder, "morris.png", 110)
+        print("wrote %s/morris.png" % folder)
+    return 0
+
+
+def quat_matrix(w, x, y, z):
+    return np.array([[1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)],
+                     [2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)],
+                     [2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)]])
+
+
+def plot_replay(folder):
+    with open(os.path.join(folder, "replay.json")) as f:
+        meta = json.load(f)
+    header, rows = read_csv(os.path.join(folder, "trajectory.csv"))
+    col = {h: i for i, h in enumerate(header)}
+    data = np.array([[number(c) for c in r] for r in rows])
+    t = data[:, col["time_s"]]
+    step = data[:, col["step"]].astype(int)
+    radius = meta["geometry"]["body_circumradius"]
+    headings = [-2 * np.pi / 3, 0.0, 2 * np.pi / 3]
+    what = "%s: distance %.1f cm, sway %.1f cm" % (meta["source"], 100 * meta["distance_m"], 100 * meta["sway_m"])
+
+    def pos(row, body):
+        return np.array([row[col[body + "." + c]] for c in ("x", "y", "z")])
+
+    # The robot at the end of each step of the first cycle (the paper's Figure 4); dx from the
+    # start of the gait (the end of settling), where the walk's distance is measured from.
+    fig = plt.figure(figsize=(13, 13))
+    last_step = max(step.max(), 1)
+    settled = np.where(step == 0)[0]
+    x0 = pos(data[settled[-1]] if len(settled) else data[0], "torso")
+    cycles = (last_step + 15) // 16
+    drawn = min(last_step, 16)
+    if cycles > 1:
+        # The figure draws one cycle: its title gives that cycle's distance and the whole walk's.
+        end = data[np.where(step == drawn)[0][-1]]
+        gait_title = "%s: first of %d cycles drawn (steps 1-16): distance %.1f cm; whole walk of %d steps: distance %.1f cm, sway %.1f cm" % (
+            meta["source"], cycles, 100 * (pos(end, "torso")[0] - x0[0]), last_step, 100 * meta["distance_m"], 100 * meta["sway_m"])
+    else:
+        gait_title = what
+    for s in range(1, drawn + 1):
+        idx = np.where(step == s)[0]
+        if len(idx) == 0:
+            continue
+        row = data[idx[-1]]
+        ax = fig.add_subplot(4, 4, s, projection="3d")
+        torso = pos(row, "torso")
+        R = quat_matrix(*[row[col["torso." + c]] for c in ("qw", "qx", "qy", "qz")])
+        vertices = [torso + R @ np.array([radius * np.cos(h), radius * np.sin(h), 0]) for h in headings]
+        tri = np.array(vertices + [vertices[0]])
+        ax.plot(tri[:, 0], tri[:, 1], tri[:, 2], color="tab:gray", linewidth=2.5)
+        for leg in range(3):
+            chain = [vertices[leg]] + [pos(row, "leg%d.%s" % (leg + 1, b)) for b in ("mount", "link1", "link2", "link3", "foot")]
+            chain = np.array(chain)
+            ax.plot(chain[:, 0], chain[:, 1], chain[:, 2], color=["tab:blue", "tab:red", "tab:green"][leg], linewidth=2)
+            ax.scatter(*chain[-1], color="black", s=8)
+        span = 0.16
+        ax.set_xlim(torso[0] - span, torso[0] + span)
+        ax.set_ylim(torso[1] - span, torso[1] + span)
+        ax.set_zlim(0, 2 * span)
+        ax.set_box_aspect((1, 1, 1))
+        ax.set_title("step %d (t = %.2f s, dx = %.1f cm)" % (s, t[idx[-1]], 100 * (torso[0] - x0[0])), fontsize=9)
+        ax.tick_params(labelsize=6)
+        ax.view_init(elev=20, azim=-60)
+    fig.suptitle("The robot at the end of each step (legs 1 blue, 2 red, 3 green; walking axis +x)\n" + gait_title)
+    save(fig, folder, "gait.png", 70, {"Title": gait_title, "Description": "panels: steps 1-%d of %d" % (drawn, last_step)})
+
+    # Top view of the path and the sway per step.
+    fig, (ax, bx) = plt.subplots(1, 2, figsize=(13, 5))
+    xs, ys = data[:, col["torso.x"]], data[:, col["torso.y"]]
+    sc = ax.scatter(100 * xs, 100 * ys, c=np.where(step > 0, step, 0), cmap="viridis", s=4)
+    fig.colorbar(sc, ax=ax, label="gait step (0 = settling)")
+    ax.set_xlabel("x, walking axis (cm)")
+    ax.set_ylabel("y, lateral (cm)")
+    ax.set_aspect("equal", adjustable="datalim")
+    ax.set_title("Body centre path, top view")
+    ax.grid(alpha=0.3)
+    sh, srows = read_csv(os.path.join(folder, "steps.csv"))
+    scol = {h: i for i, h in enumerate(sh)}
+    steps = [int(r[scol["step"]]) for r in srows]
+    lateral = [100 * number(r[scol["lateral_range_m"]]) for r in srows]
+    bx.bar(steps, lateral)
+    bx.set_xlabel("step")
+    bx.set_ylabel("lateral range within the step (cm)")
+    bx.set_title("Side sway per step (sum = %.1f cm)" % (100 * meta["sway_m"]))
+    bx.grid(alpha=0.3, axis="y")
+    fig.suptitle(what)
+    save(fig, folder, "path.png", 100)
+
+    # Target against actual angle of each joint.
+    fig, axes = plt.subplots(3, 3, figsize=(13, 9), sharex=True)
+    for j in range(9):
+        ax = axes[j // 3][j % 3]
+        ax.plot(t, data[:, col["joint%d.target" % (j + 1)]], color="black", linestyle="--", linewidth=1, label="target")
+        ax.plot(t, data[:, col["joint%d.angle" % (j + 1)]], color="tab:blue", linewidth=1.2, label="actual")
+        ax.set_title("leg %d, joint %d (%s)" % (j // 3 + 1, j + 1, "yaw" if j % 3 == 0 else "roll"), fontsize=9)
+        ax.set_ylim(-1.15, 1.15)
+        ax.grid(alpha=0.3)
+        if j % 3 == 0:
+            ax.set_ylabel("angle (rad)")
+        if j >= 6:
+            ax.set_xlabel("time (s)")
+    axes[0][0].legend(fontsize=8)
+    fig.suptitle("Joint targets and angles\n" + what)
+    save(fig, folder, "joints.png", 100)
+    print("wrote %s/{gait,path,joints}.png" % folder)
+    return 0
+
+
+def plot_calibration(folder):
+    header, rows = read_csv(os.path.join(folder, "fit.csv"))
+    col = {name: i for i, name in enumerate(header)}
+    fig, ax = plt.subplots(figsize=(max(6.0, 0.9 * len(rows) + 2), 4.2))
+    for i, row in enumerate(rows):
+        target, tol = row[col["target"]], number(row[col["tolerance"]])
+        simulated = number(row[col["simulated"]])
+        if ".." in target:
+            lo, hi = (float(v) for v in target.split(".."))
+            ax.add_patch(plt.Rectangle((i - 0.3, lo), 0.6, hi - lo, color="C0", alpha=0.25))
+        elif target.startswith(">="):
+            lo = float(target[2:])
+            ax.plot([i - 0.3, i + 0.3], [lo, lo], color="C0", lw=2)
+            ax.annotate("", (i, lo + tol), (i, lo), arrowprops=dict(arrowstyle="->", color="C0"))
+        elif target.startswith("<="):
+            hi = float(target[2:])
+            ax.plot([i - 0.3, i + 0.3], [hi, hi], color="C0", lw=2)
+            ax.annotate("", (i, hi - tol), (i, hi), arrowprops=dict(arrowstyle="->", color="C0"))
+        else:
+            ax.errorbar(i, float(target), yerr=tol, fmt="s", color="C0", capsize=4,
+                        label="target +- tolerance" if i == 0 else None)
+        ax.plot(i, simulated, "o", color="C3", label="simulated (fit)" if i == 0 else None)
+    ax.set_xticks(range(len(rows)))
+    ax.set_xticklabels(["%s\n%s" % (r[col["gait"]], r[col["quantity"]]) for r in rows], fontsize=7)
+    ax.set_ylabel("value (m or kg)")
+    ax.set_title("calibration: targets (blue) against the fitted simulation (red)")
+    ax.legend(loc="best", fontsize=8)
+    save(fig, folder, "calibration_fit.png", 120)
+
+    header, rows = read_csv(os.path.join(folder, "trace.csv"))
+    col = {name: i for i, name in enumerate(header)}
+    evals = [int(r[col["evaluation"]]) for r in rows]
+    best = [number(r[col["best"]]) for r in rows]
+    fig, ax = plt.subplots(figsize=(6, 4))
+    ax.plot(evals, best, color="C3")
+    ax.set_yscale("log")
+    ax.set_xlabel("evaluations")
+    ax.set_ylabel("best loss so far")
+    ax.set_title("calibration loss convergence")
+    save(fig, folder, "calibration_loss.png", 120)
+    return 0
