@@ -65,21 +65,6 @@ std::vector<double> ChooseGenome(const po::variables_map& vm,
   return x;
 }
 
-std::vector<std::string> SplitList(const std::string& text, const std::string& what) {
-  std::vector<std::string> items;
-  size_t start = 0;
-  while (true) {
-    const size_t comma = text.find(',', start);
-    const std::string item =
-        text.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
-    if (item.empty()) throw UsageError(what + " '" + text + "' has an empty item: expected a,b,c");
-    items.push_back(item);
-    if (comma == std::string::npos) break;
-    start = comma + 1;
-  }
-  return items;
-}
-
 std::vector<std::string> CommandLine(int argc, char** argv, const std::string& command) {
   std::vector<std::string> words{"gaitopt", command};
   for (int i = 1; i < argc; ++i) words.push_back(argv[i]);

@@ -10,6 +10,7 @@
 #include "objective/objective_factory.hpp"
 #include "optimizers/optimizer.hpp"
 #include "results/run_files.hpp"
+#include "results/sweep_values.hpp"
 
 namespace gaitopt::app {
 
@@ -39,8 +40,8 @@ bool GenomeChosen(const po::variables_map& vm);
 std::vector<double> ChooseGenome(const po::variables_map& vm,
                                  const objective::GaitSettings& settings, std::string* source);
 
-// Splits "a,b,c" into names (no empty items).
-std::vector<std::string> SplitList(const std::string& text, const std::string& what);
+// Splits "a,b,c" into names (no empty items): the library's rule.
+using results::SplitList;
 // The command line as a list of words (for the records).
 std::vector<std::string> CommandLine(int argc, char** argv, const std::string& command);
 

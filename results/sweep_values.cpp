@@ -7,19 +7,16 @@
 
 namespace gaitopt::results {
 
-namespace {
-
 using objective::InputError;
 
-// "a,b,c" split at the commas; InputError on an empty item.
-std::vector<std::string> SplitValues(const std::string& text) {
+std::vector<std::string> SplitList(const std::string& text, const std::string& what) {
   std::vector<std::string> items;
   size_t start = 0;
   while (true) {
     const size_t comma = text.find(',', start);
     const std::string item =
         text.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
-    if (item.empty()) throw InputError("values '" + text + "' has an empty item: expected a,b,c");
+    if (item.empty()) throw InputError(what + " '" + text + "' has an empty item: expected a,b,c");
     items.push_back(item);
     if (comma == std::string::npos) break;
     start = comma + 1;
@@ -27,15 +24,13 @@ std::vector<std::string> SplitValues(const std::string& text) {
   return items;
 }
 
-}  // namespace
-
 std::vector<std::string> ParseSweepValues(const std::optional<std::string>& values,
                                           const std::optional<std::string>& range, bool log) {
   if (values.has_value() == range.has_value())
     throw InputError("give exactly one of values v1,v2,... and range a:b:n");
   if (values) {
     std::vector<std::string> items;
-    for (std::string item : SplitValues(*values)) {
+    for (std::string item : SplitList(*values, "values")) {
       item.erase(0, item.find_first_not_of(" \t"));  // "0.1, 0.2": spaces are not values
       item.erase(item.find_last_not_of(" \t") + 1);
       if (item.empty()) throw InputError("values has an empty item: expected v1,v2,...");

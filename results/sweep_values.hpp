@@ -7,6 +7,9 @@
 
 namespace gaitopt::results {
 
+// "a,b,c" split at its commas; InputError "<what> 'text' has an empty item" on an empty item.
+std::vector<std::string> SplitList(const std::string& text, const std::string& what);
+
 // The values of a sweep: exactly one of `values` ("v1,v2,...": items trimmed of blanks, none
 // empty, none twice) and `range` ("a:b:n": n values from a to b, logarithmic with `log`; see
 // SweepRange), as text. Throws objective::InputError naming the malformed item.

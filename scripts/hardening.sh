@@ -21,13 +21,7 @@ while (($#)); do
   shift
 done
 
-stage() {  # stage NAME command...: runs the command and prints its wall time
-  local name="$1" start=$SECONDS
-  shift
-  echo "==> stage $name" >&2
-  "$@"
-  echo "stage $name: $((SECONDS - start)) s" >&2
-}
+source scripts/stage.sh
 
 stage asan-configure cmake --preset asan
 stage asan-build cmake --build --preset asan

@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <thread>
+#include <vector>
 
 #include "cli_util.hpp"
 
@@ -116,10 +117,12 @@ TEST(Newcomer, SigtermDuringCompareMarksTheCampaignInterruptedAndTheSameCommandR
   EXPECT_EQ(done["sessions"].back()["runs_executed"].get<long>(), 6 - recorded);
 }
 
-TEST(Newcomer, SigintDuringSensitivityWritesNothingAndExits130) {
-  const std::string dir = FreshDir("sigint");
-  const pid_t child = Spawn("sensitivity --method morris --trajectories 200 --threads 2 --out " +
-                            dir + std::string(kFastGait) + " >/dev/null 2>" + dir + ".err");
+// Starts `gaitopt <command> --out DIR` (fast gait), sends SIGINT after 0.7 s and checks that it
+// exits 130 saying `says` and that DIR holds none of `unwritten`.
+void ExpectSigintWritesNothing(const std::string& command, const std::string& dir,
+                               const std::string& says, const std::vector<std::string>& unwritten) {
+  const pid_t child =
+      Spawn(command + " --out " + dir + std::string(kFastGait) + " >/dev/null 2>" + dir + ".err");
   ASSERT_GT(child, 0);
   std::this_thread::sleep_for(std::chrono::milliseconds(700));
   kill(child, SIGINT);
@@ -127,24 +130,20 @@ TEST(Newcomer, SigintDuringSensitivityWritesNothingAndExits130) {
   waitpid(child, &status, 0);
   ASSERT_TRUE(WIFEXITED(status));
   EXPECT_EQ(WEXITSTATUS(status), 130);
-  EXPECT_NE(Slurp(dir + ".err").find("interrupted: nothing written"), std::string::npos);
-  EXPECT_FALSE(fs::exists(dir + "/sensitivity.json"));
+  EXPECT_NE(Slurp(dir + ".err").find(says), std::string::npos) << Slurp(dir + ".err");
+  for (const auto& file : unwritten) EXPECT_FALSE(fs::exists(dir + "/" + file)) << file;
+}
+
+TEST(Newcomer, SigintDuringSensitivityWritesNothingAndExits130) {
+  ExpectSigintWritesNothing("sensitivity --method morris --trajectories 200 --threads 2",
+                            FreshDir("sigint"), "interrupted: nothing written",
+                            {"sensitivity.json"});
 }
 
 TEST(Newcomer, SigintDuringOptimizeWritesNothingAndExits130) {
-  const std::string dir = FreshDir("sigint_optimize");
-  const pid_t child = Spawn("optimize --optimizer random --budget 100000 --out " + dir +
-                            std::string(kFastGait) + " >/dev/null 2>" + dir + ".err");
-  ASSERT_GT(child, 0);
-  std::this_thread::sleep_for(std::chrono::milliseconds(700));
-  kill(child, SIGINT);
-  int status = 0;
-  waitpid(child, &status, 0);
-  ASSERT_TRUE(WIFEXITED(status));
-  EXPECT_EQ(WEXITSTATUS(status), 130);
-  EXPECT_NE(Slurp(dir + ".err").find("interrupted"), std::string::npos) << Slurp(dir + ".err");
-  EXPECT_FALSE(fs::exists(dir + "/run.json"));
-  EXPECT_FALSE(fs::exists(dir + "/trace.csv"));
+  ExpectSigintWritesNothing("optimize --optimizer random --budget 100000",
+                            FreshDir("sigint_optimize"), "interrupted",
+                            {"run.json", "trace.csv", "best.json"});
 }
 
 TEST(Newcomer, SweepValuesErrorsNameTheFlag) {
