@@ -22,6 +22,15 @@ if(GAITOPT_SANITIZE)
   add_compile_options(-fsanitize=${GAITOPT_SANITIZE} -fno-sanitize-recover=all -fno-omit-frame-pointer)
   add_link_options(-fsanitize=${GAITOPT_SANITIZE})
 endif()
+# Eigen assumes glibc's malloc is 16-byte aligned except under __SANITIZE_ADDRESS__, where it
+# switches to its own aligned malloc/free. Debian's libpagmo and libceres are built without ASan
+# and allocate Eigen storage with plain malloc, which our instrumented code would then free with
+# Eigen's own free (a heap-buffer-overflow in pagmo::xnes::~xnes, inlined here). Every translation
+# unit keeps the libraries' rule: ASan's malloc is 16-byte aligned on x86_64 too (checked for
+# every size from 1 to 4,999 bytes).
+if(GAITOPT_SANITIZE MATCHES "address" OR GAITOPT_BUILD_FUZZERS)
+  add_compile_definitions(EIGEN_MALLOC_ALREADY_ALIGNED=1)
+endif()
 if(GAITOPT_BUILD_FUZZERS)
   if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
     message(FATAL_ERROR "GAITOPT_BUILD_FUZZERS needs clang++ (libFuzzer): configure with CXX=clang++")
