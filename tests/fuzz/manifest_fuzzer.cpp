@@ -16,9 +16,15 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   fuzz::Expecting<objective::InputError>([&] {
     const nlohmann::json manifest = results::PrepareCampaignFolder(&out, config, false);
     fuzz::Expect(out == fuzz::ScratchFolder().string(), "resume moved to another folder");
-    fuzz::Expect(
-        manifest.is_object() && manifest["sessions"].is_array() && manifest["config"] == config,
-        "resumed manifest cannot be extended: " + manifest.dump());
+    // Targets may differ: a resume that changes only the targets is accepted and the campaign
+    // then records the new ones (the reports are recomputed from the runs).
+    auto without_targets = [](nlohmann::json c) {
+      if (c.is_object()) c.erase("targets");
+      return c;
+    };
+    fuzz::Expect(manifest.is_object() && manifest["sessions"].is_array() &&
+                     without_targets(manifest["config"]) == without_targets(config),
+                 "resumed manifest cannot be extended: " + manifest.dump());
   });
   return 0;
 }
