@@ -6,6 +6,8 @@
 #include <numeric>
 #include <random>
 
+#include "optimizers/evolution_strategy.hpp"
+
 namespace gaitopt::optimizers {
 
 std::optional<std::string> CmaesOptions::Validate() const {
@@ -18,6 +20,8 @@ const std::vector<OptionField<CmaesOptions>>& CmaesFields() {
       RealField<O>("sigma0", "initial step size (box units)", &O::sigma0, 0, 1, true),
       AutoIntField<O>("lambda", "offspring per generation (auto: 4 + floor(3 ln n))", &O::lambda, 2,
                       100000),
+      ChoiceField<O>("bounds", "a sample outside the box: mirror (reflect) or clamp (project)",
+                     &O::bounds, BoxHandlings()),
       BoolField<O>("ipop", "double lambda at each restart (IPOP)", &O::ipop),
       RealField<O>("tolx", "restart when the step size falls below this", &O::tolx, 0, 1, true,
                    true),
@@ -28,8 +32,7 @@ const std::vector<OptionField<CmaesOptions>>& CmaesFields() {
 CmaesConstants ComputeCmaesConstants(int n, std::optional<int> lambda_override) {
   CmaesConstants c;
   const double dn = n;
-  c.lambda =
-      lambda_override ? *lambda_override : 4 + static_cast<int>(std::floor(3 * std::log(dn)));
+  c.lambda = lambda_override ? *lambda_override : DefaultPopulation(n);
   c.mu = c.lambda / 2;
   // Hansen tutorial (49): w_i proportional to ln((lambda+1)/2) - ln i, normalized to sum 1.
   for (int i = 1; i <= c.mu; ++i) c.weights.push_back(std::log((c.lambda + 1) / 2.0) - std::log(i));
@@ -50,17 +53,6 @@ CmaesConstants ComputeCmaesConstants(int n, std::optional<int> lambda_override) 
   c.chi_n = std::sqrt(dn) * (1 - 1 / (4 * dn) + 1 / (21 * dn * dn));
   return c;
 }
-
-namespace {
-
-// Periodic reflection into [0,1]: ... 1 -> 0 -> 1 ... (a mirror at each bound).
-double Mirror(double v) {
-  double t = std::fmod(v, 2.0);
-  if (t < 0) t += 2.0;
-  return t > 1.0 ? 2.0 - t : t;
-}
-
-}  // namespace
 
 std::pair<Termination, std::string> Cmaes::DoRun(objective::BudgetedProblem& problem,
                                                  const RunContext& context) const {
@@ -89,16 +81,14 @@ std::pair<Termination, std::string> Cmaes::DoRun(objective::BudgetedProblem& pro
         VectorXd z(n);
         for (int d = 0; d < n; ++d) z[d] = normal(rng);
         const VectorXd x = mean + sigma * (B * D.asDiagonal() * z);
-        for (int d = 0; d < n; ++d) xs[i][d] = Mirror(x[d]);
-        ys[i] = (Eigen::Map<const VectorXd>(xs[i].data(), n) - mean) / sigma;
+        xs[i] = IntoBox(std::vector<double>(x.data(), x.data() + n), options_.bounds);
+        ys[i] = options_.bounds == "clamp"
+                    ? VectorXd((x - mean) / sigma)
+                    : VectorXd((Eigen::Map<const VectorXd>(xs[i].data(), n) - mean) / sigma);
       }
       const auto evaluated = problem.EvaluateBatch(xs);
       if (static_cast<int>(evaluated.size()) < k.lambda) break;  // budget met exactly
-      std::vector<int> order(k.lambda);
-      std::iota(order.begin(), order.end(), 0);
-      std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
-        return problem.Cost(evaluated[a]) < problem.Cost(evaluated[b]);
-      });
+      const std::vector<int> order = RankByCost(problem, evaluated);
 
       // Recombination (tutorial 41-42).
       VectorXd y_w = VectorXd::Zero(n);

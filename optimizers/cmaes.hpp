@@ -14,6 +14,8 @@ struct CmaesOptions {
   // Restart with a doubled population whenever a stop criterion fires (IPOP-CMA-ES); when
   // false, restarts keep lambda.
   bool ipop = false;
+  // How a sample outside [0,1]^n is evaluated: "mirror" or "clamp" (BoxHandlings()).
+  std::string bounds = "mirror";
   // Stop criterion (then restart): sigma * max(sqrt(diag C)) below this, (0, 1).
   double tolx = 1e-11;
 

@@ -10,7 +10,9 @@
 #include "optimizers/nlopt_catalogue.hpp"
 #include "optimizers/pagmo/algorithms.hpp"
 #include "optimizers/random_search.hpp"
+#include "optimizers/snes.hpp"
 #include "optimizers/ssga.hpp"
+#include "optimizers/xnes.hpp"
 
 namespace gaitopt::optimizers {
 namespace {
@@ -57,6 +59,14 @@ const std::vector<Registered>& Table() {
         Register<Cmaes>("cmaes",
                         "CMA-ES, Hansen's tutorial defaults, mirrored box, optional IPOP restarts",
                         CmaesFields()),
+        Register<Xnes>("xnes",
+                       "exponential NES (Glasmachers 2010): full shape, rank utilities summing to "
+                       "zero, mirrored box",
+                       XnesFields()),
+        Register<Snes>("snes",
+                       "separable NES (Schaul 2011): per-coordinate step sizes, rank utilities, "
+                       "mirrored box",
+                       SnesFields()),
     };
     // crs2 and isres: two rows of the NLopt catalogue with gaitopt's populations.
     Append(out, GaitoptNloptEntries(), MakeNloptOptimizer);

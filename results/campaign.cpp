@@ -16,6 +16,7 @@
 #include "results/campaign_report.hpp"
 #include "results/folder_identity.hpp"
 #include "results/run_files.hpp"
+#include "results/statistics.hpp"
 #include "sim/ode_runtime.hpp"
 
 namespace gaitopt::results {
@@ -56,13 +57,15 @@ ReportSpec ReportSpecOf(const CampaignConfig& config, objective::Sense sense) {
   return spec;
 }
 
-std::vector<std::string> TinyBudgetWarnings(const CampaignConfig& config) {
+std::vector<std::string> CampaignWarnings(const CampaignConfig& config) {
   std::vector<std::string> warnings;
   for (const auto& name : config.optimizers) {
     const auto optimizer = optimizers::MakeOptimizer(name, config.optimizer_settings);
     if (auto w = optimizers::TinyBudgetWarning(*optimizer, config.dimension, config.budget))
       warnings.push_back(*w);
   }
+  if (auto w = SignificanceWarning(static_cast<int>(config.optimizers.size()), config.seeds))
+    warnings.push_back(*w);
   return warnings;
 }
 
@@ -259,7 +262,7 @@ CampaignOutcome RunCampaign(const ResolvedCampaign& campaign, const objective::P
     if (observer) {
       observer->OnStarted(
           {out, outcome.resumed, config.optimizers.size(), config.seeds, config.budget,
-           campaign.spec.threads, TinyBudgetWarnings(config), outcome.previous_failure},
+           campaign.spec.threads, CampaignWarnings(config), outcome.previous_failure},
           progress);
     }
     RunCampaignGrid(config, problem, out, campaign.spec.threads, context, &progress, observer,

@@ -44,8 +44,9 @@ struct CampaignConfig {
 ReportSpec ReportSpecOf(const CampaignConfig& config, objective::Sense sense);
 
 // One warning per optimizer of the configuration whose budget does not exceed its initial
-// population or sample (optimizers::TinyBudgetWarning), in the configuration's order.
-std::vector<std::string> TinyBudgetWarnings(const CampaignConfig& config);
+// population or sample (optimizers::TinyBudgetWarning), in the configuration's order; then one
+// when its seeds are too few for any pair to be significant (SignificanceWarning).
+std::vector<std::string> CampaignWarnings(const CampaignConfig& config);
 
 // Live counters for a progress display (updated from the worker threads).
 struct CampaignProgress {
@@ -82,7 +83,8 @@ struct CampaignStart {
   int seeds = 0;
   long budget = 0;
   int threads = 1;
-  // One line per optimizer whose budget is spent on its initial sample alone (TinyBudgetWarnings).
+  // One line per optimizer whose budget is spent on its initial sample alone, and one when the
+  // seeds are too few for any significant pair (CampaignWarnings).
   std::vector<std::string> warnings;
   // The error the previous session of this campaign failed with ("" when it did not fail).
   std::string previous_failure;

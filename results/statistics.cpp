@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <numeric>
 
 namespace gaitopt::results {
@@ -91,6 +92,33 @@ std::vector<double> HolmAdjust(const std::vector<double>& p) {
     adjusted[order[i]] = running;
   }
   return adjusted;
+}
+
+double SmallestAttainableP(int m, int n) {
+  std::vector<double> a(m), b(n);
+  std::iota(a.begin(), a.end(), 0.0);
+  std::iota(b.begin(), b.end(), static_cast<double>(m));
+  return MannWhitneyU(a, b).p;
+}
+
+std::optional<std::string> SignificanceWarning(int optimizers, int seeds, double alpha) {
+  if (optimizers < 2 || seeds < 1) return std::nullopt;
+  const double pairs = optimizers * (optimizers - 1) / 2.0;
+  auto adjusted = [&](int s) { return std::min(1.0, pairs * SmallestAttainableP(s, s)); };
+  if (adjusted(seeds) < alpha) return std::nullopt;
+  int enough = seeds + 1;
+  while (adjusted(enough) >= alpha) ++enough;
+  auto text = [](double v) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.3g", v);
+    return std::string(buf);
+  };
+  return "with " + std::to_string(seeds) + " seeds no pair of the " + std::to_string(optimizers) +
+         " optimizers can differ significantly after Holm correction: the smallest attainable "
+         "Mann-Whitney p is " + text(SmallestAttainableP(seeds, seeds)) + ", " +
+         text(adjusted(seeds)) + " after adjusting for " + text(pairs) +
+         " pairs (alpha " + text(alpha) + "); " + std::to_string(enough) +
+         " seeds or more could give a significant pair";
 }
 
 double VarghaDelaneyA12(const std::vector<double>& a, const std::vector<double>& b) {

@@ -1,6 +1,8 @@
 // Rank statistics for comparing optimizers: Mann-Whitney U, Holm correction, Vargha-Delaney A12.
 #pragma once
 
+#include <optional>
+#include <string>
 #include <vector>
 
 namespace gaitopt::results {
@@ -21,6 +23,16 @@ MannWhitney MannWhitneyU(const std::vector<double>& a, const std::vector<double>
 
 // Holm's step-down adjustment of p-values (same order as the input).
 std::vector<double> HolmAdjust(const std::vector<double>& p);
+
+// The smallest two-sided p-value MannWhitneyU can give for samples of sizes m and n (two
+// samples that do not overlap): 2 / C(m + n, m) when exact.
+double SmallestAttainableP(int m, int n);
+
+// When no pair of `optimizers` optimizers, `seeds` runs each, can differ significantly after
+// Holm correction at level alpha (the smallest attainable p times the number of pairs is not
+// below alpha), a one-line warning naming the smallest number of seeds with which one could;
+// nullopt otherwise (and for fewer than two optimizers).
+std::optional<std::string> SignificanceWarning(int optimizers, int seeds, double alpha = 0.05);
 
 // Vargha-Delaney A12: P(a > b) + P(a = b) / 2 for a random pair; 0.5 means no effect.
 double VarghaDelaneyA12(const std::vector<double>& a, const std::vector<double>& b);

@@ -1,0 +1,51 @@
+// Pieces shared by the evolution strategies (cmaes, xnes, snes): the box, ranks, utilities.
+#pragma once
+
+#include <random>
+#include <string>
+#include <vector>
+
+#include "objective/budgeted_problem.hpp"
+
+namespace gaitopt::optimizers {
+
+// Periodic reflection into [0,1]: ... 1 -> 0 -> 1 ... (a mirror at each bound), as pycma's
+// BoundTransform outside its identity zone.
+double MirrorIntoUnit(double v);
+
+// How an ES maps a sample that left [0,1]^n to the point evaluated (the `bounds` option):
+// "mirror": periodic reflection (MirrorIntoUnit), and the update uses the reflected point, so
+// the distribution never puts mass on a bound; "clamp": projection onto the box (each
+// coordinate clipped), and the update uses the sample as drawn (as pagmo's xNES and CMA-ES do),
+// so a coordinate whose mean lies beyond a bound is evaluated at that bound.
+inline const std::vector<std::string>& BoxHandlings() {
+  static const std::vector<std::string> names = {"mirror", "clamp"};
+  return names;
+}
+
+// The point evaluated for sample x under `bounds` ("mirror" or "clamp").
+std::vector<double> IntoBox(const std::vector<double>& x, const std::string& bounds);
+
+// The population size of Hansen's CMA-ES and of xNES/SNES (Wierstra et al. 2014, Table 1):
+// 4 + floor(3 ln n).
+int DefaultPopulation(int n);
+
+// Indices of `evaluated` from best to worst by the problem's cost (a stable sort: ties keep
+// sampling order, so a run is reproducible).
+std::vector<int> RankByCost(const objective::BudgetedProblem& problem,
+                            const std::vector<objective::Evaluation>& evaluated);
+
+// The fitness shaping of NES (Wierstra et al., JMLR 15, 2014, eq. (7)): for rank k = 1..lambda,
+// u_k = max(0, ln(lambda/2 + 1) - ln k) / sum_j max(0, ln(lambda/2 + 1) - ln j) - 1/lambda.
+// They sum to zero, so the worst samples get the negative weight -1/lambda (they push the
+// mean and the shape away from themselves, like active CMA-ES's negative weights). With
+// `negative` false the -1/lambda is left out (weights >= 0 summing to 1, CMA-ES-like).
+std::vector<double> NesUtilities(int lambda, bool negative = true);
+
+// lambda standard normal vectors of dimension n; with `mirrored`, every second one is the
+// negation of the one before it (mirrored sampling, Brockhoff et al., PPSN 2010), which cancels
+// the sampling noise of the mean's update to first order.
+std::vector<std::vector<double>> StandardNormalSamples(std::mt19937_64& rng, int lambda, int n,
+                                                       bool mirrored);
+
+}  // namespace gaitopt::optimizers

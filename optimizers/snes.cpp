@@ -1,0 +1,89 @@
+#include "optimizers/snes.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+
+#include "optimizers/evolution_strategy.hpp"
+
+namespace gaitopt::optimizers {
+
+std::optional<std::string> SnesOptions::Validate() const {
+  return ValidateFields("snes", SnesFields(), *this);
+}
+
+const std::vector<OptionField<SnesOptions>>& SnesFields() {
+  using O = SnesOptions;
+  static const std::vector<OptionField<O>> fields = {
+      RealField<O>("sigma0", "initial step size of each coordinate (box units)", &O::sigma0, 0, 1,
+                   true),
+      AutoIntField<O>("population", "samples per generation (auto: 4 + floor(3 ln n))",
+                      &O::population, 2, 100000),
+      AutoRealField<O>("eta_mu", "learning rate of the mean (auto: 1)", &O::eta_mu, 0, 1, true),
+      AutoRealField<O>("eta_sigma", "learning rate of the step sizes (auto: (3 + ln n)/(5 sqrt n))",
+                       &O::eta_sigma, 0, 1, true),
+      ChoiceField<O>("bounds", "a sample outside the box: mirror (reflect) or clamp (project)",
+                     &O::bounds, BoxHandlings()),
+      BoolField<O>("mirrored", "mirrored sampling (z, -z pairs)", &O::mirrored),
+      BoolField<O>("negative_weights", "utilities sum to zero (worst samples weigh -1/lambda)",
+                   &O::negative_weights),
+      RealField<O>("tolx", "restart when the step size falls below this", &O::tolx, 0, 1, true,
+                   true),
+  };
+  return fields;
+}
+
+SnesRates ComputeSnesRates(int n, const SnesOptions& options) {
+  const double dn = n;
+  return {options.population.value_or(DefaultPopulation(n)), options.eta_mu.value_or(1.0),
+          options.eta_sigma.value_or((3 + std::log(dn)) / (5 * std::sqrt(dn)))};
+}
+
+std::pair<Termination, std::string> Snes::DoRun(objective::BudgetedProblem& problem,
+                                                const RunContext& context) const {
+  std::mt19937_64 rng(context.seed);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  const int n = problem.Dimension();
+  const SnesRates rates = ComputeSnesRates(n, options_);
+  const int lambda = rates.population;
+  const std::vector<double> utilities = NesUtilities(lambda, options_.negative_weights);
+  const bool clamp = options_.bounds == "clamp";
+  std::vector<double> mu = context.x0 ? *context.x0 : problem.Inner().Centre();
+
+  while (problem.Remaining() > 0) {
+    std::vector<double> sigma(n, options_.sigma0);
+    while (problem.Remaining() > 0) {
+      auto z = StandardNormalSamples(rng, lambda, n, options_.mirrored);
+      std::vector<std::vector<double>> xs(lambda, std::vector<double>(n));
+      for (int k = 0; k < lambda; ++k) {
+        for (int d = 0; d < n; ++d) xs[k][d] = mu[d] + sigma[d] * z[k][d];
+        xs[k] = IntoBox(xs[k], options_.bounds);
+        if (!clamp)
+          for (int d = 0; d < n; ++d) z[k][d] = (xs[k][d] - mu[d]) / sigma[d];
+      }
+      const auto evaluated = problem.EvaluateBatch(xs);
+      if (static_cast<int>(evaluated.size()) < lambda) break;  // budget met exactly
+      const std::vector<int> order = RankByCost(problem, evaluated);
+
+      for (int d = 0; d < n; ++d) {
+        double g_mu = 0, g_sigma = 0;
+        for (int r = 0; r < lambda; ++r) {
+          const double zk = z[order[r]][d];
+          g_mu += utilities[r] * zk;
+          g_sigma += utilities[r] * (zk * zk - 1);
+        }
+        // The mean stays in the box, so that a mirrored sample is never farther from it than
+        // the sample drawn (utilities summing to zero can push the mean out).
+        mu[d] += rates.eta_mu * sigma[d] * g_mu;
+        if (!clamp) mu[d] = MirrorIntoUnit(mu[d]);
+        sigma[d] *= std::exp(rates.eta_sigma / 2 * g_sigma);
+      }
+      const double max_sigma = *std::max_element(sigma.begin(), sigma.end());
+      if (!std::isfinite(max_sigma) || max_sigma < options_.tolx) break;
+    }
+    for (auto& v : mu) v = unit(rng);
+  }
+  return {Termination::kBudgetExhausted, ""};
+}
+
+}  // namespace gaitopt::optimizers
