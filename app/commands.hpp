@@ -13,5 +13,7 @@ int RunSweep(int argc, char** argv);
 int RunSensitivity(int argc, char** argv);
 int RunSummarize(int argc, char** argv);
 int RunCalibrate(int argc, char** argv);
+int RunView(int argc, char** argv);
+int RunReport(int argc, char** argv);
 
 }  // namespace gaitopt::app

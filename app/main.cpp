@@ -30,6 +30,8 @@ Commands:
   calibrate  fit sim.* settings to measured walks (system identification)
   summarize  rewrite a campaign's summaries from its runs (external runs included)
   plot       render the PNG figures of a campaign, sweep, sensitivity or replay folder
+  view       the 3-D walk viewer page (and MP4/GIF videos) of one or more replay folders
+  report     a campaign's report page: table, statistics, figures, the best gait's viewer
 
 Under mpirun/srun every rank runs the same command: rank 0 owns it, every rank contributes
 its --threads workers to one evaluation pool (see README "Cluster use").
@@ -83,9 +85,11 @@ int RunCommand(int argc, char** argv) {
     if (command == "sensitivity") return RunSensitivity(argc - 1, argv + 1);
     if (command == "calibrate") return RunCalibrate(argc - 1, argv + 1);
     if (command == "summarize") return RunSummarize(argc - 1, argv + 1);
+    if (command == "view") return RunView(argc - 1, argv + 1);
+    if (command == "report") return RunReport(argc - 1, argv + 1);
     std::cerr << "gaitopt: error: unknown command '" << command
               << "': expected evaluate, optimize, list, compare, sweep, sensitivity, calibrate, "
-                 "replay, summarize or plot (see gaitopt --help)\n";
+                 "replay, summarize, plot, view or report (see gaitopt --help)\n";
     return 2;
   } catch (const gaitopt::results::Interrupted& e) {
     std::cerr << "gaitopt: " << e.what() << "\n";

@@ -7,6 +7,7 @@
 
 #include "app/cli.hpp"
 #include "app/commands.hpp"
+#include "app/python_tools.hpp"
 #include "results/campaign_report.hpp"
 
 namespace gaitopt::app {
@@ -15,37 +16,9 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// Quotes a word for /bin/sh.
-std::string ShellQuote(const std::string& s) {
-  std::string q = "'";
-  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
-}
-
-bool HasMatplotlib(const std::string& python) {
-  const std::string cmd = ShellQuote(python) + " -c 'import matplotlib' >/dev/null 2>&1";
-  return std::system(cmd.c_str()) == 0;
-}
-
-// $GAITOPT_PYTHON, Debian's /usr/bin/python3, then python3 on PATH: the first with matplotlib.
-std::string FindPython() {
-  std::vector<std::string> candidates;
-  if (const char* env = std::getenv("GAITOPT_PYTHON")) candidates.push_back(env);
-  candidates.push_back("/usr/bin/python3");
-  candidates.push_back("python3");
-  for (const auto& c : candidates)
-    if (HasMatplotlib(c)) return c;
-  std::string tried;
-  for (const auto& c : candidates) tried += (tried.empty() ? "" : ", ") + c;
-  throw UsageError(
-      "no Python with matplotlib found (tried " + tried +
-      "): install it with `apt-get install python3-matplotlib` (scripts/setup.sh does), "
-      "or point GAITOPT_PYTHON at an interpreter that has it");
-}
-
 std::string PlotScript() {
   if (const char* env = std::getenv("GAITOPT_PLOT_SCRIPT")) return env;
-  return std::string(GAITOPT_SOURCE_DIR) + "/scripts/plot.py";
+  return ScriptPath("plot.py");
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 #include "app/cli.hpp"
 #include "app/commands.hpp"
 #include "app/run_setup.hpp"
+#include "app/walk_outputs.hpp"
 
 namespace gaitopt::app {
 
@@ -15,14 +16,16 @@ int RunReplay(int argc, char** argv) {
   options.add_options()("out", po::value<std::string>()->required(),
                         "DIR: new folder for trajectory.csv, steps.csv, replay.json")(
       "every", po::value<int>()->default_value(1), "N: record every N-th physics step (>= 1)");
+  AddWalkOutputOptions(options);
   AddSettingOptions(options);
   po::variables_map vm;
   if (!ParseCommandLine(argc, argv, options,
                         "Usage: gaitopt replay (--manual | --paper-optimized | --genome FILE | "
-                        "--run DIR) --out DIR",
+                        "--run DIR) --out DIR [--html FILE] [--video FILE] [--gif FILE]",
                         &vm, nullptr, SettingsHelp())) {
     return 0;
   }
+  const WalkOutputs outputs = CheckWalkOutputs(vm);  // before anything is written
   results::ReplaySpec spec;
   spec.settings = GaitSettingsFrom(CollectSettings(vm), nullptr);
   spec.x = ChooseGenome(vm, spec.settings, &spec.source);
@@ -34,6 +37,11 @@ int RunReplay(int argc, char** argv) {
             << " m, min height " << r.walk.min_height_m << " m, fitness " << r.fitness << "\nwrote "
             << spec.out << "/{trajectory.csv,steps.csv,replay.json} (" << r.samples
             << " samples)\n";
+  if (outputs.Any()) {
+    results::WalkPageSpec page;
+    page.replays = {spec.out};
+    WriteWalkOutputs(outputs, page);
+  }
   return 0;
 }
 

@@ -151,6 +151,21 @@ RefreshOutcome RefreshCampaign(const std::string& campaign_dir) {
     ExportIoh(campaign_dir, outcome.report, outcome.runs,
               ContextBlock({})["gaitopt_version"].get<std::string>());
   }
+  // The status follows the run records: every run of the grid recorded and summarized is a
+  // complete campaign (a session whose summary stage failed left it "running" or "failed").
+  UpdateManifest(campaign_dir, [&](nlohmann::json& manifest) {
+    const nlohmann::json& config = manifest["config"];
+    if (!config.is_object() || !config["optimizers"].is_array() || !config["seeds"].is_number())
+      return;
+    size_t recorded = 0;
+    for (const auto& name : config["optimizers"])
+      if (name.is_string()) recorded += RunsOf(outcome.runs, name.get<std::string>()).size();
+    const size_t expected = config["optimizers"].size() * config["seeds"].get<size_t>();
+    if (recorded < expected || manifest.value("status", "") == "complete") return;
+    manifest["status"] = "complete";
+    manifest.erase("error");
+    manifest.erase("runs_recorded");
+  });
   return outcome;
 }
 

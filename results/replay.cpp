@@ -55,6 +55,31 @@ std::string StepsCsv(const sim::WalkResult& walk, const sim::SimSettings& sim) {
   return steps.str();
 }
 
+nlohmann::json PartShapesJson(const sim::RobotSpec& spec) {
+  const sim::RobotModel model = sim::BuildRobotModel(spec, sim::SimSettings{});
+  nlohmann::json parts = nlohmann::json::array();
+  for (int p = 0; p < sim::kBodies; ++p) parts.push_back(nullptr);
+  for (const sim::GeomModel& g : model.geoms) {
+    nlohmann::json part = {{"name", sim::BodyNames()[g.part]}, {"leg", g.foot_of_leg}};
+    if (g.part == 0) {
+      // The torso is the triangular plate (its collision shape is the inscribed cylinder).
+      part["shape"] = "triangle";
+      part["size"] = {spec.body_circumradius, spec.body_thickness};
+    } else if (g.shape == sim::Shape::kBox) {
+      part["shape"] = "box";
+      part["size"] = {g.size[0], g.size[1], g.size[2]};
+    } else if (g.shape == sim::Shape::kSphere) {
+      part["shape"] = "sphere";
+      part["size"] = {g.size[0]};
+    } else {
+      part["shape"] = "cylinder";
+      part["size"] = {g.size[0], g.size[1]};
+    }
+    parts[g.part] = part;
+  }
+  return parts;
+}
+
 ReplayOutcome RunReplay(const ReplaySpec& spec) {
   if (auto problem = spec.Validate()) throw objective::InputError(*problem);
   CheckFreshOutput(spec.out);
@@ -90,6 +115,8 @@ ReplayOutcome RunReplay(const ReplaySpec& spec) {
                                   {"step_time_s", settings.sim.step_time},
                                   {"settle_time_s", settings.sim.settle_time},
                                   {"geometry", body_geometry},
+                                  {"parts", PartShapesJson(settings.robot)},
+                                  {"cycles", settings.sim.cycles},
                                   {"gait", GaitJson(gait)},
                                   {"context", ContextBlock(spec.command)}};
   WriteFileAtomically(spec.out + "/trajectory.csv", TrajectoryCsv(samples));

@@ -1,6 +1,7 @@
 // Replays: one gait simulated and recorded in full (trajectory, steps) for pictures of the walk.
 #pragma once
 
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
@@ -31,6 +32,12 @@ struct ReplaySpec {
 std::string TrajectoryCsv(const std::vector<sim::TrajectorySample>& samples);
 // steps.csv: per gait step the lateral range, lowest height and each foot's contact fraction.
 std::string StepsCsv(const sim::WalkResult& walk, const sim::SimSettings& sim);
+
+// The 16 parts' shapes and sizes of `spec`, in BodyNames() order, for replay.json and the
+// viewer: {"name", "shape" ("triangle": circumradius, thickness; "box": radial, tangential,
+// vertical sides; "sphere": radius), "size" (m), "leg" (0..2 for a foot, else -1)}, each in the
+// part's own frame, the frame of its pose in trajectory.csv.
+nlohmann::json PartShapesJson(const sim::RobotSpec& spec);
 
 // What a replay measured.
 struct ReplayOutcome {

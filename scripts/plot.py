@@ -25,7 +25,7 @@ import os
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))  # its siblings, however loaded
-from plot_common import np, plt, number, read_csv, save  # noqa: E402
+from plot_common import np, plt, number, read_csv, save, series_styles  # noqa: E402
 from plot_analysis import plot_calibration, plot_replay, plot_sensitivity  # noqa: E402
 
 
@@ -75,6 +75,23 @@ def stack(curves, budget):
     return matrix
 
 
+def final_median(curves, maximize):
+    values = np.array([c[-1] if len(c) else np.nan for c in curves], dtype=float)
+    values = np.where(np.isfinite(values), values, -np.inf if maximize else np.inf)
+    return float(np.median(values)) if len(values) else (-np.inf if maximize else np.inf)
+
+
+def ranked(names, runs, maximize):
+    """The names ordered by final median, best first (ties keep the campaign's order)."""
+    key = {n: final_median(runs[n], maximize) for n in names}
+    return sorted(names, key=lambda n: -key[n] if maximize else key[n])
+
+
+def outside_legend(ax):
+    """The legend to the right of the axes, never over the curves."""
+    ax.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), borderaxespad=0.0, fontsize="small")
+
+
 def plot_campaign(campaign):
     manifest, runs = load(campaign)
     config = manifest["config"]
@@ -88,16 +105,22 @@ def plot_campaign(campaign):
     if not names:
         sys.stderr.write("no finished runs in %s\n" % campaign)
         return 2
-    colors = plt.rcParams["axes.prop_cycle"].by_key()["color"]
     title = "%s (n = %d), budget %d, %d seeds" % (config["objective"], config["dimension"], budget,
                                                    config["seeds"])
+    # The status comes from the run records, not the manifest (whose status a failed summary
+    # stage can leave at "running").
     recorded = sum(len(runs.get(n, [])) for n in config["optimizers"])
     total = len(config["optimizers"]) * int(config["seeds"])
-    if recorded < total or manifest.get("status") != "complete":
-        # An unfinished campaign (interrupted or still running): say so, in the output and titles.
+    if recorded < total:
         title += " - unfinished: %d of %d runs" % (recorded, total)
         print("%s is unfinished (status %s): %d of %d runs recorded" %
               (campaign, manifest.get("status", "unknown"), recorded, total))
+    elif manifest.get("status") != "complete":
+        print("%s: all %d runs are recorded but manifest.json says %s (gaitopt summarize sets it)" %
+              (campaign, total, manifest.get("status", "unknown")))
+    # Best final median first: legends and the box plot read in rank order.
+    names = ranked(names, runs, maximize)
+    style = dict(zip(names, series_styles(len(names))))
     x = np.arange(1, budget + 1)
 
     # Convergence: median and IQR of the best feasible value so far (missing = not yet feasible).
@@ -110,8 +133,9 @@ def plot_campaign(campaign):
             median = np.percentile(filled, 50, axis=0)
             q25 = np.percentile(filled, 25, axis=0)
             q75 = np.percentile(filled, 75, axis=0)
-        c = colors[k % len(colors)]
-        ax.plot(x, np.where(np.isfinite(median), median, np.nan), color=c, label="%s (%d runs)" % (name, len(runs[name])))
+        c, line = style[name]
+        ax.plot(x, np.where(np.isfinite(median), median, np.nan), color=c, linestyle=line,
+                label="%s (%d runs)" % (name, len(runs[name])))
         ax.fill_between(x, np.where(np.isfinite(q25), q25, np.nan), np.where(np.isfinite(q75), q75, np.nan),
                         color=c, alpha=0.2, linewidth=0)
     if maximize:
@@ -123,7 +147,7 @@ def plot_campaign(campaign):
     ax.set_xlabel("evaluations")
     ax.set_title("Convergence: median and IQR band\n" + title)
     ax.grid(alpha=0.3)
-    ax.legend()
+    outside_legend(ax)
     save(fig, campaign, "convergence.png", 110)
 
     # Final best feasible values.
@@ -133,9 +157,11 @@ def plot_campaign(campaign):
         values = np.array([c[-1] if len(c) else np.nan for c in runs[name]])
         finals.append(values[np.isfinite(values)])
     ax.boxplot(finals, labels=names, showfliers=False)
+    if len(names) > 5:
+        plt.setp(ax.get_xticklabels(), rotation=30, ha="right")
     rng = np.random.default_rng(0)  # jitter only, fixed for reproducible figures
     for k, values in enumerate(finals):
-        ax.scatter(k + 1 + rng.uniform(-0.12, 0.12, len(values)), values, s=18, color=colors[k % len(colors)],
+        ax.scatter(k + 1 + rng.uniform(-0.12, 0.12, len(values)), values, s=18, color=style[names[k]][0],
                    zorder=3)
     if maximize:
         ax.axhline(0.2, color="black", linestyle="--", linewidth=1, label="manual gait, f = 0.2")
@@ -167,14 +193,15 @@ def plot_campaign(campaign):
                 ok = reached(np.nan_to_num(curve, nan=-np.inf if maximize else np.inf), t)
                 if ok.any():
                     hits[np.argmax(ok):] += 1
-        ax.step(x, hits / (len(m) * len(targets)), where="post", color=colors[k % len(colors)], label=name)
+        ax.step(x, hits / (len(m) * len(targets)), where="post", color=style[name][0], linestyle=style[name][1],
+                label=name)
     ax.set_xscale("log")
     ax.set_ylim(0, 1)
     ax.set_xlabel("evaluations")
     ax.set_ylabel("fraction of (run, target) pairs reached")
     ax.set_title("ECDF, " + what + "\n" + title)
     ax.grid(alpha=0.3)
-    ax.legend()
+    outside_legend(ax)
     save(fig, campaign, "ecdf.png", 110)
     print("wrote %s/{convergence,final,ecdf}.png" % campaign)
     return 0

@@ -1,5 +1,7 @@
 #!/usr/bin/env bash
 # Installs what is missing (Debian packages only), then configures and builds gaitopt in build/.
+# libjs-three is inlined into the walk viewer pages; ffmpeg and chromium render the videos and
+# run the browser tests (which are skipped, with the reason, where Chromium cannot start).
 # Idempotent: packages already installed are left alone; a second run only rebuilds.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -10,6 +12,7 @@ packages=(
   nlohmann-json3-dev libgtest-dev libbenchmark-dev libopenmpi-dev openmpi-bin libpagmo-dev
   python3-dev pybind11-dev python3-pybind11 python3-scipy python3-deap python3-pytest
   clang libclang-rt-14-dev
+  libjs-three ffmpeg chromium
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -119,3 +119,14 @@ add_gaitopt_test(beats_random_test beats_random_test.cpp LIBS gaitopt::optimizer
 add_gaitopt_test(pagmo_bridge_test pagmo_bridge_test.cpp
   LIBS gaitopt::pagmo gaitopt::optimizers nlohmann_json::nlohmann_json)
 add_dependencies(pagmo_bridge_test gaitopt)
+add_gaitopt_test(walk_page_test walk_page_test.cpp LIBS gaitopt::results nlohmann_json::nlohmann_json)
+add_dependencies(walk_page_test gaitopt)
+# The viewer, report page and videos in headless Chromium (skipped, exit 77, when it cannot start).
+if(GAITOPT_TEST_PYTHON3)
+  foreach(case Viewer Report Videos)
+    add_test(NAME Browser${case}
+      COMMAND ${GAITOPT_TEST_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/browser/browser_test.py
+        ${case} $<TARGET_FILE:gaitopt> ${CMAKE_CURRENT_BINARY_DIR}/browser_scratch/${case})
+    set_tests_properties(Browser${case} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300 PROCESSORS 2)
+  endforeach()
+endif()

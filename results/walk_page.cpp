@@ -1,0 +1,270 @@
+#include "results/walk_page.hpp"
+
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "objective/input_error.hpp"
+#include "objective/parse.hpp"
+#include "results/run_files.hpp"
+#include "sim/model.hpp"
+
+namespace gaitopt::results {
+
+namespace fs = std::filesystem;
+using objective::InputError;
+
+namespace {
+
+constexpr size_t kMaxGaits = 6;
+
+std::vector<std::string> SplitCsvLine(const std::string& line) {
+  std::vector<std::string> cells;
+  std::string cell;
+  std::istringstream in(line);
+  while (std::getline(in, cell, ',')) cells.push_back(cell);
+  if (!line.empty() && line.back() == ',') cells.emplace_back();
+  return cells;
+}
+
+// A CSV cell that must be a finite number; the text is kept verbatim (it is valid JSON).
+const std::string& NumberCell(const std::string& cell, const std::string& path, size_t row) {
+  char* end = nullptr;
+  errno = 0;
+  const double v = std::strtod(cell.c_str(), &end);
+  if (cell.empty() || *end != '\0' || !std::isfinite(v) || errno == ERANGE ||
+      cell.find_first_of("xXnN") != std::string::npos) {
+    throw InputError(path + " row " + std::to_string(row + 1) + ": '" + cell +
+                     "' is not a finite number (a damaged trajectory)");
+  }
+  return cell;
+}
+
+std::string Replace(std::string text, const std::string& key, const std::string& value) {
+  const size_t at = text.find(key);
+  if (at == std::string::npos) throw InputError("viewer template lacks " + key);
+  return text.replace(at, key.size(), value);
+}
+
+// Inlined text must not close its <script> early.
+std::string ScriptSafe(std::string text) {
+  for (size_t at = text.find("</"); at != std::string::npos; at = text.find("</", at + 3))
+    text.replace(at, 2, "<\\/");
+  return text;
+}
+
+struct GaitData {
+  std::string json;
+  size_t frames = 0;
+};
+
+GaitData OneGait(const std::string& dir, const std::string& label, double fps) {
+  if (!fs::is_directory(dir))
+    throw InputError("replay folder '" + dir + "' does not exist (expected gaitopt replay --out)");
+  const std::string summary_path = dir + "/replay.json";
+  const std::string trajectory_path = dir + "/trajectory.csv";
+  nlohmann::json summary;
+  try {
+    summary = nlohmann::json::parse(ReadTextFile(summary_path, "the replay summary"));
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(summary_path + " is not valid JSON: " + e.what());
+  }
+  if (!summary.is_object() || !summary.contains("parts") || !summary["parts"].is_array() ||
+      summary["parts"].size() != static_cast<size_t>(sim::kBodies)) {
+    throw InputError(summary_path +
+                     " has no \"parts\" (the 16 parts' shapes): written by an older gaitopt; "
+                     "rerun gaitopt replay");
+  }
+  std::istringstream csv(ReadTextFile(trajectory_path, "the trajectory"));
+  std::string line;
+  std::getline(csv, line);
+  const std::vector<std::string> header = SplitCsvLine(line);
+  auto column = [&](const std::string& name) {
+    for (size_t i = 0; i < header.size(); ++i)
+      if (header[i] == name) return i;
+    throw InputError(trajectory_path + " has no column '" + name + "'");
+  };
+  const size_t time_col = column("time_s"), step_col = column("step");
+  const size_t pose_col = column(std::string(sim::BodyNames()[0]) + ".x");
+  const size_t contact_col = column("foot1.contact");
+  std::ostringstream t, step, row, pose, contact, steps;
+  size_t frames = 0, rows = 0;
+  int last_step = 0, step_count = 0;
+  std::string last_line;
+  bool last_taken = false;
+  auto take = [&](const std::vector<std::string>& cells, size_t r) {
+    const char* sep = frames ? "," : "";
+    t << sep << NumberCell(cells[time_col], trajectory_path, r);
+    step << sep << cells[step_col];
+    row << sep << r;
+    pose << sep << "[";
+    for (size_t i = 0; i < static_cast<size_t>(sim::kBodies) * 7; ++i)
+      pose << (i ? "," : "") << NumberCell(cells[pose_col + i], trajectory_path, r);
+    pose << "]";
+    contact << sep << "[";
+    for (size_t l = 0; l < static_cast<size_t>(sim::kLegs); ++l)
+      contact << (l ? "," : "") << (cells[contact_col + l] == "1" ? 1 : 0);
+    contact << "]";
+    ++frames;
+  };
+  std::vector<std::string> cells;
+  double next_time = 0;
+  while (std::getline(csv, line)) {
+    if (line.empty()) continue;
+    cells = SplitCsvLine(line);
+    if (cells.size() != header.size()) {
+      throw InputError(trajectory_path + " row " + std::to_string(rows + 1) + " has " +
+                       std::to_string(cells.size()) + " cells, the header " +
+                       std::to_string(header.size()));
+    }
+    const double time =
+        std::strtod(NumberCell(cells[time_col], trajectory_path, rows).c_str(), nullptr);
+    const int s = std::atoi(cells[step_col].c_str());
+    if (s != last_step && s > 0) {
+      steps << (step_count ? "," : "") << "{\"step\":" << s << ",\"t\":" << cells[time_col] << "}";
+      ++step_count;
+    }
+    last_step = s;
+    last_taken = time + 1e-12 >= next_time;
+    if (last_taken) {
+      take(cells, rows);
+      next_time = std::floor(time * fps + 1e-9) / fps + 1.0 / fps;
+    }
+    ++rows;
+  }
+  if (rows == 0) throw InputError(trajectory_path + " has no samples");
+  if (!last_taken) take(cells, rows - 1);  // the end of the walk is always shown
+  int foot_parts[sim::kLegs];
+  int legs = 0;
+  nlohmann::json parts = nlohmann::json::array();
+  for (size_t p = 0; p < summary["parts"].size(); ++p) {
+    const nlohmann::json& part = summary["parts"][p];
+    parts.push_back({{"name", part.value("name", "")},
+                     {"shape", part.value("shape", "")},
+                     {"size", part.value("size", nlohmann::json::array())},
+                     {"leg", part.value("leg", -1)}});
+    if (part.value("leg", -1) >= 0 && legs < sim::kLegs) foot_parts[legs++] = static_cast<int>(p);
+  }
+  if (legs != sim::kLegs) throw InputError(summary_path + ": expected 3 feet among the parts");
+  nlohmann::json head = {{"label", label.empty() ? summary.value("source", dir) : label},
+                         {"source", summary.value("source", "")},
+                         {"folder", dir},
+                         {"fitness", summary.value("fitness", nlohmann::json())},
+                         {"distance_m", summary.value("distance_m", nlohmann::json())},
+                         {"parts", parts},
+                         {"foot_parts", {foot_parts[0], foot_parts[1], foot_parts[2]}},
+                         {"step_count", step_count},
+                         {"trajectory_rows", rows}};
+  std::string json = head.dump();
+  json.pop_back();  // the closing brace: the frames follow
+  json += ",\"steps\":[" + steps.str() + "],\"t\":[" + t.str() + "],\"step\":[" + step.str() +
+          "],\"row\":[" + row.str() + "],\"pose\":[" + pose.str() + "],\"contact\":[" +
+          contact.str() + "]}";
+  return {json, frames};
+}
+
+std::vector<GaitData> AllGaits(const WalkPageSpec& spec) {
+  if (auto problem = spec.Validate()) throw InputError(*problem);
+  std::vector<GaitData> gaits;
+  for (size_t k = 0; k < spec.replays.size(); ++k)
+    gaits.push_back(OneGait(spec.replays[k], spec.labels.empty() ? "" : spec.labels[k], spec.fps));
+  return gaits;
+}
+
+std::string DataJson(const WalkPageSpec& spec, const std::vector<GaitData>& gaits) {
+  std::string json = std::string("{\"layout\":\"") +
+                     (spec.layout == WalkLayout::kGhost ? "ghost" : "side") +
+                     "\",\"fps\":" + objective::FormatNumber(spec.fps) + ",\"gaits\":[";
+  for (size_t k = 0; k < gaits.size(); ++k) json += (k ? "," : "") + gaits[k].json;
+  return json + "]}";
+}
+
+WalkViewerParts ViewerFrom(const WalkPageSpec& spec, const std::string& data) {
+  const std::string three = spec.three_dir + "/three.min.js";
+  const std::string orbit = spec.three_dir + "/examples/js/controls/OrbitControls.js";
+  for (const auto& path : {three, orbit}) {
+    if (!fs::is_regular_file(path)) {
+      throw InputError("three.js not found at " + path +
+                       ": install Debian's libjs-three (apt-get install libjs-three; "
+                       "scripts/setup.sh does)");
+    }
+  }
+  const std::string dir = spec.viewer_dir.empty() ? DefaultViewerDir() : spec.viewer_dir;
+  WalkViewerParts parts;
+  parts.css = ReadTextFile(dir + "/viewer.css", "the viewer's style");
+  parts.scripts = "<script>" + ScriptSafe(ReadTextFile(three, "three.js")) + "</script>\n<script>" +
+                  ScriptSafe(ReadTextFile(orbit, "three.js OrbitControls")) +
+                  "</script>\n<script>window.GAITOPT_WALK = " + ScriptSafe(data) +
+                  ";</script>\n<script>" +
+                  ScriptSafe(ReadTextFile(dir + "/viewer.js", "the viewer script")) + "</script>";
+  return parts;
+}
+
+std::string PageFrom(const WalkPageSpec& spec, const std::string& data) {
+  const WalkViewerParts viewer = ViewerFrom(spec, data);
+  const std::string dir = spec.viewer_dir.empty() ? DefaultViewerDir() : spec.viewer_dir;
+  std::string page = ReadTextFile(dir + "/walk.html", "the viewer page template");
+  std::string title = "gaitopt walk";
+  for (const auto& r : spec.replays) title += " - " + fs::path(r).filename().string();
+  std::string escaped;
+  for (char c : title)
+    escaped += c == '<' ? std::string("&lt;") : c == '&' ? "&amp;" : std::string(1, c);
+  page = Replace(page, "@TITLE@", escaped);
+  page = Replace(page, "@VIEWER_CSS@", viewer.css);
+  return Replace(page, "@VIEWER_SCRIPTS@", viewer.scripts);
+}
+
+}  // namespace
+
+std::optional<std::string> WalkPageSpec::Validate() const {
+  if (replays.empty()) return "no replay folder given: expected 1 to 6";
+  if (replays.size() > kMaxGaits)
+    return std::to_string(replays.size()) + " replay folders: expected 1 to 6";
+  if (!labels.empty() && labels.size() != replays.size()) {
+    return std::to_string(labels.size()) + " labels for " + std::to_string(replays.size()) +
+           " replays: expected one each";
+  }
+  if (!(fps > 0 && fps <= 240))
+    return "fps " + objective::FormatNumber(fps) + " is invalid: expected (0, 240]";
+  return std::nullopt;
+}
+
+std::string DefaultViewerDir() { return std::string(GAITOPT_SOURCE_DIR) + "/data/viewer"; }
+
+std::string ReadTextFile(const std::string& path, const std::string& what) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in || fs::is_directory(path)) throw InputError(what + " '" + path + "' cannot be read");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+std::string WalkPageData(const WalkPageSpec& spec) { return DataJson(spec, AllGaits(spec)); }
+
+WalkViewerParts WalkViewer(const WalkPageSpec& spec) {
+  return ViewerFrom(spec, WalkPageData(spec));
+}
+
+std::string WalkPageHtml(const WalkPageSpec& spec) { return PageFrom(spec, WalkPageData(spec)); }
+
+WalkPageOutcome WriteWalkPage(const WalkPageSpec& spec, const std::string& out) {
+  if (out.empty()) throw InputError("the page's file name is empty");
+  if (fs::exists(out))
+    throw InputError("'" + out + "' exists: results are never overwritten (choose a new file)");
+  const fs::path parent = fs::path(out).parent_path();
+  if (!parent.empty() && !fs::is_directory(parent))
+    throw InputError("the folder of '" + out + "' does not exist");
+  const std::vector<GaitData> gaits = AllGaits(spec);
+  const std::string page = PageFrom(spec, DataJson(spec, gaits));
+  WriteFileAtomically(out, page);
+  WalkPageOutcome outcome;
+  outcome.bytes = page.size();
+  for (const auto& g : gaits) outcome.frames.push_back(g.frames);
+  return outcome;
+}
+
+}  // namespace gaitopt::results
