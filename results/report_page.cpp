@@ -117,8 +117,8 @@ objective::GaitSettings CampaignGaitSettings(const std::string& campaign) {
     throw InputError(campaign + " is a campaign on " + config.value("objective", "?") +
                      ", not on the gait: it has no walk to show");
   objective::Settings kv;
-  for (const auto& [key, value] :
-       config.value("objective_settings", nlohmann::json::object()).items())
+  const nlohmann::json settings = config.value("objective_settings", nlohmann::json::object());
+  for (const auto& [key, value] : settings.items())
     kv.emplace_back(key, value.is_string() ? value.get<std::string>() : value.dump());
   return objective::GaitSettingsFrom(kv, nullptr);
 }

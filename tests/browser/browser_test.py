@@ -90,7 +90,7 @@ def colour_counts(png):
             r, g, b = row[x], row[x + 1], row[x + 2]
             if r > 120 and r - b > 90 and r > g + 40:
                 robot += 1
-            elif abs(r - g) < 12 and abs(g - b) < 16 and 110 < r < 235:
+            elif abs(r - g) < 8 and g - 16 < b <= g + 1 and 110 < r < 240:  # grey, not the bluish sky
                 floor += 1
     return robot, floor
 
