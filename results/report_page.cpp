@@ -56,8 +56,6 @@ std::string Base64(const std::string& bytes) {
   return out;
 }
 
-std::string Number(double v) { return std::isfinite(v) ? objective::FormatNumber(v) : "-"; }
-
 std::string Fixed(double v) {
   if (!std::isfinite(v)) return "-";
   std::ostringstream s;
@@ -183,8 +181,8 @@ std::string ReportPageHtml(const ReportPageSpec& spec) {
   page << "<h3>Pairwise statistics</h3>\n<div class=\"wide\"><table class=\"pairs\"><tr><th>a"
           "</th><th>b</th><th>p</th><th>Holm p</th><th>significant</th><th>A12</th></tr>\n";
   for (const PairStats& p : Pairwise(report, runs)) {
-    page << "<tr><td>" << Html(p.a) << "</td><td>" << Html(p.b) << "</td><td>" << Number(p.test.p)
-         << "</td><td>" << Number(p.p_holm) << "</td><td>" << (p.p_holm < 0.05 ? "yes" : "no")
+    page << "<tr><td>" << Html(p.a) << "</td><td>" << Html(p.b) << "</td><td>" << Fixed(p.test.p)
+         << "</td><td>" << Fixed(p.p_holm) << "</td><td>" << (p.p_holm < 0.05 ? "yes" : "no")
          << "</td><td>" << Fixed(p.a12) << "</td></tr>\n";
   }
   page << "</table></div>\n<h3>summary.csv</h3>\n" << SummaryTable(spec.campaign) << "\n";
