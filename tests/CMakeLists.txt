@@ -121,6 +121,10 @@ add_gaitopt_test(pagmo_bridge_test pagmo_bridge_test.cpp
 add_dependencies(pagmo_bridge_test gaitopt)
 add_gaitopt_test(walk_page_test walk_page_test.cpp LIBS gaitopt::results nlohmann_json::nlohmann_json)
 add_dependencies(walk_page_test gaitopt)
+if(GAITOPT_TEST_PYTHON3)
+  add_test(NAME PlotStylesDistinctAndRankedForManyOptimizers
+    COMMAND ${GAITOPT_TEST_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/plot_styles_test.py)
+endif()
 # The viewer, report page and videos in headless Chromium (skipped, exit 77, when it cannot start).
 if(GAITOPT_TEST_PYTHON3)
   foreach(case Viewer Report Videos)
