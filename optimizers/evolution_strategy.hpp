@@ -13,11 +13,12 @@ namespace gaitopt::optimizers {
 // BoundTransform outside its identity zone.
 double MirrorIntoUnit(double v);
 
-// How an ES maps a sample that left [0,1]^n to the point evaluated (the `bounds` option):
-// "mirror": periodic reflection (MirrorIntoUnit), and the update uses the reflected point, so
-// the distribution never puts mass on a bound; "clamp": projection onto the box (each
-// coordinate clipped), and the update uses the sample as drawn (as pagmo's xNES and CMA-ES do),
-// so a coordinate whose mean lies beyond a bound is evaluated at that bound.
+// How an ES maps a sample x outside [0,1]^n to the point T(x) it evaluates (the `bounds`
+// option): "mirror", periodic reflection (MirrorIntoUnit); "clamp", projection onto the box
+// (each coordinate clipped), so a coordinate whose mean lies beyond a bound is evaluated at that
+// bound. xnes and snes (and cmaes with clamp) update with the sample as drawn: they optimize
+// f(T(x)) over all of R^n, as pycma's BoundTransform does. cmaes with mirror updates with the
+// reflected point instead (its behaviour since gaitopt 0.1).
 inline const std::vector<std::string>& BoxHandlings() {
   static const std::vector<std::string> names = {"mirror", "clamp"};
   return names;

@@ -47,19 +47,16 @@ std::pair<Termination, std::string> Snes::DoRun(objective::BudgetedProblem& prob
   const SnesRates rates = ComputeSnesRates(n, options_);
   const int lambda = rates.population;
   const std::vector<double> utilities = NesUtilities(lambda, options_.negative_weights);
-  const bool clamp = options_.bounds == "clamp";
   std::vector<double> mu = context.x0 ? *context.x0 : problem.Inner().Centre();
 
   while (problem.Remaining() > 0) {
     std::vector<double> sigma(n, options_.sigma0);
     while (problem.Remaining() > 0) {
-      auto z = StandardNormalSamples(rng, lambda, n, options_.mirrored);
+      const auto z = StandardNormalSamples(rng, lambda, n, options_.mirrored);
       std::vector<std::vector<double>> xs(lambda, std::vector<double>(n));
       for (int k = 0; k < lambda; ++k) {
         for (int d = 0; d < n; ++d) xs[k][d] = mu[d] + sigma[d] * z[k][d];
         xs[k] = IntoBox(xs[k], options_.bounds);
-        if (!clamp)
-          for (int d = 0; d < n; ++d) z[k][d] = (xs[k][d] - mu[d]) / sigma[d];
       }
       const auto evaluated = problem.EvaluateBatch(xs);
       if (static_cast<int>(evaluated.size()) < lambda) break;  // budget met exactly
@@ -72,10 +69,7 @@ std::pair<Termination, std::string> Snes::DoRun(objective::BudgetedProblem& prob
           g_mu += utilities[r] * zk;
           g_sigma += utilities[r] * (zk * zk - 1);
         }
-        // The mean stays in the box, so that a mirrored sample is never farther from it than
-        // the sample drawn (utilities summing to zero can push the mean out).
         mu[d] += rates.eta_mu * sigma[d] * g_mu;
-        if (!clamp) mu[d] = MirrorIntoUnit(mu[d]);
         sigma[d] *= std::exp(rates.eta_sigma / 2 * g_sigma);
       }
       const double max_sigma = *std::max_element(sigma.begin(), sigma.end());

@@ -18,10 +18,12 @@ struct SnesOptions {
   // Learning rate of the per-coordinate step sizes; auto: (3 + ln n) / (5 sqrt n) (0.18 at
   // n = 65: a diagonal is learnt about n times faster than xNES's full shape).
   std::optional<double> eta_sigma;
-  // How a sample outside [0,1]^n is evaluated: "mirror" or "clamp" (BoxHandlings()).
-  std::string bounds = "mirror";
-  // Mirrored sampling (z, -z pairs).
-  bool mirrored = false;
+  // How a sample outside [0,1]^n is evaluated: "mirror" or "clamp" (BoxHandlings()). clamp by
+  // default: on the gait at 1,000 evaluations it is worth +0.14 in median fitness to xnes
+  // (README, "Why the leader leads"), whose best gaits lie on the bounds in most coordinates.
+  std::string bounds = "clamp";
+  // Mirrored sampling (z, -z pairs); on by default (the same table: +0.01 to +0.04).
+  bool mirrored = true;
   // NES utilities shifted by -1/lambda so that they sum to zero (the paper's).
   bool negative_weights = true;
   // Restart from a uniform random point when the largest step size falls below this.
@@ -38,10 +40,9 @@ struct SnesRates {
 };
 SnesRates ComputeSnesRates(int n, const SnesOptions& options);
 
-// The search distribution is N(mu, diag(sigma)^2). Per generation: z_k ~ N(0, I),
-// x_k = mu + sigma .* z_k mirrored into [0,1] (z_k recomputed from the mirrored point, and the
-// mean mirrored back into the box after its update, so that no z_k grows by mirroring); with
-// utilities u_k by rank, mu += eta_mu sigma .* sum u_k z_k and
+// The search distribution is N(mu, diag(sigma)^2) on R^n; a sample x is evaluated at T(x), its
+// image in the box (`bounds`: mirror or clamp). Per generation: z_k ~ N(0, I),
+// x_k = mu + sigma .* z_k; with utilities u_k by rank, mu += eta_mu sigma .* sum u_k z_k and
 // sigma_i *= exp(eta_sigma/2 sum u_k (z_ki^2 - 1)). O(n) per sample: no matrix at all.
 // x0: the problem's centre (the manual gait) or a chain's start; restarts from a uniform
 // random point. Each generation is one parallel batch; the last one is truncated.

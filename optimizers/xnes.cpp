@@ -62,13 +62,12 @@ std::pair<Termination, std::string> Xnes::DoRun(objective::BudgetedProblem& prob
   const XnesRates rates = ComputeXnesRates(n, options_);
   const int lambda = rates.population;
   const std::vector<double> utilities = NesUtilities(lambda, options_.negative_weights);
-  const bool clamp = options_.bounds == "clamp";
   std::vector<double> start = context.x0 ? *context.x0 : problem.Inner().Centre();
 
   while (problem.Remaining() > 0) {
     VectorXd mu = Eigen::Map<const VectorXd>(start.data(), n);
     double sigma = options_.sigma0;
-    MatrixXd B = MatrixXd::Identity(n, n), B_inv = MatrixXd::Identity(n, n);
+    MatrixXd B = MatrixXd::Identity(n, n);
 
     while (problem.Remaining() > 0) {
       const auto z0 = StandardNormalSamples(rng, lambda, n, options_.mirrored);
@@ -78,7 +77,6 @@ std::pair<Termination, std::string> Xnes::DoRun(objective::BudgetedProblem& prob
         z[k] = Eigen::Map<const VectorXd>(z0[k].data(), n);
         const VectorXd x = mu + sigma * (B * z[k]);
         xs[k] = IntoBox(std::vector<double>(x.data(), x.data() + n), options_.bounds);
-        if (!clamp) z[k] = B_inv * (Eigen::Map<const VectorXd>(xs[k].data(), n) - mu) / sigma;
       }
       const auto evaluated = problem.EvaluateBatch(xs);
       if (static_cast<int>(evaluated.size()) < lambda) break;  // budget met exactly
@@ -97,13 +95,9 @@ std::pair<Termination, std::string> Xnes::DoRun(objective::BudgetedProblem& prob
       const double g_sigma = g_m.trace() / n;
       const MatrixXd g_b = g_m - g_sigma * MatrixXd::Identity(n, n);
 
-      // The mean stays in the box, so that a mirrored sample is never farther from it than the
-      // sample drawn (utilities summing to zero can push the mean out).
       mu += rates.eta_mu * sigma * (B * g_delta);
-      if (!clamp) mu = mu.unaryExpr(&MirrorIntoUnit);
       sigma *= std::exp(rates.eta_sigma / 2 * g_sigma);
       B = B * SymmetricExp(rates.eta_b / 2 * g_b);
-      B_inv = SymmetricExp(-rates.eta_b / 2 * g_b) * B_inv;
 
       const double max_std = sigma * B.rowwise().norm().maxCoeff();
       if (!std::isfinite(sigma) || !B.allFinite() || max_std < options_.tolx) break;

@@ -18,10 +18,12 @@ struct XnesOptions {
   // (0.0082 at n = 65).
   std::optional<double> eta_sigma;
   std::optional<double> eta_b;
-  // How a sample outside [0,1]^n is evaluated: "mirror" or "clamp" (BoxHandlings()).
-  std::string bounds = "mirror";
-  // Mirrored sampling (z, -z pairs).
-  bool mirrored = false;
+  // How a sample outside [0,1]^n is evaluated: "mirror" or "clamp" (BoxHandlings()). clamp by
+  // default: on the gait at 1,000 evaluations it is worth +0.14 in median fitness to xnes
+  // (README, "Why the leader leads"), whose best gaits lie on the bounds in most coordinates.
+  std::string bounds = "clamp";
+  // Mirrored sampling (z, -z pairs); on by default (the same table: +0.01 to +0.04).
+  bool mirrored = true;
   // NES utilities shifted by -1/lambda so that they sum to zero (the paper's); false: the
   // positive weights only.
   bool negative_weights = true;
@@ -40,10 +42,9 @@ struct XnesRates {
 };
 XnesRates ComputeXnesRates(int n, const XnesOptions& options);
 
-// The search distribution is N(mu, sigma^2 B B^T) with det B = 1. Per generation: z_k ~ N(0, I),
-// x_k = mu + sigma B z_k mirrored into [0,1] (and z_k recomputed from the mirrored point, so the
-// update sees what was evaluated; the mean is mirrored back into the box after its update, so
-// that no z_k grows by mirroring); with utilities u_k by rank, G_delta = sum u_k z_k,
+// The search distribution is N(mu, sigma^2 B B^T) with det B = 1 on R^n; a sample x is evaluated
+// at T(x), its image in the box (`bounds`: mirror or clamp). Per generation: z_k ~ N(0, I),
+// x_k = mu + sigma B z_k; with utilities u_k by rank, G_delta = sum u_k z_k,
 // G_M = sum u_k (z_k z_k^T - I), G_sigma = tr(G_M)/n, G_B = G_M - G_sigma I;
 // mu += eta_mu sigma B G_delta, sigma *= exp(eta_sigma/2 G_sigma), B *= expm(eta_b/2 G_B).
 // x0: the problem's centre (the manual gait) or a chain's start; restarts from a uniform

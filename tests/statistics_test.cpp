@@ -59,6 +59,30 @@ TEST(A12, MatchesItsDefinition) {
   EXPECT_STREQ(A12Magnitude(0.52), "negligible");
 }
 
+TEST(Significance, SmallestAttainablePIsTwoOverTheBinomialCoefficient) {
+  EXPECT_NEAR(SmallestAttainableP(3, 3), 0.1, 1e-12);         // 2 / C(6, 3)
+  EXPECT_NEAR(SmallestAttainableP(5, 5), 2.0 / 252, 1e-12);   // 2 / C(10, 5)
+  EXPECT_NEAR(SmallestAttainableP(15, 15), 2.0 / 155117520, 1e-18);
+  EXPECT_NEAR(SmallestAttainableP(2, 4), 2.0 / 15, 1e-12);
+}
+
+TEST(Significance, WarnsWhenNoPairCanSurviveHolmAndNamesTheSeedsThatCould) {
+  // 11 optimizers: 55 pairs; 3 seeds give 55 * 0.1 -> 1, 6 seeds 55 * 2/924 = 0.119,
+  // 7 seeds 55 * 2/3432 = 0.032.
+  const auto w = SignificanceWarning(11, 3);
+  ASSERT_TRUE(w.has_value());
+  EXPECT_NE(w->find("with 3 seeds"), std::string::npos) << *w;
+  EXPECT_NE(w->find("smallest attainable Mann-Whitney p is 0.1"), std::string::npos) << *w;
+  EXPECT_NE(w->find("55 pairs"), std::string::npos) << *w;
+  EXPECT_NE(w->find("7 seeds or more"), std::string::npos) << *w;
+  EXPECT_TRUE(SignificanceWarning(11, 6).has_value());
+  EXPECT_FALSE(SignificanceWarning(11, 7).has_value());
+  // 4 optimizers, 6 pairs: 5 seeds give 6 * 2/252 = 0.048 < 0.05; 4 seeds 6 * 2/70 = 0.17.
+  EXPECT_FALSE(SignificanceWarning(4, 5).has_value());
+  EXPECT_NE(SignificanceWarning(4, 4)->find("5 seeds or more"), std::string::npos);
+  EXPECT_FALSE(SignificanceWarning(1, 1).has_value());
+}
+
 TEST(Quantile, InterpolatesLikeNumpy) {
   EXPECT_DOUBLE_EQ(Quantile({1, 2, 3, 4}, 0.5), 2.5);
   EXPECT_DOUBLE_EQ(Quantile({1, 2, 3, 4}, 0.25), 1.75);
