@@ -62,7 +62,9 @@ int RunEvaluate(int argc, char** argv) {
   if (auto problem = objective::ThreadsError(threads)) throw UsageError(*problem);
   const objective::GaitSettings settings = GaitSettingsFrom(CollectSettings(vm), nullptr);
 
-  const objective::GaitProblem problem = MakeGaitProblem(settings);
+  // A robust objective (objective.robust) or the gait on one robot.
+  const std::unique_ptr<objective::GaitProblem> owned = objective::MakeGaitObjective(settings);
+  const objective::GaitProblem& problem = *owned;
   const bool print_gait = vm.count("print-gait") > 0;
 
   if (vm.count("stdin")) {

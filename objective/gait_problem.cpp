@@ -4,6 +4,9 @@
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+#include <string>
+
+#include "sim/instance.hpp"
 
 namespace gaitopt::objective {
 
@@ -19,10 +22,48 @@ double Fitness(double f_d, double f_s, const FitnessSettings& f) {
   return f.distance_weight * f_d + (1.0 - f.distance_weight) * f_s;  // Eq. (2)
 }
 
+namespace {
+
+void CheckSingleRobot(const GaitSettings& settings) {
+  if (auto problem = settings.Validate()) throw std::invalid_argument(*problem);
+  if (settings.suite.robust != RobustMode::kNone) {
+    throw std::invalid_argument(
+        "objective.robust = " + RobustModeText(settings.suite) +
+        " asks for a robust objective over " + std::to_string(settings.suite.instances) +
+        " robots, not one walk: build it with MakeGaitObjective (RobustProblem), or walk one "
+        "robot with objective.robust = none and objective.instance = K");
+  }
+}
+
+}  // namespace
+
 GaitProblem::GaitProblem(const GaitSettings& settings) : settings_(settings) {
+  CheckSingleRobot(settings_);
+  Build(nullptr);
+}
+
+GaitProblem::GaitProblem(const GaitSettings& settings, const sim::WalkResult& nominal_manual)
+    : settings_(settings) {
+  CheckSingleRobot(settings_);
+  Build(&nominal_manual);
+}
+
+GaitProblem::GaitProblem(const GaitSettings& settings, RobustBase) : settings_(settings) {
   if (auto problem = settings_.Validate()) throw std::invalid_argument(*problem);
-  model_ = sim::BuildRobotModel(settings_.robot, settings_.sim);
-  manual_ = sim::SimulateWalk(model_, ManualGait());
+  Build(nullptr);  // instance 0: a robust mode needs objective.instance = 0
+}
+
+void GaitProblem::Build(const sim::WalkResult* nominal_manual) {
+  const SuiteSettings& suite = settings_.suite;
+  model_ = sim::BuildRobotModel(sim::DrawInstance(suite.instance, settings_.robot, suite.ranges),
+                                settings_.sim);
+  if (nominal_manual) {
+    manual_ = *nominal_manual;
+  } else if (suite.instance == 0) {
+    manual_ = sim::SimulateWalk(model_, ManualGait());
+  } else {
+    manual_ = sim::SimulateWalk(settings_.robot, settings_.sim, ManualGait());
+  }
   if (manual_.failure != sim::Failure::kNone) {
     throw std::invalid_argument("the manual gait's simulation failed under these settings (" +
                                 manual_.failure_reason + "): no d_m, s_m to normalize by");

@@ -33,9 +33,14 @@ double Fitness(double f_d, double f_s, const FitnessSettings& f);
 // min_height_m, ks, kd. Constructing it simulates the manual gait once to get d_m and s_m.
 class GaitProblem : public Problem {
  public:
-  // Throws std::invalid_argument when the settings are invalid or the manual gait does not walk
-  // forward under them (the normalization of eqs. 3-4 needs d_m > 0 and s_m > 0).
+  // Throws std::invalid_argument when the settings are invalid, ask for a robust objective
+  // (RobustProblem, MakeGaitObjective) or the manual gait does not walk forward under them (the
+  // normalization of eqs. 3-4 needs d_m > 0 and s_m > 0). The robot is instance
+  // settings.suite.instance (sim::DrawInstance); d_m and s_m are always the nominal robot's
+  // (instance 0), so that the fitness of every instance is on one scale.
   explicit GaitProblem(const GaitSettings& settings);
+  // The same with the nominal robot's manual walk given (it is not simulated again).
+  GaitProblem(const GaitSettings& settings, const sim::WalkResult& nominal_manual);
 
   std::string Name() const override { return "gait"; }
   int Dimension() const override { return kGaitDimension; }
@@ -53,10 +58,20 @@ class GaitProblem : public Problem {
   GaitEvaluation EvaluateGait(const sim::Gait& gait) const;
   sim::Gait Decode(const std::vector<double>& x) const;
   const GaitSettings& Settings() const { return settings_; }
-  // The manual gait's walk under these settings: d_m = distance_m, s_m = sway_m.
+  // The robot walked: instance settings.suite.instance of settings.robot.
+  const sim::RobotSpec& Robot() const { return model_.spec; }
+  // The manual gait's walk on the nominal robot under these settings: d_m = distance_m,
+  // s_m = sway_m.
   const sim::WalkResult& ManualWalk() const { return manual_; }
 
+ protected:
+  // For RobustProblem: settings with a robust mode, walked on the nominal robot.
+  struct RobustBase {};
+  GaitProblem(const GaitSettings& settings, RobustBase);
+
  private:
+  void Build(const sim::WalkResult* nominal_manual);
+
   GaitSettings settings_;
   // Built once from the settings, shared read-only by every evaluation and thread.
   sim::RobotModel model_;

@@ -30,11 +30,50 @@ std::optional<std::string> FitnessSettings::Validate() const {
   return out.str();
 }
 
+std::optional<std::string> SuiteSettings::Validate() const {
+  std::ostringstream out;
+  if (instance < 0 || instance > std::numeric_limits<int>::max()) {
+    out << "objective.instance = " << instance << " is out of range: expected an integer in [0, "
+        << std::numeric_limits<int>::max() << "]";
+  } else if (!(cvar_alpha > 0 && cvar_alpha <= 1)) {
+    out << "objective.robust = cvar:" << cvar_alpha
+        << ": alpha is out of range: expected cvar:ALPHA with ALPHA in (0, 1]";
+  } else if (instances < 1 || instances > 10000) {
+    out << "objective.instances = " << instances
+        << " is out of range: expected an integer in [1, 10000]";
+  } else if (instance != 0 && robust != RobustMode::kNone) {
+    out << "objective.instance = " << instance
+        << " with objective.robust = " << RobustModeText(*this)
+        << " is contradictory: a robust objective runs over instances 1..objective.instances; "
+           "expected objective.instance = 0";
+  } else if (auto p = ranges.Validate()) {
+    out << "objective.instance_" << *p << " (a wider range gives a non-physical robot)";
+  } else {
+    return std::nullopt;
+  }
+  return out.str();
+}
+
+std::string RobustModeText(const SuiteSettings& suite) {
+  switch (suite.robust) {
+    case RobustMode::kNone:
+      return "none";
+    case RobustMode::kMean:
+      return "mean";
+    case RobustMode::kCvar:
+      return "cvar:" + FormatNumber(suite.cvar_alpha);
+    case RobustMode::kWorst:
+      return "worst";
+  }
+  return "none";
+}
+
 std::optional<std::string> GaitSettings::Validate() const {
   if (auto p = robot.Validate()) return "sim." + *p;
   if (auto p = sim.Validate()) return "sim." + *p;
   if (auto p = encoding.Validate()) return "objective." + *p;
-  return fitness.Validate();
+  if (auto p = fitness.Validate()) return p;
+  return suite.Validate();
 }
 
 namespace {
@@ -173,6 +212,67 @@ std::vector<SettingKey> BuildKeys() {
   GAITOPT_REAL("objective.", fitness, min_height, "m", "lowest allowed body height");
   GAITOPT_REAL("objective.", fitness, penalty_weight, "1/m", "penalty per metre of violation");
   GAITOPT_REAL("objective.", fitness, failure_value, "", "penalized value of a failed simulation");
+  // The suite's keys: recorded only when the suite is active.
+  const auto suite_active = [](const GaitSettings& s) { return s.suite.Active(); };
+  {
+    SettingKey k;
+    k.key = "objective.instance";
+    k.description = "robot instance: 0 nominal, K >= 1 a drawn robot (README Robot instances)";
+    k.get = [](const GaitSettings& s) { return std::to_string(s.suite.instance); };
+    k.set = [](GaitSettings& s, const std::string& text) -> std::optional<std::string> {
+      const auto v = ParseInteger(text);
+      if (!v) return "objective.instance = '" + text + "' is not an integer: expected 0, 1, 2, ...";
+      s.suite.instance = *v;
+      return std::nullopt;
+    };
+    k.recorded = suite_active;
+    keys.push_back(k);
+  }
+  {
+    SettingKey k;
+    k.key = "objective.robust";
+    k.description = "robust objective over instances 1..K: none, mean, cvar:ALPHA or worst";
+    k.get = [](const GaitSettings& s) { return RobustModeText(s.suite); };
+    k.set = [](GaitSettings& s, const std::string& text) -> std::optional<std::string> {
+      s.suite.cvar_alpha = 1.0;
+      if (text == "none") {
+        s.suite.robust = RobustMode::kNone;
+      } else if (text == "mean") {
+        s.suite.robust = RobustMode::kMean;
+      } else if (text == "worst") {
+        s.suite.robust = RobustMode::kWorst;
+      } else if (text.rfind("cvar:", 0) == 0) {
+        const auto alpha = ParseReal(text.substr(5));
+        if (!alpha) {
+          return "objective.robust = '" + text +
+                 "': alpha is not a number: expected cvar:ALPHA with ALPHA in (0, 1]";
+        }
+        s.suite.robust = RobustMode::kCvar;
+        s.suite.cvar_alpha = *alpha;
+      } else {
+        return "objective.robust = '" + text +
+               "' is unknown: expected none, mean, cvar:ALPHA (0 < ALPHA <= 1) or worst";
+      }
+      return std::nullopt;
+    };
+    k.recorded = suite_active;
+    keys.push_back(k);
+  }
+  keys.push_back(Integer("objective.instances", "", "robot instances K of a robust objective",
+                         [](GaitSettings& s) -> int& { return s.suite.instances; }));
+  keys.back().recorded = suite_active;
+#define GAITOPT_RANGE(field, unit, text)                                                 \
+  keys.push_back(Real("objective.instance_" #field, unit, text,                          \
+                      [](GaitSettings& s) -> double& { return s.suite.ranges.field; })); \
+  keys.back().recorded = suite_active
+  GAITOPT_RANGE(friction_spread, "", "instances: relative spread of the ground friction");
+  GAITOPT_RANGE(slip_spread, "", "instances: relative spread of the contact slip");
+  GAITOPT_RANGE(mass_spread, "", "instances: relative spread of each part mass");
+  GAITOPT_RANGE(servo_spread, "", "instances: relative spread of servo torque and speed");
+  GAITOPT_RANGE(filter_spread, "", "instances: relative spread of the servo velocity filter");
+  GAITOPT_RANGE(max_slope, "rad", "instances: largest ground slope");
+  GAITOPT_RANGE(max_joint_offset, "rad", "instances: largest servo zero offset");
+#undef GAITOPT_RANGE
 #undef GAITOPT_REAL
   return keys;
 }
@@ -182,6 +282,13 @@ std::vector<SettingKey> BuildKeys() {
 const std::vector<SettingKey>& SettingKeys() {
   static const std::vector<SettingKey> keys = BuildKeys();
   return keys;
+}
+
+std::vector<std::pair<std::string, std::string>> RecordedSettings(const GaitSettings& settings) {
+  std::vector<std::pair<std::string, std::string>> text;
+  for (const auto& k : SettingKeys())
+    if (!k.recorded || k.recorded(settings)) text.emplace_back(k.key, k.get(settings));
+  return text;
 }
 
 std::optional<std::string> ApplySetting(GaitSettings& settings, const std::string& key,

@@ -4,9 +4,11 @@
 #include <functional>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "objective/gait_encoding.hpp"
+#include "sim/instance.hpp"
 #include "sim/spec.hpp"
 
 namespace gaitopt::objective {
@@ -31,12 +33,48 @@ struct FitnessSettings {
   std::optional<std::string> Validate() const;
 };
 
+// How a robust objective folds the fitness (and the constraint) over its robot instances.
+enum class RobustMode {
+  // No robust objective: one robot (objective.instance).
+  kNone,
+  // The mean over the instances.
+  kMean,
+  // Conditional value at risk: the mean of the worst ceil(alpha * K) instances.
+  kCvar,
+  // The worst instance.
+  kWorst,
+};
+
+// Which robot (or robots) the gait is evaluated on: the problem suite (README "Robot instances").
+struct SuiteSettings {
+  // Robot instance, [0, 2^31 - 1]: 0 the nominal robot, K >= 1 the robot sim::DrawInstance(K)
+  // draws. Must be 0 with a robust mode.
+  long long instance = 0;
+  // Robust objective over instances 1..instances (kNone: off).
+  RobustMode robust = RobustMode::kNone;
+  // Share of the worst instances that CVaR averages, (0, 1] (robust = cvar only).
+  double cvar_alpha = 1.0;
+  // Number of instances K of a robust objective, [1, 10000].
+  int instances = 8;
+  // The instance distribution.
+  sim::InstanceRanges ranges;
+
+  // True when the settings differ from the nominal single robot (the keys are then recorded).
+  bool Active() const { return instance != 0 || robust != RobustMode::kNone; }
+  // First problem in words (naming the objective.* key), or nullopt when valid.
+  std::optional<std::string> Validate() const;
+};
+
+// "none", "mean", "cvar:ALPHA" or "worst".
+std::string RobustModeText(const SuiteSettings& suite);
+
 // Everything an evaluation of the gait objective depends on.
 struct GaitSettings {
   sim::RobotSpec robot;
   sim::SimSettings sim;
   EncodingSettings encoding;
   FitnessSettings fitness;
+  SuiteSettings suite;
 
   // First problem in words, or nullopt when valid.
   std::optional<std::string> Validate() const;
@@ -51,10 +89,16 @@ struct SettingKey {
   std::function<std::string(const GaitSettings&)> get;
   // Parses text into the field; returns a problem in words on a malformed value.
   std::function<std::optional<std::string>(GaitSettings&, const std::string&)> set;
+  // Whether the key is part of the records of these settings (null: always). The suite's keys
+  // are recorded only when the suite is active, so records without them stay as they were.
+  std::function<bool(const GaitSettings&)> recorded;
 };
 
 // All keys, in a stable order.
 const std::vector<SettingKey>& SettingKeys();
+// The recorded keys (SettingKey::recorded) with their values as text, in SettingKeys() order:
+// what run.json and manifest.json record and what rebuilds the settings.
+std::vector<std::pair<std::string, std::string>> RecordedSettings(const GaitSettings& settings);
 // Applies KEY=VALUE; returns the problem in words (unknown key, malformed value). Range checks
 // happen in GaitSettings::Validate().
 std::optional<std::string> ApplySetting(GaitSettings& settings, const std::string& key,

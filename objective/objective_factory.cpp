@@ -1,6 +1,7 @@
 #include "objective/objective_factory.hpp"
 
 #include "objective/input_error.hpp"
+#include "objective/robust_problem.hpp"
 #include "objective/test_functions.hpp"
 
 namespace gaitopt::objective {
@@ -37,7 +38,7 @@ ObjectiveSpec ResolveObjective(const std::string& name, std::optional<int> dimen
     }
     spec.dimension = kGaitDimension;
     spec.gait = GaitSettingsFrom(kv, rest);
-    for (const auto& k : SettingKeys()) spec.settings_text.emplace_back(k.key, k.get(spec.gait));
+    spec.settings_text = RecordedSettings(spec.gait);
     return spec;
   }
   const auto function = ParseTestFunction(name);
@@ -64,7 +65,7 @@ ObjectiveSpec ResolveObjective(const std::string& name, std::optional<int> dimen
 }
 
 std::unique_ptr<Problem> MakeProblem(const ObjectiveSpec& spec) {
-  if (spec.name == "gait") return std::make_unique<GaitProblem>(MakeGaitProblem(spec.gait));
+  if (spec.name == "gait") return MakeGaitObjective(spec.gait);
   const auto function = ParseTestFunction(spec.name);
   if (!function) throw InputError("objective '" + spec.name + "' is unknown");
   return std::make_unique<TestProblem>(*function, spec.dimension);
@@ -73,6 +74,18 @@ std::unique_ptr<Problem> MakeProblem(const ObjectiveSpec& spec) {
 GaitProblem MakeGaitProblem(const GaitSettings& settings) {
   try {
     return GaitProblem(settings);
+  } catch (const InputError&) {
+    throw;
+  } catch (const std::invalid_argument& e) {
+    throw InputError(e.what());
+  }
+}
+
+std::unique_ptr<GaitProblem> MakeGaitObjective(const GaitSettings& settings) {
+  try {
+    if (settings.suite.robust != RobustMode::kNone)
+      return std::make_unique<RobustProblem>(settings);
+    return std::make_unique<GaitProblem>(settings);
   } catch (const InputError&) {
     throw;
   } catch (const std::invalid_argument& e) {

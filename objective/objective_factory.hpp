@@ -40,8 +40,12 @@ ObjectiveSpec ResolveObjective(const std::string& name, std::optional<int> dimen
 // Builds the Problem of a resolved spec (simulating the manual gait once for the gait). Throws
 // InputError when the gait settings leave no d_m, s_m to normalize by.
 std::unique_ptr<Problem> MakeProblem(const ObjectiveSpec& spec);
-// Builds the gait Problem; InputError when the settings leave no d_m, s_m to normalize by.
+// Builds the gait Problem of one robot; InputError when the settings leave no d_m, s_m to
+// normalize by, or ask for a robust objective (use MakeGaitObjective).
 GaitProblem MakeGaitProblem(const GaitSettings& settings);
+// Builds the gait objective the settings describe: a RobustProblem when objective.robust is set,
+// the GaitProblem of one robot otherwise. InputError as MakeGaitProblem.
+std::unique_ptr<GaitProblem> MakeGaitObjective(const GaitSettings& settings);
 
 // "maximize" or "minimize" (as recorded in the files).
 const char* SenseName(Sense sense);

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace gaitopt::objective {
@@ -55,6 +56,22 @@ class Problem {
   virtual std::vector<double> Centre() const { return std::vector<double>(Dimension(), 0.5); }
   // Evaluates x (size n, entries in [0,1]; checked by the caller).
   virtual Evaluation Evaluate(const std::vector<double>& x) const = 0;
+
+  // Independent parts one evaluation consists of (the K simulated robots of a robust problem;
+  // 1 otherwise). An evaluator may run the parts of many points at once: EvaluatePart(x, k)
+  // for every k in [0, Parts()), then CombineParts gives exactly Evaluate(x).
+  virtual int Parts() const { return 1; }
+  // Part `part` of the evaluation of x; thread-safe like Evaluate.
+  virtual Evaluation EvaluatePart(const std::vector<double>& x, int part) const {
+    (void)part;
+    return Evaluate(x);
+  }
+  // The evaluation of x from its parts (in part order).
+  virtual Evaluation CombineParts(const std::vector<double>& x,
+                                  std::vector<Evaluation> parts) const {
+    (void)x;
+    return std::move(parts.front());
+  }
 };
 
 // `value` turned into a cost to minimize (negated for maximized problems).

@@ -1,5 +1,6 @@
 #include "objective/thread_pool.hpp"
 
+#include <iterator>
 #include <stdexcept>
 #include <string>
 
@@ -63,7 +64,21 @@ std::vector<Evaluation> ThreadPool::EvaluateBatch(const Problem& problem,
                                                   const std::vector<std::vector<double>>& xs,
                                                   std::size_t n) {
   std::vector<Evaluation> out(n);
-  ParallelFor(n, [&](std::size_t i) { out[i] = problem.Evaluate(xs[i]); });
+  const std::size_t parts = static_cast<std::size_t>(problem.Parts());
+  if (parts <= 1) {
+    ParallelFor(n, [&](std::size_t i) { out[i] = problem.Evaluate(xs[i]); });
+    return out;
+  }
+  // n points of `parts` parts each, flattened: every worker stays busy even with one point.
+  std::vector<Evaluation> flat(n * parts);
+  ParallelFor(n * parts, [&](std::size_t i) {
+    flat[i] = problem.EvaluatePart(xs[i / parts], static_cast<int>(i % parts));
+  });
+  for (std::size_t i = 0; i < n; ++i) {
+    out[i] = problem.CombineParts(
+        xs[i], std::vector<Evaluation>(std::make_move_iterator(flat.begin() + i * parts),
+                                       std::make_move_iterator(flat.begin() + (i + 1) * parts)));
+  }
   return out;
 }
 

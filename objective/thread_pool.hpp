@@ -30,6 +30,8 @@ class ThreadPool : public Evaluator {
   // Calls fn(i) for every i in [0, n) and waits for them; rethrows the first exception after
   // all finished.
   void ParallelFor(std::size_t n, const std::function<void(std::size_t)>& fn);
+  // The parts of every point (Problem::Parts) are evaluated as one flat set of tasks, then
+  // combined per point: the same values as Evaluate on any thread count.
   std::vector<Evaluation> EvaluateBatch(const Problem& problem,
                                         const std::vector<std::vector<double>>& xs,
                                         std::size_t n) override;

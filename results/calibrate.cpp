@@ -55,7 +55,7 @@ CalibrateOutcome RunCalibrate(const CalibrateSpec& spec) {
                              {"seed", spec.seed},
                              {"budget", spec.budget}};
   for (const auto& p : spec.fit) identity["fit"].push_back(p.Text());
-  for (const auto& k : objective::SettingKeys()) identity["base"][k.key] = k.get(base);
+  for (const auto& [key, value] : objective::RecordedSettings(base)) identity["base"][key] = value;
   const fs::path out(spec.out);
   const fs::path identity_file = out / "calibration_spec.json";
   CalibrateOutcome outcome;

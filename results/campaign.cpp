@@ -322,6 +322,7 @@ CampaignOutcome RunCampaign(const ResolvedCampaign& campaign, const objective::P
     if (!outcome.redone.empty()) session["runs_redone"] = outcome.redone;
     session["evaluations"] = outcome.evaluations;
     session["evaluations_per_s"] = wall > 0 ? static_cast<double>(outcome.evaluations) / wall : 0;
+    if (problem.Parts() > 1) session["simulations"] = outcome.evaluations * problem.Parts();
     // Share of the runs' wall time spent outside the objective (optimizer, bookkeeping).
     manifest["time_outside_evaluations_share"] =
         run_time > 0 ? 1.0 - evaluation_time / run_time : 0.0;

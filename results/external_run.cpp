@@ -31,8 +31,7 @@ std::vector<std::pair<std::string, std::string>> ObjectiveSettingsText(
     const objective::Problem& problem) {
   std::vector<std::pair<std::string, std::string>> text;
   if (const auto* gait = dynamic_cast<const objective::GaitProblem*>(&problem)) {
-    for (const auto& k : objective::SettingKeys())
-      text.emplace_back(k.key, k.get(gait->Settings()));
+    text = objective::RecordedSettings(gait->Settings());
   }
   return text;
 }

@@ -63,7 +63,8 @@ ReplayOutcome RunReplay(const ReplaySpec& spec) {
   const sim::Gait gait = problem.Decode(spec.x);
   std::vector<sim::TrajectorySample> samples;
   ReplayOutcome outcome;
-  outcome.walk = sim::SimulateWalk(settings.robot, settings.sim, gait, {&samples, spec.every});
+  // The robot of objective.instance (the nominal one by default).
+  outcome.walk = sim::SimulateWalk(problem.Robot(), settings.sim, gait, {&samples, spec.every});
   const objective::Evaluation e = problem.Evaluate(spec.x);
   outcome.fitness = e.value;
   outcome.feasible = e.feasible;

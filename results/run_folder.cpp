@@ -44,7 +44,13 @@ void RecordRun(const std::string& folder, const objective::Problem& problem,
   if (ec) throw objective::InputError("cannot create --out '" + folder + "': " + ec.message());
   WriteFileAtomically(folder + "/trace.csv", trace.Csv());
   WriteFileAtomically(folder + "/best.json", BestJson(problem, result).dump(2) + "\n");
-  WriteFileAtomically(folder + "/run.json", RunJson(run, result, context).dump(2) + "\n");
+  nlohmann::json run_json = RunJson(run, result, context);
+  if (problem.Parts() > 1) {
+    // A robust evaluation walks Parts() robots: the budget counts evaluations, this the walks.
+    run_json["simulations_per_evaluation"] = problem.Parts();
+    run_json["simulations"] = result.evaluations * problem.Parts();
+  }
+  WriteFileAtomically(folder + "/run.json", run_json.dump(2) + "\n");
 }
 
 RunRecord ReadRun(const std::string& folder, const ReportSpec& spec, const std::string& optimizer,

@@ -64,9 +64,16 @@ std::optional<std::string> RobotSpec::Validate() const {
       {"contact_stiffness", contact_stiffness, 0.0, kInf, false, "N/m"},
       {"contact_damping", contact_damping, 0.0, kInf, true, "N*s/m"},
       {"gravity", gravity, 0.0, kInf, false, "m/s^2"},
+      {"ground_slope", ground_slope, 0.0, M_PI / 6, true, "rad"},
+      {"ground_slope_direction", ground_slope_direction, -kInf, kInf, true, "rad"},
   };
   for (const auto& c : checks) {
     if (auto problem = Check(c.name, c.value, c.lo, c.hi, c.lo_inclusive, c.unit)) return problem;
+  }
+  for (int j = 0; j < kJoints; ++j) {
+    const std::string name = "joint_zero_offset[" + std::to_string(j) + "]";
+    if (auto problem = Check(name.c_str(), joint_zero_offset[j], -0.2, 0.2, true, "rad"))
+      return problem;
   }
   if (knee_axis_sign != 1.0 && knee_axis_sign != -1.0) {
     return "knee_axis_sign = " + std::to_string(knee_axis_sign) + " is invalid: expected 1 or -1";

@@ -73,6 +73,15 @@ struct RobotSpec {
   double contact_damping = 500.0;
   // Gravity, m/s^2 (downward), > 0.
   double gravity = 9.81;
+  // Inclination of the ground, rad, [0, pi/6]. The ground stays the plane z = 0 and gravity is
+  // turned by this angle toward the downhill direction, so distance, sway, height and tilt are all
+  // measured in the ground's frame. Not a settings key: robot instances set it (sim/instance.hpp).
+  double ground_slope = 0;
+  // Downhill direction of the slope in the ground plane, rad from +x, finite.
+  double ground_slope_direction = 0;
+  // Zero offset of each servo (joint j = leg * 3 + k), rad, [-0.2, 0.2]: the servo drives its
+  // joint to target + offset. Not a settings key: robot instances set it (sim/instance.hpp).
+  std::array<double, kJoints> joint_zero_offset{};
 
   // First problem in words, or nullopt when valid.
   std::optional<std::string> Validate() const;

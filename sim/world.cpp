@@ -38,7 +38,15 @@ World::World(const RobotModel& model) : model_(model) {
   threading_ = dThreadingAllocateSelfThreadedImplementation();
   dWorldSetStepThreadingImplementation(w, dThreadingImplementationGetFunctions(threading_),
                                        threading_);
-  dWorldSetGravity(w, 0, 0, -spec.gravity);
+  if (spec.ground_slope == 0) {
+    dWorldSetGravity(w, 0, 0, -spec.gravity);
+  } else {
+    // A ground inclined by the slope: gravity turned toward the downhill direction.
+    const double along = spec.gravity * std::sin(spec.ground_slope);
+    dWorldSetGravity(w, along * std::cos(spec.ground_slope_direction),
+                     along * std::sin(spec.ground_slope_direction),
+                     -spec.gravity * std::cos(spec.ground_slope));
+  }
   dWorldSetERP(w, 0.2);
   dWorldSetCFM(w, 1e-5);
   dWorldSetQuickStepNumIterations(w, settings.quickstep_iterations);
@@ -172,7 +180,10 @@ bool World::Step(const std::array<double, kJoints>& targets, double ks, double k
                  bool update_servos) {
   const double vmax = model_.spec.servo_max_speed;
   for (int j = 0; update_servos && j < kJoints; ++j) {
-    const double angle = dJointGetHingeAngle(hinges_[j]);
+    // A servo's zero offset shifts the angle it holds (the nominal robot has none: untouched).
+    const double angle = model_.has_joint_offsets
+                             ? dJointGetHingeAngle(hinges_[j]) - model_.spec.joint_zero_offset[j]
+                             : dJointGetHingeAngle(hinges_[j]);
     const double rate = dJointGetHingeAngleRate(hinges_[j]);
     // Eq. (1): V = ks (theta_d - theta) - kd dtheta/dt, limited by the servo's speed; the
     // servo's torque limit is the motor's FMax.

@@ -9,3 +9,6 @@ target_link_libraries(problem_call_bench PRIVATE gaitopt::objective benchmark::b
 # Soak over random and extreme genomes: failures by reason, NaN count, slowest evaluation, RSS.
 add_executable(soak soak.cpp)
 target_link_libraries(soak PRIVATE gaitopt::objective gaitopt_warnings)
+# One robust evaluation (K instances) on 1 and 2 threads.
+add_executable(robust_bench robust_bench.cpp)
+target_link_libraries(robust_bench PRIVATE gaitopt::objective benchmark::benchmark gaitopt_warnings)
