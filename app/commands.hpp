@@ -13,5 +13,6 @@ int RunSweep(int argc, char** argv);
 int RunSensitivity(int argc, char** argv);
 int RunSummarize(int argc, char** argv);
 int RunCalibrate(int argc, char** argv);
+int RunTransfer(int argc, char** argv);
 
 }  // namespace gaitopt::app

@@ -29,6 +29,7 @@ Commands:
   replay     record one gait's walk in full (trajectory, steps) for pictures
   calibrate  fit sim.* settings to measured walks (system identification)
   summarize  rewrite a campaign's summaries from its runs (external runs included)
+  transfer   walk a gait campaign's best gaits on held-out robot instances (overfitting)
   plot       render the PNG figures of a campaign, sweep, sensitivity or replay folder
 
 Under mpirun/srun every rank runs the same command: rank 0 owns it, every rank contributes
@@ -83,9 +84,10 @@ int RunCommand(int argc, char** argv) {
     if (command == "sensitivity") return RunSensitivity(argc - 1, argv + 1);
     if (command == "calibrate") return RunCalibrate(argc - 1, argv + 1);
     if (command == "summarize") return RunSummarize(argc - 1, argv + 1);
+    if (command == "transfer") return RunTransfer(argc - 1, argv + 1);
     std::cerr << "gaitopt: error: unknown command '" << command
               << "': expected evaluate, optimize, list, compare, sweep, sensitivity, calibrate, "
-                 "replay, summarize or plot (see gaitopt --help)\n";
+                 "replay, summarize, transfer or plot (see gaitopt --help)\n";
     return 2;
   } catch (const gaitopt::results::Interrupted& e) {
     std::cerr << "gaitopt: " << e.what() << "\n";

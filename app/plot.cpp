@@ -60,7 +60,8 @@ int RunPlot(int argc, char** argv) {
   if (!ParseCommandLine(
           argc, argv, options,
           "Usage: gaitopt plot DIR\n"
-          "Campaign: convergence.png, final.png, ecdf.png. Sweep: sweep.png. Sensitivity:\n"
+          "Campaign: convergence.png, final.png, ecdf.png (and transfer.png after gaitopt\n"
+          "transfer). Sweep: sweep.png. Sensitivity:\n"
           "sensitivity_heatmap.png and sensitivity_ranking.png, or morris.png. Replay: gait.png,\n"
           "path.png, joints.png. Calibration: calibration_fit.png, calibration_loss.png. From the\n"
           "folder's files alone.",

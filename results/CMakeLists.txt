@@ -1,7 +1,7 @@
 add_library(gaitopt_results STATIC
   calibrate.cpp calibration_input.cpp campaign.cpp campaign_grid.cpp evaluation_stream.cpp external_run.cpp
   folder_identity.cpp ioh_export.cpp manifest.cpp optimize.cpp ranked_table.cpp record_json.cpp
-  replay.cpp run_files.cpp run_folder.cpp
+  replay.cpp run_files.cpp run_folder.cpp transfer.cpp
   sensitivity.cpp statistics.cpp summary_statistics.cpp sweep.cpp sweep_values.cpp)
 add_library(gaitopt::results ALIAS gaitopt_results)
 target_include_directories(gaitopt_results PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
@@ -17,5 +17,5 @@ install(FILES calibrate.hpp calibration_input.hpp campaign.hpp campaign_report.h
   evaluation_stream.hpp external_run.hpp folder_identity.hpp ioh_export.hpp manifest.hpp
   record_json.hpp
   optimize.hpp ranked_table.hpp replay.hpp run_files.hpp run_folder.hpp sensitivity.hpp
-  statistics.hpp summary_statistics.hpp sweep.hpp sweep_values.hpp
+  statistics.hpp summary_statistics.hpp sweep.hpp sweep_values.hpp transfer.hpp
   DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/gaitopt/results)

@@ -9,6 +9,9 @@ final.png        final best feasible value per optimizer: box plot and every run
 ecdf.png         COCO-style ECDF: fraction of (run, target) pairs reached against evaluations,
                  over 51 targets (gait: evenly spaced from the manual gait's 0.2 to the best value
                  of the campaign; test functions: log-spaced from 1e2 down to 1e-8)
+transfer.png     when transfer.csv is present (gaitopt transfer): each run's best gait on the
+                 campaign's robot against its median on the held-out robots, and the feasible
+                 share of the held-out walks, per optimizer
 A sweep folder (sweep.json): sweep.png, final best feasible value against the swept value per
                  optimizer (median with IQR bars), plus each value's campaign figures
 A sensitivity folder (sensitivity.json): oat -> sensitivity_heatmap.png (fitness, parameters x
@@ -26,7 +29,7 @@ import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))  # its siblings, however loaded
 from plot_common import np, plt, number, read_csv, save  # noqa: E402
-from plot_analysis import plot_calibration, plot_replay, plot_sensitivity  # noqa: E402
+from plot_analysis import plot_calibration, plot_replay, plot_sensitivity, plot_transfer  # noqa: E402
 
 
 def reported(manifest):
@@ -177,6 +180,8 @@ def plot_campaign(campaign):
     ax.legend()
     save(fig, campaign, "ecdf.png", 110)
     print("wrote %s/{convergence,final,ecdf}.png" % campaign)
+    if os.path.exists(os.path.join(campaign, "transfer.csv")):
+        return plot_transfer(campaign)
     return 0
 
 

@@ -215,3 +215,63 @@ def plot_calibration(folder):
     ax.set_title("calibration loss convergence")
     save(fig, folder, "calibration_loss.png", 120)
     return 0
+
+
+def plot_transfer(campaign):
+    """transfer.png from transfer.csv: per optimizer, each run's best gait on the campaign's robot
+    against its median fitness on the held-out robots (a failed walk counts as the worst), and the
+    share of held-out walks that stay feasible."""
+    header, rows = read_csv(os.path.join(campaign, "transfer.csv"))
+    col = {h: i for i, h in enumerate(header)}
+    names, nominal, held = [], {}, {}
+    for r in rows:
+        name, seed = r[col["optimizer"]], r[col["seed"]]
+        if name not in names:
+            names.append(name)
+        value = number(r[col["value"]])
+        if r[col["instance"]] == "0":
+            nominal[(name, seed)] = value
+        else:
+            held.setdefault((name, seed), []).append((value, r[col["feasible"]] == "1"))
+    names = [n for n in names if any(k[0] == n for k in held)]
+    if not names:
+        return 0
+    instances = max(len(v) for v in held.values())
+    fig, (ax, bx) = plt.subplots(1, 2, figsize=(11, 4.8), gridspec_kw={"width_ratios": [3, 1]})
+    colors = plt.rcParams["axes.prop_cycle"].by_key()["color"]
+    shares = []
+    for k, name in enumerate(names):
+        keys = sorted((key for key in held if key[0] == name), key=lambda key: int(key[1]))
+        medians = []
+        for key in keys:
+            values = np.array([v if np.isfinite(v) else -np.inf for v, _ in held[key]])
+            medians.append(np.median(values))
+        medians = np.array(medians)
+        own = np.array([nominal.get(key, np.nan) for key in keys])
+        color = colors[k % len(colors)]
+        finite = medians[np.isfinite(medians)]
+        if len(finite):
+            ax.boxplot([finite], positions=[k + 0.2], widths=0.3, patch_artist=True,
+                       boxprops={"facecolor": color, "alpha": 0.35}, medianprops={"color": "black"})
+        ax.scatter(np.full(len(own), k - 0.2), own, color=color, marker="o", s=18, zorder=3)
+        for o, m in zip(own, medians):
+            if np.isfinite(o) and np.isfinite(m):
+                ax.plot([k - 0.2, k + 0.2], [o, m], color=color, alpha=0.4, linewidth=0.8)
+        walks = [f for key in keys for _, f in held[key]]
+        shares.append(sum(walks) / len(walks) if walks else 0.0)
+    ax.set_xticks(range(len(names)))
+    ax.set_xticklabels(names)
+    ax.axhline(0.2, color="black", linestyle="--", linewidth=1, label="manual gait, f = 0.2")
+    ax.set_ylabel("fitness: campaign's robot (dots) -> held-out median (boxes)")
+    ax.set_title("Best gaits on %d held-out robots" % instances)
+    ax.grid(alpha=0.3)
+    ax.legend(loc="lower left")
+    bx.bar(range(len(names)), shares, color=[colors[k % len(colors)] for k in range(len(names))])
+    bx.set_xticks(range(len(names)))
+    bx.set_xticklabels(names, rotation=30)
+    bx.set_ylim(0, 1)
+    bx.set_ylabel("feasible share of held-out walks")
+    bx.grid(alpha=0.3, axis="y")
+    save(fig, campaign, "transfer.png", 110)
+    print("wrote %s/transfer.png" % campaign)
+    return 0

@@ -53,6 +53,8 @@ add_dependencies(analysis_cli_test gaitopt)
 add_gaitopt_test(damaged_records_test damaged_records_test.cpp LIBS nlohmann_json::nlohmann_json LABELS parallel)
 add_gaitopt_test(parser_regression_test parser_regression_test.cpp LIBS gaitopt::cli)
 add_dependencies(damaged_records_test gaitopt)
+add_gaitopt_test(transfer_test transfer_test.cpp LIBS nlohmann_json::nlohmann_json LABELS parallel)
+add_dependencies(transfer_test gaitopt)
 add_gaitopt_test(mpi_codec_test mpi_codec_test.cpp LIBS gaitopt::mpi_wire)
 
 # compare --export ioh read by IOHanalyzer's loading rules, re-implemented in Python.

@@ -1,0 +1,44 @@
+// gaitopt transfer DIR --instances N: every run's best gait walked on N held-out robots.
+#include "results/transfer.hpp"
+
+#include <iostream>
+
+#include "app/cli.hpp"
+#include "app/commands.hpp"
+#include "app/interrupt.hpp"
+
+namespace gaitopt::app {
+
+int RunTransfer(int argc, char** argv) {
+  po::options_description options("gaitopt transfer options");
+  options.add_options()("dir", po::value<std::string>()->required(), "DIR: a gait campaign")(
+      "instances", po::value<int>()->default_value(50),
+      "N: held-out robots, 1..10000 (instance numbers 1000000001 ..., never trained on)")(
+      "threads", po::value<int>()->default_value(1), "T: threads");
+  po::positional_options_description positional;
+  positional.add("dir", 1);
+  po::variables_map vm;
+  if (argc < 2) throw UsageError("transfer needs a campaign: gaitopt transfer DIR (see --help)");
+  if (!ParseCommandLine(
+          argc, argv, options,
+          "Usage: gaitopt transfer DIR [--instances N] [--threads T]\n"
+          "Walks every finished run's best gait on the campaign's robot and on N held-out robot\n"
+          "instances; writes DIR/transfer.csv (run x instance; a rerun skips its rows),\n"
+          "transfer_summary.csv and transfer_stats.csv, and prints the table. gaitopt plot DIR\n"
+          "then draws transfer.png.",
+          &vm, &positional)) {
+    return 0;
+  }
+  results::TransferSpec spec;
+  spec.campaign = vm["dir"].as<std::string>();
+  spec.instances = vm["instances"].as<int>();
+  spec.threads = vm["threads"].as<int>();
+  spec.stop = InterruptFlag();
+  const results::TransferOutcome outcome = results::RunTransfer(spec);
+  std::cout << outcome.table << "simulated " << outcome.simulated << " walks (" << outcome.skipped
+            << " already in transfer.csv); wrote " << spec.campaign
+            << "/{transfer.csv,transfer_summary.csv,transfer_stats.csv}\n";
+  return 0;
+}
+
+}  // namespace gaitopt::app

@@ -1,0 +1,345 @@
+#include "results/transfer.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <memory>
+#include <sstream>
+#include <tuple>
+
+#include "objective/checks.hpp"
+#include "objective/gait_problem.hpp"
+#include "objective/input_error.hpp"
+#include "objective/parse.hpp"
+#include "objective/thread_pool.hpp"
+#include "results/campaign.hpp"
+#include "results/campaign_report.hpp"
+#include "results/run_files.hpp"
+#include "sim/instance.hpp"
+
+namespace gaitopt::results {
+
+namespace {
+
+using objective::InputError;
+
+constexpr const char* kHeader =
+    "optimizer,seed,instance,robot,value,penalized,feasible,violation_m,distance_m,sway_m,"
+    "min_height_m,failure";
+constexpr int kColumns = 12;
+
+std::string TransferPath(const std::string& campaign) { return campaign + "/transfer.csv"; }
+
+// A failure reason as one CSV field (no separators, no line breaks).
+std::string Field(std::string text) {
+  for (char& c : text)
+    if (c == ',' || c == '\n' || c == '\r' || c == '"') c = ';';
+  return text;
+}
+
+std::string CsvText(const std::vector<TransferRow>& rows) {
+  std::ostringstream out;
+  out << kHeader << "\n";
+  for (const auto& r : rows) {
+    out << r.optimizer << "," << r.seed << "," << r.instance << "," << r.robot << ","
+        << CsvNumber(r.value) << "," << CsvNumber(r.penalized) << "," << (r.feasible ? 1 : 0) << ","
+        << CsvNumber(r.violation_m) << "," << CsvNumber(r.distance_m) << "," << CsvNumber(r.sway_m)
+        << "," << CsvNumber(r.min_height_m) << "," << Field(r.failure) << "\n";
+  }
+  return out.str();
+}
+
+double Number(const std::string& text, bool* ok) {
+  if (text.empty()) return std::nan("");
+  const auto v = objective::ParseReal(text);
+  if (!v) *ok = false;
+  return v ? *v : 0.0;
+}
+
+// Median of a run's values with NaN (a failed walk) the worst; NaN when not finite.
+double MedianOrNan(std::vector<double> values) {
+  for (double& v : values)
+    if (std::isnan(v)) v = -INFINITY;
+  const double m = Quantile(values, 0.5);
+  return std::isfinite(m) ? m : std::nan("");
+}
+
+double WorstOrNan(const std::vector<double>& values) {
+  double worst = INFINITY;
+  for (double v : values) worst = std::isnan(v) ? -INFINITY : std::min(worst, v);
+  return std::isfinite(worst) ? worst : std::nan("");
+}
+
+using RunKey = std::pair<std::string, std::uint64_t>;
+
+}  // namespace
+
+std::optional<std::string> TransferSpec::Validate() const {
+  if (campaign.empty()) return std::string("campaign is empty: expected a campaign folder");
+  if (instances < 1 || instances > 10000) {
+    return "instances " + std::to_string(instances) +
+           " is out of range: expected 1..10000 held-out robots";
+  }
+  if (auto problem = objective::ThreadsError(threads)) return problem;
+  return std::nullopt;
+}
+
+std::vector<TransferRow> ReadTransferCsv(const std::string& campaign) {
+  const std::string path = TransferPath(campaign);
+  std::vector<TransferRow> rows;
+  std::ifstream in(path);
+  if (!in) return rows;
+  std::string line;
+  if (!std::getline(in, line) || line != kHeader)
+    throw RecordError(path + ": the header is not the transfer header (" + kHeader + ")");
+  int number = 1;
+  while (std::getline(in, line)) {
+    ++number;
+    std::vector<std::string> f;
+    std::stringstream fields(line);
+    std::string item;
+    while (std::getline(fields, item, ',')) f.push_back(item);
+    if (!line.empty() && line.back() == ',') f.emplace_back();
+    bool ok = f.size() == kColumns;
+    TransferRow r;
+    if (ok) {
+      r.optimizer = f[0];
+      const auto seed = objective::ParseInteger(f[1]);
+      const auto instance = objective::ParseInteger(f[2]);
+      const auto robot = objective::ParseInteger(f[3]);
+      ok = seed && instance && robot && *seed >= 0 && *instance >= 0 && *instance <= 10000 &&
+           (f[6] == "0" || f[6] == "1");
+      if (ok) {
+        r.seed = static_cast<std::uint64_t>(*seed);
+        r.instance = static_cast<int>(*instance);
+        r.robot = *robot;
+        r.value = Number(f[4], &ok);
+        r.penalized = Number(f[5], &ok);
+        r.feasible = f[6] == "1";
+        r.violation_m = Number(f[7], &ok);
+        r.distance_m = Number(f[8], &ok);
+        r.sway_m = Number(f[9], &ok);
+        r.min_height_m = Number(f[10], &ok);
+        r.failure = f[11];
+      }
+    }
+    if (!ok) {
+      throw RecordError(path + ": line " + std::to_string(number) +
+                        " is not a transfer row (edited?): remove the file to transfer afresh");
+    }
+    rows.push_back(r);
+  }
+  return rows;
+}
+
+std::vector<TransferStats> SummarizeTransfer(const std::vector<std::string>& optimizers,
+                                             const std::vector<TransferRow>& rows, int instances) {
+  std::vector<TransferStats> out;
+  for (const auto& name : optimizers) {
+    std::map<std::uint64_t, std::vector<double>> held_out;
+    std::map<std::uint64_t, double> nominal;
+    std::size_t walks = 0, feasible = 0;
+    for (const auto& r : rows) {
+      if (r.optimizer != name) continue;
+      if (r.instance == 0) {
+        nominal[r.seed] = r.value;
+      } else if (r.instance <= instances) {
+        held_out[r.seed].push_back(r.value);
+        ++walks;
+        feasible += r.feasible ? 1 : 0;
+      }
+    }
+    if (held_out.empty()) continue;
+    TransferStats s;
+    s.optimizer = name;
+    s.runs = held_out.size();
+    std::vector<double> nominals, medians, worsts;
+    for (const auto& [seed, values] : held_out) {
+      nominals.push_back(nominal.count(seed) ? nominal[seed] : std::nan(""));
+      medians.push_back(MedianOrNan(values));
+      worsts.push_back(WorstOrNan(values));
+    }
+    s.nominal = MedianOrNan(nominals);
+    s.median = MedianOrNan(medians);
+    s.worst = MedianOrNan(worsts);
+    s.feasible_share = static_cast<double>(feasible) / static_cast<double>(walks);
+    out.push_back(s);
+  }
+  return out;
+}
+
+std::vector<RunRecord> TransferRecords(const std::vector<TransferRow>& rows, int instances) {
+  std::map<RunKey, std::vector<double>> held_out;
+  std::vector<RunKey> order;
+  for (const auto& r : rows) {
+    if (r.instance < 1 || r.instance > instances) continue;
+    const RunKey key{r.optimizer, r.seed};
+    if (!held_out.count(key)) order.push_back(key);
+    held_out[key].push_back(r.value);
+  }
+  std::vector<RunRecord> records;
+  for (const auto& key : order) {
+    RunRecord record;
+    record.optimizer = key.first;
+    record.seed = key.second;
+    record.final_best_feasible = MedianOrNan(held_out[key]);
+    records.push_back(record);
+  }
+  return records;
+}
+
+std::string TransferTable(const ReportSpec& spec, const std::vector<TransferStats>& stats,
+                          const std::vector<RunRecord>& records) {
+  std::vector<TransferStats> rows = stats;
+  std::stable_sort(rows.begin(), rows.end(), [&](const TransferStats& l, const TransferStats& r) {
+    return ReportCost(spec, l.median) < ReportCost(spec, r.median);
+  });
+  const auto pairs = Pairwise(spec, records);
+  std::ostringstream out;
+  char buf[512];
+  std::snprintf(buf, sizeof buf, "%-4s %-14s %4s %10s %10s %10s %9s %9s  %s\n", "rank", "optimizer",
+                "runs", "nominal", "median", "worst", "drop", "feasible",
+                "better on held-out robots than (Holm p < 0.05)");
+  out << buf;
+  for (size_t i = 0; i < rows.size(); ++i) {
+    std::string wins;
+    for (const auto& s : pairs) {
+      if (s.p_holm >= 0.05) continue;
+      const bool a_better = s.a12 > 0.5;
+      if ((s.a == rows[i].optimizer && a_better) || (s.b == rows[i].optimizer && !a_better)) {
+        const std::string& other = s.a == rows[i].optimizer ? s.b : s.a;
+        char item[128];
+        std::snprintf(item, sizeof item, "%s%s (p=%.3g, A12=%.2f)", wins.empty() ? "" : ", ",
+                      other.c_str(), s.p_holm, s.a == rows[i].optimizer ? s.a12 : 1 - s.a12);
+        wins += item;
+      }
+    }
+    std::snprintf(buf, sizeof buf, "%-4zu %-14s %4zu %10.4g %10.4g %10.4g %9.4g %8.0f%%  %s%s\n",
+                  i + 1, rows[i].optimizer.c_str(), rows[i].runs, rows[i].nominal, rows[i].median,
+                  rows[i].worst, rows[i].nominal - rows[i].median, 100 * rows[i].feasible_share,
+                  wins.empty() ? "" : "* ", wins.c_str());
+    out << buf;
+  }
+  return out.str();
+}
+
+TransferOutcome RunTransfer(const TransferSpec& spec) {
+  if (auto problem = spec.Validate()) throw InputError(*problem);
+  const std::string& dir = spec.campaign;
+  if (!std::filesystem::is_directory(dir))
+    throw InputError("campaign '" + dir + "' is not a folder: expected a campaign folder");
+  const nlohmann::json manifest = ReadManifest(dir);
+  const ReportSpec report = ReadReportSpec(dir);
+  if (report.objective != "gait") {
+    throw InputError("campaign '" + dir + "' optimizes " + report.objective +
+                     ": transfer walks gaits on robots, it needs a gait campaign");
+  }
+  // The campaign's settings, as recorded.
+  objective::GaitSettings settings;
+  const nlohmann::json recorded = manifest.value("config", nlohmann::json::object())
+                                      .value("objective_settings", nlohmann::json::object());
+  for (const auto& [key, value] : recorded.items()) {
+    if (!value.is_string())
+      throw RecordError(ManifestPath(dir) + ": objective setting " + key + " is not text");
+    if (auto problem = objective::ApplySetting(settings, key, value.get<std::string>()))
+      throw RecordError(ManifestPath(dir) + ": " + *problem);
+  }
+  if (settings.suite.instance >= sim::kFirstHeldOutInstance) {
+    throw InputError(
+        "campaign '" + dir + "' was trained on objective.instance = " +
+        std::to_string(settings.suite.instance) + ", a held-out robot (held-out numbers start at " +
+        std::to_string(sim::kFirstHeldOutInstance) + "): its transfer would not be held out");
+  }
+  const std::vector<RunRecord> runs = ReadRuns(dir, report);
+  if (runs.empty()) throw InputError("campaign '" + dir + "' has no finished run to transfer");
+
+  // The campaign's own robot (the nominal one for a robust campaign) and the held-out ones, all
+  // normalized by the nominal robot's manual gait.
+  objective::GaitSettings own = settings;
+  own.suite.robust = objective::RobustMode::kNone;
+  std::vector<std::unique_ptr<objective::GaitProblem>> robots;
+  robots.push_back(std::make_unique<objective::GaitProblem>(objective::MakeGaitProblem(own)));
+  for (int j = 1; j <= spec.instances; ++j) {
+    objective::GaitSettings held_out = own;
+    held_out.suite.instance = sim::kFirstHeldOutInstance + j - 1;
+    robots.push_back(
+        std::make_unique<objective::GaitProblem>(held_out, robots.front()->ManualWalk()));
+  }
+
+  TransferOutcome outcome;
+  std::vector<TransferRow> rows = ReadTransferCsv(dir);
+  std::map<std::tuple<std::string, std::uint64_t, int>, bool> have;
+  for (const auto& r : rows) have[{r.optimizer, r.seed, r.instance}] = true;
+  objective::ThreadPool pool(spec.threads);
+  for (const RunRecord& run : runs) {
+    std::vector<int> missing;
+    for (int j = 0; j <= spec.instances; ++j) {
+      if (have.count({run.optimizer, run.seed, j})) {
+        ++outcome.skipped;
+      } else {
+        missing.push_back(j);
+      }
+    }
+    if (missing.empty()) continue;
+    if (spec.stop && spec.stop->load()) {
+      throw Interrupted(
+          "interrupted: transfer.csv holds every finished run's rows; rerun the "
+          "same command to resume",
+          0, 0);
+    }
+    const std::vector<double> x = ReadRunBest(RunFolder(dir, run.optimizer, run.seed));
+    std::vector<TransferRow> fresh(missing.size());
+    pool.ParallelFor(missing.size(), [&](std::size_t i) {
+      const objective::GaitProblem& robot = *robots[missing[i]];
+      const objective::Evaluation e = robot.Evaluate(x);
+      TransferRow& r = fresh[i];
+      r.optimizer = run.optimizer;
+      r.seed = run.seed;
+      r.instance = missing[i];
+      r.robot = robot.Settings().suite.instance;
+      r.value = e.value;
+      r.penalized = e.penalized;
+      r.feasible = e.feasible;
+      r.violation_m = e.constraints.at(0);
+      r.distance_m = e.metrics.at(2);
+      r.sway_m = e.metrics.at(3);
+      r.min_height_m = e.metrics.at(4);
+      r.failure = e.failure;
+    });
+    for (auto& r : fresh) {
+      have[{r.optimizer, r.seed, r.instance}] = true;
+      rows.push_back(std::move(r));
+    }
+    outcome.simulated += static_cast<long>(missing.size());
+    // By optimizer (the campaign's order), seed, instance; one atomic rewrite per run.
+    std::map<std::string, std::size_t> rank;
+    for (std::size_t i = 0; i < report.optimizers.size(); ++i) rank[report.optimizers[i]] = i;
+    std::stable_sort(rows.begin(), rows.end(), [&](const TransferRow& a, const TransferRow& b) {
+      const std::size_t ra = rank.count(a.optimizer) ? rank[a.optimizer] : rank.size();
+      const std::size_t rb = rank.count(b.optimizer) ? rank[b.optimizer] : rank.size();
+      return std::tie(ra, a.optimizer, a.seed, a.instance) <
+             std::tie(rb, b.optimizer, b.seed, b.instance);
+    });
+    WriteFileAtomically(TransferPath(dir), CsvText(rows));
+  }
+  outcome.rows = rows;
+  outcome.stats = SummarizeTransfer(report.optimizers, rows, spec.instances);
+  const std::vector<RunRecord> records = TransferRecords(rows, spec.instances);
+  outcome.table = TransferTable(report, outcome.stats, records);
+  std::ostringstream summary;
+  summary << "optimizer,runs,instances,nominal_median,heldout_median,heldout_worst_median,"
+             "feasible_share\n";
+  for (const auto& s : outcome.stats) {
+    summary << s.optimizer << "," << s.runs << "," << spec.instances << "," << CsvNumber(s.nominal)
+            << "," << CsvNumber(s.median) << "," << CsvNumber(s.worst) << ","
+            << CsvNumber(s.feasible_share) << "\n";
+  }
+  WriteFileAtomically(dir + "/transfer_summary.csv", summary.str());
+  WriteFileAtomically(dir + "/transfer_stats.csv", StatsCsv(report, records));
+  return outcome;
+}
+
+}  // namespace gaitopt::results

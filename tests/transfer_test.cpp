@@ -1,0 +1,127 @@
+// gaitopt transfer on small campaigns: held-out rows, resuming, damaged files, robust records.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <vector>
+
+#include "cli_util.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using gaitopt::testing_util::FreshDir;
+using gaitopt::testing_util::Outcome;
+using gaitopt::testing_util::RunGaitopt;
+using gaitopt::testing_util::Slurp;
+
+const std::string kFast = " --set sim.step_time=0.1 --set sim.settle_time=0.1 ";
+
+std::vector<std::string> Lines(const std::string& text) {
+  std::vector<std::string> lines;
+  std::stringstream in(text);
+  for (std::string line; std::getline(in, line);) lines.push_back(line);
+  return lines;
+}
+
+// A two-optimizer, two-seed gait campaign in `dir` (extra: more options).
+void SmallCampaign(const std::string& dir, const std::string& extra = "") {
+  const Outcome o = RunGaitopt("compare --optimizers random,cmaes --budget 6 --seeds 2 --quiet" +
+                               kFast + extra + " --out " + dir);
+  ASSERT_EQ(o.exit_code, 0) << o.err;
+}
+
+TEST(Transfer, WritesARowPerRunAndInstanceAndATableAndResumesWithoutRepeating) {
+  const std::string dir = FreshDir("transfer");
+  SmallCampaign(dir);
+  const Outcome first = RunGaitopt("transfer " + dir + " --instances 3 --threads 2");
+  ASSERT_EQ(first.exit_code, 0) << first.err;
+  EXPECT_NE(first.out.find("nominal"), std::string::npos);
+  EXPECT_NE(first.out.find("simulated 16 walks (0 already"), std::string::npos) << first.out;
+  const std::string csv = Slurp(dir + "/transfer.csv");
+  const auto lines = Lines(csv);
+  ASSERT_EQ(lines.size(), 1u + 2 * 2 * 4);  // header + 4 runs x (own robot + 3 held-out)
+  EXPECT_EQ(lines[1].rfind("random,1,0,0,", 0), 0u) << lines[1];
+  EXPECT_EQ(lines[2].rfind("random,1,1,1000000001,", 0), 0u) << lines[2];
+  EXPECT_EQ(lines[4].rfind("random,1,3,1000000003,", 0), 0u) << lines[4];
+  EXPECT_TRUE(fs::exists(dir + "/transfer_summary.csv"));
+  EXPECT_TRUE(fs::exists(dir + "/transfer_stats.csv"));
+
+  // The same command again simulates nothing and leaves the rows as they were.
+  const Outcome again = RunGaitopt("transfer " + dir + " --instances 3");
+  ASSERT_EQ(again.exit_code, 0) << again.err;
+  EXPECT_NE(again.out.find("simulated 0 walks (16 already"), std::string::npos) << again.out;
+  EXPECT_EQ(Slurp(dir + "/transfer.csv"), csv);
+
+  // A run's rows lost (a transfer stopped before it was written): only they are simulated, and
+  // the walks are the same to the last bit on one thread.
+  {
+    std::ofstream out(dir + "/transfer.csv");
+    for (size_t i = 0; i + 4 < lines.size(); ++i) out << lines[i] << "\n";
+  }
+  const Outcome resumed = RunGaitopt("transfer " + dir + " --instances 3 --threads 1");
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
+  EXPECT_NE(resumed.out.find("simulated 4 walks (12 already"), std::string::npos) << resumed.out;
+  EXPECT_EQ(Slurp(dir + "/transfer.csv"), csv);
+
+  // More held-out robots: only the new ones.
+  const Outcome more = RunGaitopt("transfer " + dir + " --instances 4");
+  ASSERT_EQ(more.exit_code, 0) << more.err;
+  EXPECT_NE(more.out.find("simulated 4 walks (16 already"), std::string::npos) << more.out;
+  ASSERT_EQ(RunGaitopt("plot " + dir).exit_code, 0);
+  ASSERT_TRUE(fs::exists(dir + "/transfer.png"));
+  EXPECT_EQ(Slurp(dir + "/transfer.png").substr(1, 3), "PNG");
+}
+
+TEST(Transfer, ADamagedRowIsRefusedNamingTheFile) {
+  const std::string dir = FreshDir("transfer_damaged");
+  SmallCampaign(dir);
+  ASSERT_EQ(RunGaitopt("transfer " + dir + " --instances 1").exit_code, 0);
+  std::ofstream(dir + "/transfer.csv", std::ios::app) << "random,1,2,10000";  // half a row
+  const Outcome o = RunGaitopt("transfer " + dir + " --instances 1");
+  EXPECT_EQ(o.exit_code, 2);
+  EXPECT_NE(o.err.find("transfer.csv: line 10"), std::string::npos) << o.err;
+}
+
+TEST(Transfer, BadInputIsRefusedWithExitTwo) {
+  const std::string dir = FreshDir("transfer_sphere");
+  ASSERT_EQ(RunGaitopt("compare --objective sphere --dim 2 --optimizers random --budget 5 "
+                       "--seeds 1 --quiet --out " +
+                       dir)
+                .exit_code,
+            0);
+  Outcome o = RunGaitopt("transfer " + dir);
+  EXPECT_EQ(o.exit_code, 2);
+  EXPECT_NE(o.err.find("needs a gait campaign"), std::string::npos) << o.err;
+  o = RunGaitopt("transfer " + dir + " --instances 0");
+  EXPECT_EQ(o.exit_code, 2);
+  EXPECT_NE(o.err.find("--instances 0 is out of range"), std::string::npos) << o.err;
+  o = RunGaitopt("transfer " + dir + "/nowhere");
+  EXPECT_EQ(o.exit_code, 2);
+}
+
+TEST(Transfer, ARobustCampaignCountsItsWalksAndTransfersFromTheNominalRobot) {
+  const std::string dir = FreshDir("transfer_robust");
+  SmallCampaign(dir, "--set objective.robust=cvar:0.5 --set objective.instances=2");
+  const auto run = nlohmann::json::parse(Slurp(dir + "/runs/cmaes/1/run.json"));
+  EXPECT_EQ(run["evaluations"], 6);
+  EXPECT_EQ(run["simulations"], 12);
+  EXPECT_EQ(run["objective_settings"]["objective.robust"], "cvar:0.5");
+  const auto manifest = nlohmann::json::parse(Slurp(dir + "/manifest.json"));
+  EXPECT_EQ(manifest["sessions"][0]["simulations"], 24 * 2);
+  // Another robust mode is another campaign: a resume with it is refused, naming the key.
+  const Outcome other =
+      RunGaitopt("compare --optimizers random,cmaes --budget 6 --seeds 2 --quiet" + kFast +
+                 "--set objective.robust=worst --set objective.instances=2 --out " + dir);
+  EXPECT_EQ(other.exit_code, 2);
+  EXPECT_NE(other.err.find("objective.robust"), std::string::npos) << other.err;
+  const Outcome o = RunGaitopt("transfer " + dir + " --instances 2");
+  ASSERT_EQ(o.exit_code, 0) << o.err;
+  const auto lines = Lines(Slurp(dir + "/transfer.csv"));
+  ASSERT_EQ(lines.size(), 1u + 4 * 3);
+  EXPECT_EQ(lines[1].rfind("random,1,0,0,", 0), 0u) << lines[1];
+}
+
+}  // namespace
