@@ -32,6 +32,9 @@ class Problem:
     def sense(self) -> str:
         """'maximize' or 'minimize'."""
     @property
+    def simulations_per_evaluation(self) -> int:
+        """Walks one evaluation simulates (K of a robust objective, else 1)."""
+    @property
     def metric_names(self) -> List[str]: ...
     @property
     def constraint_names(self) -> List[str]: ...
@@ -47,7 +50,8 @@ class GaitProblem(Problem):
     """The paper's gait fitness on [0,1]^65, maximized, with its height constraint."""
 
     def __init__(self, **settings: Union[float, int, str]) -> None:
-        """Every sim.* / objective.* key, dotted or with an underscore (sim_friction=0.8)."""
+        """Every sim.* / objective.* key, dotted or with an underscore (sim_friction=0.8);
+        instance=K, robust='mean' | 'cvar:ALPHA' | 'worst', instances=K for the suite."""
     def decode(self, x: ArrayLike) -> Dict[str, Any]:
         """{'angles': (16, 9) array (rad, step by joint), 'ks': float, 'kd': float}."""
     @property

@@ -9,6 +9,8 @@
 #include "objective/gait_encoding.hpp"
 #include "objective/gait_problem.hpp"
 #include "objective/gait_settings.hpp"
+#include "objective/input_error.hpp"
+#include "objective/objective_factory.hpp"
 #include "objective/test_functions.hpp"
 #include "objective/thread_pool.hpp"
 #include "python/conversions.hpp"
@@ -29,16 +31,24 @@ std::vector<Evaluation> EvaluateAll(const Problem& problem, const Points& points
   return pool.EvaluateBatch(problem, points);
 }
 
-// GaitProblem(**settings): every key a setting (ValueError naming a bad one).
+// GaitProblem(**settings): every key a setting (ValueError naming a bad one); instance, robust
+// and instances are short for objective.instance, objective.robust, objective.instances. With
+// a robust mode the problem is the robust objective (objective::MakeGaitObjective).
 std::shared_ptr<objective::GaitProblem> MakeGaitProblem(const py::kwargs& kwargs) {
   objective::GaitSettings settings;
   for (const auto& [key, value] : kwargs) {
-    const std::string name = SettingKey(py::str(key));
+    std::string name = SettingKey(py::str(key));
+    if (name == "instance" || name == "robust" || name == "instances") name = "objective." + name;
     if (auto error = objective::ApplySetting(settings, name, SettingText(value)))
       throw py::value_error(*error);
   }
+  if (auto error = settings.Validate()) throw py::value_error(*error);
   py::gil_scoped_release release;  // simulates the manual gait once
-  return std::make_shared<objective::GaitProblem>(settings);
+  try {
+    return objective::MakeGaitObjective(settings);
+  } catch (const objective::InputError& e) {
+    throw py::value_error(e.what());
+  }
 }
 
 }  // namespace
@@ -62,6 +72,9 @@ void BindProblems(py::module_& m) {
             return p.GetSense() == objective::Sense::kMaximize ? "maximize" : "minimize";
           },
           "'maximize' (the gait's fitness) or 'minimize' (test functions).")
+      .def_property_readonly("simulations_per_evaluation", &Problem::Parts,
+                             "Walks one evaluation simulates: K for a robust gait objective "
+                             "(objective.robust), 1 otherwise.")
       .def_property_readonly("metric_names", &Problem::MetricNames,
                              "Names of the extra measurements of an evaluation.")
       .def_property_readonly("constraint_names", &Problem::ConstraintNames,
@@ -109,6 +122,9 @@ void BindProblems(py::module_& m) {
       "GaitProblem(**settings) takes every `gaitopt --set` key of the simulation and the\n"
       "objective, dotted (GaitProblem(**{'sim.friction': 0.8})) or with an underscore\n"
       "(GaitProblem(sim_friction=0.8)). Constructing it simulates the manual gait once.\n"
+      "GaitProblem(instance=K) walks robot instance K (0: the nominal robot); robust='mean' |\n"
+      "'cvar:ALPHA' | 'worst' with instances=K makes one evaluation walk instances 1..K and fold\n"
+      "them (README Robot instances).\n"
       "Raises ValueError for an unknown key or an invalid value.\n\n"
       ">>> gait = gaitopt.GaitProblem(sim_friction=0.8)\n"
       ">>> gait.dimension, gait.sense, gait.settings['sim.friction']\n"

@@ -2,6 +2,7 @@
 thread-count independence, the budget, settings, decoding and bad input."""
 
 import json
+import re
 import subprocess
 import sys
 
@@ -232,3 +233,38 @@ def test_type_stub_names_exactly_what_the_module_has():
                         and not m.name.startswith("_")}
         members = {m for m in vars(getattr(gaitopt, name)) if not m.startswith("_")}
         assert stub_members == members, name
+
+
+FAST = {"sim.step_time": 0.1, "sim.settle_time": 0.1}
+
+
+def test_an_instance_evaluates_to_the_cli_bits_and_instance_0_to_the_nominal_ones():
+    x = random_genomes(1, seed=11)[0]
+    three = gaitopt.GaitProblem(instance=3, **FAST)
+    assert three.settings["objective.instance"] == "3"
+    assert_matches_cli(three.evaluate(x), cli_evaluate(x, [("objective.instance", 3)] + list(FAST.items())))
+    nominal, zero = gaitopt.GaitProblem(**FAST), gaitopt.GaitProblem(objective_instance=0, **FAST)
+    assert_matches_cli(zero.evaluate(x), cli_evaluate(x, list(FAST.items())))
+    assert nominal.evaluate(x)["fitness"].hex() == zero.evaluate(x)["fitness"].hex()
+    assert three.evaluate(x)["fitness"] != nominal.evaluate(x)["fitness"]
+
+
+def test_a_robust_problem_walks_k_robots_the_same_on_two_threads_as_the_cli():
+    robust = gaitopt.GaitProblem(robust="cvar:0.5", instances=3, **FAST)
+    assert robust.simulations_per_evaluation == 3
+    assert robust.metric_names[-1] == "feasible_share"
+    xs = random_genomes(3, seed=5)
+    one, two = robust.evaluate_batch(xs, threads=1), robust.evaluate_batch(xs, threads=2)
+    for key in ("fitness", "penalized", "violation_m"):
+        assert [v.hex() for v in one[key]] == [v.hex() for v in two[key]]
+    cli = cli_evaluate(xs[0], [("objective.robust", "cvar:0.5"), ("objective.instances", 3)] + list(FAST.items()))
+    assert_matches_cli(robust.evaluate(xs[0]), cli)
+
+
+def test_bad_suite_settings_are_value_errors_naming_the_key():
+    for kwargs, text in [({"robust": "median"}, "objective.robust = 'median' is unknown"),
+                         ({"robust": "cvar:1.5"}, "objective.robust = cvar:1.5"),
+                         ({"robust": "mean", "instances": 0}, "objective.instances = 0"),
+                         ({"objective_instance_mass_spread": 2}, "non-physical")]:
+        with pytest.raises(ValueError, match=re.escape(text)):
+            gaitopt.GaitProblem(**kwargs)
