@@ -42,3 +42,13 @@ foreach(expected "manual gait: fitness" "cmaes: 200 evaluations" "thread-local: 
     message(FATAL_ERROR "consumer output lacks '${expected}':\n${step_output}")
   endif()
 endforeach()
+# The robust objective through the installed package: one evaluation walks 3 robot instances.
+run_step("run consumer, robust" ${WORK_DIR}/build/gait_consumer 20 sim.step_time=0.1
+  sim.settle_time=0.1 objective.robust=worst objective.instances=3)
+message(STATUS "${step_output}")
+foreach(expected "walks per evaluation: 3" "cmaes: 20 evaluations (60 walks)")
+  string(FIND "${step_output}" "${expected}" at)
+  if(at EQUAL -1)
+    message(FATAL_ERROR "consumer output lacks '${expected}':\n${step_output}")
+  endif()
+endforeach()

@@ -1,6 +1,7 @@
 // Evaluates the manual gait, runs CMA-ES on the gait for a fixed budget and prints the best,
 // using only the installed gaitopt package. Usage: gait_consumer [budget] [KEY=VALUE ...]
-// (settings as in `gaitopt --set`, e.g. sim.step_time=0.1 for a shorter walk).
+// (settings as in `gaitopt --set`, e.g. sim.step_time=0.1 for a shorter walk, or
+// objective.robust=mean objective.instances=4 for the robust objective over 4 robot instances).
 #include <cstdlib>
 #include <iostream>
 #include <stdexcept>
@@ -9,6 +10,7 @@
 #include "objective/budgeted_problem.hpp"
 #include "objective/gait_problem.hpp"
 #include "objective/gait_settings.hpp"
+#include "objective/objective_factory.hpp"
 #include "objective/thread_pool.hpp"
 #include "optimizers/registry.hpp"
 #include "sim/ode_runtime.hpp"
@@ -27,7 +29,10 @@ int main(int argc, char** argv) {
         throw std::invalid_argument(*problem);
     }
     if (auto problem = settings.Validate()) throw std::invalid_argument(*problem);
-    const objective::GaitProblem gait(settings);
+    // The gait on one robot, or the robust objective when objective.robust is set.
+    const auto owned = objective::MakeGaitObjective(settings);
+    const objective::GaitProblem& gait = *owned;
+    std::cout << "walks per evaluation: " << gait.Parts() << "\n";
 
     const objective::Evaluation manual = gait.Evaluate(gait.Centre());
     std::cout << "manual gait: fitness " << manual.value << " distance "
@@ -37,14 +42,14 @@ int main(int argc, char** argv) {
     objective::BudgetedProblem budgeted(gait, budget, &pool);
     const auto cmaes = optimizers::MakeOptimizer("cmaes", {});
     const optimizers::RunResult result = cmaes->Run(budgeted, {1, std::nullopt});
-    std::cout << "cmaes: " << result.evaluations << " evaluations, best fitness "
-              << result.best.value << (result.best.feasible ? " (feasible)" : " (infeasible)")
-              << "\n";
+    std::cout << "cmaes: " << result.evaluations << " evaluations ("
+              << result.evaluations * gait.Parts() << " walks), best fitness " << result.best.value
+              << (result.best.feasible ? " (feasible)" : " (infeasible)") << "\n";
     // libode's QuickStep must draw from gaitopt's per-thread stream (the exported dRand*).
     std::cout << "ODE random stream thread-local: "
               << (gaitopt::sim::OdeRandomIsThreadLocal() ? "yes" : "no") << "\n";
-    const bool ok =
-        result.evaluations == budget && manual.feasible && gaitopt::sim::OdeRandomIsThreadLocal();
+    const bool ok = result.evaluations == budget && (manual.feasible || gait.Parts() > 1) &&
+                    gaitopt::sim::OdeRandomIsThreadLocal();
     return ok ? EXIT_SUCCESS : EXIT_FAILURE;
   } catch (const std::exception& e) {
     std::cerr << "gait_consumer: " << e.what() << "\n";
