@@ -16,6 +16,7 @@ Rewriting (only numbers and sizes; the commands, options, paths and order are th
     when absent) -> the highest seed that a README path DIR/runs/OPTIMIZER/SEED reads, so those
     runs exist;
   * sweep --range a:b:n -> a:b:2; sensitivity --points N -> 3, --trajectories N -> 2;
+    transfer --instances N -> 3;
   * on the gait: short simulations through --set sim.step_time=0.1 --set sim.settle_time=0.1
     (except a key the command sweeps; not for calibrate, which fits them);
   * `< genomes.txt`: the test writes genomes.txt, two lines of 65 numbers, as the comment says.
@@ -101,6 +102,8 @@ def rewrite_gaitopt(command, seeds):
     if sub == 'sensitivity':
         text = re.sub(r'--points \d+', '--points 3', text)
         text = re.sub(r'--trajectories \d+', '--trajectories 2', text)
+    if sub == 'transfer':
+        text = re.sub(r'--instances \d+', '--instances 3', text)
     gait = '--objective' not in text or '--objective gait' in text
     if sub in ('evaluate', 'optimize', 'compare', 'sweep', 'sensitivity', 'replay') and gait:
         swept = re.search(r'--param (\S+)', text)
