@@ -30,8 +30,9 @@ void CheckSingleRobot(const GaitSettings& settings) {
     throw std::invalid_argument(
         "objective.robust = " + RobustModeText(settings.suite) +
         " asks for a robust objective over " + std::to_string(settings.suite.instances) +
-        " robots, not one walk: build it with MakeGaitObjective (RobustProblem), or walk one "
-        "robot with objective.robust = none and objective.instance = K");
+        " robots, not one walk: walk one robot with objective.robust = none and "
+        "objective.instance = K (the library builds the robust objective with "
+        "MakeGaitObjective)");
   }
 }
 

@@ -46,6 +46,11 @@ CalibrateOutcome RunCalibrate(const CalibrateSpec& spec) {
   const auto optimizer = optimizers::MakeOptimizer(spec.optimizer, spec.optimizer_settings);
   Targets targets = ReadTargets(spec.targets_path);
   const objective::GaitSettings base = objective::GaitSettingsFrom(spec.fixed, nullptr);
+  if (base.suite.Active()) {
+    throw InputError(
+        "objective.instance and objective.robust do not apply to calibrate: it fits "
+        "the sim.* settings of one robot, which the instances then perturb");
+  }
   const CalibrationProblem problem(base, spec.fit, targets);
 
   // The calibration's identity: everything its records depend on (not the thread count).
