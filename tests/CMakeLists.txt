@@ -99,8 +99,14 @@ if(GAITOPT_MPI_FOUND AND GAITOPT_MPIRUN)
   add_test(NAME MpiSensitivityMorrisSameOutputRanks3
     COMMAND ${mpi_script}/same_records.sh $<TARGET_FILE:gaitopt> ${mpi_work}/morris 3
       -- sensitivity --method morris --objective rastrigin --dim 6 --trajectories 8 --out c --threads 2)
+  # The robust objective: every rank rebuilds the K robot instances from the recorded settings.
+  add_test(NAME MpiCampaignRobustGaitSameRecordsRanks2
+    COMMAND ${mpi_script}/same_records.sh $<TARGET_FILE:gaitopt> ${mpi_work}/robust 2
+      -- compare --optimizers random,cmaes --budget 12 --seeds 1 --set sim.step_time=0.1
+         --set sim.settle_time=0.1 --set objective.robust=worst --set objective.instances=3
+         --out c --quiet --threads 1)
   set_tests_properties(MpiSensitivityOatGaitSameOutputRanks3 MpiSensitivityMorrisSameOutputRanks3
-    PROPERTIES PROCESSORS 2 TIMEOUT 120)
+    MpiCampaignRobustGaitSameRecordsRanks2 PROPERTIES PROCESSORS 2 TIMEOUT 120)
 endif()
 if(GAITOPT_MPI_FOUND AND GAITOPT_MPIRUN)
   # Faults: mismatched ranks refused; a killed worker ends the job, a rerun alone completes it.
