@@ -15,5 +15,6 @@ int RunSummarize(int argc, char** argv);
 int RunCalibrate(int argc, char** argv);
 int RunView(int argc, char** argv);
 int RunReport(int argc, char** argv);
+int RunTransfer(int argc, char** argv);
 
 }  // namespace gaitopt::app

@@ -46,6 +46,11 @@ CalibrateOutcome RunCalibrate(const CalibrateSpec& spec) {
   const auto optimizer = optimizers::MakeOptimizer(spec.optimizer, spec.optimizer_settings);
   Targets targets = ReadTargets(spec.targets_path);
   const objective::GaitSettings base = objective::GaitSettingsFrom(spec.fixed, nullptr);
+  if (base.suite.Active()) {
+    throw InputError(
+        "objective.instance and objective.robust do not apply to calibrate: it fits "
+        "the sim.* settings of one robot, which the instances then perturb");
+  }
   const CalibrationProblem problem(base, spec.fit, targets);
 
   // The calibration's identity: everything its records depend on (not the thread count).
@@ -55,7 +60,7 @@ CalibrateOutcome RunCalibrate(const CalibrateSpec& spec) {
                              {"seed", spec.seed},
                              {"budget", spec.budget}};
   for (const auto& p : spec.fit) identity["fit"].push_back(p.Text());
-  for (const auto& k : objective::SettingKeys()) identity["base"][k.key] = k.get(base);
+  for (const auto& [key, value] : objective::RecordedSettings(base)) identity["base"][key] = value;
   const fs::path out(spec.out);
   const fs::path identity_file = out / "calibration_spec.json";
   CalibrateOutcome outcome;

@@ -22,6 +22,8 @@ add_gaitopt_test(fitness_test fitness_test.cpp LIBS gaitopt::objective)
 add_gaitopt_test(sim_test sim_test.cpp LIBS gaitopt::objective)
 add_gaitopt_test(model_test model_test.cpp LIBS gaitopt::objective)
 add_gaitopt_test(sim_accuracy_test sim_accuracy_test.cpp LIBS gaitopt::objective)
+add_gaitopt_test(instance_test instance_test.cpp LIBS gaitopt::objective)
+add_gaitopt_test(robust_problem_test robust_problem_test.cpp LIBS gaitopt::objective LABELS parallel)
 add_gaitopt_test(determinism_test determinism_test.cpp LIBS gaitopt::objective LABELS parallel)
 add_gaitopt_test(budget_test budget_test.cpp LIBS gaitopt::objective LABELS parallel)
 add_gaitopt_test(cli_test cli_test.cpp LIBS gaitopt::objective LABELS parallel)
@@ -52,6 +54,8 @@ add_dependencies(analysis_cli_test gaitopt)
 add_gaitopt_test(damaged_records_test damaged_records_test.cpp LIBS nlohmann_json::nlohmann_json LABELS parallel)
 add_gaitopt_test(parser_regression_test parser_regression_test.cpp LIBS gaitopt::cli)
 add_dependencies(damaged_records_test gaitopt)
+add_gaitopt_test(transfer_test transfer_test.cpp LIBS nlohmann_json::nlohmann_json LABELS parallel)
+add_dependencies(transfer_test gaitopt)
 add_gaitopt_test(mpi_codec_test mpi_codec_test.cpp LIBS gaitopt::mpi_wire)
 
 # compare --export ioh read by IOHanalyzer's loading rules, re-implemented in Python.
@@ -96,8 +100,14 @@ if(GAITOPT_MPI_FOUND AND GAITOPT_MPIRUN)
   add_test(NAME MpiSensitivityMorrisSameOutputRanks3
     COMMAND ${mpi_script}/same_records.sh $<TARGET_FILE:gaitopt> ${mpi_work}/morris 3
       -- sensitivity --method morris --objective rastrigin --dim 6 --trajectories 8 --out c --threads 2)
+  # The robust objective: every rank rebuilds the K robot instances from the recorded settings.
+  add_test(NAME MpiCampaignRobustGaitSameRecordsRanks2
+    COMMAND ${mpi_script}/same_records.sh $<TARGET_FILE:gaitopt> ${mpi_work}/robust 2
+      -- compare --optimizers random,cmaes --budget 12 --seeds 1 --set sim.step_time=0.1
+         --set sim.settle_time=0.1 --set objective.robust=worst --set objective.instances=3
+         --out c --quiet --threads 1)
   set_tests_properties(MpiSensitivityOatGaitSameOutputRanks3 MpiSensitivityMorrisSameOutputRanks3
-    PROPERTIES PROCESSORS 2 TIMEOUT 120)
+    MpiCampaignRobustGaitSameRecordsRanks2 PROPERTIES PROCESSORS 2 TIMEOUT 120)
 endif()
 if(GAITOPT_MPI_FOUND AND GAITOPT_MPIRUN)
   # Faults: mismatched ranks refused; a killed worker ends the job, a rerun alone completes it.
