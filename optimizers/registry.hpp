@@ -23,9 +23,10 @@ struct OptimizerEntry {
   std::vector<OptionDoc> options;
 };
 
-// Every optimizer, in a stable order: the six built-ins (ssga, cmaes, crs2, isres, ceres, random),
-// the 15 pagmo.* in the pagmo table's order, then the nlopt.* of the NLopt catalogue that this
-// NLopt was built with (21 with Debian's NLopt 2.7, which lacks GN_AGS: 42 in all).
+// Every optimizer, in a stable order: the eight built-ins (ssga, cmaes, xnes, snes, crs2, isres,
+// ceres, random), the 15 pagmo.* in the pagmo table's order, then the nlopt.* of the NLopt
+// catalogue that this NLopt was built with (21 with Debian's NLopt 2.7, which lacks GN_AGS: 44 in
+// all).
 const std::vector<OptimizerEntry>& Registry();
 // Options of chains ("A>B").
 std::vector<OptionDoc> ChainOptionDocs();

@@ -148,19 +148,20 @@ TEST_P(NativeConstraint, BudgetEndingMidRunIsExactAndTheBestFeasibleIsTheTraces)
 
 INSTANTIATE_TEST_SUITE_P(Registry, NativeConstraint, ::testing::ValuesIn(NativeNames()), TestName);
 
-// The order registry.hpp states: six built-ins, 15 pagmo.*, then the NLopt catalogue as built.
-TEST(Registry, ListsTheSixBuiltInsThenFifteenPagmoThenTheBuiltNloptCatalogue) {
+// The order registry.hpp states: eight built-ins, 15 pagmo.*, then the NLopt catalogue as built.
+TEST(Registry, ListsTheEightBuiltInsThenFifteenPagmoThenTheBuiltNloptCatalogue) {
   const auto& registry = Registry();
-  ASSERT_EQ(registry.size(), 6 + 15 + NloptEntries().size());
-  const std::vector<std::string> built_in = {"ssga", "cmaes", "crs2", "isres", "ceres", "random"};
+  ASSERT_EQ(registry.size(), 8 + 15 + NloptEntries().size());
+  const std::vector<std::string> built_in = {"ssga", "cmaes", "xnes",  "snes",
+                                             "crs2", "isres", "ceres", "random"};
   for (size_t i = 0; i < registry.size(); ++i) {
     const std::string& name = registry[i].name;
-    if (i < 6) {
+    if (i < 8) {
       EXPECT_EQ(name, built_in[i]);
-    } else if (i < 21) {
+    } else if (i < 23) {
       EXPECT_EQ(name.rfind("pagmo.", 0), 0u) << name;
     } else {
-      EXPECT_EQ(name, NloptEntries()[i - 21].name);
+      EXPECT_EQ(name, NloptEntries()[i - 23].name);
     }
   }
 }
@@ -170,7 +171,7 @@ TEST(Registry, UnknownNamesKeysAndValuesAreRejectedWithTheValidOnes) {
     MakeOptimizer("nope", {});
     FAIL();
   } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("ssga, cmaes, crs2, isres, ceres, random"),
+    EXPECT_NE(std::string(e.what()).find("ssga, cmaes, xnes, snes, crs2, isres, ceres, random"),
               std::string::npos);
   }
   try {

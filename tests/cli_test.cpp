@@ -161,7 +161,8 @@ TEST(CliOptimize, BadInputIsRefusedAndNothingIsWritten) {
   const std::string tail = " --objective sphere --dim 2 --budget 10 --out " + dir;
   auto o = RunGaitopt("optimize --optimizer nope" + tail);
   EXPECT_EQ(o.exit_code, 2);
-  EXPECT_NE(o.err.find("ssga, cmaes, crs2, isres, ceres, random"), std::string::npos) << o.err;
+  EXPECT_NE(o.err.find("ssga, cmaes, xnes, snes, crs2, isres, ceres, random"), std::string::npos)
+      << o.err;
   o = RunGaitopt("optimize --optimizer ssga --set ssga.pmutation=2" + tail);
   EXPECT_EQ(o.exit_code, 2);
   EXPECT_NE(o.err.find("ssga.pmutation"), std::string::npos) << o.err;

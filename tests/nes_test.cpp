@@ -95,7 +95,8 @@ class CornerProblem : public objective::Problem {
 double BestOnCorner(const std::string& name, const std::string& bounds) {
   const CornerProblem problem;
   objective::BudgetedProblem budgeted(problem, 400);
-  return MakeOptimizer(name, {{name + ".bounds", bounds}})->Run(budgeted, {1, std::nullopt})
+  return MakeOptimizer(name, {{name + ".bounds", bounds}})
+      ->Run(budgeted, {1, std::nullopt})
       .best.value;
 }
 

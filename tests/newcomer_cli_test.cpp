@@ -293,7 +293,14 @@ TEST(Newcomer, ABudgetWithinTheInitialPopulationWarnsOncePerOptimizerNamingBoth)
       "compare --objective sphere --dim 65 --optimizers crs2,isres --budget 67 --seeds 1 --out " +
       FreshDir("enough"));
   ASSERT_EQ(enough.exit_code, 0) << enough.err;
-  EXPECT_EQ(enough.err.find("warning"), std::string::npos) << enough.err;
+  EXPECT_EQ(enough.err.find("initial sample"), std::string::npos) << enough.err;
+  // One seed each: no pair can be significant, and compare says so, naming the seeds that could.
+  EXPECT_NE(enough.err.find("warning: with 1 seeds no pair of the 2 optimizers can differ "
+                            "significantly after Holm correction"),
+            std::string::npos)
+      << enough.err;
+  EXPECT_NE(enough.err.find("4 seeds or more could give a significant pair"), std::string::npos)
+      << enough.err;
 
   // optimize too, and the population option counts (ssga's default population is 20).
   const Outcome ssga = RunGaitopt(

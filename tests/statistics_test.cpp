@@ -60,8 +60,8 @@ TEST(A12, MatchesItsDefinition) {
 }
 
 TEST(Significance, SmallestAttainablePIsTwoOverTheBinomialCoefficient) {
-  EXPECT_NEAR(SmallestAttainableP(3, 3), 0.1, 1e-12);         // 2 / C(6, 3)
-  EXPECT_NEAR(SmallestAttainableP(5, 5), 2.0 / 252, 1e-12);   // 2 / C(10, 5)
+  EXPECT_NEAR(SmallestAttainableP(3, 3), 0.1, 1e-12);        // 2 / C(6, 3)
+  EXPECT_NEAR(SmallestAttainableP(5, 5), 2.0 / 252, 1e-12);  // 2 / C(10, 5)
   EXPECT_NEAR(SmallestAttainableP(15, 15), 2.0 / 155117520, 1e-18);
   EXPECT_NEAR(SmallestAttainableP(2, 4), 2.0 / 15, 1e-12);
 }
