@@ -115,10 +115,10 @@ std::optional<std::string> SignificanceWarning(int optimizers, int seeds, double
   };
   return "with " + std::to_string(seeds) + " seeds no pair of the " + std::to_string(optimizers) +
          " optimizers can differ significantly after Holm correction: the smallest attainable "
-         "Mann-Whitney p is " + text(SmallestAttainableP(seeds, seeds)) + ", " +
-         text(adjusted(seeds)) + " after adjusting for " + text(pairs) +
-         " pairs (alpha " + text(alpha) + "); " + std::to_string(enough) +
-         " seeds or more could give a significant pair";
+         "Mann-Whitney p is " +
+         text(SmallestAttainableP(seeds, seeds)) + ", " + text(adjusted(seeds)) +
+         " after adjusting for " + text(pairs) + " pairs (alpha " + text(alpha) + "); " +
+         std::to_string(enough) + " seeds or more could give a significant pair";
 }
 
 double VarghaDelaneyA12(const std::vector<double>& a, const std::vector<double>& b) {
