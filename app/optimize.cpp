@@ -7,6 +7,7 @@
 #include "app/commands.hpp"
 #include "app/interrupt.hpp"
 #include "app/run_setup.hpp"
+#include "mpi/mpi_session.hpp"
 #include "optimizers/registry.hpp"
 
 namespace gaitopt::app {
@@ -37,6 +38,9 @@ int RunOptimize(int argc, char** argv) {
   spec.objective = ResolveObjective(vm, &spec.optimizer_settings);
   spec.command = CommandLine(argc, argv, "optimize");
   spec.stop = InterruptFlag();  // Ctrl-C: nothing is written
+  // Under mpirun/srun: the pool over every rank (alone: nullptr, a pool of its own).
+  if (auto* session = mpi::Session::Current(); session && !spec.Validate())
+    spec.evaluator = session->ProcessEvaluator(spec.threads);
   const results::OptimizeOutcome outcome = results::RunOptimize(spec);
   const optimizers::RunResult& result = outcome.result;
   const ObjectiveChoice& choice = spec.objective;

@@ -7,6 +7,7 @@
 #include "app/commands.hpp"
 #include "app/interrupt.hpp"
 #include "app/run_setup.hpp"
+#include "mpi/mpi_session.hpp"
 #include "objective/parse.hpp"
 #include "results/run_files.hpp"
 #include "results/sweep_values.hpp"
@@ -62,6 +63,9 @@ int RunSweep(int argc, char** argv) {
   spec.values = SweepValues(vm);
   spec.campaign = CampaignSpecFrom(vm, CommandLine(argc, argv, "sweep"));
   spec.campaign.stop = InterruptFlag();
+  // Under mpirun/srun: the pool over every rank (alone: nullptr, a pool of its own).
+  if (auto* session = mpi::Session::Current(); session && !spec.campaign.Validate())
+    spec.campaign.evaluator = session->ProcessEvaluator(spec.campaign.threads);
   const bool quiet = vm.count("quiet") > 0;
   SweepPrinter printer(spec.param);
   const results::SweepOutcome outcome = results::RunSweep(spec, quiet ? nullptr : &printer);

@@ -1,5 +1,7 @@
 #include "results/optimize.hpp"
 
+#include <optional>
+
 #include "objective/checks.hpp"
 #include "objective/input_error.hpp"
 #include "objective/thread_pool.hpp"
@@ -44,13 +46,18 @@ class StoppableTrace : public objective::EvaluationSink {
 
 OptimizeOutcome Run(const OptimizeSpec& spec, const objective::Problem& problem,
                     const std::string& objective_name, int dimension,
-                    const objective::Settings& settings_text) {
+                    const objective::Settings& settings_text,
+                    const objective::ObjectiveSpec* built_from) {
   const auto optimizer = optimizers::MakeOptimizer(spec.optimizer, spec.optimizer_settings);
   if (!spec.out.empty() && !spec.out_checked) CheckFreshOutput(spec.out);
-  objective::ThreadPool pool(spec.threads);
+  std::optional<objective::ThreadPool> own_pool;
+  objective::Evaluator* evaluator = spec.evaluator;
+  if (!evaluator) evaluator = &own_pool.emplace(spec.threads);
+  std::optional<objective::DeclaredProblem> declared;
+  if (spec.evaluator && built_from) declared.emplace(*spec.evaluator, problem, *built_from);
   TraceRecorder trace(problem);
   StoppableTrace sink(trace, spec.stop);
-  objective::BudgetedProblem budgeted(problem, spec.budget, &pool, &sink);
+  objective::BudgetedProblem budgeted(problem, spec.budget, evaluator, &sink);
   OptimizeOutcome outcome{
       optimizer->Name(), optimizer->Run(budgeted, {spec.seed, std::nullopt}), {}, trace.Columns()};
   if (auto w = optimizers::TinyBudgetWarning(*optimizer, problem.Dimension(), spec.budget))
@@ -75,7 +82,8 @@ OptimizeOutcome RunOptimize(const OptimizeSpec& spec, const objective::Problem& 
   OptimizeSpec checked = spec;
   if (checked.out.empty()) checked.out = "-";  // no folder: nothing to check
   if (auto error = checked.Validate()) throw objective::InputError(*error);
-  return Run(spec, problem, problem.Name(), problem.Dimension(), ObjectiveSettingsText(problem));
+  return Run(spec, problem, problem.Name(), problem.Dimension(), ObjectiveSettingsText(problem),
+             nullptr);
 }
 
 OptimizeOutcome RunOptimize(const OptimizeSpec& spec) {
@@ -84,7 +92,7 @@ OptimizeOutcome RunOptimize(const OptimizeSpec& spec) {
   if (!spec.out_checked) CheckFreshOutput(spec.out);
   const auto problem = objective::MakeProblem(spec.objective);
   return Run(spec, *problem, spec.objective.name, spec.objective.dimension,
-             spec.objective.settings_text);
+             spec.objective.settings_text, &spec.objective);
 }
 
 }  // namespace gaitopt::results

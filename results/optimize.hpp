@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "objective/evaluator.hpp"
 #include "objective/objective_factory.hpp"
 #include "optimizers/optimizer.hpp"
 #include "results/run_files.hpp"
@@ -37,6 +38,11 @@ struct OptimizeSpec {
   // When set (e.g. from a signal handler), the run stops at its next evaluation, unrecorded,
   // and RunOptimize throws Interrupted (results/campaign.hpp). Null: never stopped.
   const std::atomic<bool>* stop = nullptr;
+  // Evaluates the run's batches instead of a pool of `threads` of its own (e.g. the MPI pool of
+  // every rank: mpi::Session::ProcessEvaluator); the records do not depend on it. Null: a
+  // thread pool of `threads`. A problem built from `objective` is declared to it, so other
+  // processes can rebuild it; one passed by the caller is evaluated in this process.
+  objective::Evaluator* evaluator = nullptr;
 
   // The first problem in words (budget, threads, optimizer and its options), or nullopt.
   std::optional<std::string> Validate() const;

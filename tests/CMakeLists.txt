@@ -106,8 +106,18 @@ if(GAITOPT_MPI_FOUND AND GAITOPT_MPIRUN)
       -- compare --optimizers random,cmaes --budget 12 --seeds 1 --set sim.step_time=0.1
          --set sim.settle_time=0.1 --set objective.robust=worst --set objective.instances=3
          --out c --quiet --threads 1)
+  # optimize and sweep: the same pool over every rank, the same records.
+  add_test(NAME MpiOptimizeGaitSameRecordsRanks2
+    COMMAND ${mpi_script}/same_records.sh $<TARGET_FILE:gaitopt> ${mpi_work}/optimize 2
+      -- optimize --optimizer xnes --budget 40 --set sim.step_time=0.1 --set sim.settle_time=0.1
+         --out c --quiet --threads 1)
+  add_test(NAME MpiSweepSameRecordsRanks3
+    COMMAND ${mpi_script}/same_records.sh $<TARGET_FILE:gaitopt> ${mpi_work}/sweep 3
+      -- sweep --param cmaes.sigma0 --values 0.1,0.3 --optimizers cmaes,snes --objective rosenbrock
+         --dim 4 --budget 60 --seeds 2 --out c --quiet --threads 1)
   set_tests_properties(MpiSensitivityOatGaitSameOutputRanks3 MpiSensitivityMorrisSameOutputRanks3
-    MpiCampaignRobustGaitSameRecordsRanks2 PROPERTIES PROCESSORS 2 TIMEOUT 120)
+    MpiCampaignRobustGaitSameRecordsRanks2 MpiOptimizeGaitSameRecordsRanks2
+    MpiSweepSameRecordsRanks3 PROPERTIES PROCESSORS 2 TIMEOUT 120)
 endif()
 if(GAITOPT_MPI_FOUND AND GAITOPT_MPIRUN)
   # Faults: mismatched ranks refused; a killed worker ends the job, a rerun alone completes it.
