@@ -54,10 +54,20 @@ Session::Session(int argc, char** argv) {
   current = this;
   if (!LaunchedByMpi()) return;
   int provided = 0;
+  // Rank 0's messenger thread makes every MPI call while the pool lives, the main thread the
+  // others before and after it: never two at once, so SERIALIZED is what gaitopt needs.
   MPI_Init_thread(&argc, &argv, MPI_THREAD_SERIALIZED, &provided);
   launched_ = true;
   MPI_Comm_rank(MPI_COMM_WORLD, &rank_);
   MPI_Comm_size(MPI_COMM_WORLD, &size_);
+  if (provided < MPI_THREAD_SERIALIZED) {
+    // Every rank gets the same level, so every rank refuses (rank 0 prints why).
+    mismatch_ = "this MPI library provides thread level " + std::to_string(provided) +
+                " where gaitopt needs MPI_THREAD_SERIALIZED (" +
+                std::to_string(MPI_THREAD_SERIALIZED) +
+                "): its messenger thread calls MPI; use an MPI built with thread support";
+    return;
+  }
   // Same binary, same options on every rank.
   std::string options;
   for (int i = 1; i < argc; ++i) options += std::string(argv[i]) + '\0';

@@ -33,6 +33,9 @@ std::pair<int, Buffer> Evaluate(std::uint64_t key, const objective::Problem& pro
 
 int ServeRankZero() {
   std::map<int, std::unique_ptr<objective::Problem>> problems;
+  std::map<int, std::string> unbuildable;  // problem id -> why BuildProblem refused it
+  int rank = 0;
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
   // With several threads: points wait in `tasks`, answers in `answers` for the MPI thread.
   std::mutex mutex;
   std::condition_variable wake;
@@ -78,17 +81,38 @@ int ServeRankZero() {
         break;
       }
       case kProblem: {
+        // A problem this rank cannot build (e.g. a setting its build refuses) is not fatal: every
+        // point of it is answered with the reason, which rank 0 raises in the run that sent it.
         const ProblemMessage message = DecodeProblem(std::move(bytes));
-        problems[message.id] = BuildProblem(message);
+        try {
+          problems[message.id] = BuildProblem(message);
+          unbuildable.erase(message.id);
+        } catch (const std::exception& error) {
+          problems.erase(message.id);
+          unbuildable[message.id] = error.what();
+        }
         break;
       }
-      case kForget:
+      case kForget: {
         // Every point of a problem is answered before rank 0 forgets it.
-        problems.erase(DecodeForget(std::move(bytes)));
+        const int id = DecodeForget(std::move(bytes));
+        problems.erase(id);
+        unbuildable.erase(id);
         break;
+      }
       case kTask: {
         TaskMessage task = DecodeTask(std::move(bytes));
-        const objective::Problem& problem = *problems.at(task.problem);
+        const auto found = problems.find(task.problem);
+        if (found == problems.end()) {
+          const auto why = unbuildable.find(task.problem);
+          Send(EncodeError(task.key,
+                           "rank " + std::to_string(rank) + " could not build problem " +
+                               std::to_string(task.problem) + ": " +
+                               (why == unbuildable.end() ? "it was never declared" : why->second)),
+               0, kError);
+          break;
+        }
+        const objective::Problem& problem = *found->second;
         if (pool.empty()) {
           const auto [tag, answer] = Evaluate(task.key, problem, task.x);
           Send(answer, 0, tag);
