@@ -115,9 +115,12 @@ if(GAITOPT_MPI_FOUND AND GAITOPT_MPIRUN)
     COMMAND ${mpi_script}/same_records.sh $<TARGET_FILE:gaitopt> ${mpi_work}/sweep 3
       -- sweep --param cmaes.sigma0 --values 0.1,0.3 --optimizers cmaes,snes --objective rosenbrock
          --dim 4 --budget 60 --seeds 2 --out c --quiet --threads 1)
+  add_test(NAME MpiEvaluateStdinSameAnswersRanks2
+    COMMAND ${mpi_script}/same_stdin.sh $<TARGET_FILE:gaitopt> ${mpi_work}/stdin 2)
   set_tests_properties(MpiSensitivityOatGaitSameOutputRanks3 MpiSensitivityMorrisSameOutputRanks3
     MpiCampaignRobustGaitSameRecordsRanks2 MpiOptimizeGaitSameRecordsRanks2
-    MpiSweepSameRecordsRanks3 PROPERTIES PROCESSORS 2 TIMEOUT 120)
+    MpiSweepSameRecordsRanks3 MpiEvaluateStdinSameAnswersRanks2 PROPERTIES PROCESSORS 2
+    TIMEOUT 120)
 endif()
 if(GAITOPT_MPI_FOUND AND GAITOPT_MPIRUN)
   # Faults: mismatched ranks refused; a killed worker ends the job, a rerun alone completes it.
