@@ -14,6 +14,9 @@ function(add_gaitopt_test name)
   if(ARG_LABELS)
     list(APPEND properties LABELS ${ARG_LABELS})
   endif()
+  if("parallel" IN_LIST ARG_LABELS)
+    set_property(GLOBAL APPEND PROPERTY GAITOPT_PARALLEL_TESTS ${name})
+  endif()
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ${properties})
 endfunction()
 
@@ -158,3 +161,9 @@ if(GAITOPT_TEST_PYTHON3)
     set_tests_properties(Browser${case} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300 PROCESSORS 2)
   endforeach()
 endif()
+
+# `parallel_tests`: the executables of the tests labelled parallel and the CLI they call, all
+# that the ThreadSanitizer stage runs (scripts/hardening.sh builds just this target there).
+get_property(gaitopt_parallel_tests GLOBAL PROPERTY GAITOPT_PARALLEL_TESTS)
+add_custom_target(parallel_tests)
+add_dependencies(parallel_tests gaitopt ${gaitopt_parallel_tests})
