@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "objective/budgeted_problem.hpp"
+#include "optimizers/options.hpp"
 
 namespace gaitopt::optimizers {
 
@@ -48,5 +49,27 @@ std::vector<double> NesUtilities(int lambda, bool negative = true);
 // the sampling noise of the mean's update to first order.
 std::vector<std::vector<double>> StandardNormalSamples(std::mt19937_64& rng, int lambda, int n,
                                                        bool mirrored);
+
+// The options xnes and snes share, in `gaitopt list` order (sigma0, population, eta_mu,
+// eta_sigma, bounds, mirrored, negative_weights, tolx), for an options struct O with those
+// members; each states what its sigma0 and eta_sigma mean.
+template <typename O>
+std::vector<OptionField<O>> NesFields(const std::string& sigma0_meaning,
+                                      const std::string& eta_sigma_meaning) {
+  return {
+      RealField<O>("sigma0", sigma0_meaning, &O::sigma0, 0, 1, true),
+      AutoIntField<O>("population", "samples per generation (auto: 4 + floor(3 ln n))",
+                      &O::population, 2, 100000),
+      AutoRealField<O>("eta_mu", "learning rate of the mean (auto: 1)", &O::eta_mu, 0, 1, true),
+      AutoRealField<O>("eta_sigma", eta_sigma_meaning, &O::eta_sigma, 0, 1, true),
+      ChoiceField<O>("bounds", "a sample outside the box: mirror (reflect) or clamp (project)",
+                     &O::bounds, BoxHandlings()),
+      BoolField<O>("mirrored", "mirrored sampling (z, -z pairs)", &O::mirrored),
+      BoolField<O>("negative_weights", "utilities sum to zero (worst samples weigh -1/lambda)",
+                   &O::negative_weights),
+      RealField<O>("tolx", "restart when the step size falls below this", &O::tolx, 0, 1, true,
+                   true),
+  };
+}
 
 }  // namespace gaitopt::optimizers

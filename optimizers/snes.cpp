@@ -13,23 +13,9 @@ std::optional<std::string> SnesOptions::Validate() const {
 }
 
 const std::vector<OptionField<SnesOptions>>& SnesFields() {
-  using O = SnesOptions;
-  static const std::vector<OptionField<O>> fields = {
-      RealField<O>("sigma0", "initial step size of each coordinate (box units)", &O::sigma0, 0, 1,
-                   true),
-      AutoIntField<O>("population", "samples per generation (auto: 4 + floor(3 ln n))",
-                      &O::population, 2, 100000),
-      AutoRealField<O>("eta_mu", "learning rate of the mean (auto: 1)", &O::eta_mu, 0, 1, true),
-      AutoRealField<O>("eta_sigma", "learning rate of the step sizes (auto: (3 + ln n)/(5 sqrt n))",
-                       &O::eta_sigma, 0, 1, true),
-      ChoiceField<O>("bounds", "a sample outside the box: mirror (reflect) or clamp (project)",
-                     &O::bounds, BoxHandlings()),
-      BoolField<O>("mirrored", "mirrored sampling (z, -z pairs)", &O::mirrored),
-      BoolField<O>("negative_weights", "utilities sum to zero (worst samples weigh -1/lambda)",
-                   &O::negative_weights),
-      RealField<O>("tolx", "restart when the step size falls below this", &O::tolx, 0, 1, true,
-                   true),
-  };
+  static const std::vector<OptionField<SnesOptions>> fields =
+      NesFields<SnesOptions>("initial step size of each coordinate (box units)",
+                             "learning rate of the step sizes (auto: (3 + ln n)/(5 sqrt n))");
   return fields;
 }
 

@@ -8,6 +8,22 @@
 
 namespace gaitopt::results {
 
+std::string SignificantWins(const std::vector<PairStats>& pairs, const std::string& name) {
+  std::string wins;
+  for (const auto& s : pairs) {
+    if (s.p_holm >= 0.05) continue;
+    const bool a_better = s.a12 > 0.5;
+    if ((s.a == name && a_better) || (s.b == name && !a_better)) {
+      const std::string& other = s.a == name ? s.b : s.a;
+      char item[128];
+      std::snprintf(item, sizeof item, "%s%s (p=%.3g, A12=%.2f)", wins.empty() ? "" : ", ",
+                    other.c_str(), s.p_holm, s.a == name ? s.a12 : 1 - s.a12);
+      wins += item;
+    }
+  }
+  return wins;
+}
+
 std::string RankedTable(const ReportSpec& spec, const std::vector<RunRecord>& runs) {
   struct Row {
     std::string name;
@@ -28,18 +44,7 @@ std::string RankedTable(const ReportSpec& spec, const std::vector<RunRecord>& ru
                 "significantly better than (Holm p < 0.05)");
   out << buf;
   for (size_t i = 0; i < rows.size(); ++i) {
-    std::string wins;
-    for (const auto& s : pairs) {
-      if (s.p_holm >= 0.05) continue;
-      const bool a_better = s.a12 > 0.5;
-      if ((s.a == rows[i].name && a_better) || (s.b == rows[i].name && !a_better)) {
-        const std::string& other = s.a == rows[i].name ? s.b : s.a;
-        char item[128];
-        std::snprintf(item, sizeof item, "%s%s (p=%.3g, A12=%.2f)", wins.empty() ? "" : ", ",
-                      other.c_str(), s.p_holm, s.a == rows[i].name ? s.a12 : 1 - s.a12);
-        wins += item;
-      }
-    }
+    const std::string wins = SignificantWins(pairs, rows[i].name);
     std::snprintf(buf, sizeof buf, "%-4zu %-14s %12.6g %12.6g %12.6g %12.6g %5zu/%-2zu  %s%s\n",
                   i + 1, rows[i].name.c_str(), rows[i].stats.median, rows[i].stats.iqr,
                   rows[i].stats.best, rows[i].stats.worst, rows[i].stats.feasible,

@@ -17,6 +17,7 @@
 #include "objective/thread_pool.hpp"
 #include "results/campaign.hpp"
 #include "results/campaign_report.hpp"
+#include "results/ranked_table.hpp"
 #include "results/run_files.hpp"
 #include "sim/instance.hpp"
 
@@ -205,18 +206,7 @@ std::string TransferTable(const ReportSpec& spec, const std::vector<TransferStat
                 "better on held-out robots than (Holm p < 0.05)");
   out << buf;
   for (size_t i = 0; i < rows.size(); ++i) {
-    std::string wins;
-    for (const auto& s : pairs) {
-      if (s.p_holm >= 0.05) continue;
-      const bool a_better = s.a12 > 0.5;
-      if ((s.a == rows[i].optimizer && a_better) || (s.b == rows[i].optimizer && !a_better)) {
-        const std::string& other = s.a == rows[i].optimizer ? s.b : s.a;
-        char item[128];
-        std::snprintf(item, sizeof item, "%s%s (p=%.3g, A12=%.2f)", wins.empty() ? "" : ", ",
-                      other.c_str(), s.p_holm, s.a == rows[i].optimizer ? s.a12 : 1 - s.a12);
-        wins += item;
-      }
-    }
+    const std::string wins = SignificantWins(pairs, rows[i].optimizer);
     std::snprintf(buf, sizeof buf, "%-4zu %-14s %4zu %10.4g %10.4g %10.4g %9.4g %8.0f%%  %s%s\n",
                   i + 1, rows[i].optimizer.c_str(), rows[i].runs, rows[i].nominal, rows[i].median,
                   rows[i].worst, rows[i].nominal - rows[i].median, 100 * rows[i].feasible_share,
