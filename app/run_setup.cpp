@@ -6,7 +6,7 @@ namespace gaitopt::app {
 
 void AddObjectiveOptions(po::options_description& options) {
   options.add_options()("objective", po::value<std::string>()->default_value("gait"),
-                        "gait | sphere | ellipsoid | rosenbrock | rastrigin")(
+                        "gait | sphere | ellipsoid | rosenbrock | rastrigin | sleep (20 ms)")(
       "dim", po::value<int>(), "N: dimension of a test function (default 10; the gait is 65)");
 }
 

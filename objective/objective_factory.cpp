@@ -43,8 +43,9 @@ ObjectiveSpec ResolveObjective(const std::string& name, std::optional<int> dimen
   }
   const auto function = ParseTestFunction(name);
   if (!function) {
-    throw InputError("objective '" + name +
-                     "' is unknown: expected gait, sphere, ellipsoid, rosenbrock or rastrigin");
+    throw InputError(
+        "objective '" + name +
+        "' is unknown: expected gait, sphere, ellipsoid, rosenbrock, rastrigin or sleep");
   }
   spec.dimension = dimension ? *dimension : 10;
   const int min_dim = *function == TestFunction::kRosenbrock ? 2 : 1;

@@ -31,9 +31,10 @@ struct ObjectiveSpec {
 // InputError naming the bad key or value.
 GaitSettings GaitSettingsFrom(const Settings& kv, Settings* rest);
 
-// Resolves `name` ("gait", "sphere", "ellipsoid", "rosenbrock", "rastrigin"), the dimension of a
-// test function (default 10; the gait is always 65) and the settings; the settings that are not
-// the objective's (optimizer keys) are appended to `rest`. Throws InputError on bad input.
+// Resolves `name` ("gait", "sphere", "ellipsoid", "rosenbrock", "rastrigin", "sleep"), the
+// dimension of a test function (default 10; the gait is always 65) and the settings; the settings
+// that are not the objective's (optimizer keys) are appended to `rest`. Throws InputError on bad
+// input.
 ObjectiveSpec ResolveObjective(const std::string& name, std::optional<int> dimension,
                                const Settings& kv, Settings* rest);
 

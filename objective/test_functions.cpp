@@ -1,7 +1,9 @@
 #include "objective/test_functions.hpp"
 
+#include <chrono>
 #include <cmath>
 #include <stdexcept>
+#include <thread>
 
 namespace gaitopt::objective {
 
@@ -10,6 +12,7 @@ std::optional<TestFunction> ParseTestFunction(const std::string& name) {
   if (name == "ellipsoid") return TestFunction::kEllipsoid;
   if (name == "rosenbrock") return TestFunction::kRosenbrock;
   if (name == "rastrigin") return TestFunction::kRastrigin;
+  if (name == "sleep") return TestFunction::kSleep;
   return std::nullopt;
 }
 
@@ -23,6 +26,8 @@ const char* TestFunctionName(TestFunction f) {
       return "rosenbrock";
     case TestFunction::kRastrigin:
       return "rastrigin";
+    case TestFunction::kSleep:
+      return "sleep";
   }
   return "unknown";
 }
@@ -32,6 +37,7 @@ double TestProblem::ValueAt(const std::vector<double>& x) const {
   double f = 0;
   switch (function_) {
     case TestFunction::kSphere:
+    case TestFunction::kSleep:
       for (int i = 0; i < n; ++i) f += std::pow(4 * x[i] - 3, 2);  // (z - 1)^2
       break;
     case TestFunction::kEllipsoid:
@@ -62,7 +68,7 @@ TestProblem MakeTestProblem(const std::string& name, int dim) {
   if (!function) {
     throw std::invalid_argument(
         "test function '" + name +
-        "' is unknown: expected sphere, ellipsoid, rosenbrock or rastrigin");
+        "' is unknown: expected sphere, ellipsoid, rosenbrock, rastrigin or sleep");
   }
   const int min_dim = *function == TestFunction::kRosenbrock ? 2 : 1;
   if (dim < min_dim || dim > 100000) {
@@ -73,6 +79,8 @@ TestProblem MakeTestProblem(const std::string& name, int dim) {
 }
 
 Evaluation TestProblem::Evaluate(const std::vector<double>& x) const {
+  if (function_ == TestFunction::kSleep)
+    std::this_thread::sleep_for(std::chrono::duration<double>(kSleepSeconds));
   Evaluation e;
   e.value = ValueAt(x);
   e.penalized = e.value;

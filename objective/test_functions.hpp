@@ -10,9 +10,13 @@
 namespace gaitopt::objective {
 
 // Which function.
-enum class TestFunction { kSphere, kEllipsoid, kRosenbrock, kRastrigin };
+// kSleep is a test objective for throughput measurements, not an optimization benchmark: the
+// sphere's value after sleeping kSleepSeconds, so an evaluation costs a fixed, known wall time and
+// almost no CPU (ranks and threads can be oversubscribed without slowing each other).
+enum class TestFunction { kSphere, kEllipsoid, kRosenbrock, kRastrigin, kSleep };
+inline constexpr double kSleepSeconds = 0.02;
 
-// Parses "sphere", "ellipsoid", "rosenbrock", "rastrigin".
+// Parses "sphere", "ellipsoid", "rosenbrock", "rastrigin", "sleep".
 std::optional<TestFunction> ParseTestFunction(const std::string& name);
 // The name of a test function.
 const char* TestFunctionName(TestFunction f);
