@@ -68,5 +68,14 @@ TEST(TestFunctions, OptimaAreAtThreeQuartersWithZeroValue) {
   EXPECT_NEAR(rastrigin.ValueAt({1.0}), 1.0, 1e-12);  // z = 2: 10 + 1 - 10 cos(2 pi)
 }
 
+// The sleep test objective (throughput measurements) is the sphere after a fixed sleep.
+TEST(TestFunctions, SleepIsTheSphereByName) {
+  const TestProblem sleep = MakeTestProblem("sleep", 3), sphere(TestFunction::kSphere, 3);
+  EXPECT_EQ(sleep.Name(), "sleep");
+  const std::vector<double> x = {0.1, 0.5, 0.9};
+  EXPECT_EQ(sleep.Evaluate(x).value, sphere.Evaluate(x).value);
+  EXPECT_EQ(*ParseTestFunction("sleep"), TestFunction::kSleep);
+}
+
 }  // namespace
 }  // namespace gaitopt::objective
