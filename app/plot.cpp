@@ -25,16 +25,20 @@ std::string PlotScript() {
 
 int RunPlot(int argc, char** argv) {
   po::options_description options("gaitopt plot options");
-  options.add_options()("dir", po::value<std::string>()->required(), "DIR: a campaign folder");
+  options.add_options()("dir", po::value<std::string>()->required(), "DIR: a campaign folder")(
+      "weighted", po::value<std::string>(),
+      "a single-objective (gait) campaign folder whose runs' best gaits fronts.png places on the "
+      "fronts of the two-objective campaign DIR");
   po::positional_options_description positional;
   positional.add("dir", 1);
   po::variables_map vm;
   if (argc < 2) throw UsageError("plot needs a folder: gaitopt plot DIR (see --help)");
   if (!ParseCommandLine(
           argc, argv, options,
-          "Usage: gaitopt plot DIR\n"
+          "Usage: gaitopt plot DIR [--weighted SINGLE_OBJECTIVE_CAMPAIGN]\n"
           "Campaign: convergence.png, final.png, ecdf.png (and transfer.png after gaitopt\n"
-          "transfer). Sweep: sweep.png. Sensitivity:\n"
+          "transfer; fronts.png for a two-objective campaign, gait2). Sweep: sweep.png. "
+          "Sensitivity:\n"
           "sensitivity_heatmap.png and sensitivity_ranking.png, or morris.png. Replay: gait.png,\n"
           "path.png, joints.png. Calibration: calibration_fit.png, calibration_loss.png. From the\n"
           "folder's files alone.",
@@ -73,7 +77,13 @@ int RunPlot(int argc, char** argv) {
   if (!fs::exists(script))
     throw UsageError("plot script not found at " + script + " (set GAITOPT_PLOT_SCRIPT)");
   const std::string python = FindPython();
-  const std::string cmd = ShellQuote(python) + " " + ShellQuote(script) + " " + ShellQuote(dir);
+  std::string cmd = ShellQuote(python) + " " + ShellQuote(script) + " " + ShellQuote(dir);
+  if (vm.count("weighted")) {
+    const std::string weighted = vm["weighted"].as<std::string>();
+    if (!fs::exists(fs::path(weighted) / "manifest.json"))
+      throw UsageError("--weighted '" + weighted + "' is not a campaign folder (no manifest.json)");
+    cmd += " --weighted " + ShellQuote(weighted);
+  }
   const int status = std::system(cmd.c_str());
   if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
     std::cerr << "gaitopt: error: the plot script failed (" << cmd << ")\n";

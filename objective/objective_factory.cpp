@@ -1,5 +1,6 @@
 #include "objective/objective_factory.hpp"
 
+#include "objective/gait2_problem.hpp"
 #include "objective/input_error.hpp"
 #include "objective/robust_problem.hpp"
 #include "objective/test_functions.hpp"
@@ -31,20 +32,27 @@ ObjectiveSpec ResolveObjective(const std::string& name, std::optional<int> dimen
                                const Settings& kv, Settings* rest) {
   ObjectiveSpec spec;
   spec.name = name;
-  if (name == "gait") {
+  if (name == "gait" || name == "gait2") {
     if (dimension && *dimension != kGaitDimension) {
-      throw InputError("dim " + std::to_string(*dimension) +
-                       " does not apply to the gait: its dimension is 65");
+      throw InputError("dim " + std::to_string(*dimension) + " does not apply to " +
+                       (name == "gait" ? "the gait" : name) + ": its dimension is 65");
     }
     spec.dimension = kGaitDimension;
+    spec.objectives = name == "gait2" ? 2 : 1;
     spec.gait = GaitSettingsFrom(kv, rest);
+    if (name == "gait2" && spec.gait.suite.robust != RobustMode::kNone) {
+      throw InputError(
+          "objective gait2 walks one robot: objective.robust = " + RobustModeText(spec.gait.suite) +
+          " applies to the single-objective gait only");
+    }
     spec.settings_text = RecordedSettings(spec.gait);
     return spec;
   }
   const auto function = ParseTestFunction(name);
   if (!function) {
-    throw InputError("objective '" + name +
-                     "' is unknown: expected gait, sphere, ellipsoid, rosenbrock or rastrigin");
+    throw InputError(
+        "objective '" + name +
+        "' is unknown: expected gait, gait2, sphere, ellipsoid, rosenbrock or rastrigin");
   }
   spec.dimension = dimension ? *dimension : 10;
   const int min_dim = *function == TestFunction::kRosenbrock ? 2 : 1;
@@ -66,6 +74,13 @@ ObjectiveSpec ResolveObjective(const std::string& name, std::optional<int> dimen
 
 std::unique_ptr<Problem> MakeProblem(const ObjectiveSpec& spec) {
   if (spec.name == "gait") return MakeGaitObjective(spec.gait);
+  if (spec.name == "gait2") {
+    try {
+      return std::make_unique<Gait2Problem>(spec.gait);
+    } catch (const std::invalid_argument& e) {
+      throw InputError(e.what());
+    }
+  }
   const auto function = ParseTestFunction(spec.name);
   if (!function) throw InputError("objective '" + spec.name + "' is unknown");
   return std::make_unique<TestProblem>(*function, spec.dimension);

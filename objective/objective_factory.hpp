@@ -18,9 +18,11 @@ using Settings = std::vector<std::pair<std::string, std::string>>;
 
 // The objective of a run, resolved and validated (by ResolveObjective).
 struct ObjectiveSpec {
-  // "gait" or a test function name.
+  // "gait", "gait2" or a test function name.
   std::string name = "gait";
   int dimension = kGaitDimension;
+  // Number of objectives (2 for gait2, 1 otherwise).
+  int objectives = 1;
   GaitSettings gait;
   // Every gait setting as text (for the records); empty for test functions.
   Settings settings_text;
@@ -31,9 +33,10 @@ struct ObjectiveSpec {
 // InputError naming the bad key or value.
 GaitSettings GaitSettingsFrom(const Settings& kv, Settings* rest);
 
-// Resolves `name` ("gait", "sphere", "ellipsoid", "rosenbrock", "rastrigin"), the dimension of a
-// test function (default 10; the gait is always 65) and the settings; the settings that are not
-// the objective's (optimizer keys) are appended to `rest`. Throws InputError on bad input.
+// Resolves `name` ("gait", "gait2" (two objectives, Gait2Problem), "sphere", "ellipsoid",
+// "rosenbrock", "rastrigin"), the dimension of a test function (default 10; the gait is always 65)
+// and the settings; the settings that are not the objective's (optimizer keys) are appended to
+// `rest`. Throws InputError on bad input.
 ObjectiveSpec ResolveObjective(const std::string& name, std::optional<int> dimension,
                                const Settings& kv, Settings* rest);
 

@@ -27,6 +27,12 @@ struct Evaluation {
   std::string infeasible_reason;
   // Extra measurements, named by Problem::MetricNames().
   std::vector<double> metrics;
+  // The objective vector of a multi-objective problem (Problem::NumObjectives() > 1), with the
+  // real signs and units of Problem::ObjectiveNames() (NaN entries when the evaluation failed);
+  // empty for a single-objective problem.
+  std::vector<double> objectives;
+  // `objectives` with the problem's one penalty rule applied when infeasible; always finite.
+  std::vector<double> penalized_objectives;
 };
 
 // A black-box objective on the unit box [0,1]^n. Evaluate is a pure function of x: no state
@@ -42,6 +48,16 @@ class Problem {
   virtual Sense GetSense() const = 0;
   // Number of inequality constraints.
   virtual int NumConstraints() const { return 0; }
+  // Number of objectives: 1 (then `value` is the objective), or more (then
+  // Evaluation::objectives is, and `value` is a scalar summary of it, e.g. a weighted sum).
+  virtual int NumObjectives() const { return 1; }
+  // Names of Evaluation::objectives (empty for a single-objective problem).
+  virtual std::vector<std::string> ObjectiveNames() const { return {}; }
+  // Whether each objective is minimized or maximized (empty for a single-objective problem).
+  virtual std::vector<Sense> ObjectiveSenses() const { return {}; }
+  // The hypervolume's reference point, in the objectives' real signs and units (empty for a
+  // single-objective problem): only points better than it in every objective add volume.
+  virtual std::vector<double> ReferencePoint() const { return {}; }
   // Names of Evaluation::metrics.
   virtual std::vector<std::string> MetricNames() const { return {}; }
   // Names of Evaluation::constraints ("g0", "g1", ... unless the problem names them).
@@ -77,6 +93,15 @@ class Problem {
 // `value` turned into a cost to minimize (negated for maximized problems).
 inline double ToCost(Sense sense, double value) {
   return sense == Sense::kMaximize ? -value : value;
+}
+
+// An objective vector in real signs turned into costs to minimize (maximized entries negated).
+inline std::vector<double> ToCosts(const std::vector<Sense>& senses,
+                                   const std::vector<double>& values) {
+  std::vector<double> costs(values.size());
+  for (size_t i = 0; i < values.size(); ++i)
+    costs[i] = i < senses.size() ? ToCost(senses[i], values[i]) : values[i];
+  return costs;
 }
 
 }  // namespace gaitopt::objective

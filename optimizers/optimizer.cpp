@@ -22,8 +22,24 @@ const char* TerminationName(Termination t) {
   return "unknown";
 }
 
+std::optional<std::string> ObjectivesError(const Optimizer& optimizer, const std::string& objective,
+                                           int objectives) {
+  if (optimizer.HandlesObjectives(objectives)) return std::nullopt;
+  if (objectives == 1) {
+    return "optimizer " + optimizer.Name() + " is multi-objective; objective " + objective +
+           " has one objective: use a single-objective optimizer, or objective gait2";
+  }
+  return "optimizer " + optimizer.Name() + " is single-objective; objective " + objective +
+         " has " + std::to_string(objectives) +
+         " objectives: use a multi-objective optimizer (pagmo.nsga2, pagmo.moead, pagmo.nspso, "
+         "pagmo.maco, pagmo.ihs)";
+}
+
 RunResult Optimizer::Run(objective::BudgetedProblem& problem, const RunContext& context) const {
   if (auto problem_text = CheckDimension(problem.Dimension()))
+    throw objective::InputError(*problem_text);
+  if (auto problem_text =
+          ObjectivesError(*this, problem.Inner().Name(), problem.Inner().NumObjectives()))
     throw objective::InputError(*problem_text);
   const auto start = std::chrono::steady_clock::now();
   const long used_before = problem.Used();

@@ -64,7 +64,8 @@ class Optimizer {
   virtual OptionValues Options() const = 0;
   // Runs until the budget is spent (or the algorithm cannot continue). Never throws
   // BudgetExhausted; throws objective::InputError before any evaluation when CheckDimension
-  // refuses the problem's dimension; other exceptions propagate.
+  // refuses the problem's dimension or ObjectivesError its objectives; other exceptions
+  // propagate.
   RunResult Run(objective::BudgetedProblem& problem, const RunContext& context) const;
   // What makes the options unfit for a problem of this dimension (e.g. a population smaller
   // than the n + 1 points CRS2 needs), naming the option, its value and what was expected; nullopt
@@ -73,6 +74,9 @@ class Optimizer {
     (void)dimension;
     return std::nullopt;
   }
+  // Whether the optimizer handles a problem with this many objectives: 1 unless it says otherwise
+  // (pagmo's multi-objective algorithms handle 2, pagmo.ihs both).
+  virtual bool HandlesObjectives(int objectives) const { return objectives == 1; }
   // Evaluations of the initial population or sample the algorithm evaluates before any step
   // that uses what it saw, in a problem of this dimension under this budget (auto sizes may
   // depend on the budget); nullopt when it has none (random search, Ceres, chains).
@@ -94,6 +98,11 @@ class Optimizer {
 // sample; nullopt otherwise (or when the optimizer has no initial sample).
 std::optional<std::string> TinyBudgetWarning(const Optimizer& optimizer, int dimension,
                                              long budget);
+
+// When `optimizer` does not handle the `objectives` objectives of `objective` (a single-objective
+// optimizer on gait2, a multi-objective one on gait), the refusal naming both; nullopt otherwise.
+std::optional<std::string> ObjectivesError(const Optimizer& optimizer, const std::string& objective,
+                                           int objectives);
 
 // Versions of the numerical libraries linked in (NLopt, Ceres, Eigen) as name -> version.
 std::vector<std::pair<std::string, std::string>> NumericLibraryVersions();

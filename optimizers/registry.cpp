@@ -124,7 +124,8 @@ std::unique_ptr<Optimizer> MakeOptimizer(const std::string& spec, const OptionVa
 }
 
 void CheckOptimizerSettings(const std::vector<std::string>& specs, const OptionValues& settings,
-                            std::optional<int> dimension) {
+                            std::optional<int> dimension,
+                            std::optional<std::pair<std::string, int>> objective) {
   // "pagmo.sga.gen" belongs to "pagmo.sga": names may hold dots, so match whole prefixes.
   auto owns = [](const std::string& name, const std::string& key) {
     return key.rfind(name + ".", 0) == 0;
@@ -148,6 +149,10 @@ void CheckOptimizerSettings(const std::vector<std::string>& specs, const OptionV
   }
   for (const auto& spec : specs) {
     const auto optimizer = MakeOptimizer(spec, settings);  // validates keys and values
+    if (objective) {
+      if (auto problem = ObjectivesError(*optimizer, objective->first, objective->second))
+        throw std::invalid_argument(*problem);
+    }
     if (!dimension) continue;
     if (auto problem = optimizer->CheckDimension(*dimension)) throw std::invalid_argument(*problem);
   }

@@ -4,6 +4,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "optimizers/optimizer.hpp"
@@ -24,8 +25,9 @@ struct OptimizerEntry {
 };
 
 // Every optimizer, in a stable order: the eight built-ins (ssga, cmaes, xnes, snes, crs2, isres,
-// ceres, random), the 15 pagmo.* in the pagmo table's order, then the nlopt.* of the NLopt
-// catalogue that this NLopt was built with (21 with Debian's NLopt 2.7, which lacks GN_AGS: 44 in
+// ceres, random), the 19 pagmo.* in the pagmo table's order (the last
+// four, nsga2, moead, nspso and maco, multi-objective), then the nlopt.* of the NLopt
+// catalogue that this NLopt was built with (21 with Debian's NLopt 2.7, which lacks GN_AGS: 48 in
 // all).
 const std::vector<OptimizerEntry>& Registry();
 // Options of chains ("A>B").
@@ -39,9 +41,11 @@ std::unique_ptr<Optimizer> MakeOptimizer(const std::string& spec, const OptionVa
 
 // Checks that every "X.KEY" setting names an optimizer of `specs` (or "chain" when one is a
 // chain) and one of its keys, with a valid value, and, when the problem's `dimension` is given,
-// that each optimizer can run at that dimension (Optimizer::CheckDimension); throws
-// std::invalid_argument otherwise.
+// that each optimizer can run at that dimension (Optimizer::CheckDimension), and, when the
+// objective's (name, number of objectives) is given, that each handles that many objectives
+// (ObjectivesError); throws std::invalid_argument otherwise.
 void CheckOptimizerSettings(const std::vector<std::string>& specs, const OptionValues& settings,
-                            std::optional<int> dimension = std::nullopt);
+                            std::optional<int> dimension = std::nullopt,
+                            std::optional<std::pair<std::string, int>> objective = std::nullopt);
 
 }  // namespace gaitopt::optimizers

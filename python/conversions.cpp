@@ -66,6 +66,10 @@ py::dict ToDict(const Problem& problem, const Evaluation& e) {
         break;
     }
   }
+  if (!e.objectives.empty()) {
+    d["objectives"] = ToArray(e.objectives);
+    d["penalized_objectives"] = ToArray(e.penalized_objectives);
+  }
   return d;
 }
 

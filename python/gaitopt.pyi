@@ -39,6 +39,15 @@ class Problem:
     @property
     def constraint_names(self) -> List[str]: ...
     @property
+    def num_objectives(self) -> int:
+        """1, or 2 for Gait2Problem."""
+    @property
+    def objective_names(self) -> List[str]:
+        """Names of evaluate()'s 'objectives' (empty for one objective)."""
+    @property
+    def reference_point(self) -> npt.NDArray[np.float64]:
+        """The hypervolume's reference point (objectives' signs and units)."""
+    @property
     def field_names(self) -> List[str]:
         """Keys every evaluate() dict has."""
     def evaluate(self, x: ArrayLike) -> EvaluationDict:
@@ -63,6 +72,12 @@ class GaitProblem(Problem):
     @property
     def settings(self) -> Dict[str, str]:
         """Every setting as text."""
+
+class Gait2Problem(GaitProblem):
+    """The gait with two objectives: maximize distance_m, minimize sway_m (objective gait2);
+    evaluate() adds 'objectives' and 'penalized_objectives' (arrays of 2)."""
+
+    def __init__(self, **settings: Union[float, int, str]) -> None: ...
 
 class TestProblem(Problem):
     """sphere | ellipsoid | rosenbrock | rastrigin on [0,1]^dim, minimized, f* = 0 at 0.75."""

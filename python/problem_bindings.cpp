@@ -1,4 +1,5 @@
-// Bindings of the problems: Problem (evaluate, evaluate_batch), GaitProblem, TestProblem.
+// Bindings of the problems: Problem (evaluate, evaluate_batch), GaitProblem, Gait2Problem,
+// TestProblem.
 #include <pybind11/stl.h>
 
 #include <memory>
@@ -6,6 +7,7 @@
 #include <vector>
 
 #include "objective/evaluation_fields.hpp"
+#include "objective/gait2_problem.hpp"
 #include "objective/gait_encoding.hpp"
 #include "objective/gait_problem.hpp"
 #include "objective/gait_settings.hpp"
@@ -31,10 +33,25 @@ std::vector<Evaluation> EvaluateAll(const Problem& problem, const Points& points
   return pool.EvaluateBatch(problem, points);
 }
 
+objective::GaitSettings GaitSettingsOf(const py::kwargs& kwargs);
+
+// Gait2Problem(**settings): the same settings, one robot.
+std::shared_ptr<objective::Gait2Problem> MakeGait2Problem(const py::kwargs& kwargs) {
+  const objective::GaitSettings settings = GaitSettingsOf(kwargs);
+  if (settings.suite.robust != objective::RobustMode::kNone)
+    throw py::value_error("Gait2Problem walks one robot: robust applies to GaitProblem only");
+  py::gil_scoped_release release;
+  try {
+    return std::make_shared<objective::Gait2Problem>(settings);
+  } catch (const std::invalid_argument& e) {
+    throw py::value_error(e.what());
+  }
+}
+
 // GaitProblem(**settings): every key a setting (ValueError naming a bad one); instance, robust
 // and instances are short for objective.instance, objective.robust, objective.instances. With
 // a robust mode the problem is the robust objective (objective::MakeGaitObjective).
-std::shared_ptr<objective::GaitProblem> MakeGaitProblem(const py::kwargs& kwargs) {
+objective::GaitSettings GaitSettingsOf(const py::kwargs& kwargs) {
   objective::GaitSettings settings;
   for (const auto& [key, value] : kwargs) {
     std::string name = SettingKey(py::str(key));
@@ -43,6 +60,11 @@ std::shared_ptr<objective::GaitProblem> MakeGaitProblem(const py::kwargs& kwargs
       throw py::value_error(*error);
   }
   if (auto error = settings.Validate()) throw py::value_error(*error);
+  return settings;
+}
+
+std::shared_ptr<objective::GaitProblem> MakeGaitProblem(const py::kwargs& kwargs) {
+  const objective::GaitSettings settings = GaitSettingsOf(kwargs);
   py::gil_scoped_release release;  // simulates the manual gait once
   try {
     return objective::MakeGaitObjective(settings);
@@ -75,6 +97,13 @@ void BindProblems(py::module_& m) {
       .def_property_readonly("simulations_per_evaluation", &Problem::Parts,
                              "Walks one evaluation simulates: K for a robust gait objective "
                              "(objective.robust), 1 otherwise.")
+      .def_property_readonly("num_objectives", &Problem::NumObjectives,
+                             "Number of objectives: 1, or 2 for Gait2Problem.")
+      .def_property_readonly("objective_names", &Problem::ObjectiveNames,
+                             "Names of evaluate()'s 'objectives' (empty for one objective).")
+      .def_property_readonly(
+          "reference_point", [](const Problem& p) { return ToArray(p.ReferencePoint()); },
+          "The hypervolume's reference point, in the objectives' signs and units.")
       .def_property_readonly("metric_names", &Problem::MetricNames,
                              "Names of the extra measurements of an evaluation.")
       .def_property_readonly("constraint_names", &Problem::ConstraintNames,
@@ -171,6 +200,18 @@ void BindProblems(py::module_& m) {
             return d;
           },
           "Every setting as text, keyed like `--set`.");
+
+  py::class_<objective::Gait2Problem, objective::GaitProblem,
+             std::shared_ptr<objective::Gait2Problem>>(
+      m, "Gait2Problem",
+      "The gait with two objectives (objective gait2): maximize distance_m, minimize sway_m,\n"
+      "the height constraint kept. evaluate() adds 'objectives' (distance_m, sway_m, real signs;\n"
+      "NaN when the walk failed) and 'penalized_objectives' (the penalty rule applied); fitness\n"
+      "stays the eq. (2) weighted sum. Same settings as GaitProblem (one robot).\n\n"
+      ">>> two = gaitopt.Gait2Problem(sim_step_time=0.1, sim_settle_time=0.1)\n"
+      ">>> two.objective_names, len(two.evaluate(two.manual_genome)['objectives'])\n"
+      "(['distance_m', 'sway_m'], 2)")
+      .def(py::init(&MakeGait2Problem));
 
   py::class_<objective::TestProblem, Problem, std::shared_ptr<objective::TestProblem>>(
       m, "TestProblem",

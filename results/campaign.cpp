@@ -10,6 +10,8 @@
 #include <memory>
 #include <thread>
 
+#include "objective/gait_encoding.hpp"
+#include "objective/gait_problem.hpp"
 #include "objective/input_error.hpp"
 #include "objective/parse.hpp"
 #include "optimizers/registry.hpp"
@@ -160,16 +162,18 @@ ResolvedCampaign ResolveCampaign(const CampaignSpec& spec) {
     }
     config.targets = *spec.targets;
   } else {
-    config.targets = config.objective == "gait" ? std::vector<double>{0.25, 0.3, 0.35, 0.4}
-                                                : std::vector<double>{1, 1e-2, 1e-4, 1e-8};
+    config.targets = config.objective == "gait" || config.objective == "gait2"
+                         ? std::vector<double>{0.25, 0.3, 0.35, 0.4}
+                         : std::vector<double>{1, 1e-2, 1e-4, 1e-8};
   }
   for (size_t i = 0; i < config.optimizers.size(); ++i)
     for (size_t j = i + 1; j < config.optimizers.size(); ++j)
       if (config.optimizers[i] == config.optimizers[j])
         throw InputError("optimizers lists '" + config.optimizers[i] + "' twice");
   try {
-    optimizers::CheckOptimizerSettings(config.optimizers, config.optimizer_settings,
-                                       config.dimension);
+    optimizers::CheckOptimizerSettings(
+        config.optimizers, config.optimizer_settings, config.dimension,
+        std::make_pair(resolved.objective.name, resolved.objective.objectives));
     resolved.config_json = config.ToJson();
   } catch (const std::invalid_argument& e) {
     throw InputError(e.what());
@@ -197,6 +201,37 @@ CampaignOutcome RunCampaign(const CampaignSpec& spec, CampaignObserver* observer
 }
 
 namespace {
+
+// A multi-objective campaign's manifest: the objectives (names, senses), the hypervolume's
+// reference point, and where the manual gait and the paper's Table 2 gait lie in objective space
+// (walked once each under the campaign's settings, outside the budget; for the front plot).
+void AddObjectives(const objective::Problem& problem, nlohmann::json& manifest) {
+  nlohmann::json senses = nlohmann::json::array();
+  for (auto sense : problem.ObjectiveSenses()) senses.push_back(objective::SenseName(sense));
+  manifest["objectives"] = problem.ObjectiveNames();
+  manifest["objective_senses"] = senses;
+  manifest["reference_point"] = problem.ReferencePoint();
+  const auto* gait = dynamic_cast<const objective::GaitProblem*>(&problem);
+  if (!gait) return;
+  const objective::FitnessSettings& f = gait->Settings().fitness;
+  nlohmann::json references = nlohmann::json::object();
+  for (const auto& [label, walk] :
+       {std::pair<const char*, sim::WalkResult>{"manual", gait->ManualWalk()},
+        {"paper_table2", gait->EvaluateGait(objective::PaperOptimizedGait()).walk}}) {
+    references[label] = {{"distance_m", JsonNumber(walk.distance_m)},
+                         {"sway_m", JsonNumber(walk.sway_m)},
+                         {"min_height_m", JsonNumber(walk.min_height_m)}};
+  }
+  manifest["reference_gaits"] = references;
+  // Eq. (2)-(4) in metres, so that a plot can draw the weighted sum's iso-lines.
+  manifest["weighted_sum"] = {{"d_m", gait->ManualWalk().distance_m},
+                              {"s_m", gait->ManualWalk().sway_m},
+                              {"w", f.distance_weight},
+                              {"k_du", f.k_du},
+                              {"k_dl", f.k_dl},
+                              {"k_su", f.k_su},
+                              {"k_sl", f.k_sl}};
+}
 
 // Records in the manifest that the session failed with `message` (best effort: the original
 // error is what the caller reports).
@@ -248,6 +283,7 @@ CampaignOutcome RunCampaign(const ResolvedCampaign& campaign, const objective::P
     manifest.erase("error");
     // The sense of the values, so that reports and plots need not know the objective.
     manifest["sense"] = objective::SenseName(problem.GetSense());
+    if (problem.NumObjectives() > 1) AddObjectives(problem, manifest);
     manifest["sessions"].push_back(
         {{"start_time", Now()},
          {"command", context["command"]},
@@ -301,6 +337,11 @@ CampaignOutcome RunCampaign(const ResolvedCampaign& campaign, const objective::P
     outcome.runs = ReadRuns(out, outcome.report);
     WriteFileAtomically(out + "/summary.csv", SummaryCsv(outcome.report, outcome.runs));
     WriteFileAtomically(out + "/stats.csv", StatsCsv(outcome.report, outcome.runs));
+    if (!outcome.report.objectives.empty()) {
+      WriteFileAtomically(out + "/hypervolume.csv", HypervolumeCsv(outcome.report, outcome.runs));
+      WriteFileAtomically(out + "/hypervolume_stats.csv",
+                          HypervolumeStatsCsv(outcome.report, outcome.runs));
+    }
     if (campaign.spec.export_ioh)
       ExportIoh(out, outcome.report, outcome.runs, context["gaitopt_version"].get<std::string>());
   } catch (const std::exception& e) {

@@ -147,6 +147,12 @@ ReportSpec ReadReportSpec(const std::string& out) {
     if (!v) throw RecordError(path.string() + ": config.targets holds " + t.dump());
     spec.targets.push_back(*v);
   }
+  if (manifest.contains("objectives")) {
+    for (const auto& name : RecordField(manifest, "objectives", V::array, path)) {
+      if (!name.is_string()) throw RecordError(path.string() + ": objectives holds " + name.dump());
+      spec.objectives.push_back(name.get<std::string>());
+    }
+  }
   return spec;
 }
 

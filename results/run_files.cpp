@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <chrono>
 #include <cmath>
@@ -60,6 +61,19 @@ TraceRecorder::TraceRecorder(const objective::Problem& problem) {
       }
     }
   }
+  if (problem.NumObjectives() == 2) {
+    const auto objectives = problem.ObjectiveNames();
+    for (size_t i = 0; i < objectives.size(); ++i) {
+      if (std::find(metric_names_.begin(), metric_names_.end(), objectives[i]) !=
+          metric_names_.end())
+        continue;
+      objective_names_.push_back(objectives[i]);
+      objective_columns_.push_back(static_cast<int>(i));
+    }
+    senses_ = problem.ObjectiveSenses();
+    const auto reference = objective::ToCosts(senses_, problem.ReferencePoint());
+    front_.emplace(Costs2{reference.at(0), reference.at(1)});
+  }
 }
 
 void TraceRecorder::OnEvaluation(const objective::BudgetedProblem& source, long index,
@@ -71,6 +85,15 @@ void TraceRecorder::OnEvaluation(const objective::BudgetedProblem& source, long 
                     "," + (feasible ? CsvNumber(feasible->evaluation.value) : std::string()) + "," +
                     (e.feasible ? "1" : "0");
   for (int column : metric_columns_) row += "," + CsvNumber(e.metrics.at(column));
+  if (front_) {
+    for (int column : objective_columns_) row += "," + CsvNumber(e.objectives.at(column));
+    if (e.feasible && e.objectives.size() == 2) {
+      const auto costs = objective::ToCosts(senses_, e.objectives);
+      front_->Insert({costs[0], costs[1]});
+    }
+    row += "," + CsvNumber(front_->Hypervolume());
+    columns_.hypervolume.push_back(front_->Hypervolume());
+  }
   rows_.push_back(std::move(row));
   columns_.value.push_back(e.value);
   columns_.penalized.push_back(e.penalized);
@@ -82,6 +105,10 @@ void TraceRecorder::OnEvaluation(const objective::BudgetedProblem& source, long 
 std::string TraceRecorder::Csv() const {
   std::string out = "evaluation,value,penalized,best,best_feasible,feasible";
   for (const auto& name : metric_names_) out += "," + name;
+  if (front_) {
+    for (const auto& name : objective_names_) out += "," + name;
+    out += ",hypervolume";
+  }
   out += "\n";
   for (const auto& row : rows_) out += row + "\n";
   return out;
@@ -112,6 +139,13 @@ nlohmann::json PointJson(const objective::Problem& problem, const std::vector<do
                       {"penalized", e.penalized},
                       {"feasible", e.feasible}};
   if (!e.constraints.empty()) j["constraints"] = e.constraints;
+  const auto objective_names = problem.ObjectiveNames();
+  if (!e.objectives.empty() && e.objectives.size() == objective_names.size()) {
+    nlohmann::json objectives = nlohmann::json::object();
+    for (size_t i = 0; i < objective_names.size(); ++i)
+      objectives[objective_names[i]] = JsonNumber(e.objectives[i]);
+    j["objectives"] = objectives;
+  }
   if (!e.failure.empty()) j["failure"] = e.failure;
   if (!e.infeasible_reason.empty()) j["infeasible_reason"] = e.infeasible_reason;
   const auto names = problem.MetricNames();

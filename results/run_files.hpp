@@ -2,12 +2,14 @@
 #pragma once
 
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "objective/budgeted_problem.hpp"
 #include "optimizers/optimizer.hpp"
+#include "results/hypervolume.hpp"
 #include "sim/spec.hpp"
 
 namespace gaitopt::results {
@@ -16,6 +18,8 @@ namespace gaitopt::results {
 struct TraceColumns {
   std::vector<double> value, penalized, best, best_feasible;
   std::vector<char> feasible;
+  // Two-objective problems only: the hypervolume of the feasible non-dominated set so far.
+  std::vector<double> hypervolume;
 };
 
 // Records every evaluation as a trace row, in the order the wrapper counted them.
@@ -25,15 +29,24 @@ class TraceRecorder : public objective::EvaluationSink {
   void OnEvaluation(const objective::BudgetedProblem& source, long index,
                     const std::vector<double>& x, const objective::Evaluation& e) override;
   // The CSV text: header `evaluation,value,penalized,best,best_feasible,feasible` plus, for the
-  // gait, `distance_m,sway_m,min_height_m`. Numbers in round-trip precision; empty = none yet.
+  // gait, `distance_m,sway_m,min_height_m`; for a two-objective problem also every objective
+  // that is not already a column, then `hypervolume`: that of the feasible non-dominated set so
+  // far against Problem::ReferencePoint() (Front2D, costs = objectives with their senses
+  // folded in). Numbers in round-trip precision; empty = none yet.
   std::string Csv() const;
+  // The feasible non-dominated set so far (two-objective problems; nullptr otherwise).
+  const Front2D* Front() const { return front_ ? &*front_ : nullptr; }
   long Rows() const { return static_cast<long>(rows_.size()); }
   // The same rows as numbers (the columns value, penalized, best, best_feasible, feasible).
   const TraceColumns& Columns() const { return columns_; }
 
  private:
   std::vector<std::string> metric_names_;
-  std::vector<int> metric_columns_;  // indices into Evaluation::metrics written to the CSV
+  std::vector<int> metric_columns_;           // indices into Evaluation::metrics written to the CSV
+  std::vector<std::string> objective_names_;  // objectives written as their own columns
+  std::vector<int> objective_columns_;        // their indices into Evaluation::objectives
+  std::vector<objective::Sense> senses_;
+  std::optional<Front2D> front_;
   std::vector<std::string> rows_;
   TraceColumns columns_;
 };

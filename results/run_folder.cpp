@@ -111,6 +111,8 @@ RunRecord ReadRun(const std::string& folder, const ReportSpec& spec, const std::
       std::find(header.begin(), header.end(), "best_feasible") - header.begin());
   if (column == header.size())
     throw RecordError(trace_path.string() + ": the header has no best_feasible column");
+  const size_t hv_column =
+      static_cast<size_t>(std::find(header.begin(), header.end(), "hypervolume") - header.begin());
   long row = 0;
   while (std::getline(in, line)) {
     ++row;
@@ -127,6 +129,12 @@ RunRecord ReadRun(const std::string& folder, const ReportSpec& spec, const std::
     const auto v = cell.empty() ? std::optional<double>(std::nan("")) : objective::ParseReal(cell);
     if (!v) throw RecordError(where + ": best_feasible '" + cell + "' is not a number");
     r.best_feasible.push_back(*v);
+    if (hv_column < header.size()) {
+      const auto hv = objective::ParseReal(cells[hv_column]);
+      if (!hv)
+        throw RecordError(where + ": hypervolume '" + cells[hv_column] + "' is not a number");
+      r.hypervolume.push_back(*hv);
+    }
   }
   if (row != r.evaluations) {
     throw RecordError(trace_path.string() + " has " + std::to_string(row) + " rows but " +
@@ -134,6 +142,7 @@ RunRecord ReadRun(const std::string& folder, const ReportSpec& spec, const std::
                       " evaluations");
   }
   r.final_best_feasible = r.best_feasible.empty() ? std::nan("") : r.best_feasible.back();
+  if (!r.hypervolume.empty()) r.final_hypervolume = r.hypervolume.back();
 
   // best.json: written before run.json, so a complete run has it.
   const fs::path best_path = dir / "best.json";

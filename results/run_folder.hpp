@@ -2,6 +2,7 @@
 // aside a run's records (trace.csv, best.json, run.json).
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 #include <stdexcept>
 #include <string>
@@ -26,6 +27,10 @@ struct RunRecord {
   double final_best_feasible = 0;
   // Part of wall_time_s spent inside the objective's evaluations.
   double evaluation_time_s = 0;
+  // Two-objective runs (a trace with a hypervolume column): the hypervolume after each
+  // evaluation, and the final one; empty and NaN otherwise.
+  std::vector<double> hypervolume;
+  double final_hypervolume = std::nan("");
 };
 
 // What the report needs to know about the campaign (from manifest.json).
@@ -36,6 +41,9 @@ struct ReportSpec {
   std::string objective;
   int dimension = 0;
   std::vector<double> targets;
+  // Names of the objectives of a multi-objective campaign (manifest "objectives"); empty for a
+  // single-objective one.
+  std::vector<std::string> objectives;
 };
 
 // A damaged or inconsistent campaign record; the message names the file and what is wrong.

@@ -182,4 +182,35 @@ std::string StatsCsv(const ReportSpec& spec, const std::vector<RunRecord>& runs)
   return out.str();
 }
 
+std::pair<ReportSpec, std::vector<RunRecord>> HypervolumeView(const ReportSpec& spec,
+                                                              const std::vector<RunRecord>& runs) {
+  ReportSpec view = spec;
+  view.sense = objective::Sense::kMaximize;
+  view.targets.clear();
+  std::vector<RunRecord> copies = runs;
+  for (auto& r : copies) {
+    r.best_feasible = r.hypervolume;
+    r.final_best_feasible = r.final_hypervolume;
+  }
+  return {view, copies};
+}
+
+std::string HypervolumeCsv(const ReportSpec& spec, const std::vector<RunRecord>& runs) {
+  const auto [view, copies] = HypervolumeView(spec, runs);
+  std::ostringstream out;
+  out << "optimizer,runs,median,iqr,q25,q75,min,max\n";
+  for (const auto& name : view.optimizers) {
+    const FinalStats st = SummarizeFinals(view, copies, name);
+    if (st.runs == 0) continue;
+    out << name << "," << st.runs << "," << Num(st.median) << "," << Num(st.iqr) << ","
+        << Num(st.q25) << "," << Num(st.q75) << "," << Num(st.min) << "," << Num(st.max) << "\n";
+  }
+  return out.str();
+}
+
+std::string HypervolumeStatsCsv(const ReportSpec& spec, const std::vector<RunRecord>& runs) {
+  const auto [view, copies] = HypervolumeView(spec, runs);
+  return StatsCsv(view, copies);
+}
+
 }  // namespace gaitopt::results

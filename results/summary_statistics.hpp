@@ -4,6 +4,7 @@
 #pragma once
 
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "results/run_folder.hpp"
@@ -43,5 +44,15 @@ std::vector<PairStats> Pairwise(const ReportSpec& spec, const std::vector<RunRec
 std::string SummaryCsv(const ReportSpec& spec, const std::vector<RunRecord>& runs);
 // Pairwise two-sided Mann-Whitney U on the final best feasible values, Holm-corrected, A12.
 std::string StatsCsv(const ReportSpec& spec, const std::vector<RunRecord>& runs);
+
+// A two-objective campaign's runs seen through their hypervolume: the copies whose best-feasible
+// trace and final value are the hypervolume trace and the final hypervolume, with a maximized
+// spec without targets, so that every reporter above applies to them unchanged.
+std::pair<ReportSpec, std::vector<RunRecord>> HypervolumeView(const ReportSpec& spec,
+                                                              const std::vector<RunRecord>& runs);
+// hypervolume.csv: per optimizer the final hypervolume's runs, median, iqr, q25, q75, min, max.
+std::string HypervolumeCsv(const ReportSpec& spec, const std::vector<RunRecord>& runs);
+// hypervolume_stats.csv: StatsCsv on the final hypervolumes (Mann-Whitney U, Holm, A12).
+std::string HypervolumeStatsCsv(const ReportSpec& spec, const std::vector<RunRecord>& runs);
 
 }  // namespace gaitopt::results

@@ -9,6 +9,10 @@ final.png        final best feasible value per optimizer: box plot and every run
 ecdf.png         COCO-style ECDF: fraction of (run, target) pairs reached against evaluations,
                  over 51 targets (gait: evenly spaced from the manual gait's 0.2 to the best value
                  of the campaign; test functions: log-spaced from 1e2 down to 1e-8)
+fronts.png       a two-objective campaign (gait2): each run's feasible non-dominated front (distance
+                 against sway), the hypervolume's reference point, the manual and Table 2 gaits, the
+                 eq. (2) weighted sum's optimum on the fronts with its iso-fitness line, and with
+                 --weighted DIR the best gaits of the single-objective campaign DIR
 transfer.png     when transfer.csv is present (gaitopt transfer): each run's best gait on the
                  campaign's robot against its median on the held-out robots, and the feasible
                  share of the held-out walks, per optimizer
@@ -29,8 +33,8 @@ import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))  # its siblings, however loaded
 from plot_common import np, plt, number, read_csv, save, series_styles  # noqa: E402
-from plot_analysis import (plot_calibration, plot_replay, plot_sensitivity,  # noqa: E402
-                           plot_transfer)
+from plot_analysis import (plot_calibration, plot_fronts, plot_replay,  # noqa: E402
+                           plot_sensitivity, plot_transfer)
 
 
 def reported(manifest):
@@ -96,7 +100,7 @@ def outside_legend(ax):
     ax.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), borderaxespad=0.0, fontsize="small")
 
 
-def plot_campaign(campaign):
+def plot_campaign(campaign, weighted=None):
     manifest, runs = load(campaign)
     config = manifest["config"]
     budget = int(config["budget"])
@@ -208,6 +212,8 @@ def plot_campaign(campaign):
     outside_legend(ax)
     save(fig, campaign, "ecdf.png", 110)
     print("wrote %s/{convergence,final,ecdf}.png" % campaign)
+    if manifest.get("objectives"):
+        plot_fronts(campaign, manifest, names, style, weighted)
     if os.path.exists(os.path.join(campaign, "transfer.csv")):
         return plot_transfer(campaign)
     return 0
@@ -263,9 +269,9 @@ def plot_sweep(folder):
     return 0
 
 
-def main(folder):
+def main(folder, weighted=None):
     if os.path.exists(os.path.join(folder, "manifest.json")):
-        return plot_campaign(folder)
+        return plot_campaign(folder, weighted)
     if os.path.exists(os.path.join(folder, "sweep.json")):
         return plot_sweep(folder)
     if os.path.exists(os.path.join(folder, "sensitivity.json")):
@@ -279,7 +285,12 @@ def main(folder):
 
 
 if __name__ == "__main__":
-    if len(sys.argv) != 2:
-        sys.stderr.write("usage: plot.py FOLDER\n")
+    args = sys.argv[1:]
+    weighted = None
+    if len(args) == 3 and args[1] == "--weighted":
+        weighted = args[2]
+        args = args[:1]
+    if len(args) != 1:
+        sys.stderr.write("usage: plot.py FOLDER [--weighted SINGLE_OBJECTIVE_CAMPAIGN]\n")
         sys.exit(2)
-    sys.exit(main(sys.argv[1]))
+    sys.exit(main(args[0], weighted))

@@ -275,3 +275,102 @@ def plot_transfer(campaign):
     save(fig, campaign, "transfer.png", 110)
     print("wrote %s/transfer.png" % campaign)
     return 0
+
+
+def pareto_front(points):
+    """The feasible non-dominated (distance max, sway min) points of [(d, s, value)], by distance."""
+    front = []
+    for d, s, v in sorted(points, key=lambda p: (-p[0], p[1])):
+        if not front or s < front[-1][1]:
+            front.append((d, s, v))
+    return front[::-1]
+
+
+def read_objective_points(trace):
+    """(distance_m, sway_m, fitness) of every feasible evaluation of a two-objective trace."""
+    header, rows = read_csv(trace)
+    col = {h: i for i, h in enumerate(header)}
+    points = []
+    for r in rows:
+        if r[col["feasible"]] == "1" and r[col["distance_m"]] and r[col["sway_m"]]:
+            points.append((float(r[col["distance_m"]]), float(r[col["sway_m"]]), number(r[col["value"]])))
+    return points
+
+
+def weighted_bests(campaign):
+    """(optimizer, distance_m, sway_m) of each run's best feasible gait of a single-objective campaign."""
+    out = []
+    runs = os.path.join(campaign, "runs")
+    for name in sorted(os.listdir(runs)) if os.path.isdir(runs) else []:
+        for seed in sorted(os.listdir(os.path.join(runs, name))):
+            path = os.path.join(runs, name, seed, "best.json")
+            if not os.path.exists(path):
+                continue
+            with open(path) as f:
+                best = json.load(f)
+            metrics = best.get("metrics", {})
+            if best.get("feasible") and metrics.get("distance_m") is not None:
+                out.append((name.replace("+", ">"), metrics["distance_m"], metrics["sway_m"]))
+    return out
+
+
+def plot_fronts(campaign, manifest, names, style, weighted=None):
+    """fronts.png: each run's final feasible non-dominated set (distance against sway) per optimizer,
+    the reference point's box, the manual and Table 2 gaits, the best gaits of a single-objective
+    (weighted-sum) campaign when given, and the eq. (2) weighted sum's optimum on the fronts with
+    its iso-fitness line."""
+    fig, ax = plt.subplots(figsize=(8, 5.5))
+    every = []
+    for name in names:
+        folder = os.path.join(campaign, "runs", name.replace(">", "+"))
+        seeds = sorted(os.listdir(folder), key=lambda s: int(s) if s.isdigit() else 0) if os.path.isdir(folder) else []
+        first = True
+        for seed in seeds:
+            trace = os.path.join(folder, seed, "trace.csv")
+            if not os.path.exists(os.path.join(folder, seed, "run.json")):
+                continue
+            front = pareto_front(read_objective_points(trace))
+            every += front
+            if not front:
+                continue
+            d = [p[0] for p in front]
+            s = [p[1] for p in front]
+            ax.step(d, s, where="post", color=style[name][0], linestyle=style[name][1], alpha=0.8,
+                    marker="o", markersize=3, label=name if first else None)
+            first = False
+    ref = manifest.get("reference_point", [0, None])
+    if ref[1] is not None:
+        ax.axvline(ref[0], color="grey", linewidth=0.8)
+        ax.axhline(ref[1], color="grey", linewidth=0.8, linestyle=":",
+                   label="hypervolume reference (%.2f m, %.3f m)" % (ref[0], ref[1]))
+    gaits = manifest.get("reference_gaits", {})
+    for key, label, marker in (("manual", "manual gait (Table 1)", "s"), ("paper_table2", "paper's GA gait (Table 2)", "D")):
+        g = gaits.get(key)
+        if g and g.get("distance_m") is not None:
+            ax.plot(g["distance_m"], g["sway_m"], marker, color="black", markersize=8, markerfacecolor="none",
+                    label=label)
+    if weighted:
+        bests = weighted_bests(weighted)
+        for k, optimizer in enumerate(sorted({b[0] for b in bests})):
+            mine = [b for b in bests if b[0] == optimizer]
+            ax.plot([b[1] for b in mine], [b[2] for b in mine], "x", markersize=8, color="C%d" % ((k + 5) % 10),
+                    label="eq. (2) best gaits: %s (%s)" % (optimizer, os.path.basename(os.path.normpath(weighted))))
+    ws = manifest.get("weighted_sum")
+    if ws and every:
+        # Eq. (2) is linear in (distance, sway): its maximum over the fronts is a front point, where an
+        # iso-fitness line of this slope (sway per metre of distance) touches the front.
+        best = max(every, key=lambda p: p[2])
+        slope = (ws["w"] / ((ws["k_du"] - ws["k_dl"]) * ws["d_m"])) / ((1 - ws["w"]) / ((ws["k_su"] - ws["k_sl"]) * ws["s_m"]))
+        ax.plot(best[0], best[1], "*", color="gold", markeredgecolor="black", markersize=16,
+                label="weighted sum's optimum on the fronts, f = %.3f" % best[2])
+        xs = np.array(ax.get_xlim())
+        ax.plot(xs, best[1] + slope * (xs - best[0]), color="goldenrod", linewidth=1, linestyle="--",
+                label="eq. (2) iso-fitness line through it")
+    ax.set_xlabel("distance walked (m, maximized)")
+    ax.set_ylabel("accumulated side sway (m, minimized)")
+    ax.set_title("Feasible non-dominated fronts, one per run (%s, %d evaluations)"
+                 % (manifest["config"]["objective"], manifest["config"]["budget"]))
+    ax.grid(alpha=0.3)
+    ax.legend(loc="center left", bbox_to_anchor=(1.01, 0.5), fontsize=8)
+    save(fig, campaign, "fronts.png", 110)
+    print("wrote %s/fronts.png" % campaign)

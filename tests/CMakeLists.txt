@@ -26,6 +26,10 @@ add_gaitopt_test(instance_test instance_test.cpp LIBS gaitopt::objective)
 add_gaitopt_test(robust_problem_test robust_problem_test.cpp LIBS gaitopt::objective LABELS parallel)
 add_gaitopt_test(determinism_test determinism_test.cpp LIBS gaitopt::objective LABELS parallel)
 add_gaitopt_test(budget_test budget_test.cpp LIBS gaitopt::objective LABELS parallel)
+add_gaitopt_test(hypervolume_test hypervolume_test.cpp LIBS gaitopt::results)
+add_gaitopt_test(gait2_test gait2_test.cpp LIBS gaitopt::objective nlohmann_json::nlohmann_json
+  LABELS parallel)
+add_dependencies(gait2_test gaitopt)
 add_gaitopt_test(cli_test cli_test.cpp LIBS gaitopt::objective LABELS parallel)
 add_dependencies(cli_test gaitopt)
 

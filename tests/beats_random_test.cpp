@@ -65,7 +65,8 @@ std::vector<Case> Cases() {
   std::vector<Case> cases;
   for (auto f : {objective::TestFunction::kSphere, objective::TestFunction::kEllipsoid}) {
     for (const auto& entry : Registry())
-      if (entry.name != "random") cases.push_back({entry.name, f});
+      if (entry.name != "random" && MakeOptimizer(entry.name, {})->HandlesObjectives(1))
+        cases.push_back({entry.name, f});
   }
   return cases;
 }

@@ -1,6 +1,7 @@
 // The fairness contract for every registered optimizer: exact budget, reproducible, seeded.
 #include <gtest/gtest.h>
 
+#include "objective/input_error.hpp"
 #include "objective/test_functions.hpp"
 #include "optimizer_test_util.hpp"
 #include "optimizers/nlopt_catalogue.hpp"
@@ -15,8 +16,14 @@ struct Traced {
   RunResult result;
 };
 
+// A problem of the optimizer's kind: the 6-D Rastrigin function, or for a multi-objective one the
+// 6-D ZDT1 (whose trace then carries the hypervolume too).
 Traced RunTraced(const std::string& name, std::uint64_t seed, long budget, int threads) {
-  const objective::TestProblem problem(objective::TestFunction::kRastrigin, 6);
+  const objective::TestProblem rastrigin(objective::TestFunction::kRastrigin, 6);
+  const testing_util::Zdt1 zdt1(6);
+  const bool single = MakeOptimizer(name, {})->HandlesObjectives(1);
+  const objective::Problem& problem =
+      single ? static_cast<const objective::Problem&>(rastrigin) : zdt1;
   results::TraceRecorder trace(problem);
   objective::ThreadPool pool(threads);
   objective::BudgetedProblem budgeted(problem, budget, &pool, &trace);
@@ -88,6 +95,33 @@ std::string TestName(const ::testing::TestParamInfo<std::string>& param_info) {
 
 INSTANTIATE_TEST_SUITE_P(Registry, EveryOptimizer, ::testing::ValuesIn(EveryName()), TestName);
 
+// The multi-objective pagmo algorithms and what each refuses: the other kind of problem, with exit
+// code 2's InputError naming the optimizer and the objective.
+TEST(MultiObjective, EachOptimizerRefusesTheOtherKindOfProblemNamingBoth) {
+  const std::vector<std::string> multi = {"pagmo.nsga2", "pagmo.moead", "pagmo.nspso",
+                                          "pagmo.maco"};
+  std::vector<std::string> found;
+  for (const auto& e : Registry())
+    if (!MakeOptimizer(e.name, {})->HandlesObjectives(1)) found.push_back(e.name);
+  EXPECT_EQ(found, multi);
+  EXPECT_TRUE(MakeOptimizer("pagmo.ihs", {})->HandlesObjectives(2));
+  const objective::TestProblem sphere(objective::TestFunction::kSphere, 4);
+  const testing_util::Zdt1 zdt1(4);
+  for (const auto& [name, problem] : std::vector<std::pair<std::string, const objective::Problem*>>{
+           {"pagmo.nsga2", &sphere}, {"cmaes", &zdt1}, {"ssga>ceres", &zdt1}}) {
+    objective::BudgetedProblem budgeted(*problem, 10);
+    try {
+      MakeOptimizer(name, {})->Run(budgeted, {1, std::nullopt});
+      FAIL() << name;
+    } catch (const objective::InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("optimizer " + name), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("objective " + problem->Name()), std::string::npos)
+          << e.what();
+    }
+    EXPECT_EQ(budgeted.Used(), 0) << name;
+  }
+}
+
 // Every evaluation a run made, in order.
 class EvaluationLog : public objective::EvaluationSink {
  public:
@@ -148,20 +182,20 @@ TEST_P(NativeConstraint, BudgetEndingMidRunIsExactAndTheBestFeasibleIsTheTraces)
 
 INSTANTIATE_TEST_SUITE_P(Registry, NativeConstraint, ::testing::ValuesIn(NativeNames()), TestName);
 
-// The order registry.hpp states: eight built-ins, 15 pagmo.*, then the NLopt catalogue as built.
-TEST(Registry, ListsTheEightBuiltInsThenFifteenPagmoThenTheBuiltNloptCatalogue) {
+// The order registry.hpp states: eight built-ins, 19 pagmo.*, then the NLopt catalogue as built.
+TEST(Registry, ListsTheEightBuiltInsThenNineteenPagmoThenTheBuiltNloptCatalogue) {
   const auto& registry = Registry();
-  ASSERT_EQ(registry.size(), 8 + 15 + NloptEntries().size());
+  ASSERT_EQ(registry.size(), 8 + 19 + NloptEntries().size());
   const std::vector<std::string> built_in = {"ssga", "cmaes", "xnes",  "snes",
                                              "crs2", "isres", "ceres", "random"};
   for (size_t i = 0; i < registry.size(); ++i) {
     const std::string& name = registry[i].name;
     if (i < 8) {
       EXPECT_EQ(name, built_in[i]);
-    } else if (i < 23) {
+    } else if (i < 27) {
       EXPECT_EQ(name.rfind("pagmo.", 0), 0u) << name;
     } else {
-      EXPECT_EQ(name, NloptEntries()[i - 23].name);
+      EXPECT_EQ(name, NloptEntries()[i - 27].name);
     }
   }
 }

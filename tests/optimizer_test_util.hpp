@@ -2,6 +2,7 @@
 #pragma once
 
 #include <algorithm>
+#include <cmath>
 #include <optional>
 #include <string>
 #include <vector>
@@ -71,6 +72,36 @@ class ConstrainedSphere : public objective::Problem {
  private:
   int n_, k_;
   double penalty_;
+};
+
+// ZDT1 (Zitzler, Deb and Thiele 2000), both objectives minimized: f0 = x_0, g = 1 + 9 mean(x_1..),
+// f1 = g (1 - sqrt(f0 / g)); the front is g = 1, f1 = 1 - sqrt(f0). `value` is f0 + f1. Reference
+// point (1.1, 11), beyond the worst f0 = 1 and f1 <= g = 10.
+class Zdt1 : public objective::Problem {
+ public:
+  explicit Zdt1(int n) : n_(n) {}
+  std::string Name() const override { return "zdt1"; }
+  int Dimension() const override { return n_; }
+  objective::Sense GetSense() const override { return objective::Sense::kMinimize; }
+  int NumObjectives() const override { return 2; }
+  std::vector<std::string> ObjectiveNames() const override { return {"f0", "f1"}; }
+  std::vector<objective::Sense> ObjectiveSenses() const override {
+    return {objective::Sense::kMinimize, objective::Sense::kMinimize};
+  }
+  std::vector<double> ReferencePoint() const override { return {1.1, 11.0}; }
+  objective::Evaluation Evaluate(const std::vector<double>& x) const override {
+    double g = 0;
+    for (int i = 1; i < n_; ++i) g += x[i];
+    g = 1 + 9 * g / (n_ - 1);
+    objective::Evaluation e;
+    e.objectives = {x[0], g * (1 - std::sqrt(x[0] / g))};
+    e.penalized_objectives = e.objectives;
+    e.value = e.penalized = e.objectives[0] + e.objectives[1];
+    return e;
+  }
+
+ private:
+  int n_;
 };
 
 // Median of values (upper median for even counts); budget+1 stands for "not reached".

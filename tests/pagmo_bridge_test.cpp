@@ -108,11 +108,12 @@ TEST(PagmoUdp, CountedModeSpendsExactlyTheBudgetAndStopsEvolveMidGeneration) {
   EXPECT_EQ(budgeted.Used(), 50);
 }
 
-TEST(PagmoOptimizers, RegistryOffersTheFifteenAlgorithmsWithEveryOptionAndPopulation) {
+TEST(PagmoOptimizers, RegistryOffersTheNineteenAlgorithmsWithEveryOptionAndPopulation) {
   const std::vector<std::string> wanted = {
-      "sga",        "de",   "sade",          "de1220", "pso", "pso_gen",
-      "bee_colony", "gaco", "xnes",          "cmaes",  "sea", "simulated_annealing",
-      "ihs",        "gwo",  "compass_search"};
+      "sga",        "de",   "sade",           "de1220", "pso",   "pso_gen",
+      "bee_colony", "gaco", "xnes",           "cmaes",  "sea",   "simulated_annealing",
+      "ihs",        "gwo",  "compass_search", "nsga2",  "moead", "nspso",
+      "maco"};
   for (const auto& name : wanted) {
     const auto& registry = optimizers::Registry();
     const auto it = std::find_if(registry.begin(), registry.end(),

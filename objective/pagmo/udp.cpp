@@ -16,6 +16,17 @@ pagmo::vector_double FitnessVector(const objective::Evaluation& e, objective::Se
   return f;
 }
 
+pagmo::vector_double FitnessVector(const objective::Evaluation& e,
+                                   const objective::Problem& problem, ConstraintMode mode) {
+  if (problem.NumObjectives() == 1) return FitnessVector(e, problem.GetSense(), mode);
+  if (static_cast<int>(e.penalized_objectives.size()) != problem.NumObjectives()) {
+    throw std::logic_error("pagmo UDP: " + problem.Name() + " gave " +
+                           std::to_string(e.penalized_objectives.size()) +
+                           " objectives, expected " + std::to_string(problem.NumObjectives()));
+  }
+  return objective::ToCosts(problem.ObjectiveSenses(), e.penalized_objectives);
+}
+
 Udp::Udp(std::shared_ptr<const objective::Problem> problem, ConstraintMode mode,
          std::shared_ptr<objective::Evaluator> evaluator)
     : problem_(std::move(problem)), mode_(mode), evaluator_(std::move(evaluator)) {
@@ -47,7 +58,7 @@ pagmo::vector_double Udp::fitness(const pagmo::vector_double& x) const {
   }
   const std::vector<double> point = Clamped(x.data());
   const objective::Evaluation e = budgeted_ ? budgeted_->Evaluate(point) : inner.Evaluate(point);
-  return FitnessVector(e, inner.GetSense(), mode_);
+  return FitnessVector(e, inner, mode_);
 }
 
 std::pair<pagmo::vector_double, pagmo::vector_double> Udp::get_bounds() const {
@@ -56,7 +67,12 @@ std::pair<pagmo::vector_double, pagmo::vector_double> Udp::get_bounds() const {
 }
 
 pagmo::vector_double::size_type Udp::get_nic() const {
+  if (Inner().NumObjectives() > 1) return 0;  // penalized: see FitnessVector
   return mode_ == ConstraintMode::kNative ? static_cast<std::size_t>(Inner().NumConstraints()) : 0;
+}
+
+pagmo::vector_double::size_type Udp::get_nobj() const {
+  return problem_ || budgeted_ ? static_cast<std::size_t>(Inner().NumObjectives()) : 1;
 }
 
 pagmo::vector_double Udp::batch_fitness(const pagmo::vector_double& xs) const {
@@ -79,7 +95,7 @@ pagmo::vector_double Udp::batch_fitness(const pagmo::vector_double& xs) const {
   }
   pagmo::vector_double out;
   for (const auto& e : evaluations) {
-    const pagmo::vector_double f = FitnessVector(e, inner.GetSense(), mode_);
+    const pagmo::vector_double f = FitnessVector(e, inner, mode_);
     out.insert(out.end(), f.begin(), f.end());
   }
   return out;

@@ -30,6 +30,11 @@ enum class ConstraintMode {
 // minimized problem, -value for a maximized one).
 pagmo::vector_double FitnessVector(const objective::Evaluation& e, objective::Sense sense,
                                    ConstraintMode mode);
+// The pagmo fitness vector of one evaluation of `problem`: FitnessVector above for one objective;
+// for several, the costs of Evaluation::penalized_objectives (senses folded in), always
+// penalized: pagmo's multi-objective algorithms take no constraints.
+pagmo::vector_double FitnessVector(const objective::Evaluation& e,
+                                   const objective::Problem& problem, ConstraintMode mode);
 
 // A gaitopt Problem as a pagmo UDP. Two ways to build it:
 // - from a shared Problem (pure: any pagmo algorithm, island, archipelago or bfe may call it
@@ -54,6 +59,8 @@ class Udp {
   pagmo::vector_double fitness(const pagmo::vector_double& x) const;
   std::pair<pagmo::vector_double, pagmo::vector_double> get_bounds() const;
   pagmo::vector_double::size_type get_nic() const;
+  // The problem's objectives (Problem::NumObjectives).
+  pagmo::vector_double::size_type get_nobj() const;
   // Evaluates the points concatenated in `xs` (n values each) as one gaitopt batch; in counted
   // mode a batch cut short by the budget is recorded, then BudgetExhausted is thrown.
   pagmo::vector_double batch_fitness(const pagmo::vector_double& xs) const;

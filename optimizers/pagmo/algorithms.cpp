@@ -27,6 +27,17 @@ class PagmoOptimizer : public Optimizer {
       : row_(row), fields_(pagmo_table::Fields(row)), options_(std::move(options)) {}
   std::string Name() const override { return "pagmo." + row_.name; }
   OptionValues Options() const override { return FieldValues(Name(), fields_, options_); }
+  bool HandlesObjectives(int objectives) const override {
+    switch (row_.objectives) {
+      case pagmo_table::RowObjectives::kOne:
+        return objectives == 1;
+      case pagmo_table::RowObjectives::kTwo:
+        return objectives == 2;
+      case pagmo_table::RowObjectives::kOneOrTwo:
+        return objectives == 1 || objectives == 2;
+    }
+    return false;
+  }
 
  protected:
   std::pair<Termination, std::string> DoRun(objective::BudgetedProblem& problem,
@@ -110,6 +121,10 @@ const std::vector<OptimizerEntry>& PagmoEntries() {
       e.name = "pagmo." + row.name;
       e.summary = row.summary + (row.native_constraints ? "; height constraint native"
                                                         : "; penalized constraint");
+      if (row.objectives == pagmo_table::RowObjectives::kTwo)
+        e.summary += "; two objectives (gait2), penalized objectives";
+      if (row.objectives == pagmo_table::RowObjectives::kOneOrTwo)
+        e.summary += "; also two objectives (gait2), penalized objectives";
       const PagmoOptions defaults = pagmo_table::Defaults(row);
       for (const auto& f : pagmo_table::Fields(row))
         e.options.push_back({f.key, f.get(defaults), f.range, f.description});

@@ -1,5 +1,6 @@
-// pagmo2's single-objective algorithms as gaitopt optimizers "pagmo.<name>": one adapter, one
-// table (algorithms.cpp). Every pagmo option is forwarded with its pagmo name and default.
+// pagmo2's single- and multi-objective algorithms as gaitopt optimizers "pagmo.<name>": one
+// adapter, one table (algorithms.cpp). Every pagmo option is forwarded with its pagmo name and
+// default.
 #pragma once
 
 #include <memory>

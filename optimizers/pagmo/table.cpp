@@ -9,6 +9,10 @@
 #include <pagmo/algorithms/gaco.hpp>
 #include <pagmo/algorithms/gwo.hpp>
 #include <pagmo/algorithms/ihs.hpp>
+#include <pagmo/algorithms/maco.hpp>
+#include <pagmo/algorithms/moead.hpp>
+#include <pagmo/algorithms/nsga2.hpp>
+#include <pagmo/algorithms/nspso.hpp>
 #include <pagmo/algorithms/pso.hpp>
 #include <pagmo/algorithms/pso_gen.hpp>
 #include <pagmo/algorithms/sade.hpp>
@@ -346,7 +350,8 @@ const std::vector<PagmoRow>& Table() {
                                             v.Real("ppar_max"), v.Real("bw_min"), v.Real("bw_max"),
                                             seed));
        },
-       /*check=*/nullptr},
+       /*check=*/nullptr,
+       RowObjectives::kOneOrTwo},
       {"gwo",
        "pagmo grey wolf optimizer",
        false,
@@ -376,6 +381,111 @@ const std::vector<PagmoRow>& Table() {
              gen, v.Real("start_range"), v.Real("stop_range"), v.Real("reduction_coeff")));
        },
        /*check=*/nullptr},
+      // Multi-objective (two objectives: gait2's distance and sway).
+      {"nsga2",
+       "pagmo NSGA-II (Deb): non-dominated sorting and crowding, SBX and polynomial mutation",
+       false,
+       20,
+       8,
+       "gen",
+       GenerationCost::kPopulation,
+       {Gen("population"), Real("cr", 0.95, 0, 1, "crossover probability", false, true),
+        Real("eta_c", 10.0, 1, 100, "SBX distribution index", false, true),
+        Real("m", 0.01, 0, 1, "mutation probability"),
+        Real("eta_m", 50.0, 1, 100, "polynomial mutation distribution index", false, true)},
+       [](const PagmoOptions& v, unsigned seed, unsigned gen) {
+         return pagmo::algorithm(
+             pagmo::nsga2(gen, v.Real("cr"), v.Real("eta_c"), v.Real("m"), v.Real("eta_m"), seed));
+       },
+       [](const PagmoOptions& v) -> std::optional<std::string> {
+         if (v.Unsigned("population") % 4 == 0) return std::nullopt;
+         return "pagmo.nsga2.population = " + std::to_string(v.Unsigned("population")) +
+                ": pagmo's NSGA-II needs a multiple of 4 (>= 8)";
+       },
+       RowObjectives::kTwo},
+      {"moead",
+       "pagmo MOEA/D-DE (Zhang and Li): decomposition into weighted subproblems, DE operator",
+       false,
+       40,
+       3,
+       "gen",
+       GenerationCost::kPopulation,
+       {Gen("population"),
+        Choice("weight_generation", "grid", {"grid", "low discrepancy", "random"},
+               "how the weight vectors are generated (one per individual)"),
+        Choice("decomposition", "tchebycheff", {"tchebycheff", "weighted", "bi"},
+               "decomposition of the objectives into scalar subproblems"),
+        Unsigned("neighbours", 20, 2, 1000000, "size of a weight's neighbourhood (< population)"),
+        Real("CR", 1.0, 0, 1, "DE crossover parameter"), Real("F", 0.5, 0, 1, "DE weight"),
+        Real("eta_m", 20.0, 0, 100, "polynomial mutation distribution index"),
+        Real("realb", 0.9, 0, 1, "chance that the neighbourhood is used rather than everyone"),
+        Unsigned("limit", 2, 0, 1000000, "maximum copies reinserted (preserve_diversity)"),
+        Bool("preserve_diversity", true, "Li and Zhang's two diversity mechanisms")},
+       [](const PagmoOptions& v, unsigned seed, unsigned gen) {
+         return pagmo::algorithm(pagmo::moead(
+             gen, v.Text("weight_generation"), v.Text("decomposition"), v.Unsigned("neighbours"),
+             v.Real("CR"), v.Real("F"), v.Real("eta_m"), v.Real("realb"), v.Unsigned("limit"),
+             v.Bool("preserve_diversity"), seed));
+       },
+       [](const PagmoOptions& v) -> std::optional<std::string> {
+         if (v.Unsigned("neighbours") < v.Unsigned("population")) return std::nullopt;
+         return "pagmo.moead.neighbours = " + std::to_string(v.Unsigned("neighbours")) +
+                " is not below pagmo.moead.population = " +
+                std::to_string(v.Unsigned("population")) + ": expected neighbours < population";
+       },
+       RowObjectives::kTwo},
+      {"nspso",
+       "pagmo non-dominated sorting PSO (Li)",
+       false,
+       20,
+       2,
+       "gen",
+       GenerationCost::kPopulation,
+       {Gen("population"), Real("omega", 0.6, 0, 1, "particles' inertia weight"),
+        Real("c1", 2.0, 0, 4, "magnitude of the force towards the particle's best", true),
+        Real("c2", 2.0, 0, 4, "magnitude of the force towards the leader", true),
+        Real("chi", 1.0, 0, 4, "velocity scaling factor", true),
+        Real("v_coeff", 0.5, 0, 1, "velocity limit, fraction of the box width", true),
+        Unsigned("leader_selection_range", 60, 1, 100,
+                 "leaders drawn from this top percentage of the non-dominated"),
+        Choice("diversity_mechanism", "crowding distance",
+               {"crowding distance", "niche count", "max min"}, "niching method"),
+        Memory()},
+       [](const PagmoOptions& v, unsigned seed, unsigned gen) {
+         return pagmo::algorithm(
+             pagmo::nspso(gen, v.Real("omega"), v.Real("c1"), v.Real("c2"), v.Real("chi"),
+                          v.Real("v_coeff"), v.Unsigned("leader_selection_range"),
+                          v.Text("diversity_mechanism"), v.Bool("memory"), seed));
+       },
+       /*check=*/nullptr,
+       RowObjectives::kTwo},
+      {"maco",
+       "pagmo multi-objective hypervolume-based ant colony optimization",
+       false,
+       64,
+       1,
+       "gen",
+       GenerationCost::kPopulation,
+       {Gen("population"),
+        Unsigned("ker", 63, 1, 1000000, "solutions kept in the archive (<= population)"),
+        Real("q", 1.0, 0, kInf, "convergence speed"),
+        Unsigned("threshold", 1, 1, kMaxUnsigned, "generation from which q is set to 0.01"),
+        Unsigned("n_gen_mark", 7, 1, kMaxUnsigned, "convergence speed of the standard deviations"),
+        Unsigned("evalstop", 100000, 1, kMaxUnsigned,
+                 "stop after this many evaluations without improvement"),
+        Real("focus", 0.0, 0, kInf, "focus on the best solutions"), Memory()},
+       [](const PagmoOptions& v, unsigned seed, unsigned gen) {
+         return pagmo::algorithm(pagmo::maco(
+             gen, v.Unsigned("ker"), v.Real("q"), v.Unsigned("threshold"), v.Unsigned("n_gen_mark"),
+             v.Unsigned("evalstop"), v.Real("focus"), v.Bool("memory"), seed));
+       },
+       [](const PagmoOptions& v) -> std::optional<std::string> {
+         if (v.Unsigned("ker") <= v.Unsigned("population")) return std::nullopt;
+         return "pagmo.maco.ker = " + std::to_string(v.Unsigned("ker")) +
+                " exceeds pagmo.maco.population = " + std::to_string(v.Unsigned("population")) +
+                ": expected ker <= population";
+       },
+       RowObjectives::kTwo},
   };
   return table;
 }

@@ -60,6 +60,9 @@ struct PagmoOption {
 // Evaluations one generation costs at least, to size `gen` when it is auto.
 enum class GenerationCost { kPopulation, kTwicePopulation, kOne };
 
+// The numbers of objectives a row's algorithm takes.
+enum class RowObjectives { kOne, kTwo, kOneOrTwo };
+
 // One pagmo algorithm: how gaitopt runs it.
 struct PagmoRow {
   std::string name, summary;
@@ -78,6 +81,9 @@ struct PagmoRow {
   std::function<pagmo::algorithm(const PagmoOptions&, unsigned seed, unsigned gen)> make;
   // A check across options that pagmo's constructor does not make; nullopt when they fit.
   std::function<std::optional<std::string>(const PagmoOptions&)> check;
+  // Single-objective (the default), two objectives (nsga2, moead, nspso, maco; unconstrained in
+  // pagmo, so always given the penalized objectives) or either (ihs).
+  RowObjectives objectives = RowObjectives::kOne;
 };
 
 // Every row, in `gaitopt list` order.
