@@ -36,7 +36,8 @@ run_step("configure consumer" ${CMAKE_COMMAND} -S ${SOURCE_DIR}/examples/consume
 run_step("build consumer" ${CMAKE_COMMAND} --build ${WORK_DIR}/build)
 run_step("run consumer" ${WORK_DIR}/build/gait_consumer 200 sim.step_time=0.1 sim.settle_time=0.1)
 message(STATUS "${step_output}")
-foreach(expected "manual gait: fitness" "cmaes: 200 evaluations" "thread-local: yes")
+foreach(expected "manual gait: fitness" "cmaes: 200 evaluations" "thread-local: yes"
+    "pagmo.nsga2 on gait2: 40 evaluations")
   string(FIND "${step_output}" "${expected}" at)
   if(at EQUAL -1)
     message(FATAL_ERROR "consumer output lacks '${expected}':\n${step_output}")

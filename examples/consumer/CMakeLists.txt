@@ -8,4 +8,4 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 find_package(gaitopt 0.1 REQUIRED)
 
 add_executable(gait_consumer main.cpp)
-target_link_libraries(gait_consumer PRIVATE gaitopt::optimizers)
+target_link_libraries(gait_consumer PRIVATE gaitopt::optimizers gaitopt::results)

@@ -8,11 +8,13 @@
 #include <string>
 
 #include "objective/budgeted_problem.hpp"
+#include "objective/gait2_problem.hpp"
 #include "objective/gait_problem.hpp"
 #include "objective/gait_settings.hpp"
 #include "objective/objective_factory.hpp"
 #include "objective/thread_pool.hpp"
 #include "optimizers/registry.hpp"
+#include "results/hypervolume.hpp"
 #include "sim/ode_runtime.hpp"
 
 int main(int argc, char** argv) {
@@ -45,11 +47,31 @@ int main(int argc, char** argv) {
     std::cout << "cmaes: " << result.evaluations << " evaluations ("
               << result.evaluations * gait.Parts() << " walks), best fitness " << result.best.value
               << (result.best.feasible ? " (feasible)" : " (infeasible)") << "\n";
+    // The two-objective gait (distance, sway) under pagmo's NSGA-II, on one robot: the feasible
+    // non-dominated set's hypervolume against the problem's reference point.
+    bool two_ok = true;
+    if (gait.Parts() == 1) {
+      const objective::Gait2Problem two(settings);
+      const auto ref = objective::ToCosts(two.ObjectiveSenses(), two.ReferencePoint());
+      gaitopt::results::Front2D front({ref[0], ref[1]});
+      objective::BudgetedProblem budgeted2(two, 40, &pool);
+      const auto nsga2 = optimizers::MakeOptimizer("pagmo.nsga2", {});
+      const optimizers::RunResult r2 = nsga2->Run(budgeted2, {1, std::nullopt});
+      // The best points are all this example keeps; a campaign's trace inserts every evaluation.
+      for (const auto* e : {&r2.best, r2.best_feasible ? &*r2.best_feasible : nullptr}) {
+        if (!e || !e->feasible) continue;
+        const auto c = objective::ToCosts(two.ObjectiveSenses(), e->objectives);
+        front.Insert({c[0], c[1]});
+      }
+      std::cout << "pagmo.nsga2 on gait2: " << r2.evaluations << " evaluations, hypervolume "
+                << front.Hypervolume() << " m^2\n";
+      two_ok = r2.evaluations == 40;
+    }
     // libode's QuickStep must draw from gaitopt's per-thread stream (the exported dRand*).
     std::cout << "ODE random stream thread-local: "
               << (gaitopt::sim::OdeRandomIsThreadLocal() ? "yes" : "no") << "\n";
-    const bool ok = result.evaluations == budget && (manual.feasible || gait.Parts() > 1) &&
-                    gaitopt::sim::OdeRandomIsThreadLocal();
+    const bool ok = two_ok && result.evaluations == budget &&
+                    (manual.feasible || gait.Parts() > 1) && gaitopt::sim::OdeRandomIsThreadLocal();
     return ok ? EXIT_SUCCESS : EXIT_FAILURE;
   } catch (const std::exception& e) {
     std::cerr << "gait_consumer: " << e.what() << "\n";

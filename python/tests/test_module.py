@@ -268,3 +268,18 @@ def test_bad_suite_settings_are_value_errors_naming_the_key():
                          ({"objective_instance_mass_spread": 2}, "non-physical")]:
         with pytest.raises(ValueError, match=re.escape(text)):
             gaitopt.GaitProblem(**kwargs)
+
+
+def test_gait2_problem_evaluates_the_objective_vector_distance_and_sway():
+    fast = {"sim.step_time": 0.1, "sim.settle_time": 0.1}
+    two, one = gaitopt.Gait2Problem(**fast), gaitopt.GaitProblem(**fast)
+    assert (two.name, two.num_objectives, two.objective_names) == ("gait2", 2, ["distance_m", "sway_m"])
+    assert (one.num_objectives, one.objective_names) == (1, [])
+    e, f = two.evaluate(two.manual_genome), one.evaluate(one.manual_genome)
+    assert same_bits(e["fitness"], f["fitness"])  # the eq. (2) fitness is unchanged
+    assert e["objectives"].tolist() == [e["distance_m"], e["sway_m"]]
+    assert e["penalized_objectives"].tolist() == e["objectives"].tolist()  # feasible
+    assert "objectives" not in f
+    assert two.reference_point.tolist() == [0.0, 2.0 * e["sway_m"]]  # (0 m, k_su s_m)
+    with pytest.raises(ValueError):
+        gaitopt.Gait2Problem(robust="mean", instances=2)

@@ -14,15 +14,16 @@ namespace {
 using gaitopt::results::Costs2;
 using gaitopt::results::Front2D;
 
-// A stream of points approaching a convex front (as a run's evaluations do): each iteration
-// inserts one and reads the hypervolume, the trace's work per evaluation. state.range(0) is the
-// number of points inserted before timing (the front grows to a few hundred points).
+// A stream of points approaching a front of distance against sway (more distance costs more sway,
+// as a run's evaluations do): each iteration inserts one and reads the hypervolume, the trace's
+// work per evaluation. state.range(0) is the number of points inserted before timing; front_size
+// is the archive's size at the end (points on the front are never dominated, so it grows).
 void BM_FrontInsertAndHypervolume(benchmark::State& state) {
   std::mt19937_64 rng(1);
   std::uniform_real_distribution<double> u(0, 1);
   auto next = [&](double progress) {
     const double t = u(rng), slack = (1 - progress) * u(rng) + 1e-3 * u(rng);
-    return Costs2{-(0.3 * t) - 0.01 + slack, 0.6 * (1 - t) * (1 - t) + slack};
+    return Costs2{-(0.3 * t) - 0.01 + slack, 0.5 * t * t + 0.01 + slack};
   };
   Front2D front({0, 0.6});
   const long warm = state.range(0);
