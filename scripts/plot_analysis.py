@@ -335,7 +335,7 @@ def plot_fronts(campaign, manifest, names, style, weighted=None):
                 continue
             d = [p[0] for p in front]
             s = [p[1] for p in front]
-            ax.step(d, s, where="post", color=style[name][0], linestyle=style[name][1], alpha=0.8,
+            ax.step(d, s, where="pre", color=style[name][0], linestyle=style[name][1], alpha=0.8,
                     marker="o", markersize=3, label=name if first else None)
             first = False
     ref = manifest.get("reference_point", [0, None])
@@ -351,10 +351,10 @@ def plot_fronts(campaign, manifest, names, style, weighted=None):
                     label=label)
     if weighted:
         bests = weighted_bests(weighted)
-        for k, optimizer in enumerate(sorted({b[0] for b in bests})):
-            mine = [b for b in bests if b[0] == optimizer]
-            ax.plot([b[1] for b in mine], [b[2] for b in mine], "x", markersize=8, color="C%d" % ((k + 5) % 10),
-                    label="eq. (2) best gaits: %s (%s)" % (optimizer, os.path.basename(os.path.normpath(weighted))))
+        if bests:
+            ax.plot([b[1] for b in bests], [b[2] for b in bests], "x", markersize=7, color="crimson",
+                    label="eq. (2) best gaits of %s\n(%d runs of %d optimizers)"
+                    % (os.path.basename(os.path.normpath(weighted)), len(bests), len({b[0] for b in bests})))
     ws = manifest.get("weighted_sum")
     if ws and every:
         # Eq. (2) is linear in (distance, sway): its maximum over the fronts is a front point, where an
@@ -363,9 +363,12 @@ def plot_fronts(campaign, manifest, names, style, weighted=None):
         slope = (ws["w"] / ((ws["k_du"] - ws["k_dl"]) * ws["d_m"])) / ((1 - ws["w"]) / ((ws["k_su"] - ws["k_sl"]) * ws["s_m"]))
         ax.plot(best[0], best[1], "*", color="gold", markeredgecolor="black", markersize=16,
                 label="weighted sum's optimum on the fronts, f = %.3f" % best[2])
-        xs = np.array(ax.get_xlim())
+        xlim, ylim = ax.get_xlim(), ax.get_ylim()
+        xs = np.array(xlim)
         ax.plot(xs, best[1] + slope * (xs - best[0]), color="goldenrod", linewidth=1, linestyle="--",
                 label="eq. (2) iso-fitness line through it")
+        ax.set_xlim(xlim)
+        ax.set_ylim(ylim)
     ax.set_xlabel("distance walked (m, maximized)")
     ax.set_ylabel("accumulated side sway (m, minimized)")
     ax.set_title("Feasible non-dominated fronts, one per run (%s, %d evaluations)"
