@@ -96,6 +96,16 @@ TEST(Gait2, Nsga2CampaignRecordsTheHypervolumeAndItsSummary) {
   EXPECT_NE(summary.find("pagmo.nsga2,2,"), std::string::npos);
   EXPECT_NE(Slurp(dir + "/hypervolume_stats.csv").find("pagmo.nsga2,pagmo.moead,2,2,"),
             std::string::npos);
+  // fronts.png, with a single-objective campaign's best gaits placed on it.
+  const std::string single = FreshDir("gait2_weighted");
+  ASSERT_EQ(
+      RunGaitopt("compare --optimizers random --budget 8 --seeds 1 --out " + single + kFastGait)
+          .exit_code,
+      0);
+  const auto plot = RunGaitopt("plot " + dir + " --weighted " + single);
+  ASSERT_EQ(plot.exit_code, 0) << plot.err;
+  EXPECT_TRUE(std::filesystem::exists(dir + "/fronts.png"));
+  EXPECT_EQ(RunGaitopt("plot " + dir + " --weighted " + dir + "/nope").exit_code, 2);
 }
 
 TEST(Gait2, WrongKindOfOptimizerIsRefusedWithExit2NamingOptimizerAndObjective) {
