@@ -7,8 +7,6 @@
 #include "app/commands.hpp"
 #include "app/python_tools.hpp"
 #include "app/run_setup.hpp"
-#include "objective/gait_encoding.hpp"
-#include "results/replay.hpp"
 #include "results/report_page.hpp"
 #include "results/run_files.hpp"
 
@@ -44,24 +42,8 @@ int RunReport(int argc, char** argv) {
   // The figures first (gaitopt plot's script), so a failure leaves no report folder.
   if (RunPythonScript(ScriptPath("plot.py"), {dir}) != 0)
     throw UsageError("the plot script failed on " + dir);
-  results::ReportPageSpec spec;
-  spec.campaign = dir;
-  auto replay = [&](const std::vector<double>& x, const std::string& source,
-                    const std::string& folder) {
-    results::ReplaySpec r;
-    r.settings = settings;
-    r.x = x;
-    r.source = source;
-    r.out = folder;
-    r.command = CommandLine(argc, argv, "report");
-    results::RunReplay(r);
-    spec.viewer.replays.push_back(folder);
-  };
-  replay(results::ReadRunBest(best.folder),
-         "best: " + best.optimizer + " seed " + std::to_string(best.seed), out + "/best");
-  if (!vm.count("no-manual"))
-    replay(objective::ManualGenome(settings.encoding), "manual gait (Table 1)", out + "/manual");
-  spec.viewer.layout = results::WalkLayout::kGhost;
+  const results::ReportPageSpec spec = results::ReplayReportGaits(
+      dir, best, settings, out, !vm.count("no-manual"), CommandLine(argc, argv, "report"));
   const size_t bytes = results::WriteReportPage(spec, out + "/index.html");
   std::cout << "best gait: " << best.optimizer << " seed " << best.seed << ", " << best.value
             << "\nwrote " << out << "/index.html (" << bytes / 1024 << " kB)\n";
