@@ -1,5 +1,6 @@
 #include "objective/calibration_problem.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <set>
@@ -26,6 +27,18 @@ double TargetQuantity::Error(double simulated) const {
   if (max && simulated > *max) return (simulated - *max) / tolerance;
   return 0.0;
 }
+
+double StepCheck::AbsoluteTolerance(double at_fine) const {
+  return tolerance * std::max(std::abs(at_fine), floor_m);
+}
+
+double StepCheck::Error(double at_dt, double at_fine) const {
+  if (!std::isfinite(at_dt) || !std::isfinite(at_fine))
+    return std::numeric_limits<double>::quiet_NaN();
+  return (at_dt - at_fine) / AbsoluteTolerance(at_fine);
+}
+
+std::string StepCheck::StepText() const { return "dt/" + std::to_string(divisor); }
 
 double FitParameter::At(double u) const {
   return log ? lo * std::pow(hi / lo, u) : lo + u * (hi - lo);
@@ -56,6 +69,20 @@ CalibrationProblem::CalibrationProblem(GaitSettings base, std::vector<FitParamet
       }
     }
   }
+  if (targets_.step_check.enabled) {
+    if (auto problem = ReferenceSettings(base_).Validate()) {
+      throw InputError("step_check.divisor = " + std::to_string(targets_.step_check.divisor) +
+                       " is invalid for sim.dt = " + FormatNumber(base_.sim.dt) +
+                       ": the reference step " + targets_.step_check.StepText() + ": " + *problem);
+    }
+  }
+}
+
+GaitSettings CalibrationProblem::ReferenceSettings(const GaitSettings& s) const {
+  GaitSettings reference = s;
+  reference.sim.solver = sim::Solver::kExact;
+  reference.sim.dt = s.sim.dt / targets_.step_check.divisor;
+  return reference;
 }
 
 std::vector<std::string> CalibrationProblem::MetricNames() const {
@@ -66,6 +93,14 @@ std::vector<std::string> CalibrationProblem::MetricNames() const {
     for (const auto& q : g.quantities) names.push_back(g.label + "." + q.name);
   }
   for (const auto& q : targets_.robot) names.push_back("robot." + q.name);
+  if (targets_.step_check.enabled) {
+    for (const auto& g : targets_.gaits) {
+      for (const auto& q : kStepCheckedQuantities) {
+        names.push_back(g.label + "." + q + "@dt");
+        names.push_back(g.label + "." + q + "@" + targets_.step_check.StepText());
+      }
+    }
+  }
   if (manual) {
     for (const auto& g : targets_.gaits)
       if (g.label != "manual") names.push_back(g.label + ".fitness");
@@ -92,46 +127,69 @@ GaitSettings CalibrationProblem::SettingsAt(const std::vector<double>& x) const 
   return s;
 }
 
+namespace {
+
+// A gait's quantity; the ratios are to the manual gait's walk (`manual`, present whenever a
+// ratio is a target: ParseTargets checks it).
+double Quantity(const sim::WalkResult& w, const std::string& name, const sim::WalkResult* manual) {
+  if (name == "distance_m") return w.distance_m;
+  if (name == "sway_m") return w.sway_m;
+  if (name == "distance_ratio") return w.distance_m / manual->distance_m;
+  if (name == "sway_ratio") return w.sway_m / manual->sway_m;
+  return w.min_height_m;
+}
+
+}  // namespace
+
 std::vector<double> CalibrationProblem::Simulate(const std::vector<double>& x,
                                                  std::string* failure) const {
   const GaitSettings s = SettingsAt(x);
+  const bool check = targets_.step_check.enabled;
+  const GaitSettings reference = check ? ReferenceSettings(s) : s;
   std::vector<double> out;
   failure->clear();
   const double nan = std::numeric_limits<double>::quiet_NaN();
   if (auto problem = s.Validate()) *failure = "invalid settings: " + *problem;
-  std::optional<sim::WalkResult> manual;
-  std::vector<sim::WalkResult> walks;
-  for (const auto& g : targets_.gaits) {
+  if (auto problem = reference.Validate(); check && failure->empty() && problem)
+    *failure = "invalid reference settings (" + targets_.step_check.StepText() + "): " + *problem;
+  // Walks `gait` under `settings`; sets *failure (labelled) on the first failed walk.
+  auto walk = [&](const TargetGait& g, const GaitSettings& settings, const std::string& label) {
     sim::WalkResult w;
-    if (failure->empty()) {
-      const sim::Gait gait = g.table ? *g.table : Decode(g.genome, s.encoding, s.robot.joint_limit);
-      w = sim::SimulateWalk(s.robot, s.sim, gait);
-      if (w.failure != sim::Failure::kNone) {
-        *failure = g.label + ": " + sim::FailureName(w.failure) + ": " + w.failure_reason;
-      }
-    }
-    const bool ok = failure->empty();
-    for (const auto& q : g.quantities) {
-      if (!ok) {
-        out.push_back(nan);
-      } else if (q.name == "distance_m") {
-        out.push_back(w.distance_m);
-      } else if (q.name == "sway_m") {
-        out.push_back(w.sway_m);
-      } else {
-        out.push_back(w.min_height_m);
-      }
-    }
-    if (g.label == "manual") manual = w;
-    walks.push_back(w);
+    if (!failure->empty()) return w;
+    const sim::Gait gait =
+        g.table ? *g.table : Decode(g.genome, settings.encoding, settings.robot.joint_limit);
+    w = sim::SimulateWalk(settings.robot, settings.sim, gait);
+    if (w.failure != sim::Failure::kNone)
+      *failure = label + ": " + sim::FailureName(w.failure) + ": " + w.failure_reason;
+    return w;
+  };
+  std::optional<sim::WalkResult> manual;
+  std::vector<sim::WalkResult> walks, fine;
+  for (const auto& g : targets_.gaits) walks.push_back(walk(g, s, g.label));
+  if (check) {
+    for (const auto& g : targets_.gaits)
+      fine.push_back(walk(g, reference, g.label + " at " + targets_.step_check.StepText()));
+  }
+  const bool ok = failure->empty();
+  for (size_t i = 0; i < targets_.gaits.size(); ++i)
+    if (targets_.gaits[i].label == "manual") manual = walks[i];
+  for (size_t i = 0; i < targets_.gaits.size(); ++i) {
+    for (const auto& q : targets_.gaits[i].quantities)
+      out.push_back(ok ? Quantity(walks[i], q.name, manual ? &*manual : nullptr) : nan);
   }
   for (const auto& q : targets_.robot)
     out.push_back(q.name == "total_mass_kg" ? s.robot.TotalMass() : s.robot.StandingHeight());
+  for (size_t i = 0; i < fine.size(); ++i) {
+    for (const auto& q : kStepCheckedQuantities) {
+      out.push_back(ok ? Quantity(walks[i], q, nullptr) : nan);
+      out.push_back(ok ? Quantity(fine[i], q, nullptr) : nan);
+    }
+  }
   if (manual) {
     for (size_t i = 0; i < targets_.gaits.size(); ++i) {
       if (targets_.gaits[i].label == "manual") continue;
       const auto& w = walks[i];
-      const double f = failure->empty() && manual->distance_m > 0 && manual->sway_m > 0
+      const double f = ok && manual->distance_m > 0 && manual->sway_m > 0
                            ? Fitness(DistanceFitness(w.distance_m, manual->distance_m, s.fitness),
                                      SwayFitness(w.sway_m, manual->sway_m, s.fitness), s.fitness)
                            : nan;
@@ -162,6 +220,14 @@ Evaluation CalibrationProblem::Evaluate(const std::vector<double>& x) const {
   for (const auto& q : targets_.robot) {
     const double err = q.Error(e.metrics[m++]);
     loss += q.weight * err * err;
+  }
+  if (targets_.step_check.enabled) {
+    // The step-size check: (value at dt, value at dt / divisor) pairs, distance and sway per gait.
+    const StepCheck& check = targets_.step_check;
+    for (size_t k = 0; k < targets_.gaits.size() * kStepCheckedQuantities.size(); ++k, m += 2) {
+      const double err = check.Error(e.metrics[m], e.metrics[m + 1]);
+      loss += check.weight * err * err;
+    }
   }
   e.value = loss;
   e.penalized = std::isfinite(loss) ? loss : kFailedCalibrationLoss;

@@ -6,6 +6,7 @@
 #include "objective/checks.hpp"
 #include "objective/gait_settings.hpp"
 #include "objective/input_error.hpp"
+#include "objective/parse.hpp"
 #include "optimizers/registry.hpp"
 #include "results/optimize.hpp"
 #include "results/run_files.hpp"
@@ -18,6 +19,14 @@ using objective::InputError;
 namespace fs = std::filesystem;
 
 }  // namespace
+
+nlohmann::json StepCheckJson(const StepCheck& check) {
+  if (!check.enabled) return false;
+  return {{"divisor", check.divisor},
+          {"tolerance", check.tolerance},
+          {"weight", check.weight},
+          {"floor_m", check.floor_m}};
+}
 
 std::optional<std::string> CalibrateSpec::Validate() const {
   if (budget < 1) return "budget " + std::to_string(budget) + " is invalid: expected >= 1";
@@ -60,6 +69,7 @@ CalibrateOutcome RunCalibrate(const CalibrateSpec& spec) {
                              {"seed", spec.seed},
                              {"budget", spec.budget}};
   for (const auto& p : spec.fit) identity["fit"].push_back(p.Text());
+  identity["step_check"] = StepCheckJson(targets.step_check);
   for (const auto& [key, value] : objective::RecordedSettings(base)) identity["base"][key] = value;
   const fs::path out(spec.out);
   const fs::path identity_file = out / "calibration_spec.json";
@@ -120,6 +130,18 @@ CalibrateOutcome RunCalibrate(const CalibrateSpec& spec) {
   };
   for (const auto& g : targets.gaits) add_rows(g.label, g.quantities);
   add_rows("robot", targets.robot);
+  if (const StepCheck& check = targets.step_check; check.enabled) {
+    // One row per gait and checked quantity: the value at dt against the one at dt / divisor.
+    for (const auto& g : targets.gaits) {
+      for (const auto& q : objective::kStepCheckedQuantities) {
+        const double at_dt = sim.at(m), at_fine = sim.at(m + 1);
+        m += 2;
+        outcome.rows.push_back({g.label, q + "@" + check.StepText(),
+                                objective::FormatNumber(at_fine), check.AbsoluteTolerance(at_fine),
+                                at_dt, check.Error(at_dt, at_fine), check.weight});
+      }
+    }
+  }
   for (; m < sim.size(); ++m) {
     const std::string name = problem.MetricNames()[m];
     outcome.fitness.emplace_back(name.substr(0, name.rfind('.')), sim[m]);

@@ -55,7 +55,12 @@ struct CalibrateOutcome {
   bool already_complete = false;
 };
 
-// fit.csv text: gait,quantity,target,tolerance,simulated,error,weight.
+// The step check as recorded (calibration_spec.json): false when off, else its fields.
+nlohmann::json StepCheckJson(const StepCheck& check);
+
+// fit.csv text: gait,quantity,target,tolerance,simulated,error,weight. A step-check row is
+// (gait, QUANTITY@dt/N, the value at dt / N, tolerance * max(|that value|, floor), the value at
+// dt, the error in tolerances, weight).
 std::string FitCsv(const std::vector<FitRow>& rows);
 
 // Validates, reads the targets, runs the optimizer under the exact budget and records the run

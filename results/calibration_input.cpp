@@ -17,7 +17,8 @@ namespace {
 using objective::InputError;
 namespace fs = std::filesystem;
 
-const std::vector<std::string> kGaitQuantities = {"distance_m", "sway_m", "min_height_m"};
+const std::vector<std::string> kGaitQuantities = {"distance_m", "sway_m", "min_height_m",
+                                                  "distance_ratio", "sway_ratio"};
 const std::vector<std::string> kRobotQuantities = {"total_mass_kg", "standing_height_m"};
 
 double Number(const nlohmann::json& j, const std::string& where) {
@@ -85,6 +86,46 @@ std::vector<TargetQuantity> ParseQuantities(const nlohmann::json& j,
   return out;
 }
 
+// The targets file's "step_check": false (off) or an object of the StepCheck fields.
+objective::StepCheck ParseStepCheck(const nlohmann::json& j, const std::string& what) {
+  objective::StepCheck check;
+  const std::string where = what + ": step_check";
+  if (j.is_boolean()) {
+    check.enabled = j.get<bool>();
+    return check;
+  }
+  if (!j.is_object()) {
+    throw InputError(where + " = " + j.dump() +
+                     " is invalid: expected false (off) or an object {\"divisor\", "
+                     "\"tolerance\", \"weight\", \"floor_m\"}");
+  }
+  for (const auto& [key, v] : j.items()) {
+    const std::string w = where + "." + key;
+    if (key == "divisor") {
+      const double d = Number(v, w);
+      if (!(d >= 2 && d <= 16 && d == std::floor(d)))
+        throw InputError(w + " = " + v.dump() + " is invalid: expected an integer in [2, 16]");
+      check.divisor = static_cast<int>(d);
+    } else if (key == "tolerance") {
+      check.tolerance = Number(v, w);
+      if (!(check.tolerance > 0 && check.tolerance <= 1))
+        throw InputError(w + " = " + v.dump() + " is invalid: expected a fraction in (0, 1]");
+    } else if (key == "weight") {
+      check.weight = Number(v, w);
+      if (!(check.weight >= 0))
+        throw InputError(w + " = " + v.dump() + " is invalid: expected >= 0");
+    } else if (key == "floor_m") {
+      check.floor_m = Number(v, w);
+      if (!(check.floor_m > 0))
+        throw InputError(w + " = " + v.dump() + " is invalid: expected > 0 (m)");
+    } else if (key != "note") {
+      throw InputError(where + ": unknown field '" + key +
+                       "': expected divisor, tolerance, weight, floor_m or note");
+    }
+  }
+  return check;
+}
+
 bool IsRealSimKey(const std::string& key) {
   if (key.rfind("sim.", 0) != 0) return false;
   objective::GaitSettings scratch;
@@ -101,8 +142,9 @@ Targets ParseTargets(const nlohmann::json& j, const std::string& what,
                      "\"robot\")");
   }
   for (const auto& [key, v] : j.items()) {
-    if (key != "gaits" && key != "robot" && key != "note") {
-      throw InputError(what + ": unknown field '" + key + "': expected gaits, robot or note");
+    if (key != "gaits" && key != "robot" && key != "step_check" && key != "note") {
+      throw InputError(what + ": unknown field '" + key +
+                       "': expected gaits, robot, step_check or note");
     }
   }
   Targets t;
@@ -151,14 +193,28 @@ Targets ParseTargets(const nlohmann::json& j, const std::string& what,
       throw InputError(where + ": gait '" + gait.label + "' is listed twice");
     gait.quantities = ParseQuantities(g, kGaitQuantities, where, {"gait", "note"});
     if (gait.quantities.empty())
-      throw InputError(where + " measures nothing: expected distance_m, sway_m or min_height_m");
+      throw InputError(where +
+                       " measures nothing: expected distance_m, sway_m, min_height_m, "
+                       "distance_ratio or sway_ratio");
     t.gaits.push_back(std::move(gait));
   }
   if (t.gaits.empty()) throw InputError(what + ": \"gaits\" is empty: expected at least one gait");
+  // A ratio is to the manual gait: it needs the manual gait among the targets, and another gait.
+  for (size_t i = 0; i < t.gaits.size(); ++i) {
+    for (const auto& q : t.gaits[i].quantities) {
+      if (q.name != "distance_ratio" && q.name != "sway_ratio") continue;
+      const std::string where = what + ": gaits[" + std::to_string(i) + "]." + q.name;
+      if (t.gaits[i].label == "manual")
+        throw InputError(where + ": the manual gait's ratio to itself is 1: expected another gait");
+      if (!labels.count("manual"))
+        throw InputError(where + " is relative to the manual gait: expected a gait \"manual\" too");
+    }
+  }
   if (j.contains("robot")) {
     if (!j["robot"].is_object()) throw InputError(what + ": \"robot\" must be an object");
     t.robot = ParseQuantities(j["robot"], kRobotQuantities, what + ": robot", {"note"});
   }
+  if (j.contains("step_check")) t.step_check = ParseStepCheck(j["step_check"], what);
   return t;
 }
 

@@ -15,6 +15,7 @@ namespace gaitopt::results {
 using objective::CalibrationProblem;
 using objective::FitParameter;
 using objective::kFailedCalibrationLoss;
+using objective::StepCheck;
 using objective::TargetGait;
 using objective::TargetQuantity;
 using objective::Targets;

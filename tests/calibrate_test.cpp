@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -13,6 +14,7 @@
 #include "objective/gait_encoding.hpp"
 #include "objective/input_error.hpp"
 #include "objective/objective_factory.hpp"
+#include "objective/parse.hpp"
 #include "sim/walk.hpp"
 
 namespace {
@@ -42,8 +44,35 @@ nlohmann::json SimulatedTargets() {
                      {"distance_m", {{"value", w.distance_m}, {"tolerance", 0.001}}},
                      {"sway_m", {{"value", w.sway_m}, {"tolerance", 0.003}}}});
   }
+  // Made at the simulation's own step, so the step check is off: the known answer is exact.
   return {{"gaits", gaits},
-          {"robot", {{"total_mass_kg", {{"min", 0.9}, {"max", 1.1}, {"tolerance", 0.05}}}}}};
+          {"robot", {{"total_mass_kg", {{"min", 0.9}, {"max", 1.1}, {"tolerance", 0.05}}}}},
+          {"step_check", false}};
+}
+
+// The settings of a --config file (a JSON object of numbers) on today's robot.
+objective::GaitSettings SettingsOfConfig(const std::string& path) {
+  objective::Settings kv;
+  const auto config = nlohmann::json::parse(Slurp(path));
+  for (const auto& [k, v] : config.items())
+    kv.emplace_back(k, objective::FormatNumber(v.get<double>()));
+  return objective::GaitSettingsFrom(kv, nullptr);
+}
+
+// The loss of `settings` against data/paper_targets.json, with its step check on or off.
+double PaperLoss(const objective::GaitSettings& settings, bool step_check,
+                 std::vector<std::string>* names = nullptr) {
+  auto j =
+      nlohmann::json::parse(Slurp(std::string(GAITOPT_SOURCE_DIR) + "/data/paper_targets.json"));
+  if (!step_check) j["step_check"] = false;
+  const results::Targets t = results::ParseTargets(j, "paper targets", ".");
+  // sim.gravity is fitted over a range that holds today's 9.81, at its own position: x = Centre().
+  const results::CalibrationProblem p(settings, {results::ParseFitParameter("sim.gravity:9:11")},
+                                      t);
+  if (names) *names = p.MetricNames();
+  const auto e = p.Evaluate(p.Centre());
+  EXPECT_TRUE(e.failure.empty()) << e.failure;
+  return e.value;
 }
 
 results::CalibrateSpec KnownAnswerSpec(const std::string& targets, const std::string& out) {
@@ -100,7 +129,8 @@ TEST(Calibrate, LossIsTheWeightedSumOfSquaredErrorsInTolerances) {
                        {{{"gait", "manual"},
                          {"distance_m", {{"value", 0.05}, {"tolerance", 0.01}, {"weight", 2}}},
                          {"min_height_m", {{"min", 0.5}, {"tolerance", 0.1}}}}}},
-                      {"robot", {{"standing_height_m", {{"max", 0.1}, {"tolerance", 0.01}}}}}};
+                      {"robot", {{"standing_height_m", {{"max", 0.1}, {"tolerance", 0.01}}}}},
+                      {"step_check", false}};
   const results::Targets t = results::ParseTargets(j, "targets", ".");
   objective::GaitSettings base;
   const results::CalibrationProblem p(base, {results::ParseFitParameter("sim.friction:0.4:0.6")},
@@ -115,6 +145,62 @@ TEST(Calibrate, LossIsTheWeightedSumOfSquaredErrorsInTolerances) {
   // A bound that holds costs nothing.
   EXPECT_EQ(t.gaits[0].quantities[1].Error(0.6), 0.0);
   EXPECT_DOUBLE_EQ(t.gaits[0].quantities[1].Error(0.3), -2.0);
+}
+
+TEST(Calibrate, StepCheckErrorIsZeroWhenTheStepsAgreeAndOneAtTheTolerance) {
+  const objective::StepCheck check;  // dt/4, 5 %, floor 1 cm
+  EXPECT_EQ(check.StepText(), "dt/4");
+  EXPECT_EQ(check.Error(0.0933, 0.0933), 0.0);
+  EXPECT_NEAR(check.Error(0.105, 0.1), 1.0, 1e-12);    // 5 % above the reference
+  EXPECT_NEAR(check.Error(0.09, 0.1), -2.0, 1e-12);    // 10 % below
+  EXPECT_NEAR(check.Error(0.0015, 0.001), 1.0, 1e-9);  // below the floor: 5 % of 1 cm
+  EXPECT_DOUBLE_EQ(check.AbsoluteTolerance(-0.2), 0.01);
+  EXPECT_TRUE(std::isnan(check.Error(0.1, std::nan(""))));
+}
+
+// The step check's term is the loss with it minus the loss without it. Today's robot agrees with
+// itself at dt/4 within 3.2 % (four terms below 0.64^2 each); the robot of
+// data/robot_calibrated.json walks the manual gait 9.1 cm at dt and -17.5 cm at dt/4 (a step-size
+// artifact), which costs
+// ((9.1 + 17.5) / 17.5 / 5 %)^2 = 900 on the manual distance alone.
+TEST(Calibrate, StepCheckTermIsSmallOnAStepIndependentRobotAndLargeOnTheArtifactRobot) {
+  const objective::GaitSettings today =
+      SettingsOfConfig(std::string(GAITOPT_SOURCE_DIR) + "/data/robot_ax12a.json");
+  std::vector<std::string> names;
+  const double today_term = PaperLoss(today, true, &names) - PaperLoss(today, false);
+  EXPECT_GE(today_term, 0.0);
+  EXPECT_LT(today_term, 4 * 0.64 * 0.64);
+  EXPECT_NE(std::find(names.begin(), names.end(), "manual.distance_m@dt/4"), names.end());
+  EXPECT_NE(std::find(names.begin(), names.end(), "paper-optimized.sway_m@dt"), names.end());
+
+  const objective::GaitSettings artifact =
+      SettingsOfConfig(std::string(GAITOPT_SOURCE_DIR) + "/data/robot_calibrated.json");
+  const double artifact_term = PaperLoss(artifact, true) - PaperLoss(artifact, false);
+  EXPECT_GT(artifact_term, 500.0);
+}
+
+TEST(Calibrate, RatiosAreToTheManualGaitWalkedUnderTheSameSettings) {
+  const nlohmann::json j = {
+      {"gaits",
+       {{{"gait", "paper-optimized"},
+         {"distance_ratio", {{"value", 2.2}, {"tolerance", 0.2}}},
+         {"sway_ratio", {{"max", 1}, {"tolerance", 0.1}}}},
+        {{"gait", "manual"}, {"distance_m", {{"value", 0.086}, {"tolerance", 0.01}}}}}},
+      {"step_check", false}};
+  const results::CalibrationProblem p(objective::GaitSettings{},
+                                      {results::ParseFitParameter("sim.friction:0.4:0.6")},
+                                      results::ParseTargets(j, "t", "."));
+  const auto e = p.Evaluate({0.5});
+  const objective::GaitSettings s;
+  const auto m = gaitopt::sim::SimulateWalk(s.robot, s.sim, objective::ManualGait());
+  const auto t2 = gaitopt::sim::SimulateWalk(s.robot, s.sim, objective::PaperOptimizedGait());
+  ASSERT_EQ(e.metrics.size(), 4u);  // two ratios, the manual distance, Table 2's fitness
+  EXPECT_DOUBLE_EQ(e.metrics[0], t2.distance_m / m.distance_m);
+  EXPECT_DOUBLE_EQ(e.metrics[1], t2.sway_m / m.sway_m);
+  EXPECT_DOUBLE_EQ(e.metrics[2], m.distance_m);
+  const double d = (e.metrics[0] - 2.2) / 0.2, sw = std::max(0.0, e.metrics[1] - 1) / 0.1,
+               md = (e.metrics[2] - 0.086) / 0.01;
+  EXPECT_NEAR(e.value, d * d + sw * sw + md * md, 1e-9 * e.value);
 }
 
 TEST(Calibrate, LogRangesMapTheUnitIntervalGeometrically) {
@@ -174,6 +260,76 @@ TEST(Calibrate, BadTargetsAreRefusedByName) {
   refused({{"gaits", {{{"gait", "manual"}}}}}, "measures nothing");
   refused({{"gaits", {{{"gait", "manual"}, {"sway_m", {{"value", "x"}, {"tolerance", 1}}}}}}},
           "expected a finite number");
+  const nlohmann::json manual = {
+      {{"gait", "manual"}, {"distance_m", {{"value", 1}, {"tolerance", 1}}}}};
+  refused({{"gaits", {{{"gait", "manual"}, {"sway_ratio", {{"value", 1}, {"tolerance", 1}}}}}}},
+          "ratio to itself is 1");
+  refused({{"gaits",
+            {{{"gait", "paper-optimized"}, {"distance_ratio", {{"value", 2}, {"tolerance", 1}}}}}}},
+          "gaits[0].distance_ratio is relative to the manual gait");
+  refused({{"gaits", manual}, {"step_check", {{"divisor", 1}}}},
+          "step_check.divisor = 1 is invalid: expected an integer in [2, 16]");
+  refused({{"gaits", manual}, {"step_check", {{"divisor", 2.5}}}}, "step_check.divisor = 2.5");
+  refused({{"gaits", manual}, {"step_check", {{"tolerance", 0}}}},
+          "step_check.tolerance = 0 is invalid: expected a fraction in (0, 1]");
+  refused({{"gaits", manual}, {"step_check", {{"weight", -1}}}}, "step_check.weight = -1");
+  refused({{"gaits", manual}, {"step_check", {{"floor_m", 0}}}}, "step_check.floor_m = 0");
+  refused({{"gaits", manual}, {"step_check", {{"divisr", 4}}}}, "unknown field 'divisr'");
+  refused({{"gaits", manual}, {"step_check", "on"}}, "step_check = \"on\" is invalid");
+}
+
+TEST(Calibrate, StepCheckDefaultsOnAndIsConfigurable) {
+  const nlohmann::json manual = {
+      {{"gait", "manual"}, {"distance_m", {{"value", 1}, {"tolerance", 1}}}}};
+  const auto fallback = results::ParseTargets({{"gaits", manual}}, "t", ".").step_check;
+  EXPECT_TRUE(fallback.enabled);
+  EXPECT_EQ(fallback.divisor, 4);
+  EXPECT_DOUBLE_EQ(fallback.tolerance, 0.05);
+  const auto set =
+      results::ParseTargets(
+          {{"gaits", manual}, {"step_check", {{"divisor", 8}, {"tolerance", 0.1}, {"weight", 2}}}},
+          "t", ".")
+          .step_check;
+  EXPECT_EQ(set.divisor, 8);
+  EXPECT_DOUBLE_EQ(set.tolerance, 0.1);
+  EXPECT_DOUBLE_EQ(set.weight, 2);
+  EXPECT_FALSE(results::ParseTargets({{"gaits", manual}, {"step_check", false}}, "t", ".")
+                   .step_check.enabled);
+  // A reference step below the smallest step the simulation allows is refused.
+  objective::GaitSettings fine;
+  fine.sim.dt = 2e-5;
+  fine.sim.control_period = 2e-5;
+  EXPECT_THROW(results::CalibrationProblem(fine, {results::ParseFitParameter("sim.friction:0.2:1")},
+                                           results::ParseTargets({{"gaits", manual}}, "t", ".")),
+               InputError);
+}
+
+// With the step check on, fit.csv has one row per gait and checked quantity (the value at dt
+// against the one at dt/4) and calibration_spec.json records the check.
+TEST(Calibrate, StepCheckIsRecordedInFitCsvAndTheSpec) {
+  const nlohmann::json targets = {
+      {"gaits", {{{"gait", "manual"}, {"distance_m", {{"value", 0.09}, {"tolerance", 0.01}}}}}},
+      {"step_check", {{"divisor", 4}, {"tolerance", 0.05}}}};
+  results::CalibrateSpec spec =
+      KnownAnswerSpec(WriteTemp("step_targets.json", targets.dump()), FreshDir("calib_step"));
+  spec.fit = {results::ParseFitParameter("sim.friction:0.45:0.55")};
+  spec.budget = 2;
+  const results::CalibrateOutcome o = results::RunCalibrate(spec);
+  ASSERT_EQ(o.rows.size(), 3u);
+  EXPECT_EQ(o.rows[1].quantity, "distance_m@dt/4");
+  EXPECT_EQ(o.rows[2].quantity, "sway_m@dt/4");
+  for (const auto& r : {o.rows[1], o.rows[2]}) {
+    EXPECT_NEAR(r.error, (r.simulated - std::stod(r.target)) / r.tolerance, 1e-6) << r.quantity;
+    EXPECT_NEAR(r.tolerance, 0.05 * std::max(std::abs(std::stod(r.target)), 0.01), 1e-9);
+  }
+  // The loss is the three rows' weighted squared errors.
+  double loss = 0;
+  for (const auto& r : o.rows) loss += r.weight * r.error * r.error;
+  EXPECT_NEAR(o.result.best.value, loss, 1e-6 * loss);
+  const std::string csv = Slurp(spec.out + "/fit.csv");
+  EXPECT_NE(csv.find("\nmanual,distance_m@dt/4,"), std::string::npos) << csv;
+  const auto recorded = nlohmann::json::parse(Slurp(spec.out + "/calibration_spec.json"));
+  EXPECT_EQ(recorded.at("step_check").at("divisor"), 4);
 }
 
 TEST(Calibrate, SettingsSplitIntoFixedRobotSettingsAndOptimizerOptionsInOrder) {
@@ -190,6 +346,10 @@ TEST(Calibrate, SettingsSplitIntoFixedRobotSettingsAndOptimizerOptionsInOrder) {
 TEST(CalibrateCli, BadInputExitsTwoWithOneLineAndWritesNothing) {
   const std::string good = std::string(GAITOPT_SOURCE_DIR) + "/data/paper_targets.json";
   const std::string bad_json = WriteTemp("bad_targets.json", "{\"gaits\": [");
+  const std::string bad_step = WriteTemp(
+      "bad_step_targets.json",
+      "{\"gaits\": [{\"gait\": \"manual\", \"distance_m\": {\"value\": 0.1, \"tolerance\": "
+      "0.01}}], \"step_check\": {\"divisor\": 0.5}}");
   const std::string out = FreshDir("calib_cli_bad");
   struct Case {
     std::string args, words;
@@ -201,6 +361,8 @@ TEST(CalibrateCli, BadInputExitsTwoWithOneLineAndWritesNothing) {
            {"--targets " + good + " --fit sim.friction:1:0.2", "is empty"},
            {"--targets " + good + " --fit sim.friction:0.2:1 --set sim.dt=-1", "sim.dt"},
            {"--targets " + good + " --fit sim.friction:0.2:1 --optimizer nope", "nope"},
+           {"--targets " + bad_step + " --fit sim.friction:0.2:1",
+            "step_check.divisor = 0.5 is invalid"},
        }) {
     const auto o = RunGaitopt("calibrate " + c.args + " --budget 5 --out " + out);
     EXPECT_EQ(o.exit_code, 2) << c.args << "\n" << o.err;
