@@ -378,7 +378,16 @@ TEST(CalibrateCli, ShippedPaperTargetsParse) {
   ASSERT_EQ(t.gaits.size(), 2u);
   EXPECT_EQ(t.gaits[0].label, "manual");
   EXPECT_EQ(t.gaits[1].label, "paper-optimized");
+  EXPECT_EQ(t.gaits[1].quantities.size(), 5u);  // distance, sway, height and the two ratios
   EXPECT_EQ(t.robot.size(), 2u);
+  EXPECT_TRUE(t.step_check.enabled);
+  EXPECT_EQ(t.step_check.divisor, 4);
+  const results::Targets v =
+      results::ReadTargets(std::string(GAITOPT_SOURCE_DIR) + "/data/paper_targets_sway_ratio.json");
+  for (const auto& g : v.gaits) {
+    for (const auto& q : g.quantities) EXPECT_EQ(q.weight, q.name == "sway_m" ? 0.0 : 1.0);
+  }
+  EXPECT_DOUBLE_EQ(v.step_check.tolerance, 0.03);
 }
 
 }  // namespace
