@@ -8,6 +8,7 @@
 #include "app/run_setup.hpp"
 #include "objective/checks.hpp"
 #include "objective/evaluation_fields.hpp"
+#include "objective/objective_factory.hpp"
 #include "results/evaluation_stream.hpp"
 #include "results/run_files.hpp"
 
@@ -27,6 +28,13 @@ std::string EvaluationText(const objective::Problem& problem, const objective::E
       << "sway          " << metric("sway_m") << " m\n"
       << "min height    " << metric("min_height_m") << " m\n"
       << "ks, kd        " << metric("ks") << ", " << metric("kd") << "\n";
+  const auto names = problem.ObjectiveNames();
+  if (problem.NumObjectives() > 1 && e.objectives.size() == names.size()) {
+    for (size_t i = 0; i < names.size(); ++i) {
+      out << "objective " << i + 1 << "   " << names[i] << " = " << e.objectives[i]
+          << " (penalized " << e.penalized_objectives.at(i) << ")\n";
+    }
+  }
   if (!e.failure.empty()) out << "failure       " << e.failure << "\n";
   if (!e.infeasible_reason.empty()) out << "infeasible    " << e.infeasible_reason << "\n";
   return out.str();
@@ -43,7 +51,9 @@ int RunEvaluate(int argc, char** argv) {
                         "line gets {\"line\": N, \"error\": ...}; exit 2 at the end if any was)")(
       "threads", po::value<int>()->default_value(1),
       "N: --stdin lines evaluated at once, of those already read (1..256)")(
-      "json", "print JSON instead of text")(
+      "objective", po::value<std::string>()->default_value("gait"),
+      "gait | gait2: gait2 also gives the two objectives (distance_m maximized, sway_m "
+      "minimized) and their penalized values")("json", "print JSON instead of text")(
       "print-gait", "also print the decoded 9 x 16 angle table (rad) in the paper's layout");
   AddSettingOptions(options);
   po::variables_map vm;
@@ -62,8 +72,21 @@ int RunEvaluate(int argc, char** argv) {
   if (auto problem = objective::ThreadsError(threads)) throw UsageError(*problem);
   const objective::GaitSettings settings = GaitSettingsFrom(CollectSettings(vm), nullptr);
 
-  // A robust objective (objective.robust) or the gait on one robot.
-  const std::unique_ptr<objective::GaitProblem> owned = objective::MakeGaitObjective(settings);
+  // A robust objective (objective.robust) or the gait on one robot, or its two objectives.
+  const std::string objective_name = vm["objective"].as<std::string>();
+  if (objective_name != "gait" && objective_name != "gait2") {
+    throw UsageError("--objective '" + objective_name +
+                     "' is not a gait objective: expected gait or gait2");
+  }
+  std::unique_ptr<objective::GaitProblem> owned;
+  if (objective_name == "gait2") {
+    // Refuses what gait2 cannot do (a robust objective) as compare does.
+    const objective::ObjectiveSpec spec =
+        objective::ResolveObjective("gait2", std::nullopt, CollectSettings(vm), nullptr);
+    owned.reset(static_cast<objective::GaitProblem*>(objective::MakeProblem(spec).release()));
+  } else {
+    owned = objective::MakeGaitObjective(settings);
+  }
   const objective::GaitProblem& problem = *owned;
   const bool print_gait = vm.count("print-gait") > 0;
 

@@ -335,13 +335,7 @@ CampaignOutcome RunCampaign(const ResolvedCampaign& campaign, const objective::P
   try {
     outcome.report = ReadReportSpec(out);
     outcome.runs = ReadRuns(out, outcome.report);
-    WriteFileAtomically(out + "/summary.csv", SummaryCsv(outcome.report, outcome.runs));
-    WriteFileAtomically(out + "/stats.csv", StatsCsv(outcome.report, outcome.runs));
-    if (!outcome.report.objectives.empty()) {
-      WriteFileAtomically(out + "/hypervolume.csv", HypervolumeCsv(outcome.report, outcome.runs));
-      WriteFileAtomically(out + "/hypervolume_stats.csv",
-                          HypervolumeStatsCsv(outcome.report, outcome.runs));
-    }
+    WriteSummaryFiles(out, outcome.report, outcome.runs);
     if (campaign.spec.export_ioh)
       ExportIoh(out, outcome.report, outcome.runs, context["gaitopt_version"].get<std::string>());
   } catch (const std::exception& e) {

@@ -31,6 +31,15 @@ nlohmann::json EvaluationJson(const objective::Problem& problem, const objective
         break;
     }
   }
+  if (problem.NumObjectives() > 1 &&
+      e.objectives.size() == static_cast<size_t>(problem.NumObjectives())) {
+    // In the order of the problem's ObjectiveNames, real signs (as the Python module gives them).
+    nlohmann::json objectives = nlohmann::json::array(), penalized = nlohmann::json::array();
+    for (double v : e.objectives) objectives.push_back(JsonNumber(v));
+    for (double v : e.penalized_objectives) penalized.push_back(JsonNumber(v));
+    j["objectives"] = objectives;
+    j["penalized_objectives"] = penalized;
+  }
   return j;
 }
 

@@ -12,7 +12,8 @@
 namespace gaitopt::results {
 
 // An evaluation as the JSON object `gaitopt evaluate --json` prints, keyed by the names of
-// objective::EvaluationFields (non-finite numbers as null).
+// objective::EvaluationFields (non-finite numbers as null); a multi-objective problem's answer
+// adds "objectives" and "penalized_objectives", arrays in the order of its ObjectiveNames.
 nlohmann::json EvaluationJson(const objective::Problem& problem, const objective::Evaluation& e);
 
 // Parses one input line of the protocol: whitespace-separated numbers forming a point of

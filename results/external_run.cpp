@@ -144,8 +144,7 @@ RefreshOutcome RefreshCampaign(const std::string& campaign_dir) {
   } catch (const std::runtime_error& e) {
     throw InputError(e.what());
   }
-  WriteFileAtomically(campaign_dir + "/summary.csv", SummaryCsv(outcome.report, outcome.runs));
-  WriteFileAtomically(campaign_dir + "/stats.csv", StatsCsv(outcome.report, outcome.runs));
+  WriteSummaryFiles(campaign_dir, outcome.report, outcome.runs);
   if (fs::exists(fs::path(campaign_dir) / "ioh")) {
     ExportIoh(campaign_dir, outcome.report, outcome.runs,
               ContextBlock({})["gaitopt_version"].get<std::string>());

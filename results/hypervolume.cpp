@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <iterator>
+#include <limits>
 
 namespace gaitopt::results {
 
@@ -57,6 +58,20 @@ double Hypervolume2D(std::vector<Costs2> points, Costs2 reference) {
     volume += (next - front[i].f0) * (reference.f1 - front[i].f1);
   }
   return volume;
+}
+
+double IgdPlus2D(const std::vector<Costs2>& front, const std::vector<Costs2>& reference_front) {
+  if (front.empty() || reference_front.empty()) return std::nan("");
+  double sum = 0;
+  for (const Costs2& z : reference_front) {
+    double nearest = std::numeric_limits<double>::infinity();
+    for (const Costs2& a : front) {
+      const double d0 = std::max(a.f0 - z.f0, 0.0), d1 = std::max(a.f1 - z.f1, 0.0);
+      nearest = std::min(nearest, std::hypot(d0, d1));
+    }
+    sum += nearest;
+  }
+  return sum / static_cast<double>(reference_front.size());
 }
 
 }  // namespace gaitopt::results

@@ -39,4 +39,11 @@ class Front2D {
 // The same hypervolume from scratch (O(n log n)): sort, filter the dominated, sum the slabs.
 double Hypervolume2D(std::vector<Costs2> points, Costs2 reference);
 
+// IGD+ (Ishibuchi, Masuda, Tanigaki & Nojima, EMO 2015) of `front` against a reference front:
+// the mean over the reference points z of min over a in front of
+// sqrt(max(a.f0 - z.f0, 0)^2 + max(a.f1 - z.f1, 0)^2), both costs minimized, in the costs' own
+// units (no normalization). Weakly Pareto compliant, unlike IGD; 0 when front weakly dominates
+// every reference point. O(|front| |reference|). NaN when either set is empty.
+double IgdPlus2D(const std::vector<Costs2>& front, const std::vector<Costs2>& reference_front);
+
 }  // namespace gaitopt::results

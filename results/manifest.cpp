@@ -152,6 +152,22 @@ ReportSpec ReadReportSpec(const std::string& out) {
       if (!name.is_string()) throw RecordError(path.string() + ": objectives holds " + name.dump());
       spec.objectives.push_back(name.get<std::string>());
     }
+    for (const auto& sense : RecordField(manifest, "objective_senses", V::array, path)) {
+      const auto parsed =
+          sense.is_string() ? objective::ParseSense(sense.get<std::string>()) : std::nullopt;
+      if (!parsed) throw RecordError(path.string() + ": objective_senses holds " + sense.dump());
+      spec.objective_senses.push_back(*parsed);
+    }
+    for (const auto& v : RecordField(manifest, "reference_point", V::array, path)) {
+      if (!v.is_number()) throw RecordError(path.string() + ": reference_point holds " + v.dump());
+      spec.reference_point.push_back(v.get<double>());
+    }
+    if (spec.objective_senses.size() != spec.objectives.size() ||
+        spec.reference_point.size() != spec.objectives.size()) {
+      throw RecordError(path.string() +
+                        ": objectives, objective_senses and reference_point differ "
+                        "in length");
+    }
   }
   return spec;
 }

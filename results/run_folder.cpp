@@ -6,6 +6,7 @@
 #include <cerrno>
 #include <cmath>
 #include <filesystem>
+#include <optional>
 #include <sstream>
 
 #include "objective/input_error.hpp"
@@ -111,8 +112,25 @@ RunRecord ReadRun(const std::string& folder, const ReportSpec& spec, const std::
       std::find(header.begin(), header.end(), "best_feasible") - header.begin());
   if (column == header.size())
     throw RecordError(trace_path.string() + ": the header has no best_feasible column");
-  const size_t hv_column =
-      static_cast<size_t>(std::find(header.begin(), header.end(), "hypervolume") - header.begin());
+  const auto column_of = [&](const std::string& name) {
+    return static_cast<size_t>(std::find(header.begin(), header.end(), name) - header.begin());
+  };
+  const size_t hv_column = column_of("hypervolume");
+  // A two-objective run's front, from its objective columns and the feasible flag.
+  std::optional<Front2D> front;
+  std::vector<size_t> objective_columns;
+  const size_t feasible_column = column_of("feasible");
+  if (spec.objectives.size() == 2 && hv_column < header.size()) {
+    for (const auto& name : spec.objectives) {
+      objective_columns.push_back(column_of(name));
+      if (objective_columns.back() == header.size())
+        throw RecordError(trace_path.string() + ": the header has no " + name + " column");
+    }
+    if (feasible_column == header.size())
+      throw RecordError(trace_path.string() + ": the header has no feasible column");
+    const auto reference = objective::ToCosts(spec.objective_senses, spec.reference_point);
+    front.emplace(Costs2{reference[0], reference[1]});
+  }
   long row = 0;
   while (std::getline(in, line)) {
     ++row;
@@ -135,6 +153,16 @@ RunRecord ReadRun(const std::string& folder, const ReportSpec& spec, const std::
         throw RecordError(where + ": hypervolume '" + cells[hv_column] + "' is not a number");
       r.hypervolume.push_back(*hv);
     }
+    if (front && cells[feasible_column] == "1") {
+      std::vector<double> values;
+      for (size_t c : objective_columns) {
+        const auto v = objective::ParseReal(cells[c]);
+        if (!v) throw RecordError(where + ": " + header[c] + " '" + cells[c] + "' is not a number");
+        values.push_back(*v);
+      }
+      const auto costs = objective::ToCosts(spec.objective_senses, values);
+      front->Insert({costs[0], costs[1]});
+    }
   }
   if (row != r.evaluations) {
     throw RecordError(trace_path.string() + " has " + std::to_string(row) + " rows but " +
@@ -143,6 +171,7 @@ RunRecord ReadRun(const std::string& folder, const ReportSpec& spec, const std::
   }
   r.final_best_feasible = r.best_feasible.empty() ? std::nan("") : r.best_feasible.back();
   if (!r.hypervolume.empty()) r.final_hypervolume = r.hypervolume.back();
+  if (front) r.final_front = front->Points();
 
   // best.json: written before run.json, so a complete run has it.
   const fs::path best_path = dir / "best.json";

@@ -10,6 +10,7 @@
 
 #include "objective/problem.hpp"
 #include "optimizers/optimizer.hpp"
+#include "results/hypervolume.hpp"
 #include "results/run_files.hpp"
 
 namespace gaitopt::results {
@@ -31,6 +32,9 @@ struct RunRecord {
   // evaluation, and the final one; empty and NaN otherwise.
   std::vector<double> hypervolume;
   double final_hypervolume = std::nan("");
+  // Two-objective runs: the feasible non-dominated points of the whole run that dominate the
+  // reference point, as costs (both minimized: ToCosts of the recorded objectives), f0 ascending.
+  std::vector<Costs2> final_front;
 };
 
 // What the report needs to know about the campaign (from manifest.json).
@@ -42,8 +46,11 @@ struct ReportSpec {
   int dimension = 0;
   std::vector<double> targets;
   // Names of the objectives of a multi-objective campaign (manifest "objectives"); empty for a
-  // single-objective one.
+  // single-objective one. With them, their senses and the hypervolume's reference point in the
+  // objectives' own signs (manifest "objective_senses", "reference_point").
   std::vector<std::string> objectives;
+  std::vector<objective::Sense> objective_senses;
+  std::vector<double> reference_point;
 };
 
 // A damaged or inconsistent campaign record; the message names the file and what is wrong.

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "objective/parse.hpp"
+#include "results/run_files.hpp"
 
 namespace gaitopt::results {
 
@@ -195,8 +196,10 @@ std::pair<ReportSpec, std::vector<RunRecord>> HypervolumeView(const ReportSpec& 
   return {view, copies};
 }
 
-std::string HypervolumeCsv(const ReportSpec& spec, const std::vector<RunRecord>& runs) {
-  const auto [view, copies] = HypervolumeView(spec, runs);
+namespace {
+
+// Per optimizer the final values' runs, median, iqr, q25, q75, min, max of a view.
+std::string FinalsCsv(const ReportSpec& view, const std::vector<RunRecord>& copies) {
   std::ostringstream out;
   out << "optimizer,runs,median,iqr,q25,q75,min,max\n";
   for (const auto& name : view.optimizers) {
@@ -208,9 +211,71 @@ std::string HypervolumeCsv(const ReportSpec& spec, const std::vector<RunRecord>&
   return out.str();
 }
 
+}  // namespace
+
+std::string HypervolumeCsv(const ReportSpec& spec, const std::vector<RunRecord>& runs) {
+  const auto [view, copies] = HypervolumeView(spec, runs);
+  return FinalsCsv(view, copies);
+}
+
 std::string HypervolumeStatsCsv(const ReportSpec& spec, const std::vector<RunRecord>& runs) {
   const auto [view, copies] = HypervolumeView(spec, runs);
   return StatsCsv(view, copies);
+}
+
+std::vector<Costs2> CampaignFront(const ReportSpec& spec, const std::vector<RunRecord>& runs) {
+  if (spec.objectives.size() != 2) return {};
+  const auto reference = objective::ToCosts(spec.objective_senses, spec.reference_point);
+  Front2D front({reference[0], reference[1]});
+  for (const auto& r : runs)
+    for (const Costs2& p : r.final_front) front.Insert(p);
+  return front.Points();
+}
+
+std::pair<ReportSpec, std::vector<RunRecord>> IgdPlusView(const ReportSpec& spec,
+                                                          const std::vector<RunRecord>& runs) {
+  const std::vector<Costs2> reference = CampaignFront(spec, runs);
+  ReportSpec view = spec;
+  view.sense = objective::Sense::kMinimize;
+  view.targets.clear();
+  std::vector<RunRecord> copies = runs;
+  for (auto& r : copies) {
+    r.final_best_feasible = IgdPlus2D(r.final_front, reference);
+    r.best_feasible.assign(1, r.final_best_feasible);
+  }
+  return {view, copies};
+}
+
+std::string IgdPlusCsv(const ReportSpec& spec, const std::vector<RunRecord>& runs) {
+  const auto [view, copies] = IgdPlusView(spec, runs);
+  return FinalsCsv(view, copies);
+}
+
+std::string IgdPlusStatsCsv(const ReportSpec& spec, const std::vector<RunRecord>& runs) {
+  const auto [view, copies] = IgdPlusView(spec, runs);
+  return StatsCsv(view, copies);
+}
+
+std::string FrontCsv(const ReportSpec& spec, const std::vector<Costs2>& front) {
+  std::ostringstream out;
+  out << spec.objectives.at(0) << "," << spec.objectives.at(1) << "\n";
+  for (const Costs2& p : front) {
+    out << Num(objective::ToCost(spec.objective_senses.at(0), p.f0)) << ","
+        << Num(objective::ToCost(spec.objective_senses.at(1), p.f1)) << "\n";
+  }
+  return out.str();
+}
+
+void WriteSummaryFiles(const std::string& dir, const ReportSpec& spec,
+                       const std::vector<RunRecord>& runs) {
+  WriteFileAtomically(dir + "/summary.csv", SummaryCsv(spec, runs));
+  WriteFileAtomically(dir + "/stats.csv", StatsCsv(spec, runs));
+  if (spec.objectives.size() != 2) return;
+  WriteFileAtomically(dir + "/hypervolume.csv", HypervolumeCsv(spec, runs));
+  WriteFileAtomically(dir + "/hypervolume_stats.csv", HypervolumeStatsCsv(spec, runs));
+  WriteFileAtomically(dir + "/reference_front.csv", FrontCsv(spec, CampaignFront(spec, runs)));
+  WriteFileAtomically(dir + "/igd_plus.csv", IgdPlusCsv(spec, runs));
+  WriteFileAtomically(dir + "/igd_plus_stats.csv", IgdPlusStatsCsv(spec, runs));
 }
 
 }  // namespace gaitopt::results

@@ -55,4 +55,26 @@ std::string HypervolumeCsv(const ReportSpec& spec, const std::vector<RunRecord>&
 // hypervolume_stats.csv: StatsCsv on the final hypervolumes (Mann-Whitney U, Holm, A12).
 std::string HypervolumeStatsCsv(const ReportSpec& spec, const std::vector<RunRecord>& runs);
 
+// The best known front of a two-objective campaign: the non-dominated union of every run's final
+// front (costs, f0 ascending); empty for a single-objective campaign.
+std::vector<Costs2> CampaignFront(const ReportSpec& spec, const std::vector<RunRecord>& runs);
+// The runs seen through their final IGD+ (IgdPlus2D, in the objectives' units) against
+// CampaignFront, with a minimized spec without targets; a run without a feasible point is NaN
+// (the worst).
+std::pair<ReportSpec, std::vector<RunRecord>> IgdPlusView(const ReportSpec& spec,
+                                                          const std::vector<RunRecord>& runs);
+// igd_plus.csv: per optimizer the final IGD+'s runs, median, iqr, q25, q75, min, max.
+std::string IgdPlusCsv(const ReportSpec& spec, const std::vector<RunRecord>& runs);
+// igd_plus_stats.csv: StatsCsv on the final IGD+ values.
+std::string IgdPlusStatsCsv(const ReportSpec& spec, const std::vector<RunRecord>& runs);
+// reference_front.csv: a front in the objectives' real signs, one point per line, headed by
+// their names.
+std::string FrontCsv(const ReportSpec& spec, const std::vector<Costs2>& front);
+
+// Writes the campaign's summaries into dir, each atomically: summary.csv and stats.csv, and for a
+// two-objective campaign hypervolume.csv, hypervolume_stats.csv, reference_front.csv,
+// igd_plus.csv and igd_plus_stats.csv.
+void WriteSummaryFiles(const std::string& dir, const ReportSpec& spec,
+                       const std::vector<RunRecord>& runs);
+
 }  // namespace gaitopt::results

@@ -2,8 +2,12 @@
 // multi-objective campaign's records through the CLI, and the refusals of the wrong kind.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
+#include <map>
 #include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "cli_util.hpp"
 #include "objective/gait2_problem.hpp"
@@ -96,6 +100,87 @@ TEST(Gait2, Nsga2CampaignRecordsTheHypervolumeAndItsSummary) {
   EXPECT_NE(summary.find("pagmo.nsga2,2,"), std::string::npos);
   EXPECT_NE(Slurp(dir + "/hypervolume_stats.csv").find("pagmo.nsga2,pagmo.moead,2,2,"),
             std::string::npos);
+  // IGD+ against the campaign's best known front, recomputed here from the traces alone: each
+  // run's feasible non-dominated points (costs -distance, sway) inside the reference box, their
+  // union's front, and IGD+ by its definition.
+  using Point = std::pair<double, double>;
+  const auto non_dominated = [](const std::vector<Point>& points) {
+    std::vector<Point> out;
+    for (const Point& p : points) {
+      bool dominated = false;
+      for (const Point& q : points)
+        dominated = dominated || (q.first <= p.first && q.second <= p.second && q != p);
+      if (!dominated && std::find(out.begin(), out.end(), p) == out.end()) out.push_back(p);
+    }
+    std::sort(out.begin(), out.end());
+    return out;
+  };
+  const double reference_sway = manifest["reference_point"][1].get<double>();
+  std::map<std::string, std::vector<std::vector<Point>>> fronts;
+  std::vector<Point> all;
+  for (const std::string optimizer : {"pagmo.nsga2", "pagmo.moead"}) {
+    for (int seed : {1, 2}) {
+      std::istringstream trace_rows(
+          Slurp(dir + "/runs/" + optimizer + "/" + std::to_string(seed) + "/trace.csv"));
+      std::getline(trace_rows, line);
+      std::vector<Point> points;
+      while (std::getline(trace_rows, line)) {
+        std::vector<std::string> cells;
+        std::stringstream cell(line);
+        for (std::string c; std::getline(cell, c, ',');) cells.push_back(c);
+        if (cells[5] != "1") continue;
+        const Point p{-std::stod(cells[6]), std::stod(cells[7])};
+        if (p.first < 0 && p.second < reference_sway) points.push_back(p);
+      }
+      fronts[optimizer].push_back(non_dominated(points));
+      all.insert(all.end(), points.begin(), points.end());
+    }
+  }
+  const std::vector<Point> best_known = non_dominated(all);
+  ASSERT_FALSE(best_known.empty());
+  std::istringstream front_csv(Slurp(dir + "/reference_front.csv"));
+  std::getline(front_csv, line);
+  EXPECT_EQ(line, "distance_m,sway_m");
+  size_t i = 0;
+  for (; std::getline(front_csv, line); ++i) {
+    ASSERT_LT(i, best_known.size());
+    const auto comma = line.find(',');
+    EXPECT_NEAR(-std::stod(line.substr(0, comma)), best_known[i].first, 1e-12);
+    EXPECT_NEAR(std::stod(line.substr(comma + 1)), best_known[i].second, 1e-12);
+  }
+  EXPECT_EQ(i, best_known.size());
+  const auto igd_plus = [&](const std::vector<Point>& front) {
+    double sum = 0;
+    for (const Point& z : best_known) {
+      double nearest = 1e300;
+      for (const Point& a : front)
+        nearest = std::min(nearest, std::hypot(std::max(a.first - z.first, 0.0),
+                                               std::max(a.second - z.second, 0.0)));
+      sum += nearest;
+    }
+    return sum / static_cast<double>(best_known.size());
+  };
+  const std::string igd = Slurp(dir + "/igd_plus.csv");
+  EXPECT_EQ(igd.substr(0, igd.find('\n')), "optimizer,runs,median,iqr,q25,q75,min,max");
+  for (const auto& [optimizer, runs] : fronts) {
+    const auto at = igd.find(optimizer + ",2,");
+    ASSERT_NE(at, std::string::npos) << igd;
+    std::vector<std::string> cells;
+    std::stringstream row(igd.substr(at, igd.find('\n', at) - at));
+    for (std::string c; std::getline(row, c, ',');) cells.push_back(c);
+    const double a = igd_plus(runs[0]), b = igd_plus(runs[1]);
+    EXPECT_NEAR(std::stod(cells[6]), std::min(a, b), 1e-9) << optimizer;
+    EXPECT_NEAR(std::stod(cells[7]), std::max(a, b), 1e-9) << optimizer;
+  }
+  EXPECT_NE(Slurp(dir + "/igd_plus_stats.csv").find("pagmo.nsga2,pagmo.moead,2,2,"),
+            std::string::npos);
+  // summarize rewrites every two-objective summary from the records.
+  for (const char* file : {"hypervolume.csv", "igd_plus.csv", "reference_front.csv"})
+    std::filesystem::remove(dir + "/" + file);
+  ASSERT_EQ(RunGaitopt("summarize " + dir).exit_code, 0);
+  EXPECT_EQ(Slurp(dir + "/igd_plus.csv"), igd);
+  EXPECT_EQ(Slurp(dir + "/hypervolume.csv"), summary);
+  EXPECT_TRUE(std::filesystem::exists(dir + "/reference_front.csv"));
   // fronts.png, with a single-objective campaign's best gaits placed on it.
   const std::string single = FreshDir("gait2_weighted");
   ASSERT_EQ(
@@ -106,6 +191,33 @@ TEST(Gait2, Nsga2CampaignRecordsTheHypervolumeAndItsSummary) {
   ASSERT_EQ(plot.exit_code, 0) << plot.err;
   EXPECT_TRUE(std::filesystem::exists(dir + "/fronts.png"));
   EXPECT_EQ(RunGaitopt("plot " + dir + " --weighted " + dir + "/nope").exit_code, 2);
+}
+
+// evaluate --objective gait2: the two objectives beside the fitness, in JSON and in text; what
+// gait2 cannot be is refused with exit 2.
+TEST(Gait2, EvaluateGivesTheObjectiveVector) {
+  const auto json =
+      RunGaitopt("evaluate --objective gait2 --manual --json" + std::string(kFastGait));
+  ASSERT_EQ(json.exit_code, 0) << json.err;
+  const auto j = nlohmann::json::parse(json.out);
+  ASSERT_EQ(j["objectives"].size(), 2u);
+  EXPECT_EQ(j["objectives"][0], j["distance_m"]);
+  EXPECT_EQ(j["objectives"][1], j["sway_m"]);
+  EXPECT_EQ(j["penalized_objectives"], j["objectives"]);  // the manual gait is feasible
+  const auto single = RunGaitopt("evaluate --manual --json" + std::string(kFastGait));
+  ASSERT_EQ(single.exit_code, 0);
+  EXPECT_FALSE(nlohmann::json::parse(single.out).contains("objectives"));
+  EXPECT_EQ(nlohmann::json::parse(single.out)["fitness"], j["fitness"]);
+  const auto text = RunGaitopt("evaluate --objective gait2 --manual" + std::string(kFastGait));
+  EXPECT_NE(text.out.find("objective 1   distance_m = "), std::string::npos) << text.out;
+  EXPECT_NE(text.out.find("objective 2   sway_m = "), std::string::npos) << text.out;
+  const auto bad = RunGaitopt("evaluate --objective sphere --manual");
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.err.find("--objective 'sphere' is not a gait objective"), std::string::npos)
+      << bad.err;
+  const auto robust = RunGaitopt("evaluate --objective gait2 --manual --set objective.robust=mean");
+  EXPECT_EQ(robust.exit_code, 2);
+  EXPECT_NE(robust.err.find("objective gait2 walks one robot"), std::string::npos) << robust.err;
 }
 
 TEST(Gait2, WrongKindOfOptimizerIsRefusedWithExit2NamingOptimizerAndObjective) {

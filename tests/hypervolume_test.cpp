@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <random>
 #include <set>
 
@@ -93,6 +94,39 @@ TEST(Hypervolume, SameFirstCostSmallerSecondReplacesThePoint) {
   EXPECT_TRUE(front.Insert({1, 2}));
   EXPECT_EQ(front.Size(), 1u);
   EXPECT_EQ(front.Hypervolume(), 6.0);
+}
+
+// IGD+ by hand: for z = (0, 1) the nearest worse-direction distance of (0.5, 1.5) is
+// |(0.5, 0.5)|, for z = (1, 0) it is |(0, 1.5)|; a front that weakly dominates every reference
+// point scores 0 (IGD would not), and an empty set is NaN.
+TEST(IgdPlus, WorkedExampleAndDominatingFrontsScoreZero) {
+  const std::vector<Costs2> reference{{0, 1}, {1, 0}};
+  EXPECT_DOUBLE_EQ(IgdPlus2D({{0.5, 1.5}}, reference), (std::sqrt(0.5) + 1.5) / 2);
+  EXPECT_DOUBLE_EQ(IgdPlus2D({{1, 2}, {2, 1}}, reference), std::sqrt(2.0));  // (1, 1) off each
+  EXPECT_EQ(IgdPlus2D(reference, reference), 0.0);
+  EXPECT_EQ(IgdPlus2D({{-1, -1}}, reference), 0.0);
+  EXPECT_EQ(IgdPlus2D({{0, 0.5}, {0.5, 0}}, reference), 0.0);
+  EXPECT_TRUE(std::isnan(IgdPlus2D({}, reference)));
+  EXPECT_TRUE(std::isnan(IgdPlus2D(reference, {})));
+}
+
+// Weak Pareto compliance on random sets: worsening every point of a set (each cost by a random
+// amount >= 0) never lowers its IGD+, and adding points never raises it.
+TEST(IgdPlus, WorseningASetNeverImprovesItsIgdPlus) {
+  std::mt19937_64 rng(23);
+  std::uniform_real_distribution<double> u(0, 1), delta(0, 0.3);
+  for (int trial = 0; trial < 200; ++trial) {
+    std::vector<Costs2> reference, a;
+    for (int i = 0; i < 12; ++i) reference.push_back({u(rng), u(rng)});
+    for (int i = 0; i < 1 + trial % 9; ++i) a.push_back({u(rng), u(rng)});
+    std::vector<Costs2> worse = a;
+    for (auto& p : worse) p = {p.f0 + delta(rng), p.f1 + delta(rng)};
+    const double base = IgdPlus2D(a, reference);
+    EXPECT_LE(base, IgdPlus2D(worse, reference)) << "trial " << trial;
+    std::vector<Costs2> more = a;
+    more.push_back({u(rng), u(rng)});
+    EXPECT_LE(IgdPlus2D(more, reference), base) << "trial " << trial;
+  }
 }
 
 }  // namespace
