@@ -21,6 +21,11 @@ const std::vector<OptionField<XnesOptions>>& XnesFields() {
     f.insert(f.begin() + 4,
              AutoRealField<O>("eta_b", "learning rate of the shape B (auto: as eta_sigma)",
                               &O::eta_b, 0, 1, true));
+    f.insert(f.end() - 1,
+             AutoRealField<O>("sigma_final",
+                              "step size at the budget's end, reached geometrically from sigma0 "
+                              "(auto: no annealing)",
+                              &O::sigma_final, 0, 1, true));
     return f;
   }();
   return fields;
@@ -62,12 +67,17 @@ std::pair<Termination, std::string> Xnes::DoRun(objective::BudgetedProblem& prob
     MatrixXd B = MatrixXd::Identity(n, n);
 
     while (problem.Remaining() > 0) {
+      const double spent = static_cast<double>(problem.Budget() - problem.Remaining()) /
+                           static_cast<double>(problem.Budget());
+      const double scale =
+          options_.sigma_final ? std::pow(*options_.sigma_final / options_.sigma0, spent) : 1.0;
+      const double step = sigma * scale;
       const auto z0 = StandardNormalSamples(rng, lambda, n, options_.mirrored);
       std::vector<std::vector<double>> xs(lambda, std::vector<double>(n));
       std::vector<VectorXd> z(lambda);
       for (int k = 0; k < lambda; ++k) {
         z[k] = Eigen::Map<const VectorXd>(z0[k].data(), n);
-        const VectorXd x = mu + sigma * (B * z[k]);
+        const VectorXd x = mu + step * (B * z[k]);
         xs[k] = IntoBox(std::vector<double>(x.data(), x.data() + n), options_.bounds);
       }
       const auto evaluated = problem.EvaluateBatch(xs);
@@ -87,7 +97,7 @@ std::pair<Termination, std::string> Xnes::DoRun(objective::BudgetedProblem& prob
       const double g_sigma = g_m.trace() / n;
       const MatrixXd g_b = g_m - g_sigma * MatrixXd::Identity(n, n);
 
-      mu += rates.eta_mu * sigma * (B * g_delta);
+      mu += rates.eta_mu * step * (B * g_delta);
       sigma *= std::exp(rates.eta_sigma / 2 * g_sigma);
       B = B * SymmetricExp(rates.eta_b / 2 * g_b);
 

@@ -27,6 +27,9 @@ struct XnesOptions {
   // NES utilities shifted by -1/lambda so that they sum to zero (the paper's); false: the
   // positive weights only.
   bool negative_weights = true;
+  // Budget-aware annealing: the sampled step size is sigma * (sigma_final / sigma0)^(t / T) for
+  // a run that has spent t of its T evaluations (on top of sigma's own adaptation); unset: none.
+  std::optional<double> sigma_final;
   // Restart from a uniform random point when sigma * max row norm of B falls below this.
   double tolx = 1e-11;
 

@@ -152,10 +152,10 @@ ReportSpec ReadReportSpec(const std::string& out) {
       if (!name.is_string()) throw RecordError(path.string() + ": objectives holds " + name.dump());
       spec.objectives.push_back(name.get<std::string>());
     }
-    for (const auto& sense : RecordField(manifest, "objective_senses", V::array, path)) {
+    for (const auto& entry : RecordField(manifest, "objective_senses", V::array, path)) {
       const auto parsed =
-          sense.is_string() ? objective::ParseSense(sense.get<std::string>()) : std::nullopt;
-      if (!parsed) throw RecordError(path.string() + ": objective_senses holds " + sense.dump());
+          entry.is_string() ? objective::ParseSense(entry.get<std::string>()) : std::nullopt;
+      if (!parsed) throw RecordError(path.string() + ": objective_senses holds " + entry.dump());
       spec.objective_senses.push_back(*parsed);
     }
     for (const auto& v : RecordField(manifest, "reference_point", V::array, path)) {

@@ -156,9 +156,10 @@ RunRecord ReadRun(const std::string& folder, const ReportSpec& spec, const std::
     if (front && cells[feasible_column] == "1") {
       std::vector<double> values;
       for (size_t c : objective_columns) {
-        const auto v = objective::ParseReal(cells[c]);
-        if (!v) throw RecordError(where + ": " + header[c] + " '" + cells[c] + "' is not a number");
-        values.push_back(*v);
+        const auto number = objective::ParseReal(cells[c]);
+        if (!number)
+          throw RecordError(where + ": " + header[c] + " '" + cells[c] + "' is not a number");
+        values.push_back(*number);
       }
       const auto costs = objective::ToCosts(spec.objective_senses, values);
       front->Insert({costs[0], costs[1]});
