@@ -29,6 +29,7 @@ struct XnesOptions {
   bool negative_weights = true;
   // Budget-aware annealing: the sampled step size is sigma * (sigma_final / sigma0)^(t / T) for
   // a run that has spent t of its T evaluations (on top of sigma's own adaptation); unset: none.
+  // On the gait at 1,000 evaluations 0.1 and 0.05 lose 0.02 and 0.06 in median (README).
   std::optional<double> sigma_final;
   // Restart from a uniform random point when sigma * max row norm of B falls below this.
   double tolx = 1e-11;
