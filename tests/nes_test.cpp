@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <mutex>
 #include <numeric>
 
 #include "optimizer_test_util.hpp"
@@ -105,6 +106,56 @@ TEST(Nes, ClampEvaluatesABoundExactlyAndMirrorNever) {
     EXPECT_EQ(BestOnCorner(name, "clamp"), 0.0) << name;
     EXPECT_GT(BestOnCorner(name, "mirror"), 0.0) << name;
   }
+}
+
+// A 10-D sphere around the centre that keeps every point it is asked for, in order.
+class RecordingSphere : public objective::Problem {
+ public:
+  std::string Name() const override { return "recording sphere"; }
+  int Dimension() const override { return 10; }
+  objective::Sense GetSense() const override { return objective::Sense::kMinimize; }
+  objective::Evaluation Evaluate(const std::vector<double>& x) const override {
+    objective::Evaluation e;
+    e.value = 0;
+    for (double v : x) e.value += (v - 0.5) * (v - 0.5);
+    e.penalized = e.value;
+    e.feasible = true;
+    std::lock_guard<std::mutex> lock(mutex_);
+    points_.push_back(x);
+    return e;
+  }
+  // Root mean square distance of points [from, from + count) to their mean.
+  double Spread(size_t from, size_t count) const {
+    std::vector<double> mean(10, 0.0);
+    for (size_t i = from; i < from + count; ++i)
+      for (int j = 0; j < 10; ++j) mean[j] += points_.at(i)[j] / static_cast<double>(count);
+    double sum = 0;
+    for (size_t i = from; i < from + count; ++i)
+      for (int j = 0; j < 10; ++j) sum += std::pow(points_[i][j] - mean[j], 2);
+    return std::sqrt(sum / static_cast<double>(count));
+  }
+
+ private:
+  mutable std::mutex mutex_;
+  mutable std::vector<std::vector<double>> points_;
+};
+
+// sigma_final anneals the sampled step: from sigma0 at the first generation to
+// sigma0 (sigma_final / sigma0)^(144/160) at the tenth of a 160-evaluation run, on top of what
+// the run does without it (the same seed draws the same z).
+TEST(Nes, SigmaFinalAnnealsTheSampledStepTowardsTheBudgetsEnd) {
+  const auto last_over_first = [](const OptionValues& settings) {
+    const RecordingSphere problem;
+    objective::BudgetedProblem budgeted(problem, 160);
+    MakeOptimizer("xnes", settings)->Run(budgeted, {1, std::nullopt});
+    return problem.Spread(144, 16) / problem.Spread(0, 16);
+  };
+  const OptionValues plain = {{"xnes.sigma0", "0.1"}};
+  OptionValues annealed = plain;
+  annealed.emplace_back("xnes.sigma_final", "0.01");
+  const double ratio = last_over_first(annealed) / last_over_first(plain);
+  std::printf("spread ratio %.4f, expected %.4f\n", ratio, std::pow(0.1, 0.9));
+  EXPECT_NEAR(ratio, std::pow(0.1, 0.9), 0.25 * std::pow(0.1, 0.9));
 }
 
 // Evaluations to f <= 1e-8 over seeds 1..11 on 10-D test functions (the limits are the measured
