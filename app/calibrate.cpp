@@ -5,7 +5,9 @@
 
 #include "app/cli.hpp"
 #include "app/commands.hpp"
+#include "app/interrupt.hpp"
 #include "app/run_setup.hpp"
+#include "mpi/mpi_session.hpp"
 
 namespace gaitopt::app {
 
@@ -45,6 +47,10 @@ int RunCalibrate(int argc, char** argv) {
   spec.fixed = std::move(split.fixed);
   spec.optimizer_settings = std::move(split.optimizer_settings);
   spec.command = CommandLine(argc, argv, "calibrate");
+  spec.stop = InterruptFlag();  // Ctrl-C: the folder is redone by the same command
+  // Under mpirun/srun: the pool over every rank (alone: nullptr, a pool of its own).
+  if (auto* session = mpi::Session::Current(); session && !spec.Validate())
+    spec.evaluator = session->ProcessEvaluator(spec.threads);
   const results::CalibrateOutcome outcome = results::RunCalibrate(spec);
   if (vm.count("quiet")) return 0;
   if (outcome.already_complete) {

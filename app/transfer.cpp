@@ -6,6 +6,7 @@
 #include "app/cli.hpp"
 #include "app/commands.hpp"
 #include "app/interrupt.hpp"
+#include "mpi/mpi_session.hpp"
 
 namespace gaitopt::app {
 
@@ -34,6 +35,9 @@ int RunTransfer(int argc, char** argv) {
   spec.instances = vm["instances"].as<int>();
   spec.threads = vm["threads"].as<int>();
   spec.stop = InterruptFlag();
+  // Under mpirun/srun: the pool over every rank (alone: nullptr, a pool of its own).
+  if (auto* session = mpi::Session::Current(); session && !spec.Validate())
+    spec.evaluator = session->ProcessEvaluator(spec.threads);
   const results::TransferOutcome outcome = results::RunTransfer(spec);
   std::cout << outcome.table << "simulated " << outcome.simulated << " walks (" << outcome.skipped
             << " already in transfer.csv); wrote " << spec.campaign

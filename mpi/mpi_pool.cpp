@@ -2,9 +2,15 @@
 // go to the worker ranks, the rest (and what the ranks leave) to local threads.
 #include "mpi/mpi_pool.hpp"
 
+#include <pthread.h>
+#include <signal.h>
+
+#include <cerrno>
 #include <condition_variable>
 #include <cstdint>
 #include <deque>
+#include <fstream>
+#include <iostream>
 #include <map>
 #include <mutex>
 #include <stdexcept>
@@ -18,15 +24,52 @@ namespace gaitopt::mpi {
 
 namespace {
 
+// How often rank 0 looks whether the worker processes on its machine still run: well inside
+// the second mpirun leaves between its SIGTERM and its SIGKILL after a rank died.
+constexpr auto kWatchPeriod = std::chrono::milliseconds(20);
+
+// Names the calling thread (seen by top -H, perf and tests/bench/mpi_vs_threads.py).
+void NameThread(const char* name) { pthread_setname_np(pthread_self(), name); }
+
+// True when process `pid` has ended (gone, or a zombie nobody reaped yet).
+bool ProcessEnded(long pid) {
+  if (::kill(static_cast<pid_t>(pid), 0) != 0) return errno == ESRCH;
+  std::ifstream stat("/proc/" + std::to_string(pid) + "/stat");
+  std::string text;
+  std::getline(stat, text);
+  const auto paren = text.rfind(')');
+  if (paren == std::string::npos || paren + 2 >= text.size()) return false;
+  const char state = text[paren + 2];
+  return state == 'Z' || state == 'X';
+}
+
 // A queue of points served by `threads` local threads and by every other rank's `threads`
 // workers (a rank gets a new point whenever one of its points comes back).
 class Pool : public objective::Evaluator {
  public:
-  Pool(int threads, int size) : threads_(threads), size_(size), free_(size, threads) {
+  Pool(int threads, std::vector<Peer> peers, std::string resume)
+      : threads_(threads),
+        size_(static_cast<int>(peers.size())),
+        peers_(std::move(peers)),
+        resume_(std::move(resume)),
+        free_(peers_.size(), threads),
+        ended_(peers_.size(), false),
+        watched_(peers_.size(), false) {
+    // Only processes rank 0 can see (same machine, same process namespace) are watched.
+    for (int r = 1; r < size_; ++r)
+      watched_[r] = peers_[r].same_host && peers_[r].pid > 0 && !ProcessEnded(peers_[r].pid);
     const Buffer start = EncodeStart(threads);
-    for (int r = 1; r < size; ++r) Send(start, r, kStart);
-    for (int i = 0; i < threads; ++i) local_.emplace_back([this] { LocalLoop(); });
-    messenger_ = std::thread([this] { MessengerLoop(); });
+    for (int r = 1; r < size_; ++r) Send(start, r, kStart);
+    for (int i = 0; i < threads; ++i) {
+      local_.emplace_back([this] {
+        NameThread("evaluator");
+        LocalLoop();
+      });
+    }
+    messenger_ = std::thread([this] {
+      NameThread("messenger");
+      MessengerLoop();
+    });
   }
   ~Pool() override {
     {
@@ -59,13 +102,50 @@ class Pool : public objective::Evaluator {
   std::vector<objective::Evaluation> EvaluateBatch(const objective::Problem& problem,
                                                    const std::vector<std::vector<double>>& xs,
                                                    std::size_t n) override {
+    return Run(std::vector<const objective::Problem*>(n, &problem), xs, n);
+  }
+  using Evaluator::EvaluateBatch;
+  std::vector<objective::Evaluation> EvaluateEach(
+      const std::vector<const objective::Problem*>& problems,
+      const std::vector<std::vector<double>>& xs) override {
+    return Run(problems, xs, xs.size());
+  }
+
+ private:
+  struct Batch {
+    const std::vector<std::vector<double>>* xs;
+    std::vector<objective::Evaluation>* out;
+    std::size_t size;
+    std::size_t finished = 0;
+    std::exception_ptr error;
+  };
+  struct Task {
+    Batch* batch;
+    std::size_t index;
+    const objective::Problem* problem;
+    // The id the workers know the problem by; -1: not declared, evaluated here only.
+    int problem_id;
+  };
+  struct Control {
+    int tag;
+    Buffer message;
+  };
+  struct Remote {
+    Task task;
+    int rank;
+  };
+
+  std::vector<objective::Evaluation> Run(const std::vector<const objective::Problem*>& problems,
+                                         const std::vector<std::vector<double>>& xs,
+                                         std::size_t n) {
     std::vector<objective::Evaluation> out(n);
     if (n == 0) return out;
-    Batch batch{&problem, &xs, &out, n, -1, 0, nullptr};
+    Batch batch{&xs, &out, n, 0, nullptr};
     std::unique_lock<std::mutex> lock(mutex_);
-    const auto it = ids_.find(&problem);
-    batch.problem_id = it == ids_.end() ? -1 : it->second;
-    for (std::size_t i = 0; i < n; ++i) queue_.push_back({&batch, i});
+    for (std::size_t i = 0; i < n; ++i) {
+      const auto it = ids_.find(problems[i]);
+      queue_.push_back({&batch, i, problems[i], it == ids_.end() ? -1 : it->second});
+    }
     lock.unlock();
     wake_.notify_all();
     lock.lock();
@@ -73,26 +153,6 @@ class Pool : public objective::Evaluator {
     if (batch.error) std::rethrow_exception(batch.error);
     return out;
   }
-  using Evaluator::EvaluateBatch;
-
- private:
-  struct Batch {
-    const objective::Problem* problem;
-    const std::vector<std::vector<double>>* xs;
-    std::vector<objective::Evaluation>* out;
-    std::size_t size;
-    int problem_id = -1;
-    std::size_t finished = 0;
-    std::exception_ptr error;
-  };
-  struct Task {
-    Batch* batch;
-    std::size_t index;
-  };
-  struct Control {
-    int tag;
-    Buffer message;
-  };
 
   // Called with mutex_ held.
   void Finish(const Task& task, std::exception_ptr error) {
@@ -110,8 +170,7 @@ class Pool : public objective::Evaluator {
       lock.unlock();
       std::exception_ptr error;
       try {
-        (*task.batch->out)[task.index] =
-            task.batch->problem->Evaluate((*task.batch->xs)[task.index]);
+        (*task.batch->out)[task.index] = task.problem->Evaluate((*task.batch->xs)[task.index]);
       } catch (...) {
         error = std::current_exception();
       }
@@ -120,10 +179,50 @@ class Pool : public objective::Evaluator {
     }
   }
 
+  // Rank `rank` (-1: the MPI library as a whole) is lost: named on stderr once, with the
+  // command that resumes; it gets no more points and its points in flight go back to the queue
+  // (an evaluation is a pure function of the point, so another worker gives the same value).
+  void RankLost(int rank, const std::string& why) {
+    std::vector<int> lost;
+    for (int r = 1; r < size_; ++r)
+      if ((rank < 0 || r == rank) && !ended_[r]) lost.push_back(r);
+    if (lost.empty()) return;
+    std::size_t requeued = 0;
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      for (int r : lost) {
+        ended_[r] = true;
+        free_[r] = 0;
+      }
+      for (auto it = in_flight_.begin(); it != in_flight_.end();) {
+        if (ended_[it->second.rank]) {
+          queue_.push_front(it->second.task);
+          ++requeued;
+          it = in_flight_.erase(it);
+        } else {
+          ++it;
+        }
+      }
+    }
+    wake_.notify_all();
+    std::string who;
+    for (int r : lost) {
+      if (!who.empty()) who += ", ";
+      who += "rank " + std::to_string(r) + " (pid " + std::to_string(peers_[r].pid) + " on " +
+             peers_[r].host + ")";
+    }
+    std::cerr << "gaitopt: error: " << who << " " << why << "; its " << requeued
+              << " point(s) in flight go to the other workers. If mpirun ends the job now, every "
+                 "finished result is kept and the same command resumes it, with or without "
+                 "mpirun:\n  "
+              << resume_ << "\n"
+              << std::flush;
+  }
+
   // The one thread that talks MPI while the pool lives.
   void MessengerLoop() {
-    std::map<std::uint64_t, Task> in_flight;
     std::uint64_t next_key = 0;
+    auto next_watch = std::chrono::steady_clock::now() + kWatchPeriod;
     while (true) {
       bool acted = false;
       std::vector<std::pair<int, Buffer>> sends;  // (rank, task message)
@@ -134,7 +233,7 @@ class Pool : public objective::Evaluator {
         control.swap(control_);
         // Hands the oldest remote-able points to the ranks with free workers.
         for (auto it = queue_.begin(); it != queue_.end();) {
-          if (it->batch->problem_id < 0) {
+          if (it->problem_id < 0) {
             ++it;
             continue;
           }
@@ -143,55 +242,101 @@ class Pool : public objective::Evaluator {
             if (free_[r] > 0 && (rank == 0 || free_[r] > free_[rank])) rank = r;
           if (rank == 0) break;
           --free_[rank];
-          sends.emplace_back(
-              rank, EncodeTask({next_key, it->batch->problem_id, (*it->batch->xs)[it->index]}));
-          in_flight.emplace(next_key++, *it);
+          sends.emplace_back(rank,
+                             EncodeTask({next_key, it->problem_id, (*it->batch->xs)[it->index]}));
+          in_flight_.emplace(next_key++, Remote{*it, rank});
           it = queue_.erase(it);
         }
         stopping = stop_ && queue_.empty();
       }
-      for (const auto& c : control)
-        for (int r = 1; r < size_; ++r) Send(c.message, r, c.tag);
-      for (const auto& [rank, b] : sends) Send(b, rank, kTask);
+      for (const auto& c : control) {
+        for (int r = 1; r < size_; ++r) {
+          if (ended_[r]) continue;
+          try {
+            Send(c.message, r, c.tag);
+          } catch (const TransportError& e) {
+            RankLost(r, std::string("could not be reached: ") + e.what());
+          }
+        }
+      }
+      for (const auto& [rank, b] : sends) {
+        if (ended_[rank]) continue;  // its point went back to the queue
+        try {
+          Send(b, rank, kTask);
+        } catch (const TransportError& e) {
+          RankLost(rank, std::string("could not be reached: ") + e.what());
+        }
+      }
       acted = !control.empty() || !sends.empty();
       // Takes in every answer that has arrived.
-      while (true) {
-        int flag = 0;
-        MPI_Status status;
-        MPI_Iprobe(MPI_ANY_SOURCE, MPI_ANY_TAG, MPI_COMM_WORLD, &flag, &status);
-        if (!flag) break;
-        acted = true;
-        Answer answer = DecodeAnswer(status.MPI_TAG, Receive(status));
-        const auto found = in_flight.find(answer.key);
-        if (found == in_flight.end()) throw std::logic_error("MPI answer for an unknown point");
-        const Task task = found->second;
-        in_flight.erase(found);
-        std::exception_ptr error;
-        if (answer.ok) {
-          (*task.batch->out)[task.index] = std::move(answer.evaluation);
-        } else {
-          error = std::make_exception_ptr(std::runtime_error(
-              "rank " + std::to_string(status.MPI_SOURCE) + ": " + answer.error));
-        }
-        std::lock_guard<std::mutex> lock(mutex_);
-        ++free_[status.MPI_SOURCE];
-        Finish(task, error);
+      try {
+        acted = ReceiveAnswers() || acted;
+      } catch (const TransportError& e) {
+        RankLost(e.Rank(), std::string("could not be reached: ") + e.what());
       }
-      if (stopping && in_flight.empty()) break;
+      if (std::chrono::steady_clock::now() >= next_watch) {
+        for (int r = 1; r < size_; ++r)
+          if (watched_[r] && !ended_[r] && ProcessEnded(peers_[r].pid))
+            RankLost(r, "ended unexpectedly (killed or crashed) while the job ran");
+        next_watch = std::chrono::steady_clock::now() + kWatchPeriod;
+      }
+      if (stopping) {
+        std::lock_guard<std::mutex> lock(mutex_);
+        if (in_flight_.empty()) break;
+      }
       if (!acted) {
         std::unique_lock<std::mutex> lock(mutex_);
         wake_.wait_for(lock, kIdle);
       }
     }
-    StopWorkers(size_);
+    for (int r = 1; r < size_; ++r) {
+      if (ended_[r]) continue;
+      try {
+        Send(Buffer(), r, kStop);
+      } catch (const TransportError&) {
+      }
+    }
+  }
+
+  // Receives every waiting answer; true when there was one.
+  bool ReceiveAnswers() {
+    bool any = false;
+    MPI_Status status;
+    while (Probe(MPI_ANY_SOURCE, &status)) {
+      any = true;
+      const int source = status.MPI_SOURCE;
+      Answer answer = DecodeAnswer(status.MPI_TAG, Receive(status));
+      std::lock_guard<std::mutex> lock(mutex_);
+      const auto found = in_flight_.find(answer.key);
+      // An answer of a rank declared lost (its point was handed on) is dropped.
+      if (found == in_flight_.end()) continue;
+      const Task task = found->second.task;
+      in_flight_.erase(found);
+      std::exception_ptr error;
+      if (answer.ok) {
+        (*task.batch->out)[task.index] = std::move(answer.evaluation);
+      } else {
+        error = std::make_exception_ptr(
+            std::runtime_error("rank " + std::to_string(source) + ": " + answer.error));
+      }
+      ++free_[source];
+      Finish(task, error);
+    }
+    return any;
   }
 
   const int threads_, size_;
+  const std::vector<Peer> peers_;
+  const std::string resume_;
   std::mutex mutex_;
   std::condition_variable wake_, batch_done_;
   std::deque<Task> queue_;
   std::vector<Control> control_;
   std::vector<int> free_;  // per rank: workers without a point
+  // Points on worker ranks, by key (guarded by mutex_).
+  std::map<std::uint64_t, Remote> in_flight_;
+  // Per rank: lost (no more points); watched (its process is visible from here). Messenger only.
+  std::vector<bool> ended_, watched_;
   std::map<const objective::Problem*, int> ids_;
   int next_problem_ = 0;
   bool stop_ = false;
@@ -201,8 +346,9 @@ class Pool : public objective::Evaluator {
 
 }  // namespace
 
-std::unique_ptr<objective::Evaluator> MakePool(int threads, int size) {
-  return std::make_unique<Pool>(threads, size);
+std::unique_ptr<objective::Evaluator> MakePool(int threads, std::vector<Peer> peers,
+                                               std::string resume) {
+  return std::make_unique<Pool>(threads, std::move(peers), std::move(resume));
 }
 
 void StopWorkers(int size) {

@@ -4,9 +4,12 @@
 #include "mpi/mpi_session.hpp"
 
 #include <mpi.h>
+#include <unistd.h>
 
+#include <cctype>
 #include <cstdint>
 #include <cstdlib>
+#include <cstring>
 #include <fstream>
 #include <vector>
 
@@ -29,6 +32,17 @@ std::uint64_t HashOfFile(const char* path) {
     h = Fnv1a(buffer.data(), static_cast<std::size_t>(in.gcount()), h);
   }
   return h;
+}
+
+// `word` as one shell word (quoted when it holds anything but safe characters).
+std::string ShellWord(const std::string& word) {
+  bool safe = !word.empty();
+  for (char c : word)
+    safe = safe && (std::isalnum(static_cast<unsigned char>(c)) || std::strchr("+-./:=@_,%", c));
+  if (safe) return word;
+  std::string quoted = "'";
+  for (char c : word) quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return quoted + "'";
 }
 
 bool LaunchedByMpi() {
@@ -68,22 +82,42 @@ Session::Session(int argc, char** argv) {
                 "): its messenger thread calls MPI; use an MPI built with thread support";
     return;
   }
-  // Same binary, same options on every rank.
+  // A failed call returns its error (named by the pool) instead of aborting the job.
+  MPI_Comm_set_errhandler(MPI_COMM_WORLD, MPI_ERRORS_RETURN);
+  // Same binary, same options on every rank; and where each rank runs (for fault messages).
   std::string options;
   for (int i = 1; i < argc; ++i) options += std::string(argv[i]) + '\0';
-  const std::uint64_t mine[2] = {HashOfFile("/proc/self/exe"),
-                                 Fnv1a(options.data(), options.size())};
-  std::vector<std::uint64_t> all(2 * static_cast<std::size_t>(size_));
-  MPI_Gather(mine, 2, MPI_UINT64_T, all.data(), 2, MPI_UINT64_T, 0, MPI_COMM_WORLD);
+  const std::uint64_t mine[3] = {HashOfFile("/proc/self/exe"),
+                                 Fnv1a(options.data(), options.size()),
+                                 static_cast<std::uint64_t>(::getpid())};
+  std::vector<std::uint64_t> all(3 * static_cast<std::size_t>(size_));
+  MPI_Gather(mine, 3, MPI_UINT64_T, all.data(), 3, MPI_UINT64_T, 0, MPI_COMM_WORLD);
+  char host[MPI_MAX_PROCESSOR_NAME] = {};
+  int host_length = 0;
+  MPI_Get_processor_name(host, &host_length);
+  std::vector<char> hosts(static_cast<std::size_t>(MPI_MAX_PROCESSOR_NAME) * size_);
+  MPI_Gather(host, MPI_MAX_PROCESSOR_NAME, MPI_CHAR, hosts.data(), MPI_MAX_PROCESSOR_NAME, MPI_CHAR,
+             0, MPI_COMM_WORLD);
+  if (rank_ == 0) {
+    for (int r = 0; r < size_; ++r) {
+      Peer p;
+      p.pid = static_cast<long>(all[3 * r + 2]);
+      const char* name = hosts.data() + static_cast<std::size_t>(r) * MPI_MAX_PROCESSOR_NAME;
+      p.host.assign(name, ::strnlen(name, MPI_MAX_PROCESSOR_NAME));
+      peers_.push_back(p);
+    }
+    for (auto& p : peers_) p.same_host = p.host == peers_[0].host;
+    for (int i = 0; i < argc; ++i) resume_ += (i ? " " : "") + ShellWord(argv[i]);
+  }
   int verdict = 0;
   if (rank_ == 0) {
     for (int r = 1; r < size_ && !verdict; ++r) {
-      if (all[2 * r] != all[0]) {
+      if (all[3 * r] != all[0]) {
         verdict = 1;
         mismatch_ = "rank " + std::to_string(r) +
                     " runs a different gaitopt binary than rank 0: every rank must run the same "
                     "build";
-      } else if (all[2 * r + 1] != all[1]) {
+      } else if (all[3 * r + 1] != all[1]) {
         verdict = 1;
         mismatch_ = "rank " + std::to_string(r) +
                     " was started with other options than rank 0: every rank must get the same "
@@ -103,7 +137,7 @@ Session::~Session() {
 
 objective::Evaluator* Session::ProcessEvaluator(int threads) {
   if (!launched_ || rank_ != 0 || stopped_ || !mismatch_.empty()) return nullptr;
-  if (!pool_) pool_ = MakePool(threads, size_);
+  if (!pool_) pool_ = MakePool(threads, peers_, resume_);
   return pool_.get();
 }
 

@@ -3,7 +3,9 @@
 
 #include <memory>
 #include <string>
+#include <vector>
 
+#include "mpi/mpi_pool.hpp"
 #include "objective/evaluator.hpp"
 
 namespace gaitopt::mpi {
@@ -44,6 +46,10 @@ class Session {
   bool launched_ = false;
   int rank_ = 0, size_ = 1;
   std::string mismatch_;
+  // Rank 0: every rank's process and machine, and this command as a shell line (for the
+  // message that names a rank that died).
+  std::vector<Peer> peers_;
+  std::string resume_;
   std::unique_ptr<objective::Evaluator> pool_;
   bool stopped_ = false;
 };

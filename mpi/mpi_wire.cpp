@@ -2,9 +2,12 @@
 #include "mpi/mpi_wire.hpp"
 
 #include <algorithm>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <stdexcept>
+
+#include "objective/input_error.hpp"
 
 namespace gaitopt::mpi {
 
@@ -107,8 +110,9 @@ std::int32_t DecodeForget(std::vector<char> bytes) { return DecodeId(std::move(b
 Buffer EncodeProblem(std::int32_t id, const objective::ObjectiveSpec& spec) {
   nlohmann::json settings = nlohmann::json::array();
   for (const auto& [k, v] : spec.settings_text) settings.push_back({k, v});
-  const nlohmann::json j = {
-      {"name", spec.name}, {"dimension", spec.dimension}, {"settings", settings}};
+  nlohmann::json j = {{"name", spec.name}, {"dimension", spec.dimension}, {"settings", settings}};
+  if (spec.calibration)
+    j["calibration"] = objective::CalibrationJson(spec.calibration->fit, spec.calibration->targets);
   Buffer b;
   b.Put<std::int32_t>(id);
   b.PutString(j.dump());
@@ -127,18 +131,58 @@ ProblemMessage DecodeProblem(std::vector<char> bytes) {
     m.dimension = j.at("dimension").get<int>();
     for (const auto& kv : j.at("settings"))
       m.settings.emplace_back(kv.at(0).get<std::string>(), kv.at(1).get<std::string>());
+    if (j.contains("calibration")) m.calibration = j["calibration"].dump();
   } catch (const nlohmann::json::exception& e) {
     throw std::runtime_error(std::string("MPI problem message is damaged: ") + e.what());
   }
   return m;
 }
 
-std::unique_ptr<objective::Problem> BuildProblem(const ProblemMessage& message) {
+struct ProblemBuilder::ManualWalks {
+  // The nominal settings as text -> their manual walk.
+  std::map<objective::Settings, sim::WalkResult> walks;
+};
+
+ProblemBuilder::ProblemBuilder() : manual_walks_(std::make_unique<ManualWalks>()) {}
+ProblemBuilder::~ProblemBuilder() = default;
+
+std::unique_ptr<objective::Problem> ProblemBuilder::Build(const ProblemMessage& message) {
+  if (message.name == "calibration") {
+    objective::ObjectiveSpec spec;
+    spec.name = message.name;
+    spec.dimension = message.dimension;
+    spec.gait = objective::GaitSettingsFrom(message.settings, nullptr);
+    nlohmann::json calibration;
+    try {
+      calibration = nlohmann::json::parse(message.calibration);
+    } catch (const nlohmann::json::exception& e) {
+      throw objective::InputError(std::string("calibration description is damaged: ") + e.what());
+    }
+    auto [fit, targets] = objective::CalibrationFromJson(calibration);
+    spec.calibration = objective::CalibrationObjective{std::move(fit), std::move(targets)};
+    return objective::MakeProblem(spec);
+  }
   std::optional<int> dimension;
   if (message.name != "gait") dimension = message.dimension;
   objective::Settings rest;
-  return objective::MakeProblem(
-      objective::ResolveObjective(message.name, dimension, message.settings, &rest));
+  const objective::ObjectiveSpec spec =
+      objective::ResolveObjective(message.name, dimension, message.settings, &rest);
+  if (spec.name != "gait" || spec.gait.suite.robust != objective::RobustMode::kNone)
+    return objective::MakeProblem(spec);
+  objective::GaitSettings nominal = spec.gait;
+  nominal.suite.instance = 0;
+  const objective::Settings key = objective::RecordedSettings(nominal);
+  const auto found = manual_walks_->walks.find(key);
+  if (found != manual_walks_->walks.end()) {
+    try {
+      return std::make_unique<objective::GaitProblem>(spec.gait, found->second);
+    } catch (const std::invalid_argument& e) {
+      throw objective::InputError(e.what());
+    }
+  }
+  auto problem = objective::MakeGaitObjective(spec.gait);
+  manual_walks_->walks.emplace(key, problem->ManualWalk());
+  return problem;
 }
 
 Buffer EncodeTask(const TaskMessage& task) {

@@ -59,19 +59,33 @@ Buffer EncodeStart(std::int32_t threads);
 std::int32_t DecodeStart(std::vector<char> bytes);
 
 // kProblem: a problem's id and what it is rebuilt from (the objective's name, the dimension of a
-// test function and every setting as text).
+// test function, every setting as text and, for a calibration, what it fits and measures).
 struct ProblemMessage {
   std::int32_t id = 0;
   std::string name;
   int dimension = 0;
   objective::Settings settings;
+  // objective::CalibrationJson of a calibration, as text; empty otherwise.
+  std::string calibration;
 };
 Buffer EncodeProblem(std::int32_t id, const objective::ObjectiveSpec& spec);
 // Throws on a damaged message (bytes or JSON).
 ProblemMessage DecodeProblem(std::vector<char> bytes);
-// The problem a worker evaluates for the message (the objective factory's); throws
-// objective::InputError when the message describes no valid objective.
-std::unique_ptr<objective::Problem> BuildProblem(const ProblemMessage& message);
+
+// Builds the problems a worker evaluates (the objective factory's). The nominal robot's manual
+// walk, which normalizes every gait problem, is simulated once per nominal settings and reused
+// for every robot instance of them (a transfer declares one problem per held-out robot).
+class ProblemBuilder {
+ public:
+  ProblemBuilder();
+  ~ProblemBuilder();
+  // Throws objective::InputError when the message describes no valid objective.
+  std::unique_ptr<objective::Problem> Build(const ProblemMessage& message);
+
+ private:
+  struct ManualWalks;
+  std::unique_ptr<ManualWalks> manual_walks_;
+};
 
 // kForget: the id of a problem every point of which has been answered.
 Buffer EncodeForget(std::int32_t id);

@@ -2,9 +2,12 @@
 // returns the values of the points rank 0 sends, on `threads` threads when it says so.
 #include "mpi/mpi_worker.hpp"
 
+#include <pthread.h>
+
 #include <condition_variable>
 #include <cstdint>
 #include <deque>
+#include <iostream>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -26,14 +29,36 @@ std::pair<int, Buffer> Evaluate(std::uint64_t key, const objective::Problem& pro
     return {kResult, EncodeResult(key, problem.Evaluate(x))};
   } catch (const std::exception& error) {
     return {kError, EncodeError(key, error.what())};
+  } catch (...) {
+    return {kError, EncodeError(key, "an exception that is not a std::exception")};
   }
 }
+
+int Serve();
 
 }  // namespace
 
 int ServeRankZero() {
+  // What goes wrong outside an evaluation (a damaged message, MPI failing) ends this rank with
+  // a message naming it, and the job with it (rank 0 cannot go on with a worker in that state).
+  try {
+    return Serve();
+  } catch (const std::exception& error) {
+    int rank = 0;
+    MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+    std::cerr << "gaitopt: error: worker rank " << rank << ": " << error.what() << "\n"
+              << std::flush;
+    MPI_Abort(MPI_COMM_WORLD, 1);
+    return 1;
+  }
+}
+
+namespace {
+
+int Serve() {
+  ProblemBuilder builder;
   std::map<int, std::unique_ptr<objective::Problem>> problems;
-  std::map<int, std::string> unbuildable;  // problem id -> why BuildProblem refused it
+  std::map<int, std::string> unbuildable;  // problem id -> why the builder refused it
   int rank = 0;
   MPI_Comm_rank(MPI_COMM_WORLD, &rank);
   // With several threads: points wait in `tasks`, answers in `answers` for the MPI thread.
@@ -45,6 +70,7 @@ int ServeRankZero() {
   bool stop = false;
   std::vector<std::thread> pool;
   auto work = [&] {
+    pthread_setname_np(pthread_self(), "evaluator");
     std::unique_lock<std::mutex> lock(mutex);
     while (true) {
       wake.wait(lock, [&] { return stop || !tasks.empty(); });
@@ -65,10 +91,8 @@ int ServeRankZero() {
       ready.swap(answers);
     }
     for (const auto& [tag, b] : ready) Send(b, 0, tag);
-    int flag = 0;
     MPI_Status status;
-    MPI_Iprobe(0, MPI_ANY_TAG, MPI_COMM_WORLD, &flag, &status);
-    if (!flag) {
+    if (!Probe(0, &status)) {
       if (ready.empty()) std::this_thread::sleep_for(kIdle);
       continue;
     }
@@ -85,7 +109,7 @@ int ServeRankZero() {
         // point of it is answered with the reason, which rank 0 raises in the run that sent it.
         const ProblemMessage message = DecodeProblem(std::move(bytes));
         try {
-          problems[message.id] = BuildProblem(message);
+          problems[message.id] = builder.Build(message);
           unbuildable.erase(message.id);
         } catch (const std::exception& error) {
           problems.erase(message.id);
@@ -140,5 +164,7 @@ int ServeRankZero() {
   for (auto& t : pool) t.join();
   return 0;
 }
+
+}  // namespace
 
 }  // namespace gaitopt::mpi

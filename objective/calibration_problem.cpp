@@ -168,4 +168,87 @@ Evaluation CalibrationProblem::Evaluate(const std::vector<double>& x) const {
   return e;
 }
 
+namespace {
+
+nlohmann::json QuantitiesJson(const std::vector<TargetQuantity>& quantities) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const auto& q : quantities) {
+    nlohmann::json j = {{"name", q.name}, {"tolerance", q.tolerance}, {"weight", q.weight}};
+    if (q.value) j["value"] = *q.value;
+    if (q.min) j["min"] = *q.min;
+    if (q.max) j["max"] = *q.max;
+    out.push_back(j);
+  }
+  return out;
+}
+
+std::vector<TargetQuantity> QuantitiesFromJson(const nlohmann::json& j) {
+  std::vector<TargetQuantity> out;
+  for (const auto& e : j) {
+    TargetQuantity q;
+    q.name = e.at("name").get<std::string>();
+    q.tolerance = e.at("tolerance").get<double>();
+    q.weight = e.at("weight").get<double>();
+    if (e.contains("value")) q.value = e["value"].get<double>();
+    if (e.contains("min")) q.min = e["min"].get<double>();
+    if (e.contains("max")) q.max = e["max"].get<double>();
+    out.push_back(q);
+  }
+  return out;
+}
+
+}  // namespace
+
+nlohmann::json CalibrationJson(const std::vector<FitParameter>& fit, const Targets& targets) {
+  nlohmann::json j = {{"fit", nlohmann::json::array()},
+                      {"gaits", nlohmann::json::array()},
+                      {"robot", QuantitiesJson(targets.robot)},
+                      {"source", targets.source}};
+  for (const auto& p : fit)
+    j["fit"].push_back({{"key", p.key}, {"lo", p.lo}, {"hi", p.hi}, {"log", p.log}});
+  for (const auto& g : targets.gaits) {
+    nlohmann::json gait = {{"label", g.label}, {"quantities", QuantitiesJson(g.quantities)}};
+    if (g.table) {
+      gait["angles"] = g.table->angles;
+      gait["ks"] = g.table->ks;
+      gait["kd"] = g.table->kd;
+    } else {
+      gait["genome"] = g.genome;
+    }
+    j["gaits"].push_back(gait);
+  }
+  return j;
+}
+
+std::pair<std::vector<FitParameter>, Targets> CalibrationFromJson(const nlohmann::json& j) {
+  std::pair<std::vector<FitParameter>, Targets> out;
+  try {
+    for (const auto& p : j.at("fit")) {
+      out.first.push_back({p.at("key").get<std::string>(), p.at("lo").get<double>(),
+                           p.at("hi").get<double>(), p.at("log").get<bool>()});
+    }
+    Targets& t = out.second;
+    for (const auto& g : j.at("gaits")) {
+      TargetGait gait;
+      gait.label = g.at("label").get<std::string>();
+      gait.quantities = QuantitiesFromJson(g.at("quantities"));
+      if (g.contains("angles")) {
+        sim::Gait table;
+        g["angles"].get_to(table.angles);
+        table.ks = g.at("ks").get<double>();
+        table.kd = g.at("kd").get<double>();
+        gait.table = table;
+      } else {
+        gait.genome = g.at("genome").get<std::vector<double>>();
+      }
+      t.gaits.push_back(std::move(gait));
+    }
+    t.robot = QuantitiesFromJson(j.at("robot"));
+    t.source = j.at("source");
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(std::string("calibration description is damaged: ") + e.what());
+  }
+  return out;
+}
+
 }  // namespace gaitopt::objective

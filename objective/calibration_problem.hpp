@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "objective/gait_settings.hpp"
@@ -97,6 +98,13 @@ class CalibrationProblem : public Problem {
   std::vector<FitParameter> fit_;
   Targets targets_;
 };
+
+// What is fitted and what is measured, as JSON that CalibrationFromJson reads back exactly
+// (genomes and gait tables included, so no file is read again): how another process (an MPI
+// rank) rebuilds a calibration.
+nlohmann::json CalibrationJson(const std::vector<FitParameter>& fit, const Targets& targets);
+// The inverse of CalibrationJson; throws InputError naming what is missing or damaged.
+std::pair<std::vector<FitParameter>, Targets> CalibrationFromJson(const nlohmann::json& j);
 
 // Loss of a failed walk (finite, above any loss a walking robot reaches in practice).
 inline constexpr double kFailedCalibrationLoss = 1e6;

@@ -34,6 +34,29 @@ class Evaluator {
                                         const std::vector<std::vector<double>>& xs) {
     return EvaluateBatch(problem, xs, xs.size());
   }
+  // Evaluates xs[i] on *problems[i] for every i (points already checked): one batch over several
+  // problems (e.g. one gait on several robots), scheduled like one batch; rethrows the first
+  // exception. This default evaluates the points of each problem as one EvaluateBatch, problem
+  // after problem.
+  virtual std::vector<Evaluation> EvaluateEach(const std::vector<const Problem*>& problems,
+                                               const std::vector<std::vector<double>>& xs) {
+    std::vector<Evaluation> out(xs.size());
+    std::vector<bool> done(xs.size(), false);
+    for (std::size_t i = 0; i < xs.size(); ++i) {
+      if (done[i]) continue;
+      std::vector<std::size_t> same;
+      std::vector<std::vector<double>> points;
+      for (std::size_t j = i; j < xs.size(); ++j) {
+        if (done[j] || problems[j] != problems[i]) continue;
+        same.push_back(j);
+        points.push_back(xs[j]);
+        done[j] = true;
+      }
+      std::vector<Evaluation> values = EvaluateBatch(*problems[i], points);
+      for (std::size_t k = 0; k < same.size(); ++k) out[same[k]] = std::move(values[k]);
+    }
+    return out;
+  }
   // Declares that `problem` was built from `spec` by MakeProblem, so that other processes
   // can rebuild it; an undeclared problem is evaluated in this process only. Must outlive the
   // batches of the problem; ForgetProblem before destroying it.

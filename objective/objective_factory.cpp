@@ -74,6 +74,11 @@ ObjectiveSpec ResolveObjective(const std::string& name, std::optional<int> dimen
 
 std::unique_ptr<Problem> MakeProblem(const ObjectiveSpec& spec) {
   if (spec.name == "gait") return MakeGaitObjective(spec.gait);
+  if (spec.name == "calibration") {
+    if (!spec.calibration) throw InputError("objective calibration without its fit and targets");
+    return std::make_unique<CalibrationProblem>(spec.gait, spec.calibration->fit,
+                                                spec.calibration->targets);
+  }
   if (spec.name == "gait2") {
     try {
       return std::make_unique<Gait2Problem>(spec.gait);

@@ -7,6 +7,7 @@
 #include <utility>
 #include <vector>
 
+#include "objective/calibration_problem.hpp"
 #include "objective/gait_problem.hpp"
 #include "objective/gait_settings.hpp"
 #include "objective/problem.hpp"
@@ -16,9 +17,16 @@ namespace gaitopt::objective {
 // KEY=VALUE settings as text, in the order given.
 using Settings = std::vector<std::pair<std::string, std::string>>;
 
+// What a calibration fits and measures (objective "calibration", built by results::RunCalibrate;
+// no command line names it).
+struct CalibrationObjective {
+  std::vector<FitParameter> fit;
+  Targets targets;
+};
+
 // The objective of a run, resolved and validated (by ResolveObjective).
 struct ObjectiveSpec {
-  // "gait", "gait2" or a test function name.
+  // "gait", "gait2", a test function name or "calibration".
   std::string name = "gait";
   int dimension = kGaitDimension;
   // Number of objectives (2 for gait2, 1 otherwise).
@@ -26,6 +34,8 @@ struct ObjectiveSpec {
   GaitSettings gait;
   // Every gait setting as text (for the records); empty for test functions.
   Settings settings_text;
+  // For "calibration": what is fitted and measured (`gait` holds the fixed settings).
+  std::optional<CalibrationObjective> calibration;
 };
 
 // Gait settings from the defaults and the pairs whose key starts with "sim." or "objective.";
@@ -40,8 +50,9 @@ GaitSettings GaitSettingsFrom(const Settings& kv, Settings* rest);
 ObjectiveSpec ResolveObjective(const std::string& name, std::optional<int> dimension,
                                const Settings& kv, Settings* rest);
 
-// Builds the Problem of a resolved spec (simulating the manual gait once for the gait). Throws
-// InputError when the gait settings leave no d_m, s_m to normalize by.
+// Builds the Problem of a resolved spec (simulating the manual gait once for the gait; a
+// CalibrationProblem for "calibration"). Throws InputError when the gait settings leave no d_m,
+// s_m to normalize by.
 std::unique_ptr<Problem> MakeProblem(const ObjectiveSpec& spec);
 // Builds the gait Problem of one robot; InputError when the settings leave no d_m, s_m to
 // normalize by, or ask for a robust objective (use MakeGaitObjective).

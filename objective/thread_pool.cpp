@@ -82,4 +82,11 @@ std::vector<Evaluation> ThreadPool::EvaluateBatch(const Problem& problem,
   return out;
 }
 
+std::vector<Evaluation> ThreadPool::EvaluateEach(const std::vector<const Problem*>& problems,
+                                                 const std::vector<std::vector<double>>& xs) {
+  std::vector<Evaluation> out(xs.size());
+  ParallelFor(xs.size(), [&](std::size_t i) { out[i] = problems[i]->Evaluate(xs[i]); });
+  return out;
+}
+
 }  // namespace gaitopt::objective

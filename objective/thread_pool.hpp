@@ -36,6 +36,9 @@ class ThreadPool : public Evaluator {
                                         const std::vector<std::vector<double>>& xs,
                                         std::size_t n) override;
   using Evaluator::EvaluateBatch;
+  // Every point on its own worker, first come, first served (each Evaluate folds its parts).
+  std::vector<Evaluation> EvaluateEach(const std::vector<const Problem*>& problems,
+                                       const std::vector<std::vector<double>>& xs) override;
 
  private:
   struct Job {

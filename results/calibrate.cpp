@@ -106,7 +106,15 @@ CalibrateOutcome RunCalibrate(const CalibrateSpec& spec) {
   for (const auto& p : spec.fit) run.recorded_settings->emplace_back("fit." + p.key, p.Text());
   for (const auto& [k, v] : spec.fixed) run.recorded_settings->emplace_back(k, v);
   run.command = spec.command;
-  outcome.result = RunOptimize(run, problem).result;
+  run.stop = spec.stop;
+  run.evaluator = spec.evaluator;
+  // Built by the objective factory from a spec, so that other ranks rebuild the same loss.
+  run.objective.name = problem.Name();
+  run.objective.dimension = problem.Dimension();
+  run.objective.gait = base;
+  run.objective.settings_text = spec.fixed;
+  run.objective.calibration = objective::CalibrationObjective{spec.fit, targets};
+  outcome.result = RunOptimize(run).result;
 
   // The fit at the best point (the loss has no constraints: best = best by penalized value).
   const std::vector<double>& x = outcome.result.best_x;

@@ -4,12 +4,14 @@
 // plus calibration.json and fit.csv.
 #pragma once
 
+#include <atomic>
 #include <cstdint>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "objective/evaluator.hpp"
 #include "objective/objective_factory.hpp"
 #include "optimizers/optimizer.hpp"
 #include "results/calibration_input.hpp"
@@ -31,6 +33,12 @@ struct CalibrateSpec {
   // New folder (or the folder of the same calibration, which is then resumed).
   std::string out;
   std::vector<std::string> command;
+  // When set (a signal), the calibration stops at its next evaluation, unrecorded, and
+  // RunCalibrate throws Interrupted (the folder is redone by the same command). Null: never.
+  const std::atomic<bool>* stop = nullptr;
+  // Evaluates the loss's batches instead of a pool of `threads` of its own (e.g. the MPI pool
+  // of every rank, to which the calibration is declared); the records do not depend on it.
+  objective::Evaluator* evaluator = nullptr;
 
   // The first problem in words, or nullopt.
   std::optional<std::string> Validate() const;

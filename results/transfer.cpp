@@ -7,12 +7,15 @@
 #include <fstream>
 #include <map>
 #include <memory>
+#include <optional>
 #include <sstream>
 #include <tuple>
 
 #include "objective/checks.hpp"
+#include "objective/evaluator.hpp"
 #include "objective/gait_problem.hpp"
 #include "objective/input_error.hpp"
+#include "objective/objective_factory.hpp"
 #include "objective/parse.hpp"
 #include "objective/thread_pool.hpp"
 #include "results/campaign.hpp"
@@ -259,37 +262,68 @@ TransferOutcome RunTransfer(const TransferSpec& spec) {
         std::make_unique<objective::GaitProblem>(held_out, robots.front()->ManualWalk()));
   }
 
+  objective::Evaluator* evaluator = spec.evaluator;
+  std::optional<objective::ThreadPool> own_pool;
+  if (!evaluator) evaluator = &own_pool.emplace(spec.threads);
+  // Every robot declared by its settings, so that other ranks rebuild it (destroyed first).
+  std::vector<std::unique_ptr<objective::DeclaredProblem>> declared;
+  if (spec.evaluator) {
+    for (const auto& robot : robots) {
+      const objective::ObjectiveSpec built_from = objective::ResolveObjective(
+          "gait", std::nullopt, objective::RecordedSettings(robot->Settings()), nullptr);
+      declared.push_back(
+          std::make_unique<objective::DeclaredProblem>(*spec.evaluator, *robot, built_from));
+    }
+  }
+
   TransferOutcome outcome;
   std::vector<TransferRow> rows = ReadTransferCsv(dir);
   std::map<std::tuple<std::string, std::uint64_t, int>, bool> have;
   for (const auto& r : rows) have[{r.optimizer, r.seed, r.instance}] = true;
-  objective::ThreadPool pool(spec.threads);
-  for (const RunRecord& run : runs) {
-    std::vector<int> missing;
-    for (int j = 0; j <= spec.instances; ++j) {
-      if (have.count({run.optimizer, run.seed, j})) {
-        ++outcome.skipped;
-      } else {
-        missing.push_back(j);
+  std::map<std::string, std::size_t> rank;
+  for (std::size_t i = 0; i < report.optimizers.size(); ++i) rank[report.optimizers[i]] = i;
+  // Runs in groups of at least two walks per worker (one run unless the workers are many), each
+  // group's walks one batch over the robots; one atomic rewrite of transfer.csv per group.
+  const std::size_t group_walks = 2 * static_cast<std::size_t>(evaluator->Workers());
+  std::size_t next = 0;
+  while (next < runs.size()) {
+    std::vector<const objective::Problem*> problems;
+    std::vector<std::vector<double>> xs;
+    std::vector<TransferRow> fresh;
+    while (next < runs.size() && problems.size() < group_walks) {
+      const RunRecord& run = runs[next++];
+      std::vector<int> missing;
+      for (int j = 0; j <= spec.instances; ++j) {
+        if (have.count({run.optimizer, run.seed, j})) {
+          ++outcome.skipped;
+        } else {
+          missing.push_back(j);
+        }
+      }
+      if (missing.empty()) continue;
+      if (problems.empty() && spec.stop && spec.stop->load()) {
+        throw Interrupted(
+            "interrupted: transfer.csv holds every finished run's rows; rerun the "
+            "same command to resume",
+            0, 0);
+      }
+      const std::vector<double> x = ReadRunBest(RunFolder(dir, run.optimizer, run.seed));
+      for (int j : missing) {
+        problems.push_back(robots[j].get());
+        xs.push_back(x);
+        TransferRow r;
+        r.optimizer = run.optimizer;
+        r.seed = run.seed;
+        r.instance = j;
+        r.robot = robots[j]->Settings().suite.instance;
+        fresh.push_back(r);
       }
     }
-    if (missing.empty()) continue;
-    if (spec.stop && spec.stop->load()) {
-      throw Interrupted(
-          "interrupted: transfer.csv holds every finished run's rows; rerun the "
-          "same command to resume",
-          0, 0);
-    }
-    const std::vector<double> x = ReadRunBest(RunFolder(dir, run.optimizer, run.seed));
-    std::vector<TransferRow> fresh(missing.size());
-    pool.ParallelFor(missing.size(), [&](std::size_t i) {
-      const objective::GaitProblem& robot = *robots[missing[i]];
-      const objective::Evaluation e = robot.Evaluate(x);
+    if (problems.empty()) break;
+    const std::vector<objective::Evaluation> walks = evaluator->EvaluateEach(problems, xs);
+    for (std::size_t i = 0; i < fresh.size(); ++i) {
+      const objective::Evaluation& e = walks[i];
       TransferRow& r = fresh[i];
-      r.optimizer = run.optimizer;
-      r.seed = run.seed;
-      r.instance = missing[i];
-      r.robot = robot.Settings().suite.instance;
       r.value = e.value;
       r.penalized = e.penalized;
       r.feasible = e.feasible;
@@ -298,15 +332,11 @@ TransferOutcome RunTransfer(const TransferSpec& spec) {
       r.sway_m = e.metrics.at(3);
       r.min_height_m = e.metrics.at(4);
       r.failure = e.failure;
-    });
-    for (auto& r : fresh) {
       have[{r.optimizer, r.seed, r.instance}] = true;
       rows.push_back(std::move(r));
     }
-    outcome.simulated += static_cast<long>(missing.size());
-    // By optimizer (the campaign's order), seed, instance; one atomic rewrite per run.
-    std::map<std::string, std::size_t> rank;
-    for (std::size_t i = 0; i < report.optimizers.size(); ++i) rank[report.optimizers[i]] = i;
+    outcome.simulated += static_cast<long>(fresh.size());
+    // By optimizer (the campaign's order), seed, instance.
     std::stable_sort(rows.begin(), rows.end(), [&](const TransferRow& a, const TransferRow& b) {
       const std::size_t ra = rank.count(a.optimizer) ? rank[a.optimizer] : rank.size();
       const std::size_t rb = rank.count(b.optimizer) ? rank[b.optimizer] : rank.size();

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "objective/evaluator.hpp"
 #include "results/run_folder.hpp"
 
 namespace gaitopt::results {
@@ -23,6 +24,9 @@ struct TransferSpec {
   // When set (a signal), the work stops after the run in progress is written; RunTransfer then
   // throws Interrupted. Null: never stopped.
   const std::atomic<bool>* stop = nullptr;
+  // Walks the gaits instead of a pool of `threads` of its own (e.g. the MPI pool of every rank,
+  // to which every robot is declared); the rows do not depend on it.
+  objective::Evaluator* evaluator = nullptr;
 
   // The first problem in words ("instances 0 is out of range ..."), or nullopt when valid.
   std::optional<std::string> Validate() const;
@@ -66,8 +70,8 @@ struct TransferOutcome {
 
 // Walks every finished run's best feasible gait (best.json; the best one when none is feasible)
 // on the campaign's robot and held-out robots 1..N, appending the missing rows to
-// DIR/transfer.csv (rewritten atomically after each run, so an interrupted transfer leaves
-// whole rows and a rerun skips them), then writes DIR/transfer_summary.csv and
+// DIR/transfer.csv (rewritten atomically after each group of runs, so an interrupted transfer
+// leaves whole rows and a rerun skips them), then writes DIR/transfer_summary.csv and
 // DIR/transfer_stats.csv. The held-out robots are drawn from the campaign's instance ranges
 // (objective.instance_*) with instance numbers from sim::kFirstHeldOutInstance on, which no
 // training setting reaches (objective.instance and objective.instances stay below it). Throws

@@ -124,6 +124,20 @@ if(GAITOPT_MPI_FOUND AND GAITOPT_MPIRUN)
          --dim 4 --budget 60 --seeds 2 --out c --quiet --threads 1)
   add_test(NAME MpiEvaluateStdinSameAnswersRanks2
     COMMAND ${mpi_script}/same_stdin.sh $<TARGET_FILE:gaitopt> ${mpi_work}/stdin 2)
+  # calibrate and transfer: every rank rebuilds the loss (its genome target sent, not read) and
+  # the held-out robots.
+  foreach(ranks 2 3)
+    add_test(NAME MpiCalibrateSameRecordsRanks${ranks}
+      COMMAND ${mpi_script}/same_records.sh $<TARGET_FILE:gaitopt> ${mpi_work}/calibrate${ranks}
+        ${ranks} -- calibrate --targets ${mpi_script}/targets_with_genome.json
+        --fit sim.friction:0.3:1.5:log --fit sim.servo_max_torque:0.8:2.5 --budget 14
+        --set sim.step_time=0.1 --set sim.settle_time=0.1 --out c --quiet --threads 1)
+    add_test(NAME MpiTransferSameRowsRanks${ranks}
+      COMMAND ${mpi_script}/same_transfer.sh $<TARGET_FILE:gaitopt> ${mpi_work}/transfer${ranks}
+        ${ranks})
+    set_tests_properties(MpiCalibrateSameRecordsRanks${ranks} MpiTransferSameRowsRanks${ranks}
+      PROPERTIES PROCESSORS 2 TIMEOUT 120)
+  endforeach()
   set_tests_properties(MpiSensitivityOatGaitSameOutputRanks3 MpiSensitivityMorrisSameOutputRanks3
     MpiCampaignRobustGaitSameRecordsRanks2 MpiOptimizeGaitSameRecordsRanks2
     MpiSweepSameRecordsRanks3 MpiEvaluateStdinSameAnswersRanks2 PROPERTIES PROCESSORS 2
@@ -135,8 +149,14 @@ if(GAITOPT_MPI_FOUND AND GAITOPT_MPIRUN)
     COMMAND ${mpi_script}/mismatch.sh $<TARGET_FILE:gaitopt> ${mpi_work}/mismatch)
   add_test(NAME MpiKilledWorkerThenResumeAloneSameRecords
     COMMAND ${mpi_script}/kill_worker.sh $<TARGET_FILE:gaitopt> ${mpi_work}/kill)
+  # A problem the workers cannot build: an error of its run (and campaign) with the reason.
+  add_executable(mpi_pool_test mpi_pool_test.cpp)
+  target_link_libraries(mpi_pool_test PRIVATE gaitopt::mpi gaitopt::results GTest::gtest
+    nlohmann_json::nlohmann_json gaitopt_warnings)
+  add_test(NAME MpiWorkerThatCannotBuildAProblemFailsItsRunRanks2
+    COMMAND ${GAITOPT_MPIRUN} --allow-run-as-root --oversubscribe -n 2 $<TARGET_FILE:mpi_pool_test>)
   set_tests_properties(MpiMismatchedOptionsOrBinaryRefused MpiKilledWorkerThenResumeAloneSameRecords
-    PROPERTIES PROCESSORS 2 TIMEOUT 120)
+    MpiWorkerThatCannotBuildAProblemFailsItsRunRanks2 PROPERTIES PROCESSORS 2 TIMEOUT 120)
 endif()
 # The installed package: cmake --install into a temporary prefix, then the example consumer is
 # configured, built and run against it from an empty build folder.

@@ -5,6 +5,8 @@
 #include <limits>
 
 #include "mpi/mpi_wire.hpp"
+#include "objective/gait_encoding.hpp"
+#include "objective/input_error.hpp"
 #include "objective/objective_factory.hpp"
 
 namespace gaitopt::mpi {
@@ -68,11 +70,71 @@ TEST(MpiCodecTest, ProblemIsRebuiltWithTheSameValues) {
   objective::Settings rest;
   const objective::ObjectiveSpec spec = objective::ResolveObjective("rastrigin", 4, {}, &rest);
   const auto original = objective::MakeProblem(spec);
-  const auto rebuilt = BuildProblem(DecodeProblem(Bytes(EncodeProblem(0, spec))));
+  const auto rebuilt = ProblemBuilder().Build(DecodeProblem(Bytes(EncodeProblem(0, spec))));
   ASSERT_EQ(rebuilt->Name(), "rastrigin");
   ASSERT_EQ(rebuilt->Dimension(), 4);
   const std::vector<double> x{0.1, 0.2, 0.3, 0.9};
   EXPECT_EQ(rebuilt->Evaluate(x).value, original->Evaluate(x).value);
+}
+
+// Equal entry by entry, NaN equal to NaN.
+bool Same(const std::vector<double>& a, const std::vector<double>& b) {
+  if (a.size() != b.size()) return false;
+  for (std::size_t i = 0; i < a.size(); ++i)
+    if (!(a[i] == b[i] || (std::isnan(a[i]) && std::isnan(b[i])))) return false;
+  return true;
+}
+
+// Fast walks: the values are compared bit for bit, not judged.
+const objective::Settings kFast = {{"sim.step_time", "0.1"}, {"sim.settle_time", "0.1"}};
+
+TEST(MpiCodecTest, CalibrationIsRebuiltWithTheSameValues) {
+  objective::ObjectiveSpec spec;
+  spec.name = "calibration";
+  spec.dimension = 2;
+  spec.gait = objective::GaitSettingsFrom(kFast, nullptr);
+  spec.settings_text = kFast;
+  objective::Targets targets;
+  objective::TargetQuantity distance{"distance_m", 0.1, std::nullopt, std::nullopt, 0.01, 1};
+  objective::TargetQuantity sway{"sway_m", std::nullopt, std::nullopt, 0.05, 0.01, 0.5};
+  targets.gaits.push_back({"manual", objective::ManualGait(), {}, {distance, sway}});
+  std::vector<double> genome = objective::ManualGenome(spec.gait.encoding);
+  genome[3] = 0.3;
+  targets.gaits.push_back({"g.json", std::nullopt, genome, {distance}});
+  targets.robot.push_back({"total_mass_kg", std::nullopt, 0.5, 2.0, 0.1, 1});
+  targets.source = {{"gaits", nlohmann::json::array()}};
+  spec.calibration = objective::CalibrationObjective{
+      {{"sim.friction", 0.5, 1.5, false}, {"sim.servo_max_torque", 0.1, 1.0, true}}, targets};
+  const auto original = objective::MakeProblem(spec);
+  const ProblemMessage m = DecodeProblem(Bytes(EncodeProblem(3, spec)));
+  const auto rebuilt = ProblemBuilder().Build(m);
+  ASSERT_EQ(rebuilt->Name(), "calibration");
+  ASSERT_EQ(rebuilt->Dimension(), 2);
+  EXPECT_EQ(rebuilt->MetricNames(), original->MetricNames());
+  const std::vector<double> x{0.3, 0.7};
+  const objective::Evaluation a = original->Evaluate(x), b = rebuilt->Evaluate(x);
+  EXPECT_EQ(a.value, b.value);
+  EXPECT_TRUE(Same(a.metrics, b.metrics));
+  // Without its description the calibration is refused, not guessed.
+  ProblemMessage bare = m;
+  bare.calibration = "{}";
+  EXPECT_THROW(ProblemBuilder().Build(bare), objective::InputError);
+}
+
+TEST(MpiCodecTest, HeldOutRobotsShareOneManualWalkAndKeepTheirValues) {
+  ProblemBuilder builder;
+  const std::vector<double> x(65, 0.45);
+  for (const char* instance : {"0", "1000000001", "1000000002"}) {
+    objective::Settings kv = kFast;
+    kv.emplace_back("objective.instance", instance);
+    const objective::ObjectiveSpec spec =
+        objective::ResolveObjective("gait", std::nullopt, kv, nullptr);
+    const auto alone = objective::MakeProblem(spec);
+    const auto rebuilt = builder.Build(DecodeProblem(Bytes(EncodeProblem(1, spec))));
+    const objective::Evaluation a = alone->Evaluate(x), b = rebuilt->Evaluate(x);
+    EXPECT_EQ(a.value, b.value) << instance;
+    EXPECT_TRUE(Same(a.metrics, b.metrics)) << instance;
+  }
 }
 
 TEST(MpiCodecTest, TruncatedMessagesAreRefused) {
@@ -120,7 +182,7 @@ TEST(MpiCodecTest, AProblemMessageOfNoValidObjectiveIsRefusedByName) {
   Buffer b;
   b.Put<std::int32_t>(0);
   b.PutString(R"({"name": "nosuch", "dimension": 3, "settings": []})");
-  EXPECT_THROW(BuildProblem(DecodeProblem(Bytes(b))), std::invalid_argument);
+  EXPECT_THROW(ProblemBuilder().Build(DecodeProblem(Bytes(b))), std::invalid_argument);
 }
 
 }  // namespace

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# kill -9 of worker rank 1 mid-campaign ends the job with a message naming the rank; the same
-# command without MPI then finishes the campaign with the records of an uninterrupted one.
+# kill -9 of worker rank 1 mid-campaign: gaitopt's own message names the rank and prints the
+# command that resumes, the job ends; that command without MPI then finishes the campaign with the
+# records of an uninterrupted one.
 # Usage: kill_worker.sh GAITOPT WORK
 set -uo pipefail
 gaitopt=$1 work=$2
@@ -23,7 +24,10 @@ done
 [ -n "$victim" ] || { echo "no process of rank 1 found"; kill "$launcher"; exit 1; }
 kill -9 "$victim"
 wait "$launcher" && { echo "mpirun succeeded although rank 1 was killed"; exit 1; }
-grep -q "rank 1" mpirun.txt || { echo "no message names rank 1:"; cat mpirun.txt; exit 1; }
+grep -q "^gaitopt: error: rank 1 (pid $victim on .*) ended unexpectedly" mpirun.txt ||
+  { echo "no message of gaitopt names rank 1 and its pid:"; cat mpirun.txt; exit 1; }
+grep -qE "^  [^ ]*gaitopt compare --optimizers cmaes,ssga --budget 60 --seeds 3 .*--threads 1\$" mpirun.txt ||
+  { echo "gaitopt printed no command that resumes:"; cat mpirun.txt; exit 1; }
 done_runs=$(compgen -G "c/runs/*/*/run.json" | wc -l)
 [ "$done_runs" -lt 6 ] || { echo "the campaign finished before the kill"; exit 1; }
 echo "killed rank 1 (pid $victim) after $done_runs of 6 runs"
