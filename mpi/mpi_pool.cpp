@@ -5,7 +5,9 @@
 #include <pthread.h>
 #include <signal.h>
 
+#include <algorithm>
 #include <cerrno>
+#include <chrono>
 #include <condition_variable>
 #include <cstdint>
 #include <deque>
@@ -54,7 +56,8 @@ class Pool : public objective::Evaluator {
         resume_(std::move(resume)),
         free_(peers_.size(), threads),
         ended_(peers_.size(), false),
-        watched_(peers_.size(), false) {
+        watched_(peers_.size(), false),
+        since_(peers_.size()) {
     // Only processes rank 0 can see (same machine, same process namespace) are watched.
     for (int r = 1; r < size_; ++r)
       watched_[r] = peers_[r].same_host && peers_[r].pid > 0 && !ProcessEnded(peers_[r].pid);
@@ -83,6 +86,9 @@ class Pool : public objective::Evaluator {
   int Workers() const override { return threads_ * size_; }
   int Ranks() const override { return size_; }
   int ThreadsPerRank() const override { return threads_; }
+  // One more run per remote worker: while a worker's answer travels back, through the run and
+  // its optimizer, to a new point, the worker evaluates another run's point.
+  int Concurrency() const override { return 2 * threads_ * size_; }
 
   void DeclareProblem(const objective::Problem& problem,
                       const objective::ObjectiveSpec& spec) override {
@@ -90,6 +96,7 @@ class Pool : public objective::Evaluator {
     const int id = next_problem_++;
     ids_[&problem] = id;
     control_.push_back({kProblem, EncodeProblem(id, spec)});
+    wake_.notify_all();
   }
   void ForgetProblem(const objective::Problem& problem) override {
     std::lock_guard<std::mutex> lock(mutex_);
@@ -97,6 +104,7 @@ class Pool : public objective::Evaluator {
     if (it == ids_.end()) return;
     control_.push_back({kForget, EncodeForget(it->second)});
     ids_.erase(it);
+    wake_.notify_all();
   }
 
   std::vector<objective::Evaluation> EvaluateBatch(const objective::Problem& problem,
@@ -133,6 +141,7 @@ class Pool : public objective::Evaluator {
   struct Remote {
     Task task;
     int rank;
+    std::chrono::steady_clock::time_point sent;
   };
 
   std::vector<objective::Evaluation> Run(const std::vector<const objective::Problem*>& problems,
@@ -163,7 +172,9 @@ class Pool : public objective::Evaluator {
   void LocalLoop() {
     std::unique_lock<std::mutex> lock(mutex_);
     while (true) {
+      ++idle_local_;
       wake_.wait(lock, [&] { return stop_ || !queue_.empty(); });
+      --idle_local_;
       if (queue_.empty()) return;
       const Task task = queue_.front();
       queue_.pop_front();
@@ -193,6 +204,7 @@ class Pool : public objective::Evaluator {
       for (int r : lost) {
         ended_[r] = true;
         free_[r] = 0;
+        outbox_.Abandon(r);
       }
       for (auto it = in_flight_.begin(); it != in_flight_.end();) {
         if (ended_[it->second.rank]) {
@@ -231,7 +243,9 @@ class Pool : public objective::Evaluator {
       {
         std::lock_guard<std::mutex> lock(mutex_);
         control.swap(control_);
-        // Hands the oldest remote-able points to the ranks with free workers.
+        // Hands the oldest remote-able points to the ranks with free workers; while every local
+        // thread is busy, also one point ahead to each rank (kept in its MPI queue, so that its
+        // worker starts it the moment it answers, without waiting for this thread to notice).
         for (auto it = queue_.begin(); it != queue_.end();) {
           if (it->problem_id < 0) {
             ++it;
@@ -240,11 +254,14 @@ class Pool : public objective::Evaluator {
           int rank = 0;
           for (int r = 1; r < size_; ++r)
             if (free_[r] > 0 && (rank == 0 || free_[r] > free_[rank])) rank = r;
+          for (int r = 1; r < size_ && rank == 0 && idle_local_ == 0; ++r)
+            if (free_[r] == 0 && !ended_[r]) rank = r;
           if (rank == 0) break;
+          if (free_[rank] == threads_) since_[rank] = std::chrono::steady_clock::now();
           --free_[rank];
           sends.emplace_back(rank,
                              EncodeTask({next_key, it->problem_id, (*it->batch->xs)[it->index]}));
-          in_flight_.emplace(next_key++, Remote{*it, rank});
+          in_flight_.emplace(next_key++, Remote{*it, rank, std::chrono::steady_clock::now()});
           it = queue_.erase(it);
         }
         stopping = stop_ && queue_.empty();
@@ -253,16 +270,16 @@ class Pool : public objective::Evaluator {
         for (int r = 1; r < size_; ++r) {
           if (ended_[r]) continue;
           try {
-            Send(c.message, r, c.tag);
+            outbox_.Post(c.message, r, c.tag);
           } catch (const TransportError& e) {
             RankLost(r, std::string("could not be reached: ") + e.what());
           }
         }
       }
-      for (const auto& [rank, b] : sends) {
+      for (auto& [rank, b] : sends) {
         if (ended_[rank]) continue;  // its point went back to the queue
         try {
-          Send(b, rank, kTask);
+          outbox_.Post(std::move(b), rank, kTask);
         } catch (const TransportError& e) {
           RankLost(rank, std::string("could not be reached: ") + e.what());
         }
@@ -270,6 +287,7 @@ class Pool : public objective::Evaluator {
       acted = !control.empty() || !sends.empty();
       // Takes in every answer that has arrived.
       try {
+        outbox_.Progress();
         acted = ReceiveAnswers() || acted;
       } catch (const TransportError& e) {
         RankLost(e.Rank(), std::string("could not be reached: ") + e.what());
@@ -286,16 +304,45 @@ class Pool : public objective::Evaluator {
       }
       if (!acted) {
         std::unique_lock<std::mutex> lock(mutex_);
-        wake_.wait_for(lock, kIdle);
+        wake_.wait_for(lock, IdleWait());
       }
     }
     for (int r = 1; r < size_; ++r) {
       if (ended_[r]) continue;
       try {
-        Send(Buffer(), r, kStop);
+        outbox_.Post(Buffer(), r, kStop);
       } catch (const TransportError&) {
       }
     }
+    // Every message delivered before MPI_Finalize (a rank lost meanwhile is given up).
+    while (!outbox_.Empty()) {
+      try {
+        outbox_.Progress();
+      } catch (const TransportError& e) {
+        if (e.Rank() > 0) outbox_.Abandon(e.Rank());
+      }
+      std::this_thread::sleep_for(kIdle);
+    }
+  }
+
+  // How long the messenger may sleep with nothing to do (mutex_ held; woken early by new points,
+  // declarations and stop). Waking costs the evaluating threads of this process a context switch,
+  // so it looks for answers often only when one is due: from 90 % of the typical time a rank
+  // takes per answer after the rank that answered longest ago last answered, every kIdle;
+  // before that every kSlowPoll at most (an early answer, e.g. a walk that failed at once, waits
+  // that long); with nothing in flight, until woken (or the next look at the workers' processes).
+  std::chrono::microseconds IdleWait() const {
+    using std::chrono::microseconds;
+    if (in_flight_.empty()) return std::chrono::duration_cast<microseconds>(kWatchPeriod);
+    auto due = std::chrono::steady_clock::time_point::max();
+    for (int r = 1; r < size_; ++r)
+      if (free_[r] < threads_ && !ended_[r]) due = std::min(due, since_[r]);
+    if (due == std::chrono::steady_clock::time_point::max()) return microseconds(kSlowPoll);
+    due += std::chrono::duration_cast<std::chrono::steady_clock::duration>(0.9 * service_);
+    const auto now = std::chrono::steady_clock::now();
+    if (due <= now) return microseconds(kIdle);
+    return std::clamp(std::chrono::duration_cast<microseconds>(due - now), microseconds(kIdle),
+                      microseconds(kSlowPoll));
   }
 
   // Receives every waiting answer; true when there was one.
@@ -311,6 +358,12 @@ class Pool : public objective::Evaluator {
       // An answer of a rank declared lost (its point was handed on) is dropped.
       if (found == in_flight_.end()) continue;
       const Task task = found->second.task;
+      // The typical time from a rank's last answer (or the point sent to it idle) to its next
+      // answer, as a moving average over the last ~5 answers.
+      const auto now = std::chrono::steady_clock::now();
+      const std::chrono::duration<double> took = now - std::max(found->second.sent, since_[source]);
+      service_ = service_.count() == 0 ? took : 0.8 * service_ + 0.2 * took;
+      since_[source] = now;
       in_flight_.erase(found);
       std::exception_ptr error;
       if (answer.ok) {
@@ -332,12 +385,20 @@ class Pool : public objective::Evaluator {
   std::condition_variable wake_, batch_done_;
   std::deque<Task> queue_;
   std::vector<Control> control_;
-  std::vector<int> free_;  // per rank: workers without a point
+  Outbox outbox_;  // messenger only
+  // Per rank: workers without a point (-1: every worker busy and one point ahead).
+  std::vector<int> free_;
+  // Local threads waiting for a point.
+  int idle_local_ = 0;
   // Points on worker ranks, by key (guarded by mutex_).
   std::map<std::uint64_t, Remote> in_flight_;
   // Per rank: lost (no more points); watched (its process is visible from here). Messenger only.
   std::vector<bool> ended_, watched_;
   std::map<const objective::Problem*, int> ids_;
+  // Moving average of the time a rank takes from its last answer (or from a point sent to it
+  // idle) to its next answer; per rank, when that was (guarded by mutex_).
+  std::chrono::duration<double> service_{0};
+  std::vector<std::chrono::steady_clock::time_point> since_;
   int next_problem_ = 0;
   bool stop_ = false;
   std::vector<std::thread> local_;

@@ -6,6 +6,7 @@
 #include <mpi.h>
 
 #include <chrono>
+#include <list>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -14,9 +15,12 @@
 
 namespace gaitopt::mpi {
 
-// Sleep of a polling loop with nothing to do: short against an evaluation (milliseconds for
-// the gait), long enough to leave the core to the evaluating threads.
+// Shortest sleep of a polling loop with nothing to do (when an answer or a point is due): short
+// against an evaluation (milliseconds for the gait).
 constexpr auto kIdle = std::chrono::microseconds(50);
+// Longest sleep of a polling loop that expects nothing soon: each look costs the evaluating
+// threads a context switch, so an idle loop looks at most this often.
+constexpr auto kSlowPoll = std::chrono::microseconds(1000);
 
 // A failed MPI call with the rank it talked to (-1: any rank).
 class TransportError : public std::runtime_error {
@@ -43,6 +47,53 @@ inline void Send(const Buffer& b, int rank, int tag) {
                  MPI_COMM_WORLD),
         rank, "MPI send to");
 }
+
+// Sends that never wait for their receiver (MPI_Isend; a blocking MPI_Send of Open MPI's shared
+// memory transport can wait until the receiver enters MPI, i.e. until a worker evaluating inline
+// finishes its point): each message stays here until MPI is done with it.
+class Outbox {
+ public:
+  void Post(Buffer message, int rank, int tag) {
+    pending_.push_back({std::move(message), rank, MPI_REQUEST_NULL});
+    Pending& p = pending_.back();
+    const int code = MPI_Isend(p.message.Bytes().data(), static_cast<int>(p.message.Bytes().size()),
+                               MPI_BYTE, rank, tag, MPI_COMM_WORLD, &p.request);
+    if (code != MPI_SUCCESS) pending_.pop_back();
+    Check(code, rank, "MPI send to");
+  }
+  // Forgets the sends MPI has completed; TransportError naming the rank of a failed one.
+  void Progress() {
+    for (auto it = pending_.begin(); it != pending_.end();) {
+      int done = 0;
+      MPI_Status status;
+      const int code = MPI_Test(&it->request, &done, &status);
+      const int rank = it->rank;
+      if (code != MPI_SUCCESS || done) it = pending_.erase(it);
+      Check(code, rank, "MPI send to");
+      if (!done) ++it;
+    }
+  }
+  // Gives up the sends to `rank` (it is lost; MPI frees them when it can).
+  void Abandon(int rank) {
+    for (auto it = pending_.begin(); it != pending_.end();) {
+      if (it->rank != rank) {
+        ++it;
+        continue;
+      }
+      MPI_Request_free(&it->request);
+      it = pending_.erase(it);
+    }
+  }
+  bool Empty() const { return pending_.empty(); }
+
+ private:
+  struct Pending {
+    Buffer message;
+    int rank;
+    MPI_Request request;
+  };
+  std::list<Pending> pending_;  // a list: MPI holds the addresses of the messages
+};
 
 // True (and `status` filled) when a message from `source` (MPI_ANY_SOURCE: any rank) waits.
 inline bool Probe(int source, MPI_Status* status) {

@@ -4,6 +4,8 @@
 
 #include <pthread.h>
 
+#include <algorithm>
+#include <chrono>
 #include <condition_variable>
 #include <cstdint>
 #include <deque>
@@ -67,8 +69,12 @@ int Serve() {
   std::deque<std::pair<std::uint64_t, std::pair<const objective::Problem*, std::vector<double>>>>
       tasks;
   std::vector<std::pair<int, Buffer>> answers;
+  std::condition_variable answered;  // an evaluating thread has put an answer in `answers`
   bool stop = false;
   std::vector<std::thread> pool;
+  // Points given to the threads and not answered yet (MPI thread only).
+  std::size_t held = 0;
+  auto last_active = std::chrono::steady_clock::now();
   auto work = [&] {
     pthread_setname_np(pthread_self(), "evaluator");
     std::unique_lock<std::mutex> lock(mutex);
@@ -81,6 +87,7 @@ int Serve() {
       auto answer = Evaluate(task.first, *task.second.first, task.second.second);
       lock.lock();
       answers.push_back(std::move(answer));
+      answered.notify_one();
     }
   };
   bool running = true;
@@ -91,9 +98,25 @@ int Serve() {
       ready.swap(answers);
     }
     for (const auto& [tag, b] : ready) Send(b, 0, tag);
+    held -= ready.size();
+    const auto now = std::chrono::steady_clock::now();
+    if (!ready.empty()) last_active = now;
     MPI_Status status;
     if (!Probe(0, &status)) {
-      if (ready.empty()) std::this_thread::sleep_for(kIdle);
+      if (!ready.empty()) continue;
+      // Nothing to do: the longer it has been idle, the less often it looks (a tenth of the idle
+      // time so far, kIdle to kSlowPoll), so an idle rank leaves its core to the others. With
+      // every thread busy rank 0 sends no point before one is answered, which wakes this thread.
+      auto wait = std::clamp(
+          std::chrono::duration_cast<std::chrono::microseconds>((now - last_active) / 10),
+          std::chrono::microseconds(kIdle), kSlowPoll);
+      if (pool.empty()) {
+        std::this_thread::sleep_for(wait);
+      } else {
+        if (held >= pool.size()) wait = kSlowPoll;
+        std::unique_lock<std::mutex> lock(mutex);
+        answered.wait_for(lock, wait, [&] { return !answers.empty(); });
+      }
       continue;
     }
     std::vector<char> bytes = Receive(status);
@@ -145,6 +168,7 @@ int Serve() {
             std::lock_guard<std::mutex> lock(mutex);
             tasks.push_back({task.key, {&problem, std::move(task.x)}});
           }
+          ++held;
           wake.notify_one();
         }
         break;
@@ -155,6 +179,8 @@ int Serve() {
       default:
         throw std::logic_error("unexpected MPI message tag " + std::to_string(status.MPI_TAG));
     }
+    // After the message is handled (a point evaluated inline included): the next one is due now.
+    last_active = std::chrono::steady_clock::now();
   }
   {
     std::lock_guard<std::mutex> lock(mutex);

@@ -26,6 +26,9 @@ class Evaluator {
   virtual int Ranks() const { return 1; }
   // Threads per process.
   virtual int ThreadsPerRank() const { return Workers(); }
+  // Independent callers (e.g. runs in progress) that keep every worker busy: one per worker
+  // where handing a point on costs nothing, more where points travel (an MPI pool).
+  virtual int Concurrency() const { return Workers(); }
   // Evaluates xs[0..n) of `problem` (points already checked); rethrows the first exception.
   virtual std::vector<Evaluation> EvaluateBatch(const Problem& problem,
                                                 const std::vector<std::vector<double>>& xs,

@@ -98,9 +98,10 @@ void RunCampaignGrid(const CampaignConfig& config, const objective::Problem& pro
     progress->runs_total = total;
     progress->evaluations_total = static_cast<long>(jobs.size()) * config.budget;
   }
-  // One run in progress per worker keeps every worker busy even with batches of one.
+  // One run in progress per worker keeps every worker busy even with batches of one (more when
+  // points travel: Evaluator::Concurrency).
   const int workers =
-      std::max(1, std::min<int>(evaluator->Workers(), static_cast<int>(jobs.size())));
+      std::max(1, std::min<int>(evaluator->Concurrency(), static_cast<int>(jobs.size())));
   std::atomic<size_t> next{0};
   std::mutex error_mutex, observer_mutex;
   std::exception_ptr error;

@@ -18,7 +18,6 @@ differ.
 import json
 import os
 import resource
-import shutil
 import statistics
 import subprocess
 import sys
@@ -54,7 +53,7 @@ def rank_of(pid):
 
 
 def thread_cpu(pid):
-    """{thread name: CPU seconds summed over the threads of that name} of process pid."""
+    """{(thread id, name): CPU seconds} of process pid."""
     out = {}
     try:
         tasks = os.listdir(f"/proc/{pid}/task")
@@ -68,7 +67,7 @@ def thread_cpu(pid):
             continue
         name = text[text.index("(") + 1:text.rindex(")")]
         rest = text[text.rindex(")") + 2:].split()
-        out[name] = out.get(name, 0.0) + (int(rest[11]) + int(rest[12])) / TICK
+        out[(tid, name)] = (int(rest[11]) + int(rest[12])) / TICK
     return out
 
 
@@ -77,6 +76,7 @@ class Sampler(threading.Thread):
 
     def __init__(self, root):
         super().__init__(daemon=True)
+        # {rank ("launcher" for the process started): {(thread id, name): CPU seconds}}
         self.root, self.stop, self.last = root, threading.Event(), {}
 
     def run(self):
@@ -91,23 +91,34 @@ class Sampler(threading.Thread):
                 sample = thread_cpu(pid)
                 if sample:
                     rank = rank_of(pid)
-                    self.last[0 if rank is None and pid == self.root else rank] = sample
+                    threads = self.last.setdefault("launcher" if rank is None else rank, {})
+                    for key, cpu in sample.items():
+                        threads[key] = max(cpu, threads.get(key, 0.0))
             self.stop.wait(0.2)
 
+    def by_name(self, rank):
+        """{thread name: CPU seconds of every thread of that name} of one rank."""
+        out = {}
+        for (_, name), cpu in self.last.get(rank, {}).items():
+            out[name] = out.get(name, 0.0) + cpu
+        return out
 
-def campaign(gaitopt, form, args, out, mpirun_args):
+
+def campaign(gaitopt, form, args, folder, mpirun_args):
+    """Runs one campaign in `folder` (as folder/c); its evaluations/s, busy shares, others' load."""
+    os.makedirs(folder)
+    out = os.path.join(folder, "c")
     cmd = [gaitopt, "compare", "--budget", option(args, "--budget", "300"),
            "--seeds", option(args, "--seeds", "2"),
            "--optimizers", option(args, "--optimizers", "ssga,cmaes,crs2,isres"),
-           "--out", out, "--quiet"]
+           "--out", "c", "--quiet"]
     if form == "mpi":
         cmd = ["mpirun", "--allow-run-as-root", "-n", "2"] + mpirun_args + cmd + ["--threads", "1"]
     else:
         cmd += ["--threads", "2"]
-    shutil.rmtree(out, ignore_errors=True)
     before_busy, before_self = busy_jiffies(), resource.getrusage(resource.RUSAGE_CHILDREN)
     start = time.monotonic()
-    process = subprocess.Popen(cmd, stdout=subprocess.DEVNULL)
+    process = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, cwd=folder)
     sampler = Sampler(process.pid)
     sampler.start()
     if process.wait() != 0:
@@ -123,7 +134,7 @@ def campaign(gaitopt, form, args, out, mpirun_args):
     rate, session_wall = session["evaluations_per_s"], session["evaluations"] / session["evaluations_per_s"]
     shares = {}
     if form == "mpi":
-        r0, r1 = sampler.last.get(0, {}), sampler.last.get(1, {})
+        r0, r1 = sampler.by_name(0), sampler.by_name(1)
         shares = {"rank 0 evaluator": r0.get("evaluator", 0) / session_wall,
                   "rank 0 messenger": r0.get("messenger", 0) / session_wall,
                   "rank 0 all": sum(r0.values()) / session_wall,
@@ -155,8 +166,10 @@ def main():
                 print(f"rep {rep + 1} {form:7s}: {rate:7.2f} evaluations/s; other processes used "
                       f"{other:.2f} cores" + ("".join(f"; {k} {v:.2f}" for k, v in share.items())),
                       flush=True)
-        same = subprocess.run(["/usr/bin/python3", SAME_RECORDS, os.path.join(work, "threads0"),
-                               os.path.join(work, "mpi0")], capture_output=True, text=True)
+        # The command lines differ in --threads (and mpirun), nothing else may.
+        same = subprocess.run(["/usr/bin/python3", SAME_RECORDS, os.path.join(work, "threads0", "c"),
+                               os.path.join(work, "mpi0", "c"), "--ignore", "threads,command"],
+                              capture_output=True, text=True)
     with open("/proc/loadavg") as f:
         load_after = f.read().split()[0]
     mpi, threads = statistics.median(rates["mpi"]), statistics.median(rates["threads"])

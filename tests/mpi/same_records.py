@@ -1,7 +1,9 @@
 #!/usr/bin/python3
 """Compares two gaitopt output folders file by file, ignoring only wall times, dates, host and
 session entries (what may differ between a single-process run and an MPI run).
-Usage: same_records.py DIR_A DIR_B; exit 0 when the records are identical, 1 otherwise."""
+Usage: same_records.py DIR_A DIR_B [--ignore KEY,...]; exit 0 when the records are identical, 1
+otherwise. --ignore drops more JSON keys (e.g. threads,command to compare 2 ranks x 1 thread with
+1 process x 2 threads)."""
 import csv
 import io
 import json
@@ -45,6 +47,8 @@ def files(root):
 
 def main():
     a, b = sys.argv[1], sys.argv[2]
+    if "--ignore" in sys.argv:
+        VOLATILE_KEYS.update(sys.argv[sys.argv.index("--ignore") + 1].split(","))
     fa, fb = files(a), files(b)
     if not fa:
         print(f"{a} holds no files")
