@@ -2,9 +2,14 @@
 // returns the values of the points rank 0 sends, on `threads` threads when it says so.
 #include "mpi/mpi_worker.hpp"
 
+#include <pthread.h>
+
+#include <algorithm>
+#include <chrono>
 #include <condition_variable>
 #include <cstdint>
 #include <deque>
+#include <iostream>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -26,14 +31,36 @@ std::pair<int, Buffer> Evaluate(std::uint64_t key, const objective::Problem& pro
     return {kResult, EncodeResult(key, problem.Evaluate(x))};
   } catch (const std::exception& error) {
     return {kError, EncodeError(key, error.what())};
+  } catch (...) {
+    return {kError, EncodeError(key, "an exception that is not a std::exception")};
   }
 }
+
+int Serve();
 
 }  // namespace
 
 int ServeRankZero() {
+  // What goes wrong outside an evaluation (a damaged message, MPI failing) ends this rank with
+  // a message naming it, and the job with it (rank 0 cannot go on with a worker in that state).
+  try {
+    return Serve();
+  } catch (const std::exception& error) {
+    int rank = 0;
+    MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+    std::cerr << "gaitopt: error: worker rank " << rank << ": " << error.what() << "\n"
+              << std::flush;
+    MPI_Abort(MPI_COMM_WORLD, 1);
+    return 1;
+  }
+}
+
+namespace {
+
+int Serve() {
+  ProblemBuilder builder;
   std::map<int, std::unique_ptr<objective::Problem>> problems;
-  std::map<int, std::string> unbuildable;  // problem id -> why BuildProblem refused it
+  std::map<int, std::string> unbuildable;  // problem id -> why the builder refused it
   int rank = 0;
   MPI_Comm_rank(MPI_COMM_WORLD, &rank);
   // With several threads: points wait in `tasks`, answers in `answers` for the MPI thread.
@@ -42,9 +69,14 @@ int ServeRankZero() {
   std::deque<std::pair<std::uint64_t, std::pair<const objective::Problem*, std::vector<double>>>>
       tasks;
   std::vector<std::pair<int, Buffer>> answers;
+  std::condition_variable answered;  // an evaluating thread has put an answer in `answers`
   bool stop = false;
   std::vector<std::thread> pool;
+  // Points given to the threads and not answered yet (MPI thread only).
+  std::size_t held = 0;
+  auto last_active = std::chrono::steady_clock::now();
   auto work = [&] {
+    pthread_setname_np(pthread_self(), "evaluator");
     std::unique_lock<std::mutex> lock(mutex);
     while (true) {
       wake.wait(lock, [&] { return stop || !tasks.empty(); });
@@ -55,6 +87,7 @@ int ServeRankZero() {
       auto answer = Evaluate(task.first, *task.second.first, task.second.second);
       lock.lock();
       answers.push_back(std::move(answer));
+      answered.notify_one();
     }
   };
   bool running = true;
@@ -65,11 +98,25 @@ int ServeRankZero() {
       ready.swap(answers);
     }
     for (const auto& [tag, b] : ready) Send(b, 0, tag);
-    int flag = 0;
+    held -= ready.size();
+    const auto now = std::chrono::steady_clock::now();
+    if (!ready.empty()) last_active = now;
     MPI_Status status;
-    MPI_Iprobe(0, MPI_ANY_TAG, MPI_COMM_WORLD, &flag, &status);
-    if (!flag) {
-      if (ready.empty()) std::this_thread::sleep_for(kIdle);
+    if (!Probe(0, &status)) {
+      if (!ready.empty()) continue;
+      // Nothing to do: the longer it has been idle, the less often it looks (a tenth of the idle
+      // time so far, kIdle to kSlowPoll), so an idle rank leaves its core to the others. With
+      // every thread busy rank 0 sends no point before one is answered, which wakes this thread.
+      auto wait = std::clamp(
+          std::chrono::duration_cast<std::chrono::microseconds>((now - last_active) / 10),
+          std::chrono::microseconds(kIdle), kSlowPoll);
+      if (pool.empty()) {
+        std::this_thread::sleep_for(wait);
+      } else {
+        if (held >= pool.size()) wait = kSlowPoll;
+        std::unique_lock<std::mutex> lock(mutex);
+        answered.wait_for(lock, wait, [&] { return !answers.empty(); });
+      }
       continue;
     }
     std::vector<char> bytes = Receive(status);
@@ -85,7 +132,7 @@ int ServeRankZero() {
         // point of it is answered with the reason, which rank 0 raises in the run that sent it.
         const ProblemMessage message = DecodeProblem(std::move(bytes));
         try {
-          problems[message.id] = BuildProblem(message);
+          problems[message.id] = builder.Build(message);
           unbuildable.erase(message.id);
         } catch (const std::exception& error) {
           problems.erase(message.id);
@@ -121,6 +168,7 @@ int ServeRankZero() {
             std::lock_guard<std::mutex> lock(mutex);
             tasks.push_back({task.key, {&problem, std::move(task.x)}});
           }
+          ++held;
           wake.notify_one();
         }
         break;
@@ -131,6 +179,8 @@ int ServeRankZero() {
       default:
         throw std::logic_error("unexpected MPI message tag " + std::to_string(status.MPI_TAG));
     }
+    // After the message is handled (a point evaluated inline included): the next one is due now.
+    last_active = std::chrono::steady_clock::now();
   }
   {
     std::lock_guard<std::mutex> lock(mutex);
@@ -140,5 +190,7 @@ int ServeRankZero() {
   for (auto& t : pool) t.join();
   return 0;
 }
+
+}  // namespace
 
 }  // namespace gaitopt::mpi
