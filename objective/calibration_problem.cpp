@@ -270,6 +270,12 @@ nlohmann::json CalibrationJson(const std::vector<FitParameter>& fit, const Targe
                       {"gaits", nlohmann::json::array()},
                       {"robot", QuantitiesJson(targets.robot)},
                       {"source", targets.source}};
+  const StepCheck& c = targets.step_check;
+  j["step_check"] = {{"enabled", c.enabled},
+                     {"divisor", c.divisor},
+                     {"tolerance", c.tolerance},
+                     {"weight", c.weight},
+                     {"floor_m", c.floor_m}};
   for (const auto& p : fit)
     j["fit"].push_back({{"key", p.key}, {"lo", p.lo}, {"hi", p.hi}, {"log", p.log}});
   for (const auto& g : targets.gaits) {
@@ -311,6 +317,12 @@ std::pair<std::vector<FitParameter>, Targets> CalibrationFromJson(const nlohmann
     }
     t.robot = QuantitiesFromJson(j.at("robot"));
     t.source = j.at("source");
+    const auto& c = j.at("step_check");
+    t.step_check.enabled = c.at("enabled").get<bool>();
+    t.step_check.divisor = c.at("divisor").get<int>();
+    t.step_check.tolerance = c.at("tolerance").get<double>();
+    t.step_check.weight = c.at("weight").get<double>();
+    t.step_check.floor_m = c.at("floor_m").get<double>();
   } catch (const nlohmann::json::exception& e) {
     throw InputError(std::string("calibration description is damaged: ") + e.what());
   }

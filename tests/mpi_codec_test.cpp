@@ -103,6 +103,11 @@ TEST(MpiCodecTest, CalibrationIsRebuiltWithTheSameValues) {
   targets.gaits.push_back({"g.json", std::nullopt, genome, {distance}});
   targets.robot.push_back({"total_mass_kg", std::nullopt, 0.5, 2.0, 0.1, 1});
   targets.source = {{"gaits", nlohmann::json::array()}};
+  // A step check other than the default, so the rebuilt loss must carry it.
+  targets.step_check.divisor = 2;
+  targets.step_check.tolerance = 0.1;
+  targets.step_check.weight = 0.5;
+  targets.step_check.floor_m = 0.02;
   spec.calibration = objective::CalibrationObjective{
       {{"sim.friction", 0.5, 1.5, false}, {"sim.servo_max_torque", 0.1, 1.0, true}}, targets};
   const auto original = objective::MakeProblem(spec);
