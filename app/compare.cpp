@@ -49,6 +49,11 @@ class ProgressPrinter : public results::CampaignObserver {
     std::cerr << (s.resuming ? "resuming campaign in " : "campaign in ") << s.out << ": "
               << s.optimizers << " optimizers x " << s.seeds << " seeds, budget " << s.budget
               << ", " << s.threads << " threads\n";
+    if (!s.extended_with.empty()) {
+      std::cerr << "extending it with";
+      for (const auto& name : s.extended_with) std::cerr << " " << name;
+      std::cerr << " (its recorded runs are kept)\n";
+    }
     for (const auto& w : s.warnings) std::cerr << "warning: " << w << "\n";
     if (!s.previous_failure.empty()) std::cerr << PreviousFailure(s.previous_failure) << "\n";
     progress_ = &progress;
@@ -172,6 +177,9 @@ results::CampaignSpec CampaignSpecFrom(const po::variables_map& vm,
 int RunCompare(int argc, char** argv) {
   po::options_description options("gaitopt compare options");
   AddCampaignOptions(options);
+  options.add_options()("extend",
+                        "when DIR holds this campaign without some of --optimizers (every other "
+                        "option the same), add their runs to it, keeping the runs it has");
   po::variables_map vm;
   if (!ParseCommandLine(
           argc, argv, options,
@@ -182,6 +190,7 @@ int RunCompare(int argc, char** argv) {
     return 0;
   }
   results::CampaignSpec spec = CampaignSpecFrom(vm, CommandLine(argc, argv, "compare"));
+  spec.extend = vm.count("extend") > 0;
   spec.stop = InterruptFlag();
   // Under mpirun/srun: the pool over every rank (alone: nullptr, a pool of its own).
   if (auto* session = mpi::Session::Current(); session && !spec.Validate())

@@ -133,7 +133,8 @@ def record_run(campaign_dir: str, name: str, seed: int, problem: Problem, budget
 
 # A campaign's records: {'out', 'optimizers', 'runs': [{optimizer, seed, evaluations,
 # termination, final_best_feasible, best_feasible (array), wall_time_s, evaluation_time_s}],
-# 'table': the ranked table} (compare adds 'resumed' and 'runs_executed').
+# 'table': the ranked table} (compare adds 'resumed', 'runs_executed' and
+# 'extended_with').
 CampaignDict = Dict[str, Any]
 
 def summarize(campaign_dir: str) -> CampaignDict:
@@ -148,11 +149,12 @@ def optimize(optimizer: str, problem: Problem, budget: int, seed: int = 1,
     (nothing written) and raises KeyboardInterrupt."""
 
 def compare(optimizers: Sequence[str], problem: Problem, budget: int, seeds: int, out: str, *,
-            first_seed: int = 1, threads: int = 1, fresh: bool = False,
+            first_seed: int = 1, threads: int = 1, fresh: bool = False, extend: bool = False,
             targets: Optional[Sequence[float]] = None,
             **options: Union[float, int, str]) -> CampaignDict:
     """A campaign as `gaitopt compare` runs it (options as NAME.KEY keywords, e.g.
-    **{'ssga.population': 20}). Ctrl-C: KeyboardInterrupt, the manifest says "interrupted"."""
+    **{'ssga.population': 20}); extend=True adds optimizers to the campaign in out, keeping its
+    runs. Ctrl-C: KeyboardInterrupt, the manifest says "interrupted"."""
 
 def sweep(param: str, optimizers: Sequence[str], problem: Problem, budget: int, seeds: int,
           out: str, *, values: Union[str, Sequence[Union[float, int, str]], None] = None,

@@ -130,9 +130,10 @@ void BindRuns(py::module_& m) {
       "compare",
       [](const std::vector<std::string>& optimizers, std::shared_ptr<Problem> problem, long budget,
          int seeds, const std::string& out, std::uint64_t first_seed, int threads, bool fresh,
-         std::optional<std::vector<double>> targets, const py::kwargs& options) {
+         bool extend, std::optional<std::vector<double>> targets, const py::kwargs& options) {
         results::CampaignSpec spec = CampaignSpecOf(optimizers, *problem, budget, seeds, out,
                                                     first_seed, threads, fresh, targets, options);
+        spec.extend = extend;
         spec.command = {"python: gaitopt.compare", out};
         std::atomic<bool> stop{false};
         spec.stop = &stop;
@@ -143,13 +144,16 @@ void BindRuns(py::module_& m) {
         py::dict d = CampaignDict(outcome.out, outcome.report, outcome.runs);
         d["resumed"] = outcome.resumed;
         d["runs_executed"] = outcome.runs_executed;
+        d["extended_with"] = outcome.extended_with;
         return d;
       },
       "optimizers"_a, "problem"_a, "budget"_a, "seeds"_a, "out"_a, py::kw_only(),
-      "first_seed"_a = 1, "threads"_a = 1, "fresh"_a = false, "targets"_a = py::none(),
+      "first_seed"_a = 1, "threads"_a = 1, "fresh"_a = false, "extend"_a = false,
+      "targets"_a = py::none(),
       "A head-to-head campaign as `gaitopt compare` runs it: every optimizer with seeds\n"
       "first_seed.. under the same budget on problem, written to out (created, or resumed when\n"
-      "it holds the same configuration; fresh=True starts in out.1, ... otherwise). Optimizer\n"
+      "it holds the same configuration; fresh=True starts in out.1, ... otherwise; extend=True\n"
+      "adds optimizers to the campaign out holds, keeping its runs: 'extended_with'). Optimizer\n"
       "options as dotted keywords: **{'ssga.population': 20}. Returns the dict of summarize()\n"
       "plus 'resumed' and 'runs_executed'. Ctrl-C stops it: the finished runs stay recorded,\n"
       "manifest.json says \"interrupted\", KeyboardInterrupt is raised, and the same call\n"

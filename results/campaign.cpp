@@ -119,19 +119,69 @@ class RunsEndedGuard {
 
 }  // namespace
 
-nlohmann::json PrepareCampaignFolder(std::string* out, const nlohmann::json& config, bool fresh) {
+std::optional<std::vector<std::string>> ExtendedOptimizers(const nlohmann::json& recorded,
+                                                           const nlohmann::json& extended) {
+  if (!recorded.is_object() || !extended.is_object() || recorded == extended) return std::nullopt;
+  for (const auto& [key, value] : recorded.items()) {
+    if (key == "optimizers" || key == "optimizer_options") continue;
+    if (!extended.contains(key) || extended[key] != value) return std::nullopt;
+  }
+  for (const auto& [key, value] : extended.items())
+    if (!recorded.contains(key)) return std::nullopt;
+  const nlohmann::json& old_names = recorded["optimizers"];
+  const nlohmann::json& new_names = extended["optimizers"];
+  const nlohmann::json& old_options = recorded["optimizer_options"];
+  const nlohmann::json& new_options = extended["optimizer_options"];
+  if (!old_names.is_array() || !new_names.is_array() || !old_options.is_object() ||
+      !new_options.is_object())
+    return std::nullopt;
+  for (const auto& name : old_names) {
+    if (!name.is_string()) return std::nullopt;
+    if (std::find(new_names.begin(), new_names.end(), name) == new_names.end()) return std::nullopt;
+    const std::string key = name.get<std::string>();
+    if (old_options.value(key, nlohmann::json()) != new_options.value(key, nlohmann::json()))
+      return std::nullopt;
+  }
+  std::vector<std::string> added;
+  for (const auto& name : new_names) {
+    if (!name.is_string()) return std::nullopt;
+    if (std::find(old_names.begin(), old_names.end(), name) == old_names.end())
+      added.push_back(name.get<std::string>());
+  }
+  if (added.empty()) return std::nullopt;  // the same optimizers in another order
+  return added;
+}
+
+nlohmann::json PrepareCampaignFolder(std::string* out, const nlohmann::json& config, bool fresh,
+                                     bool extend, std::vector<std::string>* added) {
+  const nlohmann::json identity = CampaignIdentity(config);
+  if (added) added->clear();
   const FolderKind kind{
-      "campaign", "manifest.json", [](const nlohmann::json& manifest, const std::string& path) {
+      "campaign", "manifest.json", [&](const nlohmann::json& manifest, const std::string& path) {
         if (!manifest.is_object() || !manifest.contains("config") ||
             !manifest.value("sessions", nlohmann::json()).is_array()) {
           throw objective::InputError(path +
                                       " lacks the config or sessions of a campaign manifest "
                                       "(edited?): the folder is not a readable campaign");
         }
-        return CampaignIdentity(manifest["config"]);
+        const nlohmann::json recorded = CampaignIdentity(manifest["config"]);
+        const auto extension = ExtendedOptimizers(recorded, identity);
+        if (!extension) return recorded;
+        std::string names;
+        for (const auto& name : *extension) names += (names.empty() ? "" : ", ") + name;
+        if (!extend && !fresh) {
+          throw objective::InputError(
+              "out '" + *out + "' holds a campaign of the same configuration without " + names +
+              " (" + path +
+              "): pass --extend (extend=True) to add their runs to it, keeping the runs it "
+              "has, or use another --out");
+        }
+        if (!extend) return recorded;  // fresh: a new folder next to it
+        if (added) *added = *extension;
+        return identity;  // resumed as this campaign
       }};
   // Reporting settings may differ: a resumed campaign recomputes its reports.
-  return PrepareResultFolder(out, CampaignIdentity(config), kind, fresh);
+  return PrepareResultFolder(out, identity, kind, fresh);
 }
 
 ResolvedCampaign ResolveCampaign(const CampaignSpec& spec) {
@@ -258,8 +308,10 @@ CampaignOutcome RunCampaign(const ResolvedCampaign& campaign, const objective::P
   CampaignOutcome outcome;
   outcome.out = campaign.spec.out;
   const std::string& out = outcome.out;
-  const nlohmann::json recorded =
-      PrepareCampaignFolder(&outcome.out, campaign.config_json, campaign.spec.fresh);
+  std::vector<std::string> added;
+  const nlohmann::json recorded = PrepareCampaignFolder(
+      &outcome.out, campaign.config_json, campaign.spec.fresh, campaign.spec.extend, &added);
+  outcome.extended_with = added;
   outcome.resumed = !recorded.is_null();
   if (outcome.resumed) {
     ReportedOptimizers(recorded, ManifestPath(out));  // a damaged external list: nothing runs
@@ -289,6 +341,7 @@ CampaignOutcome RunCampaign(const ResolvedCampaign& campaign, const objective::P
          {"command", context["command"]},
          {"threads", campaign.spec.threads},
          {"ranks", campaign.spec.evaluator ? campaign.spec.evaluator->Ranks() : 1}});
+    if (!added.empty()) manifest["sessions"].back()["extended_with"] = added;
   });
   const auto start = std::chrono::steady_clock::now();
   CampaignProgress progress;
@@ -297,7 +350,7 @@ CampaignOutcome RunCampaign(const ResolvedCampaign& campaign, const objective::P
     RunsEndedGuard ended(observer);
     if (observer) {
       observer->OnStarted(
-          {out, outcome.resumed, config.optimizers.size(), config.seeds, config.budget,
+          {out, outcome.resumed, added, config.optimizers.size(), config.seeds, config.budget,
            campaign.spec.threads, CampaignWarnings(config), outcome.previous_failure},
           progress);
     }

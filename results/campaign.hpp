@@ -79,6 +79,8 @@ struct CampaignStart {
   std::string out;
   // True when the folder already held this campaign (its finished runs are kept).
   bool resuming = false;
+  // The optimizers this session adds to the campaign it resumes (CampaignSpec::extend).
+  std::vector<std::string> extended_with;
   size_t optimizers = 0;
   int seeds = 0;
   long budget = 0;
@@ -133,6 +135,11 @@ struct CampaignSpec {
   objective::Evaluator* evaluator = nullptr;
   // When `out` holds another campaign or other files, start afresh in out.1 (out.2, ...).
   bool fresh = false;
+  // When `out` holds a campaign whose configuration equals this one but for optimizers that
+  // this one adds (its optimizers a subset of these, with the same options), add their runs to
+  // it: its recorded runs are kept, the reports cover every optimizer. Without it such a folder
+  // is refused, naming the optimizers that would be added.
+  bool extend = false;
   // Also write the IOHprofiler export (out/ioh).
   bool export_ioh = false;
   // The command (or call) that started it, for the context blocks.
@@ -161,7 +168,18 @@ ResolvedCampaign ResolveCampaign(const CampaignSpec& spec);
 // Returns the existing manifest when resuming, null otherwise. The reporting settings (targets)
 // are not part of the identity: a campaign resumed with other targets recomputes its reports.
 // Throws objective::InputError naming the keys that differ, with their old and new values.
-nlohmann::json PrepareCampaignFolder(std::string* out, const nlohmann::json& config, bool fresh);
+// With extend, a campaign that `config` extends (ExtendedOptimizers) is resumed as one of
+// `config`, and the optimizers added are stored in *added (when not null).
+nlohmann::json PrepareCampaignFolder(std::string* out, const nlohmann::json& config, bool fresh,
+                                     bool extend = false,
+                                     std::vector<std::string>* added = nullptr);
+
+// The optimizers that the identity `extended` adds to the identity `recorded`
+// (CampaignIdentity), when `extended` is `recorded` with more optimizers: every other key
+// equal, each recorded optimizer listed again with the same options. nullopt otherwise (also
+// when they are equal).
+std::optional<std::vector<std::string>> ExtendedOptimizers(const nlohmann::json& recorded,
+                                                           const nlohmann::json& extended);
 
 // The part of a configuration's JSON (CampaignConfig::ToJson) that identifies its records: all
 // of it but the reporting settings (targets).
@@ -181,6 +199,8 @@ struct CampaignOutcome {
   std::vector<std::string> redone;
   // The error the previous session of this campaign failed with ("" when it did not fail).
   std::string previous_failure;
+  // The optimizers this call added to the campaign it resumed (CampaignSpec::extend).
+  std::vector<std::string> extended_with;
 };
 
 // The compare command as a library call: resolves the spec, builds the objective, decides the

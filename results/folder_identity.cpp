@@ -17,18 +17,6 @@ std::string FreshSibling(const std::string& out) {
   }
 }
 
-namespace {
-
-// An object whose every value is a string (a map of settings as text).
-bool IsFlatTextMap(const nlohmann::json& j) {
-  if (!j.is_object() || j.empty()) return false;
-  for (const auto& [key, value] : j.items())
-    if (!value.is_string()) return false;
-  return true;
-}
-
-}  // namespace
-
 std::string ConfigDifference(const nlohmann::json& old_config, const nlohmann::json& new_config) {
   auto text = [](const nlohmann::json& v) {
     std::string s = v.is_string() ? v.get<std::string>() : v.dump();
@@ -39,8 +27,9 @@ std::string ConfigDifference(const nlohmann::json& old_config, const nlohmann::j
     if (!new_config.contains(key)) {
       diff += (diff.empty() ? "" : "; ") + key + " was " + text(value) + ", now absent";
     } else if (new_config[key] != value) {
-      if (IsFlatTextMap(value) && IsFlatTextMap(new_config[key])) {
-        // A map of settings (objective_settings): name the settings that differ.
+      if (value.is_object() && new_config[key].is_object()) {
+        // A map of settings (objective_settings), or of maps (optimizer_options): name the
+        // entries that differ.
         diff += (diff.empty() ? "" : "; ") + key + ": " + ConfigDifference(value, new_config[key]);
       } else {
         diff += (diff.empty() ? "" : "; ") + key + " was " + text(value) + ", now " +

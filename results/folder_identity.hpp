@@ -32,8 +32,9 @@ nlohmann::json PrepareResultFolder(std::string* out, const nlohmann::json& ident
 // The first free sibling folder DIR.1, DIR.2, ... of DIR.
 std::string FreshSibling(const std::string& out);
 // The top-level keys whose values differ, with old and new values ("budget was 60, now 61");
-// within a map of settings as text, the settings that differ ("objective_settings:
-// objective.robust was mean, now worst").
+// within an object (a map of settings, of optimizers' options), the entries that differ
+// ("objective_settings: objective.robust was mean, now worst"; "optimizer_options: xnes:
+// xnes.sigma_final was absent, now auto").
 std::string ConfigDifference(const nlohmann::json& old_config, const nlohmann::json& new_config);
 
 }  // namespace gaitopt::results

@@ -244,3 +244,50 @@ TEST(Campaign, SameCommandAgainSkipsFinishedRuns) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(Campaign, ExtendAddsOptimizersKeepingTheRunsAsIfRunWhole) {
+  const std::string dir = FreshDir("extend"), whole = FreshDir("extend_whole");
+  const std::string base = " --objective sphere --dim 3 --budget 30 --seeds 2 --quiet --out ";
+  ASSERT_EQ(RunGaitopt("compare --optimizers random" + base + dir).exit_code, 0);
+  const std::string manifest = Slurp(dir + "/manifest.json");
+  const std::string trace = Slurp(dir + "/runs/random/2/trace.csv");
+
+  // More optimizers without --extend: refused, naming them and the way to add them.
+  ExpectRefused("compare --optimizers random,cmaes,xnes" + base + dir, "without cmaes, xnes");
+  ExpectRefused("compare --optimizers random,cmaes,xnes" + base + dir, "--extend");
+  EXPECT_EQ(Slurp(dir + "/manifest.json"), manifest);
+  // --extend adds optimizers only: another budget, a recorded optimizer's options changed or
+  // an optimizer left out are the usual "different configuration".
+  for (const std::string& other :
+       {std::string("compare --optimizers random,cmaes --budget 31 --objective sphere --dim 3 "
+                    "--seeds 2 --quiet --out "),
+        "compare --optimizers random,cmaes --set random.batch=3" + base,
+        "compare --optimizers cmaes" + base}) {
+    ExpectRefused(other + dir + " --extend", "different configuration");
+  }
+  EXPECT_EQ(Slurp(dir + "/manifest.json"), manifest);
+
+  const Outcome extended =
+      RunGaitopt("compare --optimizers random,cmaes,xnes --extend" + base + dir);
+  ASSERT_EQ(extended.exit_code, 0) << extended.err;
+  EXPECT_EQ(Slurp(dir + "/runs/random/2/trace.csv"), trace);  // kept, not rerun
+  const auto m = nlohmann::json::parse(Slurp(dir + "/manifest.json"));
+  EXPECT_EQ(m["config"]["optimizers"], nlohmann::json({"random", "cmaes", "xnes"}));
+  EXPECT_EQ(m["sessions"].size(), 2u);
+  EXPECT_EQ(m["sessions"][1]["extended_with"], nlohmann::json({"cmaes", "xnes"}));
+  EXPECT_EQ(m["status"], "complete");
+
+  // The extended campaign holds what the whole campaign run at once holds, bit for bit.
+  ASSERT_EQ(RunGaitopt("compare --optimizers random,cmaes,xnes" + base + whole).exit_code, 0);
+  EXPECT_EQ(Records(dir), Records(whole));
+  // Now it is that campaign: the same command resumes it, with or without --extend.
+  for (const char* flag : {"", " --extend"}) {
+    const Outcome again = RunGaitopt("compare --optimizers random,cmaes,xnes" + base + dir + flag);
+    EXPECT_EQ(again.exit_code, 0) << again.err;
+  }
+  EXPECT_EQ(Records(dir), Records(whole));
+}
+
+}  // namespace

@@ -182,3 +182,22 @@ def test_compare_runs_a_campaign_and_returns_its_records(tmp_path):
     manifest = json.load(open(os.path.join(out, "manifest.json")))
     assert manifest["sessions"][-1]["runs_executed"] == 0
     assert open(os.path.join(out, "summary.csv")).read() == first
+
+
+def test_compare_extend_adds_optimizers_and_keeps_the_external_runs(tmp_path):
+    sphere = gaitopt.TestProblem("sphere", dim=5)
+    out = str(tmp_path / "c")
+    gaitopt.compare(["ssga"], sphere, 40, 2, out)
+    for seed in (1, 2):
+        with gaitopt.record_run(out, "randsearch", seed, sphere, 40) as run:
+            random_search(run, seed)
+    trace = open(os.path.join(out, "runs", "ssga", "1", "trace.csv")).read()
+    with pytest.raises(ValueError, match="without cmaes .*extend"):
+        gaitopt.compare(["ssga", "cmaes"], sphere, 40, 2, out)
+    result = gaitopt.compare(["ssga", "cmaes"], sphere, 40, 2, out, extend=True)
+    assert result["resumed"] and result["extended_with"] == ["cmaes"]
+    assert result["runs_executed"] == 2  # cmaes' two runs; ssga's are kept
+    assert result["optimizers"] == ["ssga", "cmaes", "randsearch"]
+    assert open(os.path.join(out, "runs", "ssga", "1", "trace.csv")).read() == trace
+    pairs = {(r["optimizer_a"], r["optimizer_b"]) for r in read_csv(os.path.join(out, "stats.csv"))}
+    assert ("cmaes", "randsearch") in pairs
