@@ -12,13 +12,16 @@ namespace gaitopt::app {
 
 int RunSummarize(int argc, char** argv) {
   po::options_description options("gaitopt summarize options");
-  options.add_options()("dir", po::value<std::string>()->required(), "DIR: a campaign folder");
+  options.add_options()("dir", po::value<std::string>()->required(), "DIR: a campaign folder")(
+      "control", po::value<std::string>(),
+      "NAME: also test NAME against each other optimizer, Holm over those pairs only "
+      "(DIR/stats_vs_NAME.csv)");
   po::positional_options_description positional;
   positional.add("dir", 1);
   po::variables_map vm;
   if (argc < 2) throw UsageError("summarize needs a folder: gaitopt summarize DIR (see --help)");
   if (!ParseCommandLine(argc, argv, options,
-                        "Usage: gaitopt summarize DIR\n"
+                        "Usage: gaitopt summarize DIR [--control NAME]\n"
                         "Rewrites DIR's summary.csv and stats.csv (and ioh/ when present) from "
                         "its finished runs,\nthe external ones recorded with gaitopt.record_run "
                         "included, and prints the ranked table.\nThe runs and the campaign's "
@@ -29,9 +32,13 @@ int RunSummarize(int argc, char** argv) {
   const std::string dir = vm["dir"].as<std::string>();
   if (!std::filesystem::is_directory(dir))
     throw UsageError("'" + dir + "' is not a folder: expected a campaign folder");
-  const results::RefreshOutcome outcome = results::RefreshCampaign(dir);
-  std::cout << results::RankedTable(outcome.report, outcome.runs) << "wrote " << dir
-            << "/{summary.csv,stats.csv}\n";
+  const std::string control = vm.count("control") ? vm["control"].as<std::string>() : "";
+  const results::RefreshOutcome outcome = results::RefreshCampaign(dir, control);
+  std::cout << results::RankedTable(outcome.report, outcome.runs);
+  if (!control.empty())
+    std::cout << "\n" << results::ControlTable(outcome.report, outcome.runs, control);
+  std::cout << "wrote " << dir << "/{summary.csv,stats.csv"
+            << (control.empty() ? "" : "," + results::ControlCsvName(control)) << "}\n";
   return 0;
 }
 

@@ -11,6 +11,8 @@
 #include "optimizers/registry.hpp"
 #include "results/campaign.hpp"
 #include "results/manifest.hpp"
+#include "results/run_files.hpp"
+#include "results/summary_statistics.hpp"
 
 namespace gaitopt::results {
 
@@ -135,7 +137,7 @@ optimizers::RunResult ExternalRun::Record(const optimizers::OptionValues& option
   return result;
 }
 
-RefreshOutcome RefreshCampaign(const std::string& campaign_dir) {
+RefreshOutcome RefreshCampaign(const std::string& campaign_dir, const std::string& control) {
   ReadManifest(campaign_dir);  // a clear error when DIR is not a campaign
   RefreshOutcome outcome;
   try {
@@ -144,7 +146,12 @@ RefreshOutcome RefreshCampaign(const std::string& campaign_dir) {
   } catch (const std::runtime_error& e) {
     throw InputError(e.what());
   }
+  // A control without runs is refused before anything is written.
+  const std::string control_csv =
+      control.empty() ? "" : ControlCsv(outcome.report, outcome.runs, control);
   WriteSummaryFiles(campaign_dir, outcome.report, outcome.runs);
+  if (!control.empty())
+    WriteFileAtomically(campaign_dir + "/" + ControlCsvName(control), control_csv);
   if (fs::exists(fs::path(campaign_dir) / "ioh")) {
     ExportIoh(campaign_dir, outcome.report, outcome.runs,
               ContextBlock({})["gaitopt_version"].get<std::string>());

@@ -54,4 +54,28 @@ std::string RankedTable(const ReportSpec& spec, const std::vector<RunRecord>& ru
   return out.str();
 }
 
+std::string ControlTable(const ReportSpec& spec, const std::vector<RunRecord>& runs,
+                         const std::string& control) {
+  const auto pairs = AgainstControl(spec, runs, control);
+  const double control_median = SummarizeFinals(spec, runs, control).median;
+  std::ostringstream out;
+  char buf[512];
+  std::snprintf(buf, sizeof buf,
+                "%s (median %.6g) against each other optimizer, Holm over %zu pairs\n",
+                control.c_str(), control_median, pairs.size());
+  out << buf;
+  std::snprintf(buf, sizeof buf, "%-26s %12s %10s %10s %6s  %s\n", "optimizer", "median", "p",
+                "Holm p", "A12", "verdict");
+  out << buf;
+  for (const auto& s : pairs) {
+    const char* verdict = s.p_holm >= 0.05 ? "not significant"
+                          : s.a12 > 0.5    ? "control better"
+                                           : "control worse";
+    std::snprintf(buf, sizeof buf, "%-26s %12.6g %10.3g %10.3g %6.2f  %s\n", s.b.c_str(),
+                  SummarizeFinals(spec, runs, s.b).median, s.test.p, s.p_holm, s.a12, verdict);
+    out << buf;
+  }
+  return out.str();
+}
+
 }  // namespace gaitopt::results

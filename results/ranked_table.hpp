@@ -12,6 +12,11 @@ namespace gaitopt::results {
 // The ranked table for the terminal (by median final value), significant differences marked.
 std::string RankedTable(const ReportSpec& spec, const std::vector<RunRecord>& runs);
 
+// The comparisons with a control (AgainstControl) for the terminal: per other optimizer its
+// median, the control's, p, Holm p over the k - 1 pairs, A12 (the control's), and the verdict.
+std::string ControlTable(const ReportSpec& spec, const std::vector<RunRecord>& runs,
+                         const std::string& control);
+
 // The optimizers `name` beats significantly (Holm p < 0.05) among `pairs`, as the ranked tables
 // print them: "other (p=..., A12=...), ..."; empty when none.
 std::string SignificantWins(const std::vector<PairStats>& pairs, const std::string& name);

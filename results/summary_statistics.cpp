@@ -1,9 +1,12 @@
 #include "results/summary_statistics.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
+#include <optional>
 #include <sstream>
 
+#include "objective/input_error.hpp"
 #include "objective/parse.hpp"
 #include "results/run_files.hpp"
 
@@ -48,26 +51,60 @@ std::vector<const RunRecord*> RunsOf(const std::vector<RunRecord>& runs, const s
   return out;
 }
 
-std::vector<PairStats> Pairwise(const ReportSpec& spec, const std::vector<RunRecord>& runs) {
-  std::vector<PairStats> pairs;
-  for (size_t i = 0; i < spec.optimizers.size(); ++i) {
-    for (size_t j = i + 1; j < spec.optimizers.size(); ++j) {
-      const auto ca = FinalCosts(spec, runs, spec.optimizers[i]);
-      const auto cb = FinalCosts(spec, runs, spec.optimizers[j]);
-      if (ca.empty() || cb.empty()) continue;
-      PairStats s{spec.optimizers[i], spec.optimizers[j], MannWhitneyU(ca, cb)};
-      // A12 on costs negated: the probability that a's result is better than b's.
-      std::vector<double> na, nb;
-      for (double c : ca) na.push_back(-c);
-      for (double c : cb) nb.push_back(-c);
-      s.a12 = VarghaDelaneyA12(na, nb);
-      pairs.push_back(s);
-    }
-  }
+namespace {
+
+// The pair (a, b) tested on their final values, when both have runs (p_holm left at 1).
+std::optional<PairStats> TestPair(const ReportSpec& spec, const std::vector<RunRecord>& runs,
+                                  const std::string& a, const std::string& b) {
+  const auto ca = FinalCosts(spec, runs, a);
+  const auto cb = FinalCosts(spec, runs, b);
+  if (ca.empty() || cb.empty()) return std::nullopt;
+  PairStats s{a, b, MannWhitneyU(ca, cb)};
+  // A12 on costs negated: the probability that a's result is better than b's.
+  std::vector<double> na, nb;
+  for (double c : ca) na.push_back(-c);
+  for (double c : cb) nb.push_back(-c);
+  s.a12 = VarghaDelaneyA12(na, nb);
+  return s;
+}
+
+void SetHolm(std::vector<PairStats>& pairs) {
   std::vector<double> p;
   for (const auto& s : pairs) p.push_back(s.test.p);
   const auto holm = HolmAdjust(p);
   for (size_t k = 0; k < pairs.size(); ++k) pairs[k].p_holm = holm[k];
+}
+
+}  // namespace
+
+std::vector<PairStats> Pairwise(const ReportSpec& spec, const std::vector<RunRecord>& runs) {
+  std::vector<PairStats> pairs;
+  for (size_t i = 0; i < spec.optimizers.size(); ++i) {
+    for (size_t j = i + 1; j < spec.optimizers.size(); ++j) {
+      if (auto s = TestPair(spec, runs, spec.optimizers[i], spec.optimizers[j]))
+        pairs.push_back(*s);
+    }
+  }
+  SetHolm(pairs);
+  return pairs;
+}
+
+std::vector<PairStats> AgainstControl(const ReportSpec& spec, const std::vector<RunRecord>& runs,
+                                      const std::string& control) {
+  if (std::find(spec.optimizers.begin(), spec.optimizers.end(), control) == spec.optimizers.end() ||
+      RunsOf(runs, control).empty()) {
+    std::string known;
+    for (const auto& name : spec.optimizers)
+      if (!RunsOf(runs, name).empty()) known += (known.empty() ? "" : ", ") + name;
+    throw objective::InputError("control '" + control +
+                                "' has no runs in this campaign: expected one of " + known);
+  }
+  std::vector<PairStats> pairs;
+  for (const auto& other : spec.optimizers) {
+    if (other == control) continue;
+    if (auto s = TestPair(spec, runs, control, other)) pairs.push_back(*s);
+  }
+  SetHolm(pairs);
   return pairs;
 }
 
@@ -162,11 +199,15 @@ std::string SummaryCsv(const ReportSpec& spec, const std::vector<RunRecord>& run
   return out.str();
 }
 
-std::string StatsCsv(const ReportSpec& spec, const std::vector<RunRecord>& runs) {
+namespace {
+
+// stats.csv's columns for these pairs.
+std::string PairsCsv(const ReportSpec& spec, const std::vector<RunRecord>& runs,
+                     const std::vector<PairStats>& pairs) {
   std::ostringstream out;
   out << "optimizer_a,optimizer_b,n_a,n_b,median_a,median_b,u,p,exact,p_holm,significant,a12,"
          "a12_magnitude,better\n";
-  for (const auto& s : Pairwise(spec, runs)) {
+  for (const auto& s : pairs) {
     std::vector<double> va, vb;
     for (const RunRecord* r : RunsOf(runs, s.a)) va.push_back(r->final_best_feasible);
     for (const RunRecord* r : RunsOf(runs, s.b)) vb.push_back(r->final_best_feasible);
@@ -181,6 +222,25 @@ std::string StatsCsv(const ReportSpec& spec, const std::vector<RunRecord>& runs)
         << "\n";
   }
   return out.str();
+}
+
+}  // namespace
+
+std::string StatsCsv(const ReportSpec& spec, const std::vector<RunRecord>& runs) {
+  return PairsCsv(spec, runs, Pairwise(spec, runs));
+}
+
+std::string ControlCsv(const ReportSpec& spec, const std::vector<RunRecord>& runs,
+                       const std::string& control) {
+  return PairsCsv(spec, runs, AgainstControl(spec, runs, control));
+}
+
+std::string ControlCsvName(const std::string& control) {
+  std::string name = "stats_vs_";
+  for (char c : control)
+    name +=
+        std::isalnum(static_cast<unsigned char>(c)) || c == '.' || c == '_' || c == '-' ? c : '_';
+  return name + ".csv";
 }
 
 std::pair<ReportSpec, std::vector<RunRecord>> HypervolumeView(const ReportSpec& spec,

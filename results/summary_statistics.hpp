@@ -40,6 +40,20 @@ struct PairStats {
 // final values, Holm-corrected over the pairs, and A12 (the probability that a beats b).
 std::vector<PairStats> Pairwise(const ReportSpec& spec, const std::vector<RunRecord>& runs);
 
+// The comparisons with one control optimizer (Demsar, JMLR 7, 2006: a proposed method against
+// each of the others): (control, other) for every other optimizer with runs, in the spec's
+// order, Holm-corrected over these k - 1 pairs only, so each has more power than in Pairwise's
+// k(k - 1)/2. The control is to be chosen before the runs are seen. Throws
+// objective::InputError when `control` has no runs, naming the optimizers that have.
+std::vector<PairStats> AgainstControl(const ReportSpec& spec, const std::vector<RunRecord>& runs,
+                                      const std::string& control);
+// AgainstControl as CSV, with stats.csv's columns (optimizer_a is the control).
+std::string ControlCsv(const ReportSpec& spec, const std::vector<RunRecord>& runs,
+                       const std::string& control);
+// The file ControlCsv is written to: stats_vs_<control>.csv (a character other than a letter,
+// digit, '.', '_' or '-' becomes '_').
+std::string ControlCsvName(const std::string& control);
+
 // Per-optimizer summary table (CSV text); see README for the columns.
 std::string SummaryCsv(const ReportSpec& spec, const std::vector<RunRecord>& runs);
 // Pairwise two-sided Mann-Whitney U on the final best feasible values, Holm-corrected, A12.

@@ -291,3 +291,34 @@ TEST(Campaign, ExtendAddsOptimizersKeepingTheRunsAsIfRunWhole) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(Campaign, SummarizeControlWritesTheControlsTestsAndRefusesAnUnknownOne) {
+  const std::string dir = FreshDir("control");
+  ASSERT_EQ(RunGaitopt("compare --optimizers random,cmaes,xnes --objective sphere --dim 3 "
+                       "--budget 40 --seeds 3 --quiet --out " +
+                       dir)
+                .exit_code,
+            0);
+  const std::string summary = Slurp(dir + "/summary.csv");
+  const Outcome bad = RunGaitopt("summarize " + dir + " --control nope");
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.err.find("control 'nope' has no runs in this campaign: expected one of random, "
+                         "cmaes, xnes"),
+            std::string::npos)
+      << bad.err;
+  EXPECT_FALSE(fs::exists(dir + "/stats_vs_nope.csv"));
+  const Outcome o = RunGaitopt("summarize " + dir + " --control cmaes");
+  ASSERT_EQ(o.exit_code, 0) << o.err;
+  EXPECT_NE(o.out.find("cmaes (median "), std::string::npos) << o.out;
+  EXPECT_NE(o.out.find("Holm over 2 pairs"), std::string::npos) << o.out;
+  const std::string csv = Slurp(dir + "/stats_vs_cmaes.csv");
+  EXPECT_EQ(csv.substr(0, csv.find('\n')), FirstLine(dir + "/stats.csv"));
+  EXPECT_NE(csv.find("\ncmaes,random,3,3,"), std::string::npos) << csv;
+  EXPECT_NE(csv.find("\ncmaes,xnes,3,3,"), std::string::npos) << csv;
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 3);
+  EXPECT_EQ(Slurp(dir + "/summary.csv"), summary);  // the same records, the same summary
+}
+
+}  // namespace

@@ -2,6 +2,11 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
+#include "objective/input_error.hpp"
+#include "results/summary_statistics.hpp"
+
 namespace gaitopt::results {
 namespace {
 
@@ -81,6 +86,66 @@ TEST(Significance, WarnsWhenNoPairCanSurviveHolmAndNamesTheSeedsThatCould) {
   EXPECT_FALSE(SignificanceWarning(4, 5).has_value());
   EXPECT_NE(SignificanceWarning(4, 4)->find("5 seeds or more"), std::string::npos);
   EXPECT_FALSE(SignificanceWarning(1, 1).has_value());
+}
+
+// Runs of `name` with these final values (maximized).
+void AddRuns(std::vector<RunRecord>& runs, const std::string& name,
+             const std::vector<double>& finals) {
+  for (size_t i = 0; i < finals.size(); ++i) {
+    RunRecord r;
+    r.optimizer = name;
+    r.seed = i + 1;
+    r.evaluations = 1;
+    r.best_feasible = {finals[i]};
+    r.final_best_feasible = finals[i];
+    runs.push_back(r);
+  }
+}
+
+TEST(Control, TestsTheControlAgainstEachOtherWithHolmOverThosePairsOnly) {
+  ReportSpec spec;
+  spec.optimizers = {"a", "b", "c", "d"};
+  spec.budget = 1;
+  std::vector<RunRecord> runs;
+  AddRuns(runs, "a", {10, 11, 12, 13, 14, 15});
+  AddRuns(runs, "b", {0, 1, 2, 3, 4, 5});             // a beats b completely
+  AddRuns(runs, "c", {9.5, 10.5, 11.5, 12.5, 1, 2});  // overlaps a
+  AddRuns(runs, "d", {20, 21, 22, 23, 24, 25});       // beats a completely
+  const auto all = Pairwise(spec, runs);
+  const auto control = AgainstControl(spec, runs, "a");
+  ASSERT_EQ(control.size(), 3u);
+  EXPECT_EQ(control[0].b, "b");
+  EXPECT_EQ(control[2].b, "d");
+  std::vector<double> raw;
+  for (const auto& s : control) {
+    EXPECT_EQ(s.a, "a");
+    // The same test as among all pairs (a is first there too) ...
+    const auto same = std::find_if(all.begin(), all.end(),
+                                   [&](const PairStats& t) { return t.a == "a" && t.b == s.b; });
+    ASSERT_NE(same, all.end());
+    EXPECT_EQ(s.test.p, same->test.p);
+    EXPECT_EQ(s.a12, same->a12);
+    // ... but Holm over 3 pairs, not 6: never a larger adjusted p.
+    EXPECT_LE(s.p_holm, same->p_holm);
+    raw.push_back(s.test.p);
+  }
+  const auto holm = HolmAdjust(raw);
+  for (size_t k = 0; k < control.size(); ++k) EXPECT_EQ(control[k].p_holm, holm[k]);
+  // 6 vs 6 without overlap: p = 2/C(12,6) = 0.00216; 3 pairs: 0.0065, significant; among all 6
+  // pairs the two complete separations (and b < d) adjust by 6, 5, 4.
+  EXPECT_NEAR(control[0].test.p, 2.0 / 924, 1e-12);
+  EXPECT_NEAR(control[0].p_holm, 3 * 2.0 / 924, 1e-12);
+  EXPECT_DOUBLE_EQ(control[0].a12, 1.0);
+  EXPECT_DOUBLE_EQ(control[2].a12, 0.0);
+  EXPECT_NE(ControlCsv(spec, runs, "a").find("\na,d,6,6,"), std::string::npos);
+  EXPECT_EQ(ControlCsvName("pagmo.xnes"), "stats_vs_pagmo.xnes.csv");
+  EXPECT_EQ(ControlCsvName("a>b"), "stats_vs_a_b.csv");
+  try {
+    AgainstControl(spec, runs, "e");
+    FAIL() << "no error";
+  } catch (const objective::InputError& e) {
+    EXPECT_STREQ(e.what(), "control 'e' has no runs in this campaign: expected one of a, b, c, d");
+  }
 }
 
 TEST(Quantile, InterpolatesLikeNumpy) {
