@@ -12,6 +12,8 @@
 #include "python/conversions.hpp"
 #include "results/campaign.hpp"
 #include "results/external_run.hpp"
+#include "results/ranked_table.hpp"
+#include "results/summary_statistics.hpp"
 
 namespace gaitopt::python {
 
@@ -213,15 +215,28 @@ void BindBudgets(py::module_& m) {
 
   m.def(
       "summarize",
-      [](const std::string& campaign_dir) {
-        const results::RefreshOutcome outcome = results::RefreshCampaign(campaign_dir);
-        return CampaignDict(campaign_dir, outcome.report, outcome.runs);
+      [](const std::string& campaign_dir, const std::optional<std::string>& control) {
+        const results::RefreshOutcome outcome =
+            results::RefreshCampaign(campaign_dir, control.value_or(""));
+        py::dict d = CampaignDict(campaign_dir, outcome.report, outcome.runs);
+        if (control) {
+          py::list pairs;
+          for (const auto& s : results::AgainstControl(outcome.report, outcome.runs, *control)) {
+            pairs.append(py::dict("optimizer"_a = s.b, "p"_a = s.test.p, "p_holm"_a = s.p_holm,
+                                  "a12"_a = s.a12));
+          }
+          d["control"] = pairs;
+          d["control_table"] = results::ControlTable(outcome.report, outcome.runs, *control);
+        }
+        return d;
       },
-      "campaign_dir"_a,
+      "campaign_dir"_a, py::kw_only(), "control"_a = py::none(),
       "Rewrites the campaign's summary.csv and stats.csv from its run records, external runs\n"
       "included (what `gaitopt summarize DIR` does). Returns {'out', 'optimizers', 'runs':\n"
       "[{optimizer, seed, evaluations, termination, final_best_feasible, best_feasible (array),\n"
-      "wall_time_s, evaluation_time_s}], 'table': the ranked table}.\n\n"
+      "wall_time_s, evaluation_time_s}], 'table': the ranked table}. With control=NAME (as\n"
+      "`--control NAME`) also stats_vs_NAME.csv, 'control': [{optimizer, p, p_holm, a12}] of\n"
+      "NAME against each other optimizer (Holm over those pairs) and 'control_table'.\n\n"
       ">>> import os, tempfile\n"
       ">>> out = os.path.join(tempfile.mkdtemp(), 'c')\n"
       ">>> _ = gaitopt.compare(['cmaes'], gaitopt.TestProblem('sphere', dim=3), 20, 2, out)\n"

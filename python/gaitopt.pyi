@@ -137,8 +137,10 @@ def record_run(campaign_dir: str, name: str, seed: int, problem: Problem, budget
 # 'extended_with').
 CampaignDict = Dict[str, Any]
 
-def summarize(campaign_dir: str) -> CampaignDict:
-    """Rewrites summary.csv and stats.csv from the campaign's runs, external ones included."""
+def summarize(campaign_dir: str, *, control: Optional[str] = None) -> CampaignDict:
+    """Rewrites summary.csv and stats.csv from the campaign's runs, external ones included;
+    control=NAME also tests NAME against each other optimizer ('control', 'control_table',
+    stats_vs_NAME.csv; Holm over those pairs)."""
 
 def optimize(optimizer: str, problem: Problem, budget: int, seed: int = 1,
              out: Optional[str] = None, *, threads: int = 1,

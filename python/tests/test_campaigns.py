@@ -201,3 +201,20 @@ def test_compare_extend_adds_optimizers_and_keeps_the_external_runs(tmp_path):
     assert open(os.path.join(out, "runs", "ssga", "1", "trace.csv")).read() == trace
     pairs = {(r["optimizer_a"], r["optimizer_b"]) for r in read_csv(os.path.join(out, "stats.csv"))}
     assert ("cmaes", "randsearch") in pairs
+
+
+def test_summarize_control_tests_one_optimizer_against_each_other(tmp_path):
+    sphere = gaitopt.TestProblem("sphere", dim=3)
+    out = str(tmp_path / "c")
+    gaitopt.compare(["random", "cmaes", "xnes"], sphere, 40, 3, out)
+    with pytest.raises(ValueError, match="control 'nope' has no runs"):
+        gaitopt.summarize(out, control="nope")
+    result = gaitopt.summarize(out, control="cmaes")
+    assert [c["optimizer"] for c in result["control"]] == ["random", "xnes"]
+    rows = read_csv(os.path.join(out, "stats_vs_cmaes.csv"))
+    assert [(r["optimizer_a"], r["optimizer_b"]) for r in rows] == [("cmaes", "random"),
+                                                                    ("cmaes", "xnes")]
+    for c, r in zip(result["control"], rows):
+        assert c["p_holm"] == pytest.approx(float(r["p_holm"]), rel=1e-12)
+    assert "Holm over 2 pairs" in result["control_table"]
+    assert "control" not in gaitopt.summarize(out)
