@@ -9,6 +9,8 @@
 #include "app/commands.hpp"
 #include "app/python_tools.hpp"
 #include "results/campaign_report.hpp"
+#include "results/summary_statistics.hpp"
+#include "results/sweep_values.hpp"
 
 namespace gaitopt::app {
 
@@ -28,14 +30,17 @@ int RunPlot(int argc, char** argv) {
   options.add_options()("dir", po::value<std::string>()->required(), "DIR: a campaign folder")(
       "weighted", po::value<std::string>(),
       "a single-objective (gait) campaign folder whose runs' best gaits fronts.png places on the "
-      "fronts of the two-objective campaign DIR");
+      "fronts of the two-objective campaign DIR")(
+      "optimizers", po::value<std::string>(),
+      "A,B,...: a campaign's plots draw only these optimizers (ranked by median, as "
+      "always; for a large field)");
   po::positional_options_description positional;
   positional.add("dir", 1);
   po::variables_map vm;
   if (argc < 2) throw UsageError("plot needs a folder: gaitopt plot DIR (see --help)");
   if (!ParseCommandLine(
           argc, argv, options,
-          "Usage: gaitopt plot DIR [--weighted SINGLE_OBJECTIVE_CAMPAIGN]\n"
+          "Usage: gaitopt plot DIR [--weighted SINGLE_OBJECTIVE_CAMPAIGN] [--optimizers A,B,...]\n"
           "Campaign: convergence.png, final.png, ecdf.png (and transfer.png after gaitopt\n"
           "transfer; fronts.png for a two-objective campaign, gait2). Sweep: sweep.png. "
           "Sensitivity:\n"
@@ -65,9 +70,25 @@ int RunPlot(int argc, char** argv) {
     for (const auto& entry : fs::directory_iterator(dir))
       if (fs::exists(entry.path() / "manifest.json")) campaigns.push_back(entry.path());
   }
+  std::vector<std::string> only;
+  if (vm.count("optimizers")) {
+    if (!fs::exists(fs::path(dir) / "manifest.json"))
+      throw UsageError("--optimizers applies to a campaign folder (manifest.json), not '" + dir +
+                       "'");
+    only = results::SplitList(vm["optimizers"].as<std::string>(), "--optimizers");
+  }
   for (const auto& campaign : campaigns) {
     try {
-      results::ReadRuns(campaign.string(), results::ReadReportSpec(campaign.string()));
+      const results::ReportSpec spec = results::ReadReportSpec(campaign.string());
+      const auto runs = results::ReadRuns(campaign.string(), spec);
+      std::string known;
+      for (const auto& name : spec.optimizers)
+        if (!results::RunsOf(runs, name).empty()) known += (known.empty() ? "" : ", ") + name;
+      for (const auto& name : only) {
+        if (results::RunsOf(runs, name).empty())
+          throw UsageError("--optimizers item '" + name + "' has no finished runs in " + dir +
+                           ": expected some of " + known);
+      }
     } catch (const results::RecordError& e) {
       throw UsageError(std::string(e.what()) + ": cannot plot " + campaign.string() +
                        " (resume the campaign with the same command to redo damaged runs)");
@@ -83,6 +104,11 @@ int RunPlot(int argc, char** argv) {
     if (!fs::exists(fs::path(weighted) / "manifest.json"))
       throw UsageError("--weighted '" + weighted + "' is not a campaign folder (no manifest.json)");
     cmd += " --weighted " + ShellQuote(weighted);
+  }
+  if (!only.empty()) {
+    std::string list;
+    for (const auto& name : only) list += (list.empty() ? "" : ",") + name;
+    cmd += " --only " + ShellQuote(list);
   }
   const int status = std::system(cmd.c_str());
   if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {

@@ -100,7 +100,7 @@ def outside_legend(ax):
     ax.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), borderaxespad=0.0, fontsize="small")
 
 
-def plot_campaign(campaign, weighted=None):
+def plot_campaign(campaign, weighted=None, only=None):
     manifest, runs = load(campaign)
     config = manifest["config"]
     budget = int(config["budget"])
@@ -113,8 +113,20 @@ def plot_campaign(campaign, weighted=None):
     if not names:
         sys.stderr.write("no finished runs in %s\n" % campaign)
         return 2
+    if only is not None:
+        unknown = [n for n in only if n not in names]
+        if unknown:
+            sys.stderr.write("--optimizers: %s has no finished runs in %s (expected some of %s)\n"
+                             % (", ".join(unknown), campaign, ", ".join(names)))
+            return 2
+        drawn = "%d of its %d optimizers" % (len(only), len(names))
+        names = list(only)
+    else:
+        drawn = None
     title = "%s (n = %d), budget %d, %d seeds" % (config["objective"], config["dimension"], budget,
                                                    config["seeds"])
+    if drawn:
+        title += ", " + drawn
     # The status comes from the run records, not the manifest (whose status a failed summary
     # stage can leave at "running").
     recorded = sum(len(runs.get(n, [])) for n in config["optimizers"])
@@ -212,6 +224,8 @@ def plot_campaign(campaign, weighted=None):
     outside_legend(ax)
     save(fig, campaign, "ecdf.png", 110)
     print("wrote %s/{convergence,final,ecdf}.png" % campaign)
+    if drawn:
+        print("drawn: %s (%s)" % (", ".join(names), drawn))
     if manifest.get("objectives"):
         plot_fronts(campaign, manifest, names, style, weighted)
     if os.path.exists(os.path.join(campaign, "transfer.csv")):
@@ -269,9 +283,12 @@ def plot_sweep(folder):
     return 0
 
 
-def main(folder, weighted=None):
+def main(folder, weighted=None, only=None):
     if os.path.exists(os.path.join(folder, "manifest.json")):
-        return plot_campaign(folder, weighted)
+        return plot_campaign(folder, weighted, only)
+    if only is not None:
+        sys.stderr.write("--optimizers applies to a campaign folder (manifest.json), not %s\n" % folder)
+        return 2
     if os.path.exists(os.path.join(folder, "sweep.json")):
         return plot_sweep(folder)
     if os.path.exists(os.path.join(folder, "sensitivity.json")):
@@ -286,11 +303,12 @@ def main(folder, weighted=None):
 
 if __name__ == "__main__":
     args = sys.argv[1:]
-    weighted = None
-    if len(args) == 3 and args[1] == "--weighted":
-        weighted = args[2]
-        args = args[:1]
+    options = {}
+    while len(args) >= 3 and args[-2] in ("--weighted", "--only"):
+        options[args[-2]] = args[-1]
+        args = args[:-2]
     if len(args) != 1:
-        sys.stderr.write("usage: plot.py FOLDER [--weighted SINGLE_OBJECTIVE_CAMPAIGN]\n")
+        sys.stderr.write("usage: plot.py FOLDER [--weighted SINGLE_OBJECTIVE_CAMPAIGN] [--only A,B,...]\n")
         sys.exit(2)
-    sys.exit(main(args[0], weighted))
+    only = options["--only"].split(",") if "--only" in options else None
+    sys.exit(main(args[0], options.get("--weighted"), only))

@@ -175,6 +175,19 @@ TEST(Campaign, PlotWritesTheThreePngs) {
     EXPECT_GT(fs::file_size(dir + "/" + png), 10000u) << png;
     EXPECT_EQ(Slurp(dir + "/" + png).substr(1, 3), "PNG");
   }
+  // --optimizers draws a subset; a name without runs is refused, nothing redrawn.
+  const std::string all = Slurp(dir + "/final.png");
+  const Outcome bad = RunGaitopt("plot " + dir + " --optimizers cmaes,xnes");
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.err.find("--optimizers item 'xnes' has no finished runs in " + dir +
+                         ": expected some of ssga, cmaes"),
+            std::string::npos)
+      << bad.err;
+  EXPECT_EQ(Slurp(dir + "/final.png"), all);
+  const Outcome some = RunGaitopt("plot " + dir + " --optimizers cmaes");
+  ASSERT_EQ(some.exit_code, 0) << some.err;
+  EXPECT_NE(some.out.find("drawn: cmaes (1 of its 2 optimizers)"), std::string::npos) << some.out;
+  EXPECT_NE(Slurp(dir + "/final.png"), all);
 }
 
 void ExpectRefused(const std::string& args, const std::string& mentions) {
