@@ -1,5 +1,6 @@
-// gaitopt summarize DIR: rewrites a campaign's summary.csv and stats.csv from its run records,
-// external runs (gaitopt.record_run) included, and prints the ranked table.
+// gaitopt summarize DIR [--control NAME]: rewrites a campaign's summary.csv and stats.csv (and
+// its controls' stats_vs_NAME.csv) from its run records, external runs (gaitopt.record_run)
+// included, and prints the ranked table (and the control's table).
 #include <filesystem>
 #include <iostream>
 
@@ -32,13 +33,14 @@ int RunSummarize(int argc, char** argv) {
   const std::string dir = vm["dir"].as<std::string>();
   if (!std::filesystem::is_directory(dir))
     throw UsageError("'" + dir + "' is not a folder: expected a campaign folder");
-  const std::string control = vm.count("control") ? vm["control"].as<std::string>() : "";
+  std::optional<std::string> control;
+  if (vm.count("control")) control = vm["control"].as<std::string>();
   const results::RefreshOutcome outcome = results::RefreshCampaign(dir, control);
   std::cout << results::RankedTable(outcome.report, outcome.runs);
-  if (!control.empty())
-    std::cout << "\n" << results::ControlTable(outcome.report, outcome.runs, control);
-  std::cout << "wrote " << dir << "/{summary.csv,stats.csv"
-            << (control.empty() ? "" : "," + results::ControlCsvName(control)) << "}\n";
+  if (control) std::cout << "\n" << results::ControlTable(outcome.report, outcome.runs, *control);
+  std::string files = "summary.csv,stats.csv";
+  for (const auto& name : outcome.report.controls) files += "," + results::ControlCsvName(name);
+  std::cout << "wrote " << dir << "/{" << files << "}\n";
   return 0;
 }
 

@@ -216,8 +216,7 @@ void BindBudgets(py::module_& m) {
   m.def(
       "summarize",
       [](const std::string& campaign_dir, const std::optional<std::string>& control) {
-        const results::RefreshOutcome outcome =
-            results::RefreshCampaign(campaign_dir, control.value_or(""));
+        const results::RefreshOutcome outcome = results::RefreshCampaign(campaign_dir, control);
         py::dict d = CampaignDict(campaign_dir, outcome.report, outcome.runs);
         if (control) {
           py::list pairs;

@@ -122,6 +122,8 @@ class RunsEndedGuard {
 std::optional<std::vector<std::string>> ExtendedOptimizers(const nlohmann::json& recorded,
                                                            const nlohmann::json& extended) {
   if (!recorded.is_object() || !extended.is_object() || recorded == extended) return std::nullopt;
+  for (const char* key : {"optimizers", "optimizer_options"})
+    if (!recorded.contains(key) || !extended.contains(key)) return std::nullopt;
   for (const auto& [key, value] : recorded.items()) {
     if (key == "optimizers" || key == "optimizer_options") continue;
     if (!extended.contains(key) || extended[key] != value) return std::nullopt;
@@ -174,7 +176,7 @@ nlohmann::json PrepareCampaignFolder(std::string* out, const nlohmann::json& con
               "out '" + *out + "' holds a campaign of the same configuration without " + names +
               " (" + path +
               "): pass --extend (extend=True) to add their runs to it, keeping the runs it "
-              "has, or use another --out");
+              "has, --fresh to start afresh next to it, or use another --out");
         }
         if (!extend) return recorded;  // fresh: a new folder next to it
         if (added) *added = *extension;
@@ -200,6 +202,11 @@ ResolvedCampaign ResolveCampaign(const CampaignSpec& spec) {
   config.first_seed = spec.first_seed;
   CheckThreads(spec.threads);
   if (spec.out.empty()) throw InputError("out is empty: expected a campaign folder");
+  if (spec.fresh && spec.extend)
+    throw InputError(
+        "fresh and extend exclude each other: --fresh starts a new folder, --extend "
+        "adds to the campaign in '" +
+        spec.out + "'");
   resolved.objective = objective::ResolveObjective(spec.objective, spec.dimension, spec.settings,
                                                    &config.optimizer_settings);
   config.objective = resolved.objective.name;
@@ -350,8 +357,8 @@ CampaignOutcome RunCampaign(const ResolvedCampaign& campaign, const objective::P
     RunsEndedGuard ended(observer);
     if (observer) {
       observer->OnStarted(
-          {out, outcome.resumed, added, config.optimizers.size(), config.seeds, config.budget,
-           campaign.spec.threads, CampaignWarnings(config), outcome.previous_failure},
+          {out, outcome.resumed, config.optimizers.size(), config.seeds, config.budget,
+           campaign.spec.threads, CampaignWarnings(config), outcome.previous_failure, added},
           progress);
     }
     RunCampaignGrid(config, problem, out, campaign.spec.threads, context, &progress, observer,
@@ -389,7 +396,8 @@ CampaignOutcome RunCampaign(const ResolvedCampaign& campaign, const objective::P
     outcome.report = ReadReportSpec(out);
     outcome.runs = ReadRuns(out, outcome.report);
     WriteSummaryFiles(out, outcome.report, outcome.runs);
-    if (campaign.spec.export_ioh)
+    // An export made earlier is kept up to date (an extended campaign's holds every optimizer).
+    if (campaign.spec.export_ioh || fs::exists(fs::path(out) / "ioh"))
       ExportIoh(out, outcome.report, outcome.runs, context["gaitopt_version"].get<std::string>());
   } catch (const std::exception& e) {
     MarkFailed(out, e.what(), outcome.runs_executed);

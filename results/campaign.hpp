@@ -79,8 +79,6 @@ struct CampaignStart {
   std::string out;
   // True when the folder already held this campaign (its finished runs are kept).
   bool resuming = false;
-  // The optimizers this session adds to the campaign it resumes (CampaignSpec::extend).
-  std::vector<std::string> extended_with;
   size_t optimizers = 0;
   int seeds = 0;
   long budget = 0;
@@ -90,6 +88,8 @@ struct CampaignStart {
   std::vector<std::string> warnings;
   // The error the previous session of this campaign failed with ("" when it did not fail).
   std::string previous_failure;
+  // The optimizers this session adds to the campaign it resumes (CampaignSpec::extend).
+  std::vector<std::string> extended_with;
 };
 
 // Follows a campaign as it runs; every method has a do-nothing default.
@@ -138,7 +138,8 @@ struct CampaignSpec {
   // When `out` holds a campaign whose configuration equals this one but for optimizers that
   // this one adds (its optimizers a subset of these, with the same options), add their runs to
   // it: its recorded runs are kept, the reports cover every optimizer. Without it such a folder
-  // is refused, naming the optimizers that would be added.
+  // is refused, naming the optimizers that would be added (unless fresh: then a new folder).
+  // fresh and extend exclude each other.
   bool extend = false;
   // Also write the IOHprofiler export (out/ioh).
   bool export_ioh = false;
@@ -169,7 +170,9 @@ ResolvedCampaign ResolveCampaign(const CampaignSpec& spec);
 // are not part of the identity: a campaign resumed with other targets recomputes its reports.
 // Throws objective::InputError naming the keys that differ, with their old and new values.
 // With extend, a campaign that `config` extends (ExtendedOptimizers) is resumed as one of
-// `config`, and the optimizers added are stored in *added (when not null).
+// `config`, and the optimizers added are stored in *added (when not null); without it such a
+// folder is refused, or with fresh left alone for DIR.1 (ResolveCampaign refuses the two
+// together).
 nlohmann::json PrepareCampaignFolder(std::string* out, const nlohmann::json& config, bool fresh,
                                      bool extend = false,
                                      std::vector<std::string>* added = nullptr);

@@ -137,7 +137,8 @@ optimizers::RunResult ExternalRun::Record(const optimizers::OptionValues& option
   return result;
 }
 
-RefreshOutcome RefreshCampaign(const std::string& campaign_dir, const std::string& control) {
+RefreshOutcome RefreshCampaign(const std::string& campaign_dir,
+                               const std::optional<std::string>& control) {
   ReadManifest(campaign_dir);  // a clear error when DIR is not a campaign
   RefreshOutcome outcome;
   try {
@@ -146,12 +147,18 @@ RefreshOutcome RefreshCampaign(const std::string& campaign_dir, const std::strin
   } catch (const std::runtime_error& e) {
     throw InputError(e.what());
   }
-  // A control without runs is refused before anything is written.
-  const std::string control_csv =
-      control.empty() ? "" : ControlCsv(outcome.report, outcome.runs, control);
+  if (control) {
+    // A control that is empty or without runs is refused before anything is written.
+    if (control->empty()) throw InputError("control is empty: expected an optimizer's name");
+    AgainstControl(outcome.report, outcome.runs, *control);
+    auto& controls = outcome.report.controls;
+    if (std::find(controls.begin(), controls.end(), *control) == controls.end()) {
+      controls.push_back(*control);
+      UpdateManifest(campaign_dir,
+                     [&](nlohmann::json& manifest) { manifest["controls"] = controls; });
+    }
+  }
   WriteSummaryFiles(campaign_dir, outcome.report, outcome.runs);
-  if (!control.empty())
-    WriteFileAtomically(campaign_dir + "/" + ControlCsvName(control), control_csv);
   if (fs::exists(fs::path(campaign_dir) / "ioh")) {
     ExportIoh(campaign_dir, outcome.report, outcome.runs,
               ContextBlock({})["gaitopt_version"].get<std::string>());

@@ -65,12 +65,15 @@ class ExternalRun {
 // Rewrites DIR's summary.csv and stats.csv (and ioh/ when it exists) from the run records it
 // holds, external runs included; the runs and the manifest's configuration are untouched. With
 // a control, also DIR/ControlCsvName(control): the control against each other optimizer
-// (AgainstControl). Returns what the reports were computed from. Throws objective::InputError
-// when DIR holds no campaign or the control has no runs in it (then nothing is written).
+// (AgainstControl); the control is recorded in the manifest ("controls"), so that every later
+// summary (compare, an extension, summarize) rewrites that file too. Returns what the reports
+// were computed from. Throws objective::InputError when DIR holds no campaign or the control is
+// empty or has no runs in it (then nothing is written).
 struct RefreshOutcome {
   ReportSpec report;
   std::vector<RunRecord> runs;
 };
-RefreshOutcome RefreshCampaign(const std::string& campaign_dir, const std::string& control = "");
+RefreshOutcome RefreshCampaign(const std::string& campaign_dir,
+                               const std::optional<std::string>& control = std::nullopt);
 
 }  // namespace gaitopt::results

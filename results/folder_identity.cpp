@@ -17,30 +17,39 @@ std::string FreshSibling(const std::string& out) {
   }
 }
 
-std::string ConfigDifference(const nlohmann::json& old_config, const nlohmann::json& new_config) {
+namespace {
+
+// The differences below `path` ("" or "key: " or "key: sub: "), appended to *diff.
+void AppendDifferences(const nlohmann::json& old_config, const nlohmann::json& new_config,
+                       const std::string& path, std::string* diff) {
   auto text = [](const nlohmann::json& v) {
     std::string s = v.is_string() ? v.get<std::string>() : v.dump();
     return s.size() > 80 ? s.substr(0, 77) + "..." : s;
   };
-  std::string diff;
+  auto add = [&](const std::string& item) { *diff += (diff->empty() ? "" : "; ") + path + item; };
   for (const auto& [key, value] : old_config.items()) {
     if (!new_config.contains(key)) {
-      diff += (diff.empty() ? "" : "; ") + key + " was " + text(value) + ", now absent";
+      add(key + " was " + text(value) + ", now absent");
     } else if (new_config[key] != value) {
       if (value.is_object() && new_config[key].is_object()) {
         // A map of settings (objective_settings), or of maps (optimizer_options): name the
-        // entries that differ.
-        diff += (diff.empty() ? "" : "; ") + key + ": " + ConfigDifference(value, new_config[key]);
+        // entries that differ, each with its path.
+        AppendDifferences(value, new_config[key], path + key + ": ", diff);
       } else {
-        diff += (diff.empty() ? "" : "; ") + key + " was " + text(value) + ", now " +
-                text(new_config[key]);
+        add(key + " was " + text(value) + ", now " + text(new_config[key]));
       }
     }
   }
   for (const auto& [key, value] : new_config.items()) {
-    if (!old_config.contains(key))
-      diff += (diff.empty() ? "" : "; ") + key + " was absent, now " + text(value);
+    if (!old_config.contains(key)) add(key + " was absent, now " + text(value));
   }
+}
+
+}  // namespace
+
+std::string ConfigDifference(const nlohmann::json& old_config, const nlohmann::json& new_config) {
+  std::string diff;
+  AppendDifferences(old_config, new_config, "", &diff);
   return diff;
 }
 

@@ -34,7 +34,7 @@ std::string FreshSibling(const std::string& out);
 // The top-level keys whose values differ, with old and new values ("budget was 60, now 61");
 // within an object (a map of settings, of optimizers' options), the entries that differ
 // ("objective_settings: objective.robust was mean, now worst"; "optimizer_options: xnes:
-// xnes.sigma_final was absent, now auto").
+// xnes.sigma_final was absent, now auto"), each item with its whole path.
 std::string ConfigDifference(const nlohmann::json& old_config, const nlohmann::json& new_config);
 
 }  // namespace gaitopt::results

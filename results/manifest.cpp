@@ -169,6 +169,13 @@ ReportSpec ReadReportSpec(const std::string& out) {
                         "in length");
     }
   }
+  if (manifest.contains("controls")) {
+    for (const auto& name : RecordField(manifest, "controls", V::array, path)) {
+      if (!name.is_string() || name.get<std::string>().empty())
+        throw RecordError(path.string() + ": controls holds " + name.dump());
+      spec.controls.push_back(name.get<std::string>());
+    }
+  }
   return spec;
 }
 

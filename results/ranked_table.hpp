@@ -12,8 +12,9 @@ namespace gaitopt::results {
 // The ranked table for the terminal (by median final value), significant differences marked.
 std::string RankedTable(const ReportSpec& spec, const std::vector<RunRecord>& runs);
 
-// The comparisons with a control (AgainstControl) for the terminal: per other optimizer its
-// median, the control's, p, Holm p over the k - 1 pairs, A12 (the control's), and the verdict.
+// The comparisons with a control (AgainstControl) for the terminal: a line with the control's
+// median and the number of pairs, then per other optimizer its median, p, Holm p over the k - 1
+// pairs, A12 (the control's) and the verdict.
 std::string ControlTable(const ReportSpec& spec, const std::vector<RunRecord>& runs,
                          const std::string& control);
 

@@ -51,6 +51,9 @@ struct ReportSpec {
   std::vector<std::string> objectives;
   std::vector<objective::Sense> objective_senses;
   std::vector<double> reference_point;
+  // The controls of `summarize --control` (manifest "controls"): every summary rewrites their
+  // stats_vs_<control>.csv, so that an extended campaign's stay current.
+  std::vector<std::string> controls;
 };
 
 // A damaged or inconsistent campaign record; the message names the file and what is wrong.

@@ -237,9 +237,11 @@ std::string ControlCsv(const ReportSpec& spec, const std::vector<RunRecord>& run
 
 std::string ControlCsvName(const std::string& control) {
   std::string name = "stats_vs_";
-  for (char c : control)
-    name +=
-        std::isalnum(static_cast<unsigned char>(c)) || c == '.' || c == '_' || c == '-' ? c : '_';
+  for (char c : control) {
+    const bool kept =
+        std::isalnum(static_cast<unsigned char>(c)) || c == '.' || c == '_' || c == '-';
+    name += kept ? c : c == '>' ? '+' : '_';
+  }
   return name + ".csv";
 }
 
@@ -330,6 +332,10 @@ void WriteSummaryFiles(const std::string& dir, const ReportSpec& spec,
                        const std::vector<RunRecord>& runs) {
   WriteFileAtomically(dir + "/summary.csv", SummaryCsv(spec, runs));
   WriteFileAtomically(dir + "/stats.csv", StatsCsv(spec, runs));
+  for (const auto& control : spec.controls) {
+    if (!RunsOf(runs, control).empty())
+      WriteFileAtomically(dir + "/" + ControlCsvName(control), ControlCsv(spec, runs, control));
+  }
   if (spec.objectives.size() != 2) return;
   WriteFileAtomically(dir + "/hypervolume.csv", HypervolumeCsv(spec, runs));
   WriteFileAtomically(dir + "/hypervolume_stats.csv", HypervolumeStatsCsv(spec, runs));

@@ -50,8 +50,8 @@ std::vector<PairStats> AgainstControl(const ReportSpec& spec, const std::vector<
 // AgainstControl as CSV, with stats.csv's columns (optimizer_a is the control).
 std::string ControlCsv(const ReportSpec& spec, const std::vector<RunRecord>& runs,
                        const std::string& control);
-// The file ControlCsv is written to: stats_vs_<control>.csv (a character other than a letter,
-// digit, '.', '_' or '-' becomes '_').
+// The file ControlCsv is written to: stats_vs_<control>.csv ('>' of a chain becomes '+', as in
+// its run folder; any other character but a letter, digit, '.', '_' or '-' becomes '_').
 std::string ControlCsvName(const std::string& control);
 
 // Per-optimizer summary table (CSV text); see README for the columns.
@@ -85,9 +85,9 @@ std::string IgdPlusStatsCsv(const ReportSpec& spec, const std::vector<RunRecord>
 // their names.
 std::string FrontCsv(const ReportSpec& spec, const std::vector<Costs2>& front);
 
-// Writes the campaign's summaries into dir, each atomically: summary.csv and stats.csv, and for a
-// two-objective campaign hypervolume.csv, hypervolume_stats.csv, reference_front.csv,
-// igd_plus.csv and igd_plus_stats.csv.
+// Writes the campaign's summaries into dir, each atomically: summary.csv and stats.csv, a
+// ControlCsv for each of spec.controls that has runs, and for a two-objective campaign
+// hypervolume.csv, hypervolume_stats.csv, reference_front.csv, igd_plus.csv and igd_plus_stats.csv.
 void WriteSummaryFiles(const std::string& dir, const ReportSpec& spec,
                        const std::vector<RunRecord>& runs);
 

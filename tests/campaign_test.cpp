@@ -4,6 +4,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
@@ -162,6 +163,12 @@ TEST(Campaign, KilledCampaignResumesToRecordsIdenticalToAnUninterruptedOne) {
   EXPECT_EQ(rw, rk);
 }
 
+void ExpectRefused(const std::string& args, const std::string& mentions) {
+  const Outcome o = RunGaitopt(args);
+  EXPECT_EQ(o.exit_code, 2) << o.err;
+  EXPECT_NE(o.err.find(mentions), std::string::npos) << o.err;
+}
+
 TEST(Campaign, PlotWritesTheThreePngs) {
   const std::string dir = FreshDir("plot");
   ASSERT_EQ(RunGaitopt("compare --optimizers ssga,cmaes --budget 10 --seeds 2 --quiet --out " +
@@ -184,16 +191,11 @@ TEST(Campaign, PlotWritesTheThreePngs) {
             std::string::npos)
       << bad.err;
   EXPECT_EQ(Slurp(dir + "/final.png"), all);
+  ExpectRefused("plot " + dir + " --optimizers cmaes,cmaes", "--optimizers lists 'cmaes' twice");
   const Outcome some = RunGaitopt("plot " + dir + " --optimizers cmaes");
   ASSERT_EQ(some.exit_code, 0) << some.err;
   EXPECT_NE(some.out.find("drawn: cmaes (1 of its 2 optimizers)"), std::string::npos) << some.out;
   EXPECT_NE(Slurp(dir + "/final.png"), all);
-}
-
-void ExpectRefused(const std::string& args, const std::string& mentions) {
-  const Outcome o = RunGaitopt(args);
-  EXPECT_EQ(o.exit_code, 2) << o.err;
-  EXPECT_NE(o.err.find(mentions), std::string::npos) << o.err;
 }
 
 TEST(Campaign, BadInputIsRefusedWithExit2AndNothingWritten) {
@@ -263,7 +265,7 @@ namespace {
 TEST(Campaign, ExtendAddsOptimizersKeepingTheRunsAsIfRunWhole) {
   const std::string dir = FreshDir("extend"), whole = FreshDir("extend_whole");
   const std::string base = " --objective sphere --dim 3 --budget 30 --seeds 2 --quiet --out ";
-  ASSERT_EQ(RunGaitopt("compare --optimizers random" + base + dir).exit_code, 0);
+  ASSERT_EQ(RunGaitopt("compare --optimizers random --export ioh" + base + dir).exit_code, 0);
   const std::string manifest = Slurp(dir + "/manifest.json");
   const std::string trace = Slurp(dir + "/runs/random/2/trace.csv");
 
@@ -280,7 +282,10 @@ TEST(Campaign, ExtendAddsOptimizersKeepingTheRunsAsIfRunWhole) {
         "compare --optimizers cmaes" + base}) {
     ExpectRefused(other + dir + " --extend", "different configuration");
   }
+  ExpectRefused("compare --optimizers random,cmaes --fresh --extend" + base + dir,
+                "fresh and extend exclude each other");
   EXPECT_EQ(Slurp(dir + "/manifest.json"), manifest);
+  EXPECT_FALSE(fs::exists(dir + ".1"));
 
   const Outcome extended =
       RunGaitopt("compare --optimizers random,cmaes,xnes --extend" + base + dir);
@@ -291,9 +296,13 @@ TEST(Campaign, ExtendAddsOptimizersKeepingTheRunsAsIfRunWhole) {
   EXPECT_EQ(m["sessions"].size(), 2u);
   EXPECT_EQ(m["sessions"][1]["extended_with"], nlohmann::json({"cmaes", "xnes"}));
   EXPECT_EQ(m["status"], "complete");
+  // The IOH export made by the first session now holds the added optimizers too.
+  EXPECT_TRUE(fs::exists(dir + "/ioh/xnes/IOHprofiler_f1_sphere.info")) << extended.err;
 
   // The extended campaign holds what the whole campaign run at once holds, bit for bit.
-  ASSERT_EQ(RunGaitopt("compare --optimizers random,cmaes,xnes" + base + whole).exit_code, 0);
+  ASSERT_EQ(
+      RunGaitopt("compare --optimizers random,cmaes,xnes --export ioh" + base + whole).exit_code,
+      0);
   EXPECT_EQ(Records(dir), Records(whole));
   // Now it is that campaign: the same command resumes it, with or without --extend.
   for (const char* flag : {"", " --extend"}) {
@@ -332,6 +341,18 @@ TEST(Campaign, SummarizeControlWritesTheControlsTestsAndRefusesAnUnknownOne) {
   EXPECT_NE(csv.find("\ncmaes,xnes,3,3,"), std::string::npos) << csv;
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 3);
   EXPECT_EQ(Slurp(dir + "/summary.csv"), summary);  // the same records, the same summary
+  ExpectRefused("summarize " + dir + " --control ''", "control is empty");
+  // The control is recorded: extending the campaign rewrites its file with the new optimizer.
+  ASSERT_EQ(RunGaitopt("compare --optimizers random,cmaes,xnes,snes --extend --objective sphere "
+                       "--dim 3 --budget 40 --seeds 3 --quiet --out " +
+                       dir)
+                .exit_code,
+            0);
+  EXPECT_EQ(nlohmann::json::parse(Slurp(dir + "/manifest.json"))["controls"],
+            nlohmann::json({"cmaes"}));
+  const std::string extended = Slurp(dir + "/stats_vs_cmaes.csv");
+  EXPECT_NE(extended.find("\ncmaes,snes,3,3,"), std::string::npos) << extended;
+  EXPECT_EQ(std::count(extended.begin(), extended.end(), '\n'), 4);
 }
 
 }  // namespace

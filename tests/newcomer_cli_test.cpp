@@ -173,8 +173,7 @@ TEST(Newcomer, ChangingOnlyTheTargetsRecomputesTheReportsFromTheExistingRuns) {
   EXPECT_EQ(Slurp(dir + "/runs/random/1/trace.csv"), trace);
   // A setting that changes the runs is still refused, naming old and new values.
   ExpectUsageError(RunGaitopt(base + " --targets 0.5 --set random.batch=2"),
-                   "optimizer_options was {\"random\":{\"random.batch\":\"16\"}}, now "
-                   "{\"random\":{\"random.batch\":\"2\"}}");
+                   "optimizer_options: random: random.batch was 16, now 2");
 }
 
 TEST(Newcomer, SweepFreshStartsNextToAnotherSweepAndTheRefusalNamesOldAndNewValues) {

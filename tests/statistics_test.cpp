@@ -139,7 +139,7 @@ TEST(Control, TestsTheControlAgainstEachOtherWithHolmOverThosePairsOnly) {
   EXPECT_DOUBLE_EQ(control[2].a12, 0.0);
   EXPECT_NE(ControlCsv(spec, runs, "a").find("\na,d,6,6,"), std::string::npos);
   EXPECT_EQ(ControlCsvName("pagmo.xnes"), "stats_vs_pagmo.xnes.csv");
-  EXPECT_EQ(ControlCsvName("a>b"), "stats_vs_a_b.csv");
+  EXPECT_EQ(ControlCsvName("a>b"), "stats_vs_a+b.csv");
   try {
     AgainstControl(spec, runs, "e");
     FAIL() << "no error";

@@ -28,12 +28,15 @@ def features(x, kind):
     return np.hstack([one, x]) if kind == "linear" else np.hstack([one, x, x * x])
 
 
-def held_out_tau(problem, centre, sigma, train, test, kind, seed, threads):
+def sample(problem, centre, sigma, count, seed, threads):
+    """count points N(centre, sigma^2 I) clipped into the box and their values (larger better)."""
     rng = np.random.default_rng(seed)
-    x = np.clip(centre + sigma * rng.standard_normal((train + test, len(centre))), 0.0, 1.0)
+    x = np.clip(centre + sigma * rng.standard_normal((count, len(centre))), 0.0, 1.0)
     values = np.asarray(problem.evaluate_batch(x, threads=threads)["penalized"], float)
-    if problem.sense == "minimize":
-        values = -values  # larger is better for both
+    return x, -values if problem.sense == "minimize" else values
+
+
+def held_out_tau(x, values, train, kind):
     f = features(x, kind)
     target = rankdata(values[:train]) / train
     coef, *_ = np.linalg.lstsq(f[:train], target, rcond=None)
@@ -56,14 +59,17 @@ def main():
           f"clipped, n = {n}; median (min..max) of {args.reps} samples")
     print(f"{'problem':<11}{'model':<12}" + "".join(f"{t:>20}" for t in (100, 200, 400)))
     for name, problem, centre in problems:
+        # One sample per (train, rep), shared by both models.
+        samples = {(train, rep): sample(problem, centre, args.sigma, train + args.test,
+                                        1000 * rep + train, args.threads)
+                   for train in (100, 200, 400) for rep in range(args.reps)}
         for kind in ("linear", "diagonal"):
             cells = []
             for train in (100, 200, 400):
                 if kind == "diagonal" and train < 2 * n + 1:
                     cells.append(f"{'-':>20}")
                     continue
-                taus = [held_out_tau(problem, centre, args.sigma, train, args.test, kind,
-                                     1000 * rep + train, args.threads)
+                taus = [held_out_tau(*samples[(train, rep)], train, kind)
                         for rep in range(args.reps)]
                 cells.append(f"{np.median(taus):>8.2f} ({min(taus):.2f}..{max(taus):.2f})")
             print(f"{name:<11}{kind:<12}" + "".join(cells), flush=True)
