@@ -97,9 +97,9 @@ class ProgressPrinter : public results::CampaignObserver {
     {
       std::lock_guard<std::mutex> lock(progress_->mutex);
       for (const auto& [name, best] : progress_->best) {
-        char item[96];
-        std::snprintf(item, sizeof item, " %s %.4g", name.c_str(), best);
-        line += item;
+        char value[32];
+        std::snprintf(value, sizeof value, " %.4g", best);
+        line += " " + name + value;
       }
     }
     if (tty_) {

@@ -15,10 +15,10 @@ std::string SignificantWins(const std::vector<PairStats>& pairs, const std::stri
     const bool a_better = s.a12 > 0.5;
     if ((s.a == name && a_better) || (s.b == name && !a_better)) {
       const std::string& other = s.a == name ? s.b : s.a;
-      char item[128];
-      std::snprintf(item, sizeof item, "%s%s (p=%.3g, A12=%.2f)", wins.empty() ? "" : ", ",
-                    other.c_str(), s.p_holm, s.a == name ? s.a12 : 1 - s.a12);
-      wins += item;
+      char numbers[64];
+      std::snprintf(numbers, sizeof numbers, " (p=%.3g, A12=%.2f)", s.p_holm,
+                    s.a == name ? s.a12 : 1 - s.a12);
+      wins += (wins.empty() ? "" : ", ") + other + numbers;
     }
   }
   return wins;
@@ -45,11 +45,14 @@ std::string RankedTable(const ReportSpec& spec, const std::vector<RunRecord>& ru
   out << buf;
   for (size_t i = 0; i < rows.size(); ++i) {
     const std::string wins = SignificantWins(pairs, rows[i].name);
-    std::snprintf(buf, sizeof buf, "%-4zu %-14s %12.6g %12.6g %12.6g %12.6g %5zu/%-2zu  %s%s\n",
-                  i + 1, rows[i].name.c_str(), rows[i].stats.median, rows[i].stats.iqr,
-                  rows[i].stats.best, rows[i].stats.worst, rows[i].stats.feasible,
-                  rows[i].stats.runs, wins.empty() ? "" : "* ", wins.c_str());
-    out << buf;
+    // The wins are appended whole: with a large field they outgrow any fixed buffer.
+    const std::string& name = rows[i].name;
+    std::snprintf(buf, sizeof buf, "%-4zu ", i + 1);
+    out << buf << name << std::string(name.size() < 14 ? 14 - name.size() : 0, ' ');
+    std::snprintf(buf, sizeof buf, " %12.6g %12.6g %12.6g %12.6g %5zu/%-2zu  ",
+                  rows[i].stats.median, rows[i].stats.iqr, rows[i].stats.best, rows[i].stats.worst,
+                  rows[i].stats.feasible, rows[i].stats.runs);
+    out << buf << (wins.empty() ? "" : "* ") << wins << "\n";
   }
   return out.str();
 }
@@ -61,9 +64,9 @@ std::string ControlTable(const ReportSpec& spec, const std::vector<RunRecord>& r
   std::ostringstream out;
   char buf[512];
   std::snprintf(buf, sizeof buf,
-                "%s (median %.6g) against each other optimizer, Holm over %zu pairs\n",
-                control.c_str(), control_median, pairs.size());
-  out << buf;
+                " (median %.6g) against each other optimizer, Holm over %zu pairs\n",
+                control_median, pairs.size());
+  out << control << buf;
   std::snprintf(buf, sizeof buf, "%-26s %12s %10s %10s %6s  %s\n", "optimizer", "median", "p",
                 "Holm p", "A12", "verdict");
   out << buf;
@@ -71,9 +74,9 @@ std::string ControlTable(const ReportSpec& spec, const std::vector<RunRecord>& r
     const char* verdict = s.p_holm >= 0.05 ? "not significant"
                           : s.a12 > 0.5    ? "control better"
                                            : "control worse";
-    std::snprintf(buf, sizeof buf, "%-26s %12.6g %10.3g %10.3g %6.2f  %s\n", s.b.c_str(),
+    std::snprintf(buf, sizeof buf, " %12.6g %10.3g %10.3g %6.2f  %s\n",
                   SummarizeFinals(spec, runs, s.b).median, s.test.p, s.p_holm, s.a12, verdict);
-    out << buf;
+    out << s.b << std::string(s.b.size() < 26 ? 26 - s.b.size() : 0, ' ') << buf;
   }
   return out.str();
 }

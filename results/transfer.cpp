@@ -210,11 +210,14 @@ std::string TransferTable(const ReportSpec& spec, const std::vector<TransferStat
   out << buf;
   for (size_t i = 0; i < rows.size(); ++i) {
     const std::string wins = SignificantWins(pairs, rows[i].optimizer);
-    std::snprintf(buf, sizeof buf, "%-4zu %-14s %4zu %10.4g %10.4g %10.4g %9.4g %8.0f%%  %s%s\n",
-                  i + 1, rows[i].optimizer.c_str(), rows[i].runs, rows[i].nominal, rows[i].median,
-                  rows[i].worst, rows[i].nominal - rows[i].median, 100 * rows[i].feasible_share,
-                  wins.empty() ? "" : "* ", wins.c_str());
-    out << buf;
+    // The name and the wins are appended whole: a large field outgrows any fixed buffer.
+    const std::string& name = rows[i].optimizer;
+    std::snprintf(buf, sizeof buf, "%-4zu ", i + 1);
+    out << buf << name << std::string(name.size() < 14 ? 14 - name.size() : 0, ' ');
+    std::snprintf(buf, sizeof buf, " %4zu %10.4g %10.4g %10.4g %9.4g %8.0f%%  ", rows[i].runs,
+                  rows[i].nominal, rows[i].median, rows[i].worst, rows[i].nominal - rows[i].median,
+                  100 * rows[i].feasible_share);
+    out << buf << (wins.empty() ? "" : "* ") << wins << "\n";
   }
   return out.str();
 }

@@ -3,8 +3,10 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <sstream>
 
 #include "objective/input_error.hpp"
+#include "results/ranked_table.hpp"
 #include "results/summary_statistics.hpp"
 
 namespace gaitopt::results {
@@ -146,6 +148,37 @@ TEST(Control, TestsTheControlAgainstEachOtherWithHolmOverThosePairsOnly) {
   } catch (const objective::InputError& e) {
     EXPECT_STREQ(e.what(), "control 'e' has no runs in this campaign: expected one of a, b, c, d");
   }
+}
+
+TEST(RankedTable, ALargeFieldKeepsOneLinePerOptimizerWithEveryWin) {
+  // 30 optimizers, each beating every later one completely (long "better than" lists).
+  ReportSpec spec;
+  spec.budget = 1;
+  std::vector<RunRecord> runs;
+  for (int k = 0; k < 30; ++k) {
+    const std::string name = "optimizer_with_a_long_name_" + std::to_string(k);
+    spec.optimizers.push_back(name);
+    std::vector<double> finals;
+    for (int i = 0; i < 15; ++i) finals.push_back(1000.0 - 20.0 * k + i);
+    AddRuns(runs, name, finals);
+  }
+  const std::string table = RankedTable(spec, runs);
+  EXPECT_EQ(std::count(table.begin(), table.end(), '\n'), 31);
+  std::istringstream lines(table);
+  std::string line;
+  std::getline(lines, line);  // the header
+  for (int k = 0; k < 30; ++k) {
+    ASSERT_TRUE(std::getline(lines, line));
+    const std::string name = "optimizer_with_a_long_name_" + std::to_string(k);
+    EXPECT_EQ(
+        line.substr(0, 5 + name.size()),
+        std::to_string(k + 1) + std::string(4 - std::to_string(k + 1).size(), ' ') + " " + name);
+    // Every later optimizer is listed as beaten, the last one included.
+    if (k < 29)
+      EXPECT_NE(line.find("optimizer_with_a_long_name_29 (p="), std::string::npos) << line;
+  }
+  const std::string control = ControlTable(spec, runs, spec.optimizers[0]);
+  EXPECT_EQ(std::count(control.begin(), control.end(), '\n'), 31);
 }
 
 TEST(Quantile, InterpolatesLikeNumpy) {
