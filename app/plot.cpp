@@ -76,23 +76,18 @@ int RunPlot(int argc, char** argv) {
       throw UsageError("--optimizers applies to a campaign folder (manifest.json), not '" + dir +
                        "'");
     only = results::SplitList(vm["optimizers"].as<std::string>(), "--optimizers");
-    for (size_t i = 0; i < only.size(); ++i)
-      for (size_t j = i + 1; j < only.size(); ++j)
-        if (only[i] == only[j]) throw UsageError("--optimizers lists '" + only[i] + "' twice");
+    results::CheckNoRepeats(only, "--optimizers");
   }
   for (const auto& campaign : campaigns) {
     try {
       const results::ReportSpec spec = results::ReadReportSpec(campaign.string());
       const auto runs = results::ReadRuns(campaign.string(), spec);
-      std::string with_runs;
-      for (const auto& name : spec.optimizers)
-        if (!results::RunsOf(runs, name).empty())
-          with_runs += (with_runs.empty() ? "" : ", ") + name;
       for (const auto& name : only) {
-        if (results::RunsOf(runs, name).empty())
-          throw UsageError("--optimizers item '" + name + "' has no finished runs in " +
-                           campaign.string() + ": expected some of " +
-                           (with_runs.empty() ? "(none has finished runs yet)" : with_runs));
+        if (!results::RunsOf(runs, name).empty()) continue;
+        const std::string with_runs = results::OptimizersWithRuns(spec, runs);
+        throw UsageError("--optimizers item '" + name + "' has no finished runs in " +
+                         campaign.string() + ": expected some of " +
+                         (with_runs.empty() ? "(none has finished runs yet)" : with_runs));
       }
     } catch (const results::RecordError& e) {
       throw UsageError(std::string(e.what()) + ": cannot plot " + campaign.string() +

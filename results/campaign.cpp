@@ -19,6 +19,7 @@
 #include "results/folder_identity.hpp"
 #include "results/run_files.hpp"
 #include "results/statistics.hpp"
+#include "results/sweep_values.hpp"
 #include "sim/ode_runtime.hpp"
 
 namespace gaitopt::results {
@@ -124,12 +125,13 @@ std::optional<std::vector<std::string>> ExtendedOptimizers(const nlohmann::json&
   if (!recorded.is_object() || !extended.is_object() || recorded == extended) return std::nullopt;
   for (const char* key : {"optimizers", "optimizer_options"})
     if (!recorded.contains(key) || !extended.contains(key)) return std::nullopt;
-  for (const auto& [key, value] : recorded.items()) {
-    if (key == "optimizers" || key == "optimizer_options") continue;
-    if (!extended.contains(key) || extended[key] != value) return std::nullopt;
+  // Everything but the optimizers and their options must be the same.
+  nlohmann::json old_rest = recorded, new_rest = extended;
+  for (auto* rest : {&old_rest, &new_rest}) {
+    rest->erase("optimizers");
+    rest->erase("optimizer_options");
   }
-  for (const auto& [key, value] : extended.items())
-    if (!recorded.contains(key)) return std::nullopt;
+  if (old_rest != new_rest) return std::nullopt;
   const nlohmann::json& old_names = recorded["optimizers"];
   const nlohmann::json& new_names = extended["optimizers"];
   const nlohmann::json& old_options = recorded["optimizer_options"];
@@ -223,10 +225,7 @@ ResolvedCampaign ResolveCampaign(const CampaignSpec& spec) {
                          ? std::vector<double>{0.25, 0.3, 0.35, 0.4}
                          : std::vector<double>{1, 1e-2, 1e-4, 1e-8};
   }
-  for (size_t i = 0; i < config.optimizers.size(); ++i)
-    for (size_t j = i + 1; j < config.optimizers.size(); ++j)
-      if (config.optimizers[i] == config.optimizers[j])
-        throw InputError("optimizers lists '" + config.optimizers[i] + "' twice");
+  CheckNoRepeats(config.optimizers, "optimizers");
   try {
     optimizers::CheckOptimizerSettings(
         config.optimizers, config.optimizer_settings, config.dimension,

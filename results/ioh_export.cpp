@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "results/run_files.hpp"
+#include "results/run_folder.hpp"
 #include "results/summary_statistics.hpp"
 
 namespace gaitopt::results {
@@ -29,9 +30,7 @@ void ExportIoh(const std::string& out, const ReportSpec& spec, const std::vector
   for (const auto& name : spec.optimizers) {
     const std::vector<const RunRecord*> mine = RunsOf(runs, name);
     if (mine.empty()) continue;
-    std::string safe = name;
-    std::replace(safe.begin(), safe.end(), '>', '+');
-    const fs::path dir = fs::path(out) / "ioh" / safe;
+    const fs::path dir = fs::path(out) / "ioh" / SafeOptimizerName(name);
     const std::string data_dir = "data_f1_" + spec.objective;
     const std::string dat_name = "IOHprofiler_f1_DIM" + std::to_string(spec.dimension) + ".dat";
     fs::create_directories(dir / data_dir);

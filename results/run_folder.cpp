@@ -31,10 +31,14 @@ std::vector<std::string> SplitCsv(const std::string& line) {
 
 }  // namespace
 
-std::string RunFolder(const std::string& out, const std::string& optimizer, std::uint64_t seed) {
+std::string SafeOptimizerName(const std::string& optimizer) {
   std::string safe = optimizer;
   std::replace(safe.begin(), safe.end(), '>', '+');
-  return (fs::path(out) / "runs" / safe / std::to_string(seed)).string();
+  return safe;
+}
+
+std::string RunFolder(const std::string& out, const std::string& optimizer, std::uint64_t seed) {
+  return (fs::path(out) / "runs" / SafeOptimizerName(optimizer) / std::to_string(seed)).string();
 }
 
 void RecordRun(const std::string& folder, const objective::Problem& problem,

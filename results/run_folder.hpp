@@ -62,7 +62,10 @@ class RecordError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-// Folder of one run: DIR/runs/<optimizer with '>' as '+'>/<seed>.
+// An optimizer's name as a file or folder name: a chain's '>' as '+' (names are otherwise
+// letters, digits, '_', '-' and '.').
+std::string SafeOptimizerName(const std::string& optimizer);
+// Folder of one run: DIR/runs/<SafeOptimizerName>/<seed>.
 std::string RunFolder(const std::string& out, const std::string& optimizer, std::uint64_t seed);
 
 // Records one finished run in `folder` (created): trace.csv, best.json, then run.json last, each

@@ -1,7 +1,6 @@
 #include "results/summary_statistics.hpp"
 
 #include <algorithm>
-#include <cctype>
 #include <cmath>
 #include <optional>
 #include <sstream>
@@ -51,6 +50,13 @@ std::vector<const RunRecord*> RunsOf(const std::vector<RunRecord>& runs, const s
   return out;
 }
 
+std::string OptimizersWithRuns(const ReportSpec& spec, const std::vector<RunRecord>& runs) {
+  std::string names;
+  for (const auto& name : spec.optimizers)
+    if (!RunsOf(runs, name).empty()) names += (names.empty() ? "" : ", ") + name;
+  return names;
+}
+
 namespace {
 
 // The pair (a, b) tested on their final values, when both have runs (p_holm left at 1).
@@ -93,11 +99,9 @@ std::vector<PairStats> AgainstControl(const ReportSpec& spec, const std::vector<
                                       const std::string& control) {
   if (std::find(spec.optimizers.begin(), spec.optimizers.end(), control) == spec.optimizers.end() ||
       RunsOf(runs, control).empty()) {
-    std::string known;
-    for (const auto& name : spec.optimizers)
-      if (!RunsOf(runs, name).empty()) known += (known.empty() ? "" : ", ") + name;
     throw objective::InputError("control '" + control +
-                                "' has no runs in this campaign: expected one of " + known);
+                                "' has no runs in this campaign: expected one of " +
+                                OptimizersWithRuns(spec, runs));
   }
   std::vector<PairStats> pairs;
   for (const auto& other : spec.optimizers) {
@@ -236,13 +240,7 @@ std::string ControlCsv(const ReportSpec& spec, const std::vector<RunRecord>& run
 }
 
 std::string ControlCsvName(const std::string& control) {
-  std::string name = "stats_vs_";
-  for (char c : control) {
-    const bool kept =
-        std::isalnum(static_cast<unsigned char>(c)) || c == '.' || c == '_' || c == '-';
-    name += kept ? c : c == '>' ? '+' : '_';
-  }
-  return name + ".csv";
+  return "stats_vs_" + SafeOptimizerName(control) + ".csv";
 }
 
 std::pair<ReportSpec, std::vector<RunRecord>> HypervolumeView(const ReportSpec& spec,

@@ -26,6 +26,8 @@ FinalStats SummarizeFinals(const ReportSpec& spec, const std::vector<RunRecord>&
 
 // The runs of one optimizer, in the order given.
 std::vector<const RunRecord*> RunsOf(const std::vector<RunRecord>& runs, const std::string& name);
+// The spec's optimizers that have runs, in its order, as "a, b, c" (for messages).
+std::string OptimizersWithRuns(const ReportSpec& spec, const std::vector<RunRecord>& runs);
 // Cost view of a value: lower is better; a missing (NaN) value is the worst (+inf).
 double ReportCost(const ReportSpec& spec, double v);
 
@@ -50,8 +52,7 @@ std::vector<PairStats> AgainstControl(const ReportSpec& spec, const std::vector<
 // AgainstControl as CSV, with stats.csv's columns (optimizer_a is the control).
 std::string ControlCsv(const ReportSpec& spec, const std::vector<RunRecord>& runs,
                        const std::string& control);
-// The file ControlCsv is written to: stats_vs_<control>.csv ('>' of a chain becomes '+', as in
-// its run folder; any other character but a letter, digit, '.', '_' or '-' becomes '_').
+// The file ControlCsv is written to: stats_vs_<SafeOptimizerName(control)>.csv.
 std::string ControlCsvName(const std::string& control);
 
 // Per-optimizer summary table (CSV text); see README for the columns.

@@ -24,6 +24,12 @@ std::vector<std::string> SplitList(const std::string& text, const std::string& w
   return items;
 }
 
+void CheckNoRepeats(const std::vector<std::string>& items, const std::string& what) {
+  for (size_t i = 0; i < items.size(); ++i)
+    for (size_t j = i + 1; j < items.size(); ++j)
+      if (items[i] == items[j]) throw InputError(what + " lists '" + items[i] + "' twice");
+}
+
 std::vector<std::string> ParseSweepValues(const std::optional<std::string>& values,
                                           const std::optional<std::string>& range, bool log) {
   if (values.has_value() == range.has_value())

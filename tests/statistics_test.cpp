@@ -174,8 +174,9 @@ TEST(RankedTable, ALargeFieldKeepsOneLinePerOptimizerWithEveryWin) {
         line.substr(0, 5 + name.size()),
         std::to_string(k + 1) + std::string(4 - std::to_string(k + 1).size(), ' ') + " " + name);
     // Every later optimizer is listed as beaten, the last one included.
-    if (k < 29)
+    if (k < 29) {
       EXPECT_NE(line.find("optimizer_with_a_long_name_29 (p="), std::string::npos) << line;
+    }
   }
   const std::string control = ControlTable(spec, runs, spec.optimizers[0]);
   EXPECT_EQ(std::count(control.begin(), control.end(), '\n'), 31);
