@@ -1,0 +1,231 @@
+# Sphinx configuration of gaitopt's documentation site: Markdown pages (MyST), the C++ API
+# reference from Doxygen's XML (Breathe), the furo theme. Build it with scripts/docs.sh, which
+# runs Doxygen first and then `/usr/bin/python3 -m sphinx -W --keep-going -b html docs
+# build/docs/html` (warnings are errors). Everything here is a Debian package: python3-sphinx,
+# python3-myst-parser, python3-breathe, furo.
+import os
+import re
+
+here = os.path.dirname(os.path.abspath(__file__))
+root = os.path.dirname(here)
+
+
+def project_version():
+    # The version is CMake's (the top-level project() call), never a second copy.
+    with open(os.path.join(root, 'CMakeLists.txt'), encoding='utf-8') as f:
+        match = re.search(r'project\(\s*gaitopt\s+VERSION\s+([0-9.]+)', f.read())
+    return match.group(1) if match else 'unknown'
+
+
+project = 'gaitopt'
+author = 'the gaitopt developers'
+copyright = '2026, the gaitopt developers (MIT License)'
+version = release = project_version()
+
+extensions = ['myst_parser', 'breathe']
+source_suffix = {'.md': 'markdown'}
+root_doc = 'index'
+# Helpers of the build that are not pages.
+exclude_patterns = ['_build', 'Thumbs.db', '.DS_Store', 'Doxyfile', '*.py']
+
+# MyST: heading anchors so pages link to each other's sections as GitHub does
+# ([text](optimizers.md#adding-an-optimizer)); dollar math for the few formulas.
+myst_heading_anchors = 3
+myst_enable_extensions = ['dollarmath', 'deflist']
+
+# Command and output blocks are shown as written, not highlighted as Python.
+highlight_language = 'none'
+
+# Breathe: one project, the XML that scripts/docs.sh has Doxygen write.
+breathe_projects = {
+    'gaitopt': os.environ.get('GAITOPT_DOXYGEN_XML',
+                              os.path.join(root, 'build', 'docs', 'doxygen', 'xml')),
+}
+breathe_default_project = 'gaitopt'
+breathe_domain_by_extension = {'hpp': 'cpp'}
+breathe_default_members = ('members',)
+breathe_show_include = True
+
+html_theme = 'furo'
+html_title = 'gaitopt ' + release
+html_static_path = []
+
+
+# ---- Generated parts of api.md (at each build, so moved or new headers and the Python stub's
+# entries are never out of date): `<!-- generated: headers -->` becomes one doxygenfile section
+# per public header that the page does not already render, `<!-- generated: python -->` the
+# entries of python/gaitopt.pyi in Sphinx's Python domain.
+import ast
+import xml.etree.ElementTree as ElementTree
+
+LAYERS = ['sim', 'objective', 'optimizers', 'results', 'experiments']
+
+
+def xml_text(node):
+    """A Doxygen description as one line of Markdown text (escaped)."""
+    if node is None:
+        return ''
+    text = ' '.join(''.join(node.itertext()).split())
+    return re.sub(r'([\\`*_\[\]<>#|{}$])', r'\\\1', text)
+
+
+def doxygen_entities(xml_dir):
+    """{header path: [(line, directive, name, options)]} of what Doxygen found, and each
+    header's description. Classes are listed at namespace level only (nested ones render inside
+    them); namespace members (functions, enums, type aliases, variables) by the file that
+    declares them."""
+    index = ElementTree.parse(os.path.join(xml_dir, 'index.xml')).getroot()
+    entities, descriptions = {}, {}
+
+    def relative(path):
+        return os.path.relpath(path, root) if os.path.isabs(path) else path
+
+    for compound in index.findall('compound'):
+        kind = compound.get('kind')
+        if kind not in ('file', 'class', 'struct', 'union', 'namespace'):
+            continue
+        definition = ElementTree.parse(
+            os.path.join(xml_dir, compound.get('refid') + '.xml')).getroot().find('compounddef')
+        location = definition.find('location')
+        if kind == 'file':
+            if location is not None and location.get('file', '').endswith('.hpp'):
+                path = relative(location.get('file'))
+                entities.setdefault(path, [])
+                descriptions[path] = xml_text(definition.find('briefdescription')) + (
+                    ' ' + xml_text(definition.find('detaileddescription'))).rstrip()
+            continue
+        if kind in ('class', 'struct', 'union'):
+            name = definition.findtext('compoundname')
+            if definition.get('prot') not in (None, 'public') or location is None:
+                continue
+            if compound_is_nested(name, index):
+                continue
+            entities.setdefault(relative(location.get('file')), []).append(
+                (int(location.get('line', 0)), 'doxygen' + kind, name))
+            continue
+        namespace = definition.findtext('compoundname')
+        for member in definition.iter('memberdef'):
+            member_kind = member.get('kind')
+            where = member.find('location')
+            if where is None or member.get('prot') != 'public':
+                continue
+            qualified = namespace + '::' + member.findtext('name')
+            if member_kind == 'function':
+                target = qualified + (member.findtext('argsstring') or '()')
+                directive = 'doxygenfunction'
+            elif member_kind in ('enum', 'typedef', 'variable'):
+                target, directive = qualified, 'doxygen' + member_kind
+            else:
+                continue
+            entities.setdefault(relative(where.get('file')), []).append(
+                (int(where.get('line', 0)), directive, target))
+    return entities, descriptions
+
+
+def compound_is_nested(name, index):
+    parent = name.rsplit('::', 1)[0] if '::' in name else ''
+    return any(c.get('kind') in ('class', 'struct', 'union') and c.findtext('name') == parent
+               for c in index.findall('compound'))
+
+
+def layer_order(path):
+    top = path.split('/')[0]
+    return (LAYERS.index(top) if top in LAYERS else len(LAYERS), path)
+
+
+def headers_section(page):
+    """Every public header not rendered explicitly on the page, with each of its entities that
+    the page does not render itself."""
+    explicit = set(re.findall(r'\{doxygen\w+\}\s+([^\s(]+)', page))
+    entities, descriptions = doxygen_entities(breathe_projects['gaitopt'])
+    lines, layer = [], None
+    for path in sorted(entities, key=layer_order):
+        remaining = [(line, directive, target) for line, directive, target in entities[path]
+                     if target.split('(')[0] not in explicit]
+        if not remaining and len(entities[path]) > 0:
+            continue
+        top = path.split('/')[0]
+        if top != layer:
+            layer = top
+            lines += ['### `%s/`' % top, '']
+        lines += ['#### `%s`' % path, '']
+        if descriptions.get(path):
+            lines += [descriptions[path], '']
+        for _, directive, target in sorted(remaining):
+            options = [':members:'] if directive in ('doxygenclass', 'doxygenstruct',
+                                                       'doxygenunion') else []
+            lines += ['```{%s} %s' % (directive, target)] + options + ['```', '']
+    return '\n'.join(lines)
+
+
+def python_section(stub_path):
+    """The stub's classes, functions and module attributes as py: directives with their docs."""
+    with open(stub_path, encoding='utf-8') as f:
+        module = ast.parse(f.read())
+    out = ['```{py:module} gaitopt', '```', '']
+
+    def doc(node):
+        text = ast.get_docstring(node) or ''
+        return [line for line in text.split('\n')]
+
+    def signature(node):
+        args = ast.unparse(node.args)
+        returns = ' -> ' + ast.unparse(node.returns) if node.returns else ''
+        return '%s(%s)%s' % (node.name, args, returns)
+
+    def block(directive, target, body, options=(), fence='```'):
+        lines = [fence + '{%s} %s' % (directive, target)]
+        lines += [':%s: %s' % option for option in options]
+        if body:
+            lines += [''] if options else []
+            lines += body
+        lines += [fence, '']
+        return lines
+
+    aliases = []
+    for node in module.body:
+        if isinstance(node, ast.ClassDef):
+            bases = ', '.join(ast.unparse(b) for b in node.bases)
+            inner = []
+            for item in node.body:
+                if not isinstance(item, ast.FunctionDef):
+                    continue
+                names = [ast.unparse(d) for d in item.decorator_list]
+                if 'property' in names:
+                    options = [('type', ast.unparse(item.returns))] if item.returns else []
+                    inner += block('py:property', item.name, doc(item), options)
+                else:
+                    self_less = ast.FunctionDef(name=item.name, args=item.args, body=[],
+                                                decorator_list=[], returns=item.returns)
+                    self_less.args = ast.arguments(
+                        posonlyargs=item.args.posonlyargs, args=item.args.args[1:],
+                        vararg=item.args.vararg, kwonlyargs=item.args.kwonlyargs,
+                        kw_defaults=item.args.kw_defaults, kwarg=item.args.kwarg,
+                        defaults=item.args.defaults)
+                    inner += block('py:method', signature(self_less), doc(item))
+            body = doc(node) + ([''] if doc(node) else []) + inner
+            out += block('py:class', '%s(%s)' % (node.name, bases) if bases else node.name,
+                         body, fence='````')
+        elif isinstance(node, ast.FunctionDef):
+            out += block('py:function', signature(node), doc(node))
+        elif isinstance(node, ast.AnnAssign):
+            out += block('py:data', node.target.id, [], [('type', ast.unparse(node.annotation))])
+        elif isinstance(node, ast.Assign):
+            aliases.append('- `%s = %s`' % (node.targets[0].id, ast.unparse(node.value)))
+    if aliases:
+        out += ['Type names the stub uses:', ''] + aliases + ['']
+    return '\n'.join(out)
+
+
+def fill_generated(app, docname, source):
+    if docname != 'api':
+        return
+    page = source[0]
+    page = page.replace('<!-- generated: headers -->', headers_section(page))
+    page = page.replace('<!-- generated: python -->',
+                        python_section(os.path.join(root, 'python', 'gaitopt.pyi')))
+    source[0] = page
+
+
+def setup(app):
+    app.connect('source-read', fill_generated)

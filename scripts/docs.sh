@@ -1,0 +1,52 @@
+#!/usr/bin/env bash
+# Builds the documentation site into build/docs/html: Doxygen's XML of the public headers of
+# sim/ objective/ optimizers/ results/ experiments/ (every *.hpp below the folders that exist,
+# docs/Doxyfile), then Sphinx with MyST (the Markdown pages of docs/), Breathe (the API
+# reference) and the furo theme, warnings as errors. Needs only Debian's packages: doxygen
+# python3-sphinx python3-myst-parser python3-breathe furo (scripts/setup.sh installs them), run
+# with Debian's /usr/bin/python3. Builds no C++. Prints the time and the warning counts; exits
+# non-zero on any Sphinx warning.
+# Usage: scripts/docs.sh [OUT]   (OUT defaults to build/docs)
+set -euo pipefail
+cd "$(dirname "$0")/.."
+root="$PWD"
+out="${1:-build/docs}"
+case "$out" in /*) ;; *) out="$root/$out" ;; esac
+python=/usr/bin/python3
+start=$(date +%s)
+
+command -v doxygen >/dev/null || { echo "docs: doxygen not found (apt-get install doxygen, or scripts/setup.sh)" >&2; exit 1; }
+"$python" -c 'import sphinx, myst_parser, breathe, furo' 2>/dev/null || {
+  echo "docs: $python cannot import sphinx, myst_parser, breathe and furo" \
+       "(apt-get install python3-sphinx python3-myst-parser python3-breathe furo, or scripts/setup.sh)" >&2
+  exit 1
+}
+
+inputs=()
+for layer in sim objective optimizers results experiments; do
+  [ -d "$layer" ] && inputs+=("$root/$layer")
+done
+
+rm -rf "$out/doxygen" "$out/html" "$out/doctrees"
+mkdir -p "$out/doxygen"
+{
+  cat docs/Doxyfile
+  echo "INPUT = ${inputs[*]}"
+  echo "OUTPUT_DIRECTORY = $out/doxygen"
+  echo "STRIP_FROM_PATH = $root"
+  echo "STRIP_FROM_INC_PATH = $root"
+  echo "INPUT_FILTER = \"$python $root/docs/doxygen_filter.py\""
+  echo "WARN_LOGFILE = $out/doxygen/warnings.log"
+} | doxygen -
+doxygen_warnings=$(grep -c 'warning:' "$out/doxygen/warnings.log" || true)
+echo "docs: doxygen: XML of $(ls "$out/doxygen/xml" | grep -c '_8hpp\.xml$') headers" \
+     "(${inputs[*]#$root/}), $doxygen_warnings doxygen warnings ($out/doxygen/warnings.log)"
+
+status=0
+GAITOPT_DOXYGEN_XML="$out/doxygen/xml" "$python" -m sphinx -W --keep-going -b html \
+  -d "$out/doctrees" docs "$out/html" 2> >(tee "$out/sphinx-warnings.log" >&2) || status=$?
+sleep 0.2  # let tee finish writing the log
+sphinx_warnings=$(grep -c -i 'warning' "$out/sphinx-warnings.log" || true)
+echo "docs: sphinx: $sphinx_warnings warnings, exit $status; $(( $(date +%s) - start )) s;" \
+     "open $out/html/index.html"
+exit "$status"
