@@ -13,6 +13,7 @@ packages=(
   python3-dev pybind11-dev python3-pybind11 python3-scipy python3-deap python3-pytest
   clang libclang-rt-14-dev
   libjs-three ffmpeg chromium
+  doxygen python3-sphinx python3-myst-parser python3-breathe furo
 )
 missing=()
 for p in "${packages[@]}"; do
