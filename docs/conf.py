@@ -217,10 +217,38 @@ def python_section(stub_path):
     return '\n'.join(out)
 
 
+def follow_moves(page, xml_dir):
+    """The page with each explicit doxygenclass/struct/function target that Doxygen does not know
+    under its namespace renamed to the one namespace where it knows that name (a runner moved
+    from gaitopt::results to gaitopt::experiments, say), with a note in the build's output. A
+    name found in no namespace, or in several, is left for Breathe to report."""
+    index = ElementTree.parse(os.path.join(xml_dir, 'index.xml')).getroot()
+    known = set()
+    for compound in index.findall('compound'):
+        name = compound.findtext('name')
+        known.add(name)
+        for member in compound.findall('member'):
+            known.add(name + '::' + member.findtext('name'))
+
+    def rename(match):
+        directive, target, rest = match.group(1), match.group(2), match.group(3)
+        if target in known or '::' not in target:
+            return match.group(0)
+        short = target.rsplit('::', 1)[1]
+        found = sorted({k for k in known if k.endswith('::' + short)
+                        and k.startswith(target.split('::')[0] + '::')})
+        if len(found) != 1:
+            return match.group(0)
+        print('api.md: %s %s is %s in this tree' % (directive, target, found[0]))
+        return '```{%s} %s%s' % (directive, found[0], rest)
+
+    return re.sub(r'```\{(doxygen(?:class|struct|function))\} ([\w:]+)(.*)', rename, page)
+
+
 def fill_generated(app, docname, source):
     if docname != 'api':
         return
-    page = source[0]
+    page = follow_moves(source[0], breathe_projects['gaitopt'])
     page = page.replace('<!-- generated: headers -->', headers_section(page))
     page = page.replace('<!-- generated: python -->',
                         python_section(os.path.join(root, 'python', 'gaitopt.pyi')))
