@@ -86,16 +86,18 @@ add_subdirectory(sim)
 add_subdirectory(objective)
 add_subdirectory(optimizers)
 add_subdirectory(results)
+add_subdirectory(experiments)
 add_subdirectory(mpi)
 add_subdirectory(app)
 
 # The installed CMake package: find_package(gaitopt) gives gaitopt::sim, ::objective, ::pagmo,
-# ::optimizers and ::results (static libraries carrying their dependencies), plus the CLI.
+# ::optimizers, ::results and ::experiments (static libraries carrying their dependencies), plus the CLI.
 include(CMakePackageConfigHelpers)
-foreach(layer sim objective pagmo optimizers results)
+foreach(layer sim objective pagmo optimizers results experiments)
   set_target_properties(gaitopt_${layer} PROPERTIES EXPORT_NAME ${layer})
 endforeach()
 install(TARGETS gaitopt_sim gaitopt_objective gaitopt_pagmo gaitopt_optimizers gaitopt_results
+  gaitopt_experiments
   EXPORT gaitoptTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(TARGETS gaitopt RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 set(GAITOPT_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/gaitopt)

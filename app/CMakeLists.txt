@@ -5,7 +5,7 @@ add_library(gaitopt_cli STATIC
 add_library(gaitopt::cli ALIAS gaitopt_cli)
 target_include_directories(gaitopt_cli PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(gaitopt_cli
-  PUBLIC gaitopt::results gaitopt::mpi Boost::program_options nlohmann_json::nlohmann_json
+  PUBLIC gaitopt::experiments gaitopt::mpi Boost::program_options nlohmann_json::nlohmann_json
   PRIVATE gaitopt_warnings)
 target_compile_definitions(gaitopt_cli PRIVATE GAITOPT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 

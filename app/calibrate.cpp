@@ -1,5 +1,5 @@
 // gaitopt calibrate: fit sim.* settings to measured walks -> calibration.json, fit.csv, trace.
-#include "results/calibrate.hpp"
+#include "experiments/calibrate.hpp"
 
 #include <iostream>
 
@@ -34,16 +34,16 @@ int RunCalibrate(int argc, char** argv) {
                         &vm, nullptr, SettingsHelp())) {
     return 0;
   }
-  results::CalibrateSpec spec;
+  experiments::CalibrateSpec spec;
   spec.targets_path = vm["targets"].as<std::string>();
   for (const auto& f : vm["fit"].as<std::vector<std::string>>())
-    spec.fit.push_back(results::ParseFitParameter(f));
+    spec.fit.push_back(experiments::ParseFitParameter(f));
   spec.optimizer = vm["optimizer"].as<std::string>();
   spec.budget = vm["budget"].as<long>();
   spec.seed = vm["seed"].as<unsigned long long>();
   spec.threads = vm["threads"].as<int>();
   spec.out = vm["out"].as<std::string>();
-  auto split = results::SplitCalibrationSettings(CollectSettings(vm));
+  auto split = experiments::SplitCalibrationSettings(CollectSettings(vm));
   spec.fixed = std::move(split.fixed);
   spec.optimizer_settings = std::move(split.optimizer_settings);
   spec.command = CommandLine(argc, argv, "calibrate");
@@ -51,7 +51,7 @@ int RunCalibrate(int argc, char** argv) {
   // Under mpirun/srun: the pool over every rank (alone: nullptr, a pool of its own).
   if (auto* session = mpi::Session::Current(); session && !spec.Validate())
     spec.evaluator = session->ProcessEvaluator(spec.threads);
-  const results::CalibrateOutcome outcome = results::RunCalibrate(spec);
+  const experiments::CalibrateOutcome outcome = experiments::RunCalibrate(spec);
   if (vm.count("quiet")) return 0;
   if (outcome.already_complete) {
     std::cout << "calibration in " << spec.out << " is already complete (nothing rerun):\n"
@@ -63,7 +63,7 @@ int RunCalibrate(int argc, char** argv) {
             << " evaluations, loss " << r.best.value << " (wall time " << r.wall_time_s
             << " s)\nfitted:\n";
   for (const auto& [k, v] : outcome.fitted) std::cout << "  " << k << " = " << v << "\n";
-  std::cout << results::FitCsv(outcome.rows);
+  std::cout << experiments::FitCsv(outcome.rows);
   for (const auto& [gait, f] : outcome.fitness)
     std::cout << gait << " fitness (eq. 2, relative to manual) " << f << "\n";
   std::cout << "wrote " << spec.out

@@ -4,15 +4,15 @@
 #include <string>
 
 #include "app/cli.hpp"
-#include "results/campaign.hpp"
+#include "experiments/campaign.hpp"
 
 namespace gaitopt::app {
 
 // Adds every option of compare (with --out).
 void AddCampaignOptions(po::options_description& options);
-// The campaign the options describe (checked by results::RunCampaign); throws UsageError on
+// The campaign the options describe (checked by experiments::RunCampaign); throws UsageError on
 // what only the command line can get wrong (a malformed list or number).
-results::CampaignSpec CampaignSpecFrom(const po::variables_map& vm,
-                                       const std::vector<std::string>& command);
+experiments::CampaignSpec CampaignSpecFrom(const po::variables_map& vm,
+                                           const std::vector<std::string>& command);
 
 }  // namespace gaitopt::app

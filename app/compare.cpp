@@ -12,9 +12,9 @@
 #include "app/commands.hpp"
 #include "app/interrupt.hpp"
 #include "app/run_setup.hpp"
+#include "experiments/campaign.hpp"
 #include "mpi/mpi_session.hpp"
 #include "objective/parse.hpp"
-#include "results/campaign.hpp"
 #include "results/campaign_report.hpp"
 
 namespace gaitopt::app {
@@ -41,11 +41,12 @@ std::string PreviousFailure(const std::string& error) {
 
 // Prints the campaign's progress on stderr while its runs go: redrawn in place on a terminal, a
 // line per finished run otherwise.
-class ProgressPrinter : public results::CampaignObserver {
+class ProgressPrinter : public experiments::CampaignObserver {
  public:
   ProgressPrinter() : tty_(isatty(STDERR_FILENO) != 0) {}
   ~ProgressPrinter() override { OnRunsEnded(); }
-  void OnStarted(const results::CampaignStart& s, results::CampaignProgress& progress) override {
+  void OnStarted(const experiments::CampaignStart& s,
+                 experiments::CampaignProgress& progress) override {
     std::cerr << (s.resuming ? "resuming campaign in " : "campaign in ") << s.out << ": "
               << s.optimizers << " optimizers x " << s.seeds << " seeds, budget " << s.budget
               << ", " << s.threads << " threads\n";
@@ -84,7 +85,7 @@ class ProgressPrinter : public results::CampaignObserver {
   void Print(bool final_line) {
     const double elapsed =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-    const results::CampaignProgress& progress = *progress_;
+    const experiments::CampaignProgress& progress = *progress_;
     const long evals = progress.evaluations_done, total = progress.evaluations_total;
     const double rate = elapsed > 0 ? static_cast<double>(evals) / elapsed : 0;
     const double eta = rate > 0 ? static_cast<double>(total - evals) / rate : NAN;
@@ -109,7 +110,7 @@ class ProgressPrinter : public results::CampaignObserver {
     }
   }
 
-  results::CampaignProgress* progress_ = nullptr;
+  experiments::CampaignProgress* progress_ = nullptr;
   bool tty_;
   std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
   std::mutex mutex_;
@@ -145,9 +146,9 @@ void AddCampaignOptions(po::options_description& options) {
   AddSettingOptions(options);
 }
 
-results::CampaignSpec CampaignSpecFrom(const po::variables_map& vm,
-                                       const std::vector<std::string>& command) {
-  results::CampaignSpec spec;
+experiments::CampaignSpec CampaignSpecFrom(const po::variables_map& vm,
+                                           const std::vector<std::string>& command) {
+  experiments::CampaignSpec spec;
   spec.optimizers = SplitList(vm["optimizers"].as<std::string>(), "--optimizers");
   spec.budget = vm["budget"].as<long>();
   spec.seeds = vm["seeds"].as<int>();
@@ -189,7 +190,7 @@ int RunCompare(int argc, char** argv) {
           &vm, nullptr, SettingsHelp())) {
     return 0;
   }
-  results::CampaignSpec spec = CampaignSpecFrom(vm, CommandLine(argc, argv, "compare"));
+  experiments::CampaignSpec spec = CampaignSpecFrom(vm, CommandLine(argc, argv, "compare"));
   spec.extend = vm.count("extend") > 0;
   spec.stop = InterruptFlag();
   // Under mpirun/srun: the pool over every rank (alone: nullptr, a pool of its own).
@@ -197,7 +198,8 @@ int RunCompare(int argc, char** argv) {
     spec.evaluator = session->ProcessEvaluator(spec.threads);
   const bool quiet = vm.count("quiet") > 0;
   ProgressPrinter printer;
-  const results::CampaignOutcome outcome = results::RunCampaign(spec, quiet ? nullptr : &printer);
+  const experiments::CampaignOutcome outcome =
+      experiments::RunCampaign(spec, quiet ? nullptr : &printer);
   if (quiet && !outcome.previous_failure.empty())
     std::cerr << PreviousFailure(outcome.previous_failure) << "\n";
   for (const auto& line : outcome.redone) std::cerr << "gaitopt: redone: " << line << "\n";

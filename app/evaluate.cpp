@@ -6,10 +6,11 @@
 #include "app/cli.hpp"
 #include "app/commands.hpp"
 #include "app/run_setup.hpp"
+#include "experiments/evaluation_stream.hpp"
 #include "objective/checks.hpp"
 #include "objective/evaluation_fields.hpp"
+#include "objective/gait_json.hpp"
 #include "objective/objective_factory.hpp"
-#include "results/evaluation_stream.hpp"
 #include "results/run_files.hpp"
 
 namespace gaitopt::app {
@@ -91,15 +92,15 @@ int RunEvaluate(int argc, char** argv) {
   const bool print_gait = vm.count("print-gait") > 0;
 
   if (vm.count("stdin")) {
-    results::StreamOptions stream;
+    experiments::StreamOptions stream;
     stream.threads = threads;
     if (print_gait) {
       stream.decorate = [&](const std::vector<double>& x, nlohmann::json& answer) {
-        answer["gait"] = results::GaitJson(problem.Decode(x));
+        answer["gait"] = objective::GaitJson(problem.Decode(x));
       };
     }
-    const results::StreamSummary summary =
-        results::EvaluateStream(problem, std::cin, std::cout, stream);
+    const experiments::StreamSummary summary =
+        experiments::EvaluateStream(problem, std::cin, std::cout, stream);
     if (summary.bad > 0) {
       std::cerr << "gaitopt: error: " << summary.bad << " of " << summary.answered
                 << " stdin lines were bad, answered with an error object (first: line "
@@ -114,8 +115,8 @@ int RunEvaluate(int argc, char** argv) {
   const objective::Evaluation result = problem.Evaluate(genome);
   const sim::Gait gait = problem.Decode(genome);
   if (vm.count("json")) {
-    nlohmann::json j = results::EvaluationJson(problem, result);
-    if (print_gait) j["gait"] = results::GaitJson(gait);
+    nlohmann::json j = experiments::EvaluationJson(problem, result);
+    if (print_gait) j["gait"] = objective::GaitJson(gait);
     std::cout << j.dump() << "\n";
   } else {
     std::cout << EvaluationText(problem, result);

@@ -7,8 +7,8 @@
 #include "app/cli.hpp"
 #include "app/commands.hpp"
 #include "app/interrupt.hpp"
+#include "experiments/campaign.hpp"
 #include "mpi/mpi_session.hpp"
-#include "results/campaign.hpp"
 #include "results/campaign_report.hpp"
 #include "results/run_files.hpp"
 
@@ -93,7 +93,7 @@ int RunCommand(int argc, char** argv) {
               << "': expected evaluate, optimize, list, compare, sweep, sensitivity, calibrate, "
                  "replay, summarize, transfer, plot, view or report (see gaitopt --help)\n";
     return 2;
-  } catch (const gaitopt::results::Interrupted& e) {
+  } catch (const gaitopt::experiments::Interrupted& e) {
     std::cerr << "gaitopt: " << e.what() << "\n";
     return InterruptExitCode();
   } catch (const UsageError& e) {

@@ -1,5 +1,5 @@
 // gaitopt optimize: one optimizer, one seed, one budget -> trace.csv, best.json, run.json.
-#include "results/optimize.hpp"
+#include "experiments/optimize.hpp"
 
 #include <iostream>
 
@@ -29,7 +29,7 @@ int RunOptimize(int argc, char** argv) {
                         &vm, nullptr, SettingsHelp())) {
     return 0;
   }
-  results::OptimizeSpec spec;
+  experiments::OptimizeSpec spec;
   spec.optimizer = vm["optimizer"].as<std::string>();
   spec.budget = vm["budget"].as<long>();
   spec.seed = vm["seed"].as<unsigned long long>();
@@ -41,7 +41,7 @@ int RunOptimize(int argc, char** argv) {
   // Under mpirun/srun: the pool over every rank (alone: nullptr, a pool of its own).
   if (auto* session = mpi::Session::Current(); session && !spec.Validate())
     spec.evaluator = session->ProcessEvaluator(spec.threads);
-  const results::OptimizeOutcome outcome = results::RunOptimize(spec);
+  const experiments::OptimizeOutcome outcome = experiments::RunOptimize(spec);
   const optimizers::RunResult& result = outcome.result;
   const ObjectiveChoice& choice = spec.objective;
   const std::string& out = spec.out;

@@ -8,9 +8,10 @@
 #include "app/cli.hpp"
 #include "app/commands.hpp"
 #include "app/python_tools.hpp"
+#include "experiments/sweep_values.hpp"
+#include "objective/parse.hpp"
 #include "results/campaign_report.hpp"
 #include "results/summary_statistics.hpp"
-#include "results/sweep_values.hpp"
 
 namespace gaitopt::app {
 
@@ -75,8 +76,8 @@ int RunPlot(int argc, char** argv) {
     if (!fs::exists(fs::path(dir) / "manifest.json"))
       throw UsageError("--optimizers applies to a campaign folder (manifest.json), not '" + dir +
                        "'");
-    only = results::SplitList(vm["optimizers"].as<std::string>(), "--optimizers");
-    results::CheckNoRepeats(only, "--optimizers");
+    only = objective::SplitList(vm["optimizers"].as<std::string>(), "--optimizers");
+    objective::CheckNoRepeats(only, "--optimizers");
   }
   for (const auto& campaign : campaigns) {
     try {

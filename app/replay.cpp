@@ -1,5 +1,5 @@
 // gaitopt replay: one gait simulated and recorded in full, for pictures of the walk.
-#include "results/replay.hpp"
+#include "experiments/replay.hpp"
 
 #include <iostream>
 
@@ -26,13 +26,13 @@ int RunReplay(int argc, char** argv) {
     return 0;
   }
   const WalkOutputs outputs = CheckWalkOutputs(vm);  // before anything is written
-  results::ReplaySpec spec;
+  experiments::ReplaySpec spec;
   spec.settings = GaitSettingsFrom(CollectSettings(vm), nullptr);
   spec.x = ChooseGenome(vm, spec.settings, &spec.source);
   spec.every = vm["every"].as<int>();
   spec.out = vm["out"].as<std::string>();
   spec.command = CommandLine(argc, argv, "replay");
-  const results::ReplayOutcome r = results::RunReplay(spec);
+  const experiments::ReplayOutcome r = experiments::RunReplay(spec);
   std::cout << spec.source << ": distance " << r.walk.distance_m << " m, sway " << r.walk.sway_m
             << " m, min height " << r.walk.min_height_m << " m, fitness " << r.fitness << "\nwrote "
             << spec.out << "/{trajectory.csv,steps.csv,replay.json} (" << r.samples

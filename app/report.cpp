@@ -7,6 +7,7 @@
 #include "app/commands.hpp"
 #include "app/python_tools.hpp"
 #include "app/run_setup.hpp"
+#include "experiments/replay.hpp"
 #include "results/report_page.hpp"
 #include "results/run_files.hpp"
 
@@ -42,7 +43,7 @@ int RunReport(int argc, char** argv) {
   // The figures first (gaitopt plot's script), so a failure leaves no report folder.
   if (RunPythonScript(ScriptPath("plot.py"), {dir}) != 0)
     throw UsageError("the plot script failed on " + dir);
-  const results::ReportPageSpec spec = results::ReplayReportGaits(
+  const results::ReportPageSpec spec = experiments::ReplayReportGaits(
       dir, best, settings, out, !vm.count("no-manual"), CommandLine(argc, argv, "report"));
   const size_t bytes = results::WriteReportPage(spec, out + "/index.html");
   std::cout << "best gait: " << best.optimizer << " seed " << best.seed << ", " << best.value

@@ -7,19 +7,20 @@
 #include <vector>
 
 #include "app/cli.hpp"
+#include "experiments/sweep_values.hpp"
 #include "objective/objective_factory.hpp"
+#include "objective/parse.hpp"
 #include "optimizers/optimizer.hpp"
 #include "results/run_files.hpp"
-#include "results/sweep_values.hpp"
 
 namespace gaitopt::app {
 
 // The objective of a run, resolved and validated (objective/objective_factory.hpp).
 using ObjectiveChoice = objective::ObjectiveSpec;
+using objective::CheckThreads;
 using objective::MakeGaitProblem;
 using objective::MakeProblem;
 using results::CheckFreshOutput;
-using results::CheckThreads;
 
 // Adds --objective and --dim.
 void AddObjectiveOptions(po::options_description& options);
@@ -41,7 +42,7 @@ std::vector<double> ChooseGenome(const po::variables_map& vm,
                                  const objective::GaitSettings& settings, std::string* source);
 
 // Splits "a,b,c" into names (no empty items): the library's rule.
-using results::SplitList;
+using objective::SplitList;
 // The command line as a list of words (for the records).
 std::vector<std::string> CommandLine(int argc, char** argv, const std::string& command);
 

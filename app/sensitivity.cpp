@@ -1,5 +1,5 @@
 // gaitopt sensitivity: which parameters matter, around a gait (or a test-function point).
-#include "results/sensitivity.hpp"
+#include "experiments/sensitivity.hpp"
 
 #include <algorithm>
 #include <iostream>
@@ -9,6 +9,7 @@
 #include "app/interrupt.hpp"
 #include "app/run_setup.hpp"
 #include "mpi/mpi_session.hpp"
+#include "objective/parse.hpp"
 #include "results/run_files.hpp"
 
 namespace gaitopt::app {
@@ -45,9 +46,9 @@ int RunSensitivity(int argc, char** argv) {
   const std::string method = vm["method"].as<std::string>();
   if (method != "oat" && method != "morris")
     throw UsageError("--method '" + method + "' is unknown: expected oat or morris");
-  results::SensitivitySpec spec;
-  spec.method = method == "oat" ? results::SensitivityMethod::kOneAtATime
-                                : results::SensitivityMethod::kMorris;
+  experiments::SensitivitySpec spec;
+  spec.method = method == "oat" ? experiments::SensitivityMethod::kOneAtATime
+                                : experiments::SensitivityMethod::kMorris;
   optimizers::OptionValues rest;
   spec.objective = ResolveObjective(vm, &rest);
   if (!rest.empty())
@@ -70,7 +71,7 @@ int RunSensitivity(int argc, char** argv) {
     throw UsageError("--manual/--paper-optimized/--genome/--run need --objective gait");
   }
   spec.stop = InterruptFlag();
-  if (spec.method == results::SensitivityMethod::kMorris && !spec.parameters.empty()) {
+  if (spec.method == experiments::SensitivityMethod::kMorris && !spec.parameters.empty()) {
     std::cerr << "note: Morris moves all " << spec.objective.dimension << " parameters ("
               << spec.trajectories * (spec.objective.dimension + 1)
               << " evaluations); --params only selects the rows of morris.csv\n";
@@ -78,7 +79,7 @@ int RunSensitivity(int argc, char** argv) {
   // Under mpirun/srun: the pool over every rank (alone: nullptr, a pool of its own).
   if (auto* session = mpi::Session::Current(); session && !spec.Validate())
     spec.evaluator = session->ProcessEvaluator(spec.threads);
-  const results::SensitivityOutcome outcome = results::RunSensitivity(spec);
+  const experiments::SensitivityOutcome outcome = experiments::RunSensitivity(spec);
   const auto& order = outcome.ranking;
   const char* what = method == "oat" ? "fitness range over feasible points" : "mu*";
   std::cout << "most sensitive (" << what << "):";

@@ -6,8 +6,8 @@
 
 #include "app/cli.hpp"
 #include "app/commands.hpp"
+#include "experiments/external_run.hpp"
 #include "results/campaign_report.hpp"
-#include "results/external_run.hpp"
 
 namespace gaitopt::app {
 
@@ -35,7 +35,7 @@ int RunSummarize(int argc, char** argv) {
     throw UsageError("'" + dir + "' is not a folder: expected a campaign folder");
   std::optional<std::string> control;
   if (vm.count("control")) control = vm["control"].as<std::string>();
-  const results::RefreshOutcome outcome = results::RefreshCampaign(dir, control);
+  const experiments::RefreshOutcome outcome = experiments::RefreshCampaign(dir, control);
   std::cout << results::RankedTable(outcome.report, outcome.runs);
   if (control) std::cout << "\n" << results::ControlTable(outcome.report, outcome.runs, *control);
   std::string files = "summary.csv,stats.csv";

@@ -1,5 +1,5 @@
 // gaitopt sweep: one campaign per value of a setting or optimizer option.
-#include "results/sweep.hpp"
+#include "experiments/sweep.hpp"
 
 #include <iostream>
 
@@ -7,10 +7,10 @@
 #include "app/commands.hpp"
 #include "app/interrupt.hpp"
 #include "app/run_setup.hpp"
+#include "experiments/sweep_values.hpp"
 #include "mpi/mpi_session.hpp"
 #include "objective/parse.hpp"
 #include "results/run_files.hpp"
-#include "results/sweep_values.hpp"
 
 namespace gaitopt::app {
 
@@ -20,11 +20,11 @@ std::vector<std::string> SweepValues(const po::variables_map& vm) {
   auto text = [&](const char* name) {
     return vm.count(name) ? std::optional<std::string>(vm[name].as<std::string>()) : std::nullopt;
   };
-  return results::ParseSweepValues(text("values"), text("range"), vm.count("log") > 0);
+  return experiments::ParseSweepValues(text("values"), text("range"), vm.count("log") > 0);
 }
 
 // Prints which campaign of the sweep runs and each optimizer's median.
-class SweepPrinter : public results::SweepObserver {
+class SweepPrinter : public experiments::SweepObserver {
  public:
   explicit SweepPrinter(std::string key) : key_(std::move(key)) {}
   void OnValueStarted(size_t i, size_t n, const std::string& value) override {
@@ -58,7 +58,7 @@ int RunSweep(int argc, char** argv) {
                         &vm, nullptr, SettingsHelp())) {
     return 0;
   }
-  results::SweepSpec spec;
+  experiments::SweepSpec spec;
   spec.param = vm["param"].as<std::string>();
   spec.values = SweepValues(vm);
   spec.campaign = CampaignSpecFrom(vm, CommandLine(argc, argv, "sweep"));
@@ -68,7 +68,7 @@ int RunSweep(int argc, char** argv) {
     spec.campaign.evaluator = session->ProcessEvaluator(spec.campaign.threads);
   const bool quiet = vm.count("quiet") > 0;
   SweepPrinter printer(spec.param);
-  const results::SweepOutcome outcome = results::RunSweep(spec, quiet ? nullptr : &printer);
+  const experiments::SweepOutcome outcome = experiments::RunSweep(spec, quiet ? nullptr : &printer);
   for (const auto& line : outcome.redone) std::cerr << "gaitopt: redone: " << line << "\n";
   if (!quiet) std::cout << outcome.csv << "wrote " << outcome.out << "/sweep.csv\n";
   return 0;

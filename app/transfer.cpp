@@ -1,5 +1,5 @@
 // gaitopt transfer DIR --instances N: every run's best gait walked on N held-out robots.
-#include "results/transfer.hpp"
+#include "experiments/transfer.hpp"
 
 #include <iostream>
 
@@ -30,7 +30,7 @@ int RunTransfer(int argc, char** argv) {
           &vm, &positional)) {
     return 0;
   }
-  results::TransferSpec spec;
+  experiments::TransferSpec spec;
   spec.campaign = vm["dir"].as<std::string>();
   spec.instances = vm["instances"].as<int>();
   spec.threads = vm["threads"].as<int>();
@@ -38,7 +38,7 @@ int RunTransfer(int argc, char** argv) {
   // Under mpirun/srun: the pool over every rank (alone: nullptr, a pool of its own).
   if (auto* session = mpi::Session::Current(); session && !spec.Validate())
     spec.evaluator = session->ProcessEvaluator(spec.threads);
-  const results::TransferOutcome outcome = results::RunTransfer(spec);
+  const experiments::TransferOutcome outcome = experiments::RunTransfer(spec);
   std::cout << outcome.table << "simulated " << outcome.simulated << " walks (" << outcome.skipped
             << " already in transfer.csv); wrote " << spec.campaign
             << "/{transfer.csv,transfer_summary.csv,transfer_stats.csv}\n";

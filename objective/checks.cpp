@@ -1,5 +1,6 @@
 #include "objective/checks.hpp"
 
+#include "objective/input_error.hpp"
 #include "objective/parse.hpp"
 
 namespace gaitopt::objective {
@@ -28,6 +29,11 @@ std::optional<std::string> ThreadsError(int threads) {
   if (threads >= 1 && threads <= kMaxThreads) return std::nullopt;
   return "threads " + std::to_string(threads) + " is out of range: expected 1.." +
          std::to_string(kMaxThreads);
+}
+
+int CheckThreads(int threads) {
+  if (auto problem = ThreadsError(threads)) throw InputError(*problem);
+  return threads;
 }
 
 }  // namespace gaitopt::objective

@@ -21,5 +21,7 @@ std::optional<std::string> PointError(const std::vector<double>& x, int dimensio
 
 // "threads 0 is out of range: expected 1..256", or nullopt for 1..kMaxThreads.
 std::optional<std::string> ThreadsError(int threads);
+// `threads` when it is in 1..kMaxThreads; throws InputError (ThreadsError's words) otherwise.
+int CheckThreads(int threads);
 
 }  // namespace gaitopt::objective

@@ -1,6 +1,6 @@
 // How batches of evaluations are run: serially, on a thread pool or on an MPI pool. Every batch
 // of a run (BudgetedProblem::EvaluateBatch) and Python's evaluate_batch go through an Evaluator;
-// only the streaming protocol (results::EvaluateStream) evaluates lines one by one, as they
+// only the streaming protocol (experiments::EvaluateStream) evaluates lines one by one, as they
 // arrive, on threads of its own.
 #pragma once
 

@@ -6,6 +6,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "objective/gait_encoding.hpp"
+#include "objective/gait_json.hpp"
 #include "sim/instance.hpp"
 
 namespace gaitopt::objective {
@@ -127,6 +129,35 @@ Evaluation GaitProblem::Evaluate(const std::vector<double>& x) const {
   e.metrics = {g.f_d,   g.f_s,  g.walk.distance_m, g.walk.sway_m, g.walk.min_height_m,
                gait.ks, gait.kd};
   return e;
+}
+
+std::vector<std::pair<std::string, std::string>> GaitProblem::RecordedSettings() const {
+  return objective::RecordedSettings(settings_);
+}
+
+nlohmann::json GaitProblem::Decoded(const std::vector<double>& x) const {
+  return GaitJson(Decode(x));
+}
+
+nlohmann::json GaitProblem::ObjectiveSpaceReferences() const {
+  auto number = [](double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(); };
+  nlohmann::json references = nlohmann::json::object();
+  for (const auto& [label, walk] : {std::pair<const char*, sim::WalkResult>{"manual", ManualWalk()},
+                                    {"paper_table2", EvaluateGait(PaperOptimizedGait()).walk}}) {
+    references[label] = {{"distance_m", number(walk.distance_m)},
+                         {"sway_m", number(walk.sway_m)},
+                         {"min_height_m", number(walk.min_height_m)}};
+  }
+  const FitnessSettings& f = settings_.fitness;
+  return {{"reference_gaits", references},
+          {"weighted_sum",
+           {{"d_m", ManualWalk().distance_m},
+            {"s_m", ManualWalk().sway_m},
+            {"w", f.distance_weight},
+            {"k_du", f.k_du},
+            {"k_dl", f.k_dl},
+            {"k_su", f.k_su},
+            {"k_sl", f.k_sl}}}};
 }
 
 }  // namespace gaitopt::objective

@@ -53,6 +53,14 @@ class GaitProblem : public Problem {
   // The manual gait's genome under these settings' encoding (ManualGenome).
   std::vector<double> Centre() const override { return ManualGenome(settings_.encoding); }
   Evaluation Evaluate(const std::vector<double>& x) const override;
+  // Every gait setting as text (RecordedSettings(Settings())).
+  std::vector<std::pair<std::string, std::string>> RecordedSettings() const override;
+  // The decoded gait (GaitJson(Decode(x))).
+  nlohmann::json Decoded(const std::vector<double>& x) const override;
+  // The manual gait and the paper's Table 2 gait walked under these settings (distance_m,
+  // sway_m, min_height_m), and eqs. (2)-(4) in metres (d_m, s_m, w, k_du, k_dl, k_su, k_sl),
+  // so that a front plot can draw the weighted sum's iso-lines.
+  nlohmann::json ObjectiveSpaceReferences() const override;
 
   // Evaluates a decoded gait directly (the manual and paper gaits need no genome).
   GaitEvaluation EvaluateGait(const sim::Gait& gait) const;

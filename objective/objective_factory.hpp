@@ -17,8 +17,8 @@ namespace gaitopt::objective {
 // KEY=VALUE settings as text, in the order given.
 using Settings = std::vector<std::pair<std::string, std::string>>;
 
-// What a calibration fits and measures (objective "calibration", built by results::RunCalibrate;
-// no command line names it).
+// What a calibration fits and measures (objective "calibration", built by
+// experiments::RunCalibrate; no command line names it).
 struct CalibrationObjective {
   std::vector<FitParameter> fit;
   Targets targets;

@@ -7,6 +7,8 @@
 #include <cstdio>
 #include <cstdlib>
 
+#include "objective/input_error.hpp"
+
 namespace gaitopt::objective {
 
 std::optional<double> ParseReal(const std::string& text) {
@@ -78,6 +80,27 @@ std::string DidYouMean(const std::string& text, const std::vector<std::string>& 
                        const std::string& prefix) {
   const std::string closest = ClosestName(text, candidates);
   return closest.empty() ? std::string() : " (did you mean " + prefix + closest + "?)";
+}
+
+std::vector<std::string> SplitList(const std::string& text, const std::string& what) {
+  std::vector<std::string> items;
+  size_t start = 0;
+  while (true) {
+    const size_t comma = text.find(',', start);
+    const std::string item =
+        text.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+    if (item.empty()) throw InputError(what + " '" + text + "' has an empty item: expected a,b,c");
+    items.push_back(item);
+    if (comma == std::string::npos) break;
+    start = comma + 1;
+  }
+  return items;
+}
+
+void CheckNoRepeats(const std::vector<std::string>& items, const std::string& what) {
+  for (size_t i = 0; i < items.size(); ++i)
+    for (size_t j = i + 1; j < items.size(); ++j)
+      if (items[i] == items[j]) throw InputError(what + " lists '" + items[i] + "' twice");
 }
 
 }  // namespace gaitopt::objective

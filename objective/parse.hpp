@@ -22,4 +22,9 @@ std::string ClosestName(const std::string& text, const std::vector<std::string>&
 std::string DidYouMean(const std::string& text, const std::vector<std::string>& candidates,
                        const std::string& prefix = "");
 
+// "a,b,c" split at its commas; InputError "<what> 'text' has an empty item" on an empty item.
+std::vector<std::string> SplitList(const std::string& text, const std::string& what);
+// InputError "<what> lists 'x' twice" for the first item x that `items` holds twice.
+void CheckNoRepeats(const std::vector<std::string>& items, const std::string& what);
+
 }  // namespace gaitopt::objective

@@ -1,6 +1,7 @@
 // The Problem contract every optimizer sees: a black box on [0,1]^n.
 #pragma once
 
+#include <nlohmann/json_fwd.hpp>
 #include <string>
 #include <utility>
 #include <vector>
@@ -72,6 +73,18 @@ class Problem {
   virtual std::vector<double> Centre() const { return std::vector<double>(Dimension(), 0.5); }
   // Evaluates x (size n, entries in [0,1]; checked by the caller).
   virtual Evaluation Evaluate(const std::vector<double>& x) const = 0;
+
+  // What the records say of the problem beyond its name and dimension (the records' only
+  // window on a problem's own terms; results/ never looks behind the Problem interface):
+  // Every setting the problem was built from, as text in a fixed order (run.json's
+  // "objective_settings"); empty for a problem without settings (the test functions).
+  virtual std::vector<std::pair<std::string, std::string>> RecordedSettings() const { return {}; }
+  // x in the problem's own terms for best.json (the gait: {"ks", "kd",
+  // "angles_rad_joint_by_step"}); null when the problem has no terms but x.
+  virtual nlohmann::json Decoded(const std::vector<double>& x) const;
+  // For a multi-objective campaign's manifest: {"reference_gaits": {label: {metric: value}},
+  // "weighted_sum": {...}}, where known solutions lie in objective space; null when none.
+  virtual nlohmann::json ObjectiveSpaceReferences() const;
 
   // Independent parts one evaluation consists of (the K simulated robots of a robust problem;
   // 1 otherwise). An evaluator may run the parts of many points at once: EvaluatePart(x, k)

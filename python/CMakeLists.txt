@@ -10,7 +10,7 @@ find_package(pybind11 2.10 CONFIG REQUIRED)
 
 pybind11_add_module(gaitopt_python MODULE gaitopt_module.cpp conversions.cpp problem_bindings.cpp
   budget_bindings.cpp run_bindings.cpp)
-target_link_libraries(gaitopt_python PRIVATE gaitopt::objective gaitopt::results gaitopt_warnings)
+target_link_libraries(gaitopt_python PRIVATE gaitopt::objective gaitopt::experiments gaitopt_warnings)
 set_target_properties(gaitopt_python PROPERTIES
   OUTPUT_NAME gaitopt LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/python)
 configure_file(gaitopt.pyi ${PROJECT_BINARY_DIR}/python/gaitopt.pyi COPYONLY)

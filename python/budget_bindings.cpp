@@ -7,11 +7,12 @@
 #include <string>
 #include <vector>
 
+#include "experiments/campaign.hpp"
+#include "experiments/external_run.hpp"
 #include "objective/budgeted_problem.hpp"
+#include "objective/checks.hpp"
 #include "objective/thread_pool.hpp"
 #include "python/conversions.hpp"
-#include "results/campaign.hpp"
-#include "results/external_run.hpp"
 #include "results/ranked_table.hpp"
 #include "results/summary_statistics.hpp"
 
@@ -62,10 +63,10 @@ class Budget {
   objective::BudgetedProblem* budgeted_;
 };
 
-// record_run's object: a Budget whose evaluations results::ExternalRun traces and records.
+// record_run's object: a Budget whose evaluations experiments::ExternalRun traces and records.
 class RecordedRun : public Budget {
  public:
-  RecordedRun(std::shared_ptr<const Problem> problem, std::unique_ptr<results::ExternalRun> run,
+  RecordedRun(std::shared_ptr<const Problem> problem, std::unique_ptr<experiments::ExternalRun> run,
               optimizers::OptionValues options, std::vector<std::string> command)
       : Budget(problem, &run->Budgeted()),
         run_(std::move(run)),
@@ -81,7 +82,7 @@ class RecordedRun : public Budget {
   const std::string& Folder() const { return run_->Folder(); }
 
  private:
-  std::unique_ptr<results::ExternalRun> run_;
+  std::unique_ptr<experiments::ExternalRun> run_;
   optimizers::OptionValues options_;
   std::vector<std::string> command_;
   bool recorded_ = false;
@@ -181,8 +182,8 @@ void BindBudgets(py::module_& m) {
           for (const auto& [key, value] : *options)
             pairs.emplace_back(py::str(key), SettingText(value));
         }
-        auto run = std::make_unique<results::ExternalRun>(campaign_dir, name, seed, *problem,
-                                                          budget, threads);
+        auto run = std::make_unique<experiments::ExternalRun>(campaign_dir, name, seed, *problem,
+                                                              budget, threads);
         const std::vector<std::string> command{"python: gaitopt.record_run", campaign_dir, name,
                                                std::to_string(seed)};
         return std::make_unique<RecordedRun>(std::move(problem), std::move(run), std::move(pairs),
@@ -216,7 +217,8 @@ void BindBudgets(py::module_& m) {
   m.def(
       "summarize",
       [](const std::string& campaign_dir, const std::optional<std::string>& control) {
-        const results::RefreshOutcome outcome = results::RefreshCampaign(campaign_dir, control);
+        const experiments::RefreshOutcome outcome =
+            experiments::RefreshCampaign(campaign_dir, control);
         py::dict d = CampaignDict(campaign_dir, outcome.report, outcome.runs);
         if (control) {
           py::list pairs;

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "objective/budgeted_problem.hpp"
+#include "objective/checks.hpp"
 #include "objective/problem.hpp"
 #include "optimizers/optimizer.hpp"
 #include "results/campaign_report.hpp"

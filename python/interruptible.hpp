@@ -9,7 +9,7 @@
 #include <future>
 #include <utility>
 
-#include "results/campaign.hpp"
+#include "experiments/campaign.hpp"
 
 namespace gaitopt::python {
 
@@ -19,7 +19,7 @@ constexpr auto kSignalPoll = std::chrono::milliseconds(50);
 // Runs work() (a library call given `stop` as its stop flag) on a thread of its own while the
 // calling thread, GIL released in between, runs Python's signal handlers every kSignalPoll.
 // When a handler raises (Ctrl-C: KeyboardInterrupt), sets `stop`, waits for the work to end
-// and raises that exception, with results::Interrupted's message when the work ended through
+// and raises that exception, with experiments::Interrupted's message when the work ended through
 // it (the campaign's manifest then says "interrupted"). Otherwise returns what work() returns
 // or rethrows what it threw. Must be called with the GIL held.
 template <typename Work>
@@ -40,7 +40,7 @@ auto RunInterruptible(std::atomic<bool>& stop, Work&& work) -> decltype(work()) 
   }
   try {
     (void)task.get();
-  } catch (const results::Interrupted& e) {
+  } catch (const experiments::Interrupted& e) {
     if (PyErr_ExceptionMatches(PyExc_KeyboardInterrupt)) {
       PyErr_Clear();
       PyErr_SetString(PyExc_KeyboardInterrupt, e.what());

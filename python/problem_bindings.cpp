@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "objective/checks.hpp"
 #include "objective/evaluation_fields.hpp"
 #include "objective/gait2_problem.hpp"
 #include "objective/gait_encoding.hpp"

@@ -7,13 +7,13 @@
 #include <string>
 #include <vector>
 
+#include "experiments/campaign.hpp"
+#include "experiments/external_run.hpp"
+#include "experiments/optimize.hpp"
+#include "experiments/sweep.hpp"
+#include "experiments/sweep_values.hpp"
 #include "python/conversions.hpp"
 #include "python/interruptible.hpp"
-#include "results/campaign.hpp"
-#include "results/external_run.hpp"
-#include "results/optimize.hpp"
-#include "results/sweep.hpp"
-#include "results/sweep_values.hpp"
 
 namespace gaitopt::python {
 
@@ -24,19 +24,20 @@ namespace {
 
 // The campaign of compare and sweep: `problem`'s objective and settings (but the setting a
 // sweep sets, `swept`), optimizer options as NAME.KEY keywords.
-results::CampaignSpec CampaignSpecOf(const std::vector<std::string>& optimizers,
-                                     const Problem& problem, long budget, int seeds,
-                                     const std::string& out, std::uint64_t first_seed, int threads,
-                                     bool fresh, const std::optional<std::vector<double>>& targets,
-                                     const py::kwargs& options, const std::string& swept = "") {
-  results::CampaignSpec spec;
+experiments::CampaignSpec CampaignSpecOf(const std::vector<std::string>& optimizers,
+                                         const Problem& problem, long budget, int seeds,
+                                         const std::string& out, std::uint64_t first_seed,
+                                         int threads, bool fresh,
+                                         const std::optional<std::vector<double>>& targets,
+                                         const py::kwargs& options, const std::string& swept = "") {
+  experiments::CampaignSpec spec;
   spec.optimizers = optimizers;
   spec.budget = budget;
   spec.seeds = seeds;
   spec.first_seed = first_seed;
   spec.objective = problem.Name();
   if (problem.Name() != "gait") spec.dimension = problem.Dimension();
-  for (auto& [key, value] : results::ObjectiveSettingsText(problem))
+  for (auto& [key, value] : experiments::ObjectiveSettingsText(problem))
     if (key != swept) spec.settings.emplace_back(key, value);
   for (const auto& [key, value] : options) {
     const std::string k = py::str(key);
@@ -71,7 +72,7 @@ void BindRuns(py::module_& m) {
       [](const std::string& optimizer, std::shared_ptr<Problem> problem, long budget,
          std::uint64_t seed, std::optional<std::string> out, int threads,
          const py::kwargs& options) {
-        results::OptimizeSpec spec;
+        experiments::OptimizeSpec spec;
         spec.optimizer = optimizer;
         spec.budget = budget;
         spec.seed = seed;
@@ -82,8 +83,8 @@ void BindRuns(py::module_& m) {
                         std::to_string(seed)};
         std::atomic<bool> stop{false};
         spec.stop = &stop;
-        const results::OptimizeOutcome outcome =
-            RunInterruptible(stop, [&] { return results::RunOptimize(spec, *problem); });
+        const experiments::OptimizeOutcome outcome =
+            RunInterruptible(stop, [&] { return experiments::RunOptimize(spec, *problem); });
         const optimizers::RunResult& r = outcome.result;
         py::dict d;
         d["optimizer"] = outcome.optimizer;
@@ -131,15 +132,15 @@ void BindRuns(py::module_& m) {
       [](const std::vector<std::string>& optimizers, std::shared_ptr<Problem> problem, long budget,
          int seeds, const std::string& out, std::uint64_t first_seed, int threads, bool fresh,
          bool extend, std::optional<std::vector<double>> targets, const py::kwargs& options) {
-        results::CampaignSpec spec = CampaignSpecOf(optimizers, *problem, budget, seeds, out,
-                                                    first_seed, threads, fresh, targets, options);
+        experiments::CampaignSpec spec = CampaignSpecOf(
+            optimizers, *problem, budget, seeds, out, first_seed, threads, fresh, targets, options);
         spec.extend = extend;
         spec.command = {"python: gaitopt.compare", out};
         std::atomic<bool> stop{false};
         spec.stop = &stop;
-        const results::CampaignOutcome outcome = RunInterruptible(stop, [&] {
-          const results::ResolvedCampaign campaign = results::ResolveCampaign(spec);
-          return results::RunCampaign(campaign, *problem);
+        const experiments::CampaignOutcome outcome = RunInterruptible(stop, [&] {
+          const experiments::ResolvedCampaign campaign = experiments::ResolveCampaign(spec);
+          return experiments::RunCampaign(campaign, *problem);
         });
         py::dict d = CampaignDict(outcome.out, outcome.report, outcome.runs);
         d["resumed"] = outcome.resumed;
@@ -176,16 +177,16 @@ void BindRuns(py::module_& m) {
          const py::object& values, std::optional<std::string> range, bool log,
          std::uint64_t first_seed, int threads, bool fresh,
          std::optional<std::vector<double>> targets, const py::kwargs& options) {
-        results::SweepSpec spec;
+        experiments::SweepSpec spec;
         spec.param = param;
-        spec.values = results::ParseSweepValues(SweepValuesText(values), range, log);
+        spec.values = experiments::ParseSweepValues(SweepValuesText(values), range, log);
         spec.campaign = CampaignSpecOf(optimizers, *problem, budget, seeds, out, first_seed,
                                        threads, fresh, targets, options, param);
         spec.campaign.command = {"python: gaitopt.sweep", param, out};
         std::atomic<bool> stop{false};
         spec.campaign.stop = &stop;
-        const results::SweepOutcome outcome =
-            RunInterruptible(stop, [&] { return results::RunSweep(spec); });
+        const experiments::SweepOutcome outcome =
+            RunInterruptible(stop, [&] { return experiments::RunSweep(spec); });
         py::dict d;
         d["out"] = outcome.out;
         d["values"] = spec.values;

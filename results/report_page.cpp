@@ -10,7 +10,6 @@
 #include "objective/objective_factory.hpp"
 #include "objective/parse.hpp"
 #include "results/campaign_report.hpp"
-#include "results/replay.hpp"
 #include "results/run_files.hpp"
 
 namespace gaitopt::results {
@@ -224,30 +223,6 @@ size_t WriteReportPage(const ReportPageSpec& spec, const std::string& out) {
   const std::string page = ReportPageHtml(spec);
   WriteFileAtomically(out, page);
   return page.size();
-}
-
-ReportPageSpec ReplayReportGaits(const std::string& campaign, const BestRun& best,
-                                 const objective::GaitSettings& settings, const std::string& out,
-                                 bool manual, const std::vector<std::string>& command) {
-  ReportPageSpec spec;
-  spec.campaign = campaign;
-  auto replay = [&](const std::vector<double>& x, const std::string& source,
-                    const std::string& folder) {
-    ReplaySpec r;
-    r.settings = settings;
-    r.x = x;
-    r.source = source;
-    r.out = folder;
-    r.command = command;
-    RunReplay(r);
-    spec.viewer.replays.push_back(folder);
-  };
-  replay(ReadRunBest(best.folder), "best: " + best.optimizer + " seed " + std::to_string(best.seed),
-         out + "/best");
-  if (manual)
-    replay(objective::ManualGenome(settings.encoding), "manual gait (Table 1)", out + "/manual");
-  spec.viewer.layout = WalkLayout::kGhost;
-  return spec;
 }
 
 }  // namespace gaitopt::results

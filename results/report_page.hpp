@@ -40,14 +40,6 @@ BestRun FindBestRun(const std::string& campaign);
 // the campaign is not on the gait.
 objective::GaitSettings CampaignGaitSettings(const std::string& campaign);
 
-// Replays `best` (FindBestRun) and, with `manual`, the manual gait under the campaign's gait
-// settings (CampaignGaitSettings) into OUT/best (and OUT/manual), and returns the spec of a page
-// whose viewer shows them, the manual gait as a ghost. `command` is recorded in the replays'
-// context blocks.
-ReportPageSpec ReplayReportGaits(const std::string& campaign, const BestRun& best,
-                                 const objective::GaitSettings& settings, const std::string& out,
-                                 bool manual, const std::vector<std::string>& command);
-
 // The page as text. Figures (convergence.png, final.png, ecdf.png) are taken from the campaign
 // folder when present (gaitopt plot draws them); a missing one is named on the page.
 std::string ReportPageHtml(const ReportPageSpec& spec);

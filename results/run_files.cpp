@@ -1,14 +1,7 @@
 #include "results/run_files.hpp"
 
-#include <unistd.h>
-
 #include <algorithm>
-#include <cerrno>
-#include <chrono>
 #include <cmath>
-#include <cstdio>
-#include <cstring>
-#include <ctime>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -16,40 +9,10 @@
 
 #include "objective/checks.hpp"
 #include "objective/gait_encoding.hpp"
-#include "objective/gait_problem.hpp"
 #include "objective/input_error.hpp"
 #include "objective/parse.hpp"
 
-#ifndef GAITOPT_VERSION
-#define GAITOPT_VERSION "unknown"
-#endif
-#ifndef GAITOPT_GIT_REVISION
-#define GAITOPT_GIT_REVISION "unknown"
-#endif
-#ifndef GAITOPT_COMPILER
-#define GAITOPT_COMPILER "unknown"
-#endif
-#ifndef GAITOPT_BUILD_TYPE
-#define GAITOPT_BUILD_TYPE "unknown"
-#endif
-
 namespace gaitopt::results {
-
-nlohmann::json JsonNumber(double v) {
-  return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json();
-}
-
-nlohmann::json GaitJson(const sim::Gait& gait) {
-  nlohmann::json rows = nlohmann::json::array();
-  for (int j = 0; j < sim::kJoints; ++j) {
-    nlohmann::json row = nlohmann::json::array();
-    for (int s = 0; s < sim::kSteps; ++s) row.push_back(gait.angles[s][j]);
-    rows.push_back(row);
-  }
-  return {{"ks", gait.ks}, {"kd", gait.kd}, {"angles_rad_joint_by_step", rows}};
-}
-
-std::string CsvNumber(double v) { return std::isfinite(v) ? objective::FormatNumber(v) : ""; }
 
 TraceRecorder::TraceRecorder(const objective::Problem& problem) {
   const auto names = problem.MetricNames();
@@ -114,22 +77,6 @@ std::string TraceRecorder::Csv() const {
   return out;
 }
 
-nlohmann::json ContextBlock(const std::vector<std::string>& command_line) {
-  char host[256] = "unknown";
-  gethostname(host, sizeof host - 1);
-  const std::time_t now = std::time(nullptr);
-  char date[32];
-  std::tm utc{};
-  std::strftime(date, sizeof date, "%Y-%m-%dT%H:%M:%SZ", gmtime_r(&now, &utc));
-  return {{"command", command_line},
-          {"gaitopt_version", GAITOPT_VERSION},
-          {"git_revision", GAITOPT_GIT_REVISION},
-          {"build_type", GAITOPT_BUILD_TYPE},
-          {"compiler", GAITOPT_COMPILER},
-          {"host", host},
-          {"date", date}};
-}
-
 namespace {
 
 nlohmann::json PointJson(const objective::Problem& problem, const std::vector<double>& x,
@@ -153,9 +100,7 @@ nlohmann::json PointJson(const objective::Problem& problem, const std::vector<do
   for (size_t i = 0; i < names.size() && i < e.metrics.size(); ++i)
     metrics[names[i]] = JsonNumber(e.metrics[i]);
   j["metrics"] = metrics;
-  if (const auto* gait = dynamic_cast<const objective::GaitProblem*>(&problem)) {
-    j["gait"] = GaitJson(gait->Decode(x));
-  }
+  if (nlohmann::json decoded = problem.Decoded(x); !decoded.is_null()) j["gait"] = decoded;
   return j;
 }
 
@@ -237,46 +182,6 @@ std::vector<double> ReadRunBest(const std::string& run_folder) {
   if (auto problem = objective::PointError(x, objective::kGaitDimension, best.string()))
     throw objective::InputError(*problem);
   return x;
-}
-
-void CheckFreshOutput(const std::string& out) {
-  namespace fs = std::filesystem;
-  std::error_code ec;
-  if (fs::exists(out, ec)) {
-    if (!fs::is_directory(out, ec))
-      throw objective::InputError("out '" + out + "' exists and is not a folder");
-    if (!fs::is_empty(out, ec)) {
-      throw objective::InputError("out '" + out + "' already holds files" +
-                                  (fs::exists(fs::path(out) / "run.json") ? " (another run)" : "") +
-                                  ": choose a new folder; existing results are never overwritten");
-    }
-  }
-}
-
-int CheckThreads(int threads) {
-  if (auto problem = objective::ThreadsError(threads)) throw objective::InputError(*problem);
-  return threads;
-}
-
-void WriteFileAtomically(const std::string& path, const std::string& text) {
-  const std::string tmp = path + ".tmp." + std::to_string(getpid());
-  std::FILE* out = std::fopen(tmp.c_str(), "wb");
-  if (!out) throw WriteError("cannot write '" + path + "': " + std::strerror(errno));
-  const bool written = std::fwrite(text.data(), 1, text.size(), out) == text.size() &&
-                       std::fflush(out) == 0 && fsync(fileno(out)) == 0;
-  const int write_errno = errno;
-  const bool closed = std::fclose(out) == 0;
-  if (!written || !closed) {
-    const int e = written ? errno : write_errno;
-    std::remove(tmp.c_str());  // nothing half-written is left behind
-    throw WriteError("cannot write '" + path + "': " + std::strerror(e));
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) {
-    std::filesystem::remove(tmp, ec);
-    throw WriteError("cannot rename into '" + path + "': " + ec.message());
-  }
 }
 
 }  // namespace gaitopt::results

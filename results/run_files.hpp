@@ -3,14 +3,13 @@
 
 #include <nlohmann/json.hpp>
 #include <optional>
-#include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "objective/budgeted_problem.hpp"
 #include "optimizers/optimizer.hpp"
+#include "results/files.hpp"
 #include "results/hypervolume.hpp"
-#include "sim/spec.hpp"
 
 namespace gaitopt::results {
 
@@ -64,9 +63,6 @@ struct RunDescription {
   int threads = 1;
 };
 
-// The context block: command, version, git revision, build type, compiler, host, date.
-nlohmann::json ContextBlock(const std::vector<std::string>& command_line);
-
 // best.json: the best point (by penalized value) and the best feasible point, with metrics;
 // for the gait also the decoded gains and 9 x 16 angle table.
 nlohmann::json BestJson(const objective::Problem& problem, const optimizers::RunResult& result);
@@ -77,29 +73,5 @@ nlohmann::json RunJson(const RunDescription& run, const optimizers::RunResult& r
 // Reads the best feasible point (or the best point) of a gait run folder (its best.json).
 // Throws objective::InputError when the folder is missing or is not a gait run.
 std::vector<double> ReadRunBest(const std::string& run_folder);
-
-// Refuses an output folder that exists and is not empty (existing results are never
-// overwritten): throws objective::InputError.
-void CheckFreshOutput(const std::string& out);
-// Checks a thread count (1..256); throws objective::InputError otherwise.
-int CheckThreads(int threads);
-
-// A record could not be written (disk full, no permission): names the file and the reason.
-class WriteError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
-
-// Writes text to path through a temporary file in the same folder (flushed to disk) and a
-// rename, so the file is either absent or complete; the temporary file is removed on failure.
-// Throws WriteError naming the path and the system's reason.
-void WriteFileAtomically(const std::string& path, const std::string& text);
-
-// The decoded gait as JSON: {"ks", "kd", "angles_rad_joint_by_step": 9 rows (joints) x 16}.
-nlohmann::json GaitJson(const sim::Gait& gait);
-// A number as JSON: null when not finite.
-nlohmann::json JsonNumber(double v);
-// Round-trip text for a double ("" when not finite).
-std::string CsvNumber(double v);
 
 }  // namespace gaitopt::results

@@ -48,12 +48,12 @@ add_gaitopt_test(gait_optimizers_test gait_optimizers_test.cpp LIBS gaitopt::opt
 add_gaitopt_test(statistics_test statistics_test.cpp LIBS gaitopt::results)
 add_gaitopt_test(campaign_test campaign_test.cpp LIBS nlohmann_json::nlohmann_json LABELS parallel)
 add_dependencies(campaign_test gaitopt)
-add_gaitopt_test(sensitivity_test sensitivity_test.cpp LIBS gaitopt::results LABELS parallel)
-add_gaitopt_test(evaluation_stream_test evaluation_stream_test.cpp LIBS gaitopt::results)
+add_gaitopt_test(sensitivity_test sensitivity_test.cpp LIBS gaitopt::experiments LABELS parallel)
+add_gaitopt_test(evaluation_stream_test evaluation_stream_test.cpp LIBS gaitopt::experiments)
 add_dependencies(evaluation_stream_test gaitopt)
-add_gaitopt_test(library_test library_test.cpp LIBS gaitopt::results LABELS parallel)
-add_gaitopt_test(records_test records_test.cpp LIBS gaitopt::results LABELS parallel)
-add_gaitopt_test(calibrate_test calibrate_test.cpp LIBS gaitopt::results)
+add_gaitopt_test(library_test library_test.cpp LIBS gaitopt::experiments LABELS parallel)
+add_gaitopt_test(records_test records_test.cpp LIBS gaitopt::experiments LABELS parallel)
+add_gaitopt_test(calibrate_test calibrate_test.cpp LIBS gaitopt::experiments)
 add_dependencies(calibrate_test gaitopt)
 add_gaitopt_test(newcomer_cli_test newcomer_cli_test.cpp LIBS nlohmann_json::nlohmann_json)
 add_dependencies(newcomer_cli_test gaitopt)
@@ -152,7 +152,7 @@ if(GAITOPT_MPI_FOUND AND GAITOPT_MPIRUN)
     COMMAND ${mpi_script}/kill_worker.sh $<TARGET_FILE:gaitopt> ${mpi_work}/kill)
   # A problem the workers cannot build: an error of its run (and campaign) with the reason.
   add_executable(mpi_pool_test mpi_pool_test.cpp)
-  target_link_libraries(mpi_pool_test PRIVATE gaitopt::mpi gaitopt::results GTest::gtest
+  target_link_libraries(mpi_pool_test PRIVATE gaitopt::mpi gaitopt::experiments GTest::gtest
     nlohmann_json::nlohmann_json gaitopt_warnings)
   add_test(NAME MpiWorkerThatCannotBuildAProblemFailsItsRunRanks2
     COMMAND ${GAITOPT_MPIRUN} --allow-run-as-root --oversubscribe -n 2 $<TARGET_FILE:mpi_pool_test>)
@@ -171,7 +171,7 @@ add_gaitopt_test(beats_random_test beats_random_test.cpp LIBS gaitopt::optimizer
 add_gaitopt_test(pagmo_bridge_test pagmo_bridge_test.cpp
   LIBS gaitopt::pagmo gaitopt::optimizers nlohmann_json::nlohmann_json)
 add_dependencies(pagmo_bridge_test gaitopt)
-add_gaitopt_test(walk_page_test walk_page_test.cpp LIBS gaitopt::results nlohmann_json::nlohmann_json)
+add_gaitopt_test(walk_page_test walk_page_test.cpp LIBS gaitopt::experiments nlohmann_json::nlohmann_json)
 add_dependencies(walk_page_test gaitopt)
 if(GAITOPT_TEST_PYTHON3)
   add_test(NAME PlotStylesDistinctAndRankedForManyOptimizers

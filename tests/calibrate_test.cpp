@@ -1,6 +1,6 @@
 // gaitopt calibrate: a known answer recovered from simulated targets, the loss, the records,
 // resume, and bad input refused with exit 2 and nothing written.
-#include "results/calibrate.hpp"
+#include "experiments/calibrate.hpp"
 
 #include <gtest/gtest.h>
 
@@ -20,7 +20,7 @@
 namespace {
 
 namespace fs = std::filesystem;
-namespace results = gaitopt::results;
+namespace experiments = gaitopt::experiments;
 namespace objective = gaitopt::objective;
 using gaitopt::objective::InputError;
 using gaitopt::testing_util::FreshDir;
@@ -65,21 +65,21 @@ double PaperLoss(const objective::GaitSettings& settings, bool step_check,
   auto j =
       nlohmann::json::parse(Slurp(std::string(GAITOPT_SOURCE_DIR) + "/data/paper_targets.json"));
   if (!step_check) j["step_check"] = false;
-  const results::Targets t = results::ParseTargets(j, "paper targets", ".");
+  const experiments::Targets t = experiments::ParseTargets(j, "paper targets", ".");
   // sim.gravity is fitted over a range that holds today's 9.81, at its own position: x = Centre().
-  const results::CalibrationProblem p(settings, {results::ParseFitParameter("sim.gravity:9:11")},
-                                      t);
+  const experiments::CalibrationProblem p(settings,
+                                          {experiments::ParseFitParameter("sim.gravity:9:11")}, t);
   if (names) *names = p.MetricNames();
   const auto e = p.Evaluate(p.Centre());
   EXPECT_TRUE(e.failure.empty()) << e.failure;
   return e.value;
 }
 
-results::CalibrateSpec KnownAnswerSpec(const std::string& targets, const std::string& out) {
-  results::CalibrateSpec spec;
+experiments::CalibrateSpec KnownAnswerSpec(const std::string& targets, const std::string& out) {
+  experiments::CalibrateSpec spec;
   spec.targets_path = targets;
   // Starts from today's 0.5 (the box position of the default), not from the answer.
-  spec.fit = {results::ParseFitParameter("sim.friction:0.2:1:log")};
+  spec.fit = {experiments::ParseFitParameter("sim.friction:0.2:1:log")};
   spec.budget = 40;
   spec.seed = 3;
   spec.threads = 2;
@@ -91,7 +91,7 @@ results::CalibrateSpec KnownAnswerSpec(const std::string& targets, const std::st
 TEST(Calibrate, RecoversAKnownFrictionWithinFivePercentFromTodaysRobot) {
   const std::string targets = WriteTemp("known_targets.json", SimulatedTargets().dump());
   const std::string out = FreshDir("calib_known");
-  const results::CalibrateOutcome o = results::RunCalibrate(KnownAnswerSpec(targets, out));
+  const experiments::CalibrateOutcome o = experiments::RunCalibrate(KnownAnswerSpec(targets, out));
   ASSERT_EQ(o.fitted.size(), 1u);
   EXPECT_EQ(o.fitted[0].first, "sim.friction");
   EXPECT_NEAR(o.fitted[0].second, kTrueFriction, 0.05 * kTrueFriction);
@@ -114,14 +114,15 @@ TEST(Calibrate, RecoversAKnownFrictionWithinFivePercentFromTodaysRobot) {
 
   // The same calibration again: already complete, nothing rerun or rewritten.
   const auto before = fs::last_write_time(out + "/fit.csv");
-  const results::CalibrateOutcome again = results::RunCalibrate(KnownAnswerSpec(targets, out));
+  const experiments::CalibrateOutcome again =
+      experiments::RunCalibrate(KnownAnswerSpec(targets, out));
   EXPECT_TRUE(again.already_complete);
   EXPECT_EQ(again.calibration, calibration);
   EXPECT_EQ(fs::last_write_time(out + "/fit.csv"), before);
   // A different calibration into the same folder is refused.
   auto other = KnownAnswerSpec(targets, out);
   other.seed = 4;
-  EXPECT_THROW(results::RunCalibrate(other), InputError);
+  EXPECT_THROW(experiments::RunCalibrate(other), InputError);
 }
 
 TEST(Calibrate, LossIsTheWeightedSumOfSquaredErrorsInTolerances) {
@@ -131,10 +132,10 @@ TEST(Calibrate, LossIsTheWeightedSumOfSquaredErrorsInTolerances) {
                          {"min_height_m", {{"min", 0.5}, {"tolerance", 0.1}}}}}},
                       {"robot", {{"standing_height_m", {{"max", 0.1}, {"tolerance", 0.01}}}}},
                       {"step_check", false}};
-  const results::Targets t = results::ParseTargets(j, "targets", ".");
+  const experiments::Targets t = experiments::ParseTargets(j, "targets", ".");
   objective::GaitSettings base;
-  const results::CalibrationProblem p(base, {results::ParseFitParameter("sim.friction:0.4:0.6")},
-                                      t);
+  const experiments::CalibrationProblem p(
+      base, {experiments::ParseFitParameter("sim.friction:0.4:0.6")}, t);
   EXPECT_DOUBLE_EQ(p.Centre()[0], 0.5);  // today's friction 0.5
   const auto e = p.Evaluate({0.5});
   ASSERT_EQ(e.metrics.size(), 3u);
@@ -187,9 +188,9 @@ TEST(Calibrate, RatiosAreToTheManualGaitWalkedUnderTheSameSettings) {
          {"sway_ratio", {{"max", 1}, {"tolerance", 0.1}}}},
         {{"gait", "manual"}, {"distance_m", {{"value", 0.086}, {"tolerance", 0.01}}}}}},
       {"step_check", false}};
-  const results::CalibrationProblem p(objective::GaitSettings{},
-                                      {results::ParseFitParameter("sim.friction:0.4:0.6")},
-                                      results::ParseTargets(j, "t", "."));
+  const experiments::CalibrationProblem p(objective::GaitSettings{},
+                                          {experiments::ParseFitParameter("sim.friction:0.4:0.6")},
+                                          experiments::ParseTargets(j, "t", "."));
   const auto e = p.Evaluate({0.5});
   const objective::GaitSettings s;
   const auto m = gaitopt::sim::SimulateWalk(s.robot, s.sim, objective::ManualGait());
@@ -204,7 +205,7 @@ TEST(Calibrate, RatiosAreToTheManualGaitWalkedUnderTheSameSettings) {
 }
 
 TEST(Calibrate, LogRangesMapTheUnitIntervalGeometrically) {
-  const auto p = results::ParseFitParameter("sim.contact_stiffness:1e4:1e6:log");
+  const auto p = experiments::ParseFitParameter("sim.contact_stiffness:1e4:1e6:log");
   EXPECT_TRUE(p.log);
   EXPECT_DOUBLE_EQ(p.At(0), 1e4);
   EXPECT_NEAR(p.At(0.5), 1e5, 1e-6);
@@ -213,33 +214,34 @@ TEST(Calibrate, LogRangesMapTheUnitIntervalGeometrically) {
 }
 
 TEST(Calibrate, BadFitParametersAreRefusedByName) {
-  EXPECT_THROW(results::ParseFitParameter("sim.frictio:0.1:1"), InputError);
-  EXPECT_THROW(results::ParseFitParameter("sim.solver:0:1"), InputError);
-  EXPECT_THROW(results::ParseFitParameter("sim.cycles:1:3"), InputError);
-  EXPECT_THROW(results::ParseFitParameter("objective.k_du:1:3"), InputError);
-  EXPECT_THROW(results::ParseFitParameter("sim.friction:0.5:0.5"), InputError);
-  EXPECT_THROW(results::ParseFitParameter("sim.friction:0:1:log"), InputError);
-  EXPECT_THROW(results::ParseFitParameter("sim.friction:0.1"), InputError);
-  EXPECT_THROW(results::ParseFitParameter("sim.friction:a:1"), InputError);
+  EXPECT_THROW(experiments::ParseFitParameter("sim.frictio:0.1:1"), InputError);
+  EXPECT_THROW(experiments::ParseFitParameter("sim.solver:0:1"), InputError);
+  EXPECT_THROW(experiments::ParseFitParameter("sim.cycles:1:3"), InputError);
+  EXPECT_THROW(experiments::ParseFitParameter("objective.k_du:1:3"), InputError);
+  EXPECT_THROW(experiments::ParseFitParameter("sim.friction:0.5:0.5"), InputError);
+  EXPECT_THROW(experiments::ParseFitParameter("sim.friction:0:1:log"), InputError);
+  EXPECT_THROW(experiments::ParseFitParameter("sim.friction:0.1"), InputError);
+  EXPECT_THROW(experiments::ParseFitParameter("sim.friction:a:1"), InputError);
   try {
-    results::ParseFitParameter("sim.friction:0.8:0.2");
+    experiments::ParseFitParameter("sim.friction:0.8:0.2");
     FAIL();
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("is empty: expected lo < hi"), std::string::npos);
   }
   // A range end the robot cannot have.
-  const results::Targets t = results::ParseTargets(
+  const experiments::Targets t = experiments::ParseTargets(
       {{"gaits", {{{"gait", "manual"}, {"distance_m", {{"value", 0.1}, {"tolerance", 0.01}}}}}}},
       "t", ".");
-  EXPECT_THROW(results::CalibrationProblem(objective::GaitSettings{},
-                                           {results::ParseFitParameter("sim.friction:-1:1")}, t),
-               InputError);
+  EXPECT_THROW(
+      experiments::CalibrationProblem(objective::GaitSettings{},
+                                      {experiments::ParseFitParameter("sim.friction:-1:1")}, t),
+      InputError);
 }
 
 TEST(Calibrate, BadTargetsAreRefusedByName) {
   auto refused = [](const nlohmann::json& j, const std::string& words) {
     try {
-      results::ParseTargets(j, "t", ".");
+      experiments::ParseTargets(j, "t", ".");
       ADD_FAILURE() << j.dump();
     } catch (const InputError& e) {
       EXPECT_NE(std::string(e.what()).find(words), std::string::npos) << e.what();
@@ -281,27 +283,28 @@ TEST(Calibrate, BadTargetsAreRefusedByName) {
 TEST(Calibrate, StepCheckDefaultsOnAndIsConfigurable) {
   const nlohmann::json manual = {
       {{"gait", "manual"}, {"distance_m", {{"value", 1}, {"tolerance", 1}}}}};
-  const auto fallback = results::ParseTargets({{"gaits", manual}}, "t", ".").step_check;
+  const auto fallback = experiments::ParseTargets({{"gaits", manual}}, "t", ".").step_check;
   EXPECT_TRUE(fallback.enabled);
   EXPECT_EQ(fallback.divisor, 4);
   EXPECT_DOUBLE_EQ(fallback.tolerance, 0.05);
   const auto set =
-      results::ParseTargets(
+      experiments::ParseTargets(
           {{"gaits", manual}, {"step_check", {{"divisor", 8}, {"tolerance", 0.1}, {"weight", 2}}}},
           "t", ".")
           .step_check;
   EXPECT_EQ(set.divisor, 8);
   EXPECT_DOUBLE_EQ(set.tolerance, 0.1);
   EXPECT_DOUBLE_EQ(set.weight, 2);
-  EXPECT_FALSE(results::ParseTargets({{"gaits", manual}, {"step_check", false}}, "t", ".")
+  EXPECT_FALSE(experiments::ParseTargets({{"gaits", manual}, {"step_check", false}}, "t", ".")
                    .step_check.enabled);
   // A reference step below the smallest step the simulation allows is refused.
   objective::GaitSettings fine;
   fine.sim.dt = 2e-5;
   fine.sim.control_period = 2e-5;
-  EXPECT_THROW(results::CalibrationProblem(fine, {results::ParseFitParameter("sim.friction:0.2:1")},
-                                           results::ParseTargets({{"gaits", manual}}, "t", ".")),
-               InputError);
+  EXPECT_THROW(
+      experiments::CalibrationProblem(fine, {experiments::ParseFitParameter("sim.friction:0.2:1")},
+                                      experiments::ParseTargets({{"gaits", manual}}, "t", ".")),
+      InputError);
 }
 
 // With the step check on, fit.csv has one row per gait and checked quantity (the value at dt
@@ -310,11 +313,11 @@ TEST(Calibrate, StepCheckIsRecordedInFitCsvAndTheSpec) {
   const nlohmann::json targets = {
       {"gaits", {{{"gait", "manual"}, {"distance_m", {{"value", 0.09}, {"tolerance", 0.01}}}}}},
       {"step_check", {{"divisor", 4}, {"tolerance", 0.05}}}};
-  results::CalibrateSpec spec =
+  experiments::CalibrateSpec spec =
       KnownAnswerSpec(WriteTemp("step_targets.json", targets.dump()), FreshDir("calib_step"));
-  spec.fit = {results::ParseFitParameter("sim.friction:0.45:0.55")};
+  spec.fit = {experiments::ParseFitParameter("sim.friction:0.45:0.55")};
   spec.budget = 2;
-  const results::CalibrateOutcome o = results::RunCalibrate(spec);
+  const experiments::CalibrateOutcome o = experiments::RunCalibrate(spec);
   ASSERT_EQ(o.rows.size(), 3u);
   EXPECT_EQ(o.rows[1].quantity, "distance_m@dt/4");
   EXPECT_EQ(o.rows[2].quantity, "sway_m@dt/4");
@@ -333,10 +336,10 @@ TEST(Calibrate, StepCheckIsRecordedInFitCsvAndTheSpec) {
 }
 
 TEST(Calibrate, SettingsSplitIntoFixedRobotSettingsAndOptimizerOptionsInOrder) {
-  const auto split = results::SplitCalibrationSettings({{"sim.friction", "0.4"},
-                                                        {"cmaes.sigma0", "0.2"},
-                                                        {"objective.angle_range", "0.2"},
-                                                        {"chain.split", "0.5"}});
+  const auto split = experiments::SplitCalibrationSettings({{"sim.friction", "0.4"},
+                                                            {"cmaes.sigma0", "0.2"},
+                                                            {"objective.angle_range", "0.2"},
+                                                            {"chain.split", "0.5"}});
   const objective::Settings fixed = {{"sim.friction", "0.4"}, {"objective.angle_range", "0.2"}};
   const objective::Settings options = {{"cmaes.sigma0", "0.2"}, {"chain.split", "0.5"}};
   EXPECT_EQ(split.fixed, fixed);
@@ -373,8 +376,8 @@ TEST(CalibrateCli, BadInputExitsTwoWithOneLineAndWritesNothing) {
 }
 
 TEST(CalibrateCli, ShippedPaperTargetsParse) {
-  const results::Targets t =
-      results::ReadTargets(std::string(GAITOPT_SOURCE_DIR) + "/data/paper_targets.json");
+  const experiments::Targets t =
+      experiments::ReadTargets(std::string(GAITOPT_SOURCE_DIR) + "/data/paper_targets.json");
   ASSERT_EQ(t.gaits.size(), 2u);
   EXPECT_EQ(t.gaits[0].label, "manual");
   EXPECT_EQ(t.gaits[1].label, "paper-optimized");
@@ -382,8 +385,8 @@ TEST(CalibrateCli, ShippedPaperTargetsParse) {
   EXPECT_EQ(t.robot.size(), 2u);
   EXPECT_TRUE(t.step_check.enabled);
   EXPECT_EQ(t.step_check.divisor, 4);
-  const results::Targets v =
-      results::ReadTargets(std::string(GAITOPT_SOURCE_DIR) + "/data/paper_targets_sway_ratio.json");
+  const experiments::Targets v = experiments::ReadTargets(std::string(GAITOPT_SOURCE_DIR) +
+                                                          "/data/paper_targets_sway_ratio.json");
   for (const auto& g : v.gaits) {
     for (const auto& q : g.quantities) EXPECT_EQ(q.weight, q.name == "sway_m" ? 0.0 : 1.0);
   }

@@ -1,5 +1,5 @@
 // The black-box protocol: answers in input order as soon as known, bad lines answered in place.
-#include "results/evaluation_stream.hpp"
+#include "experiments/evaluation_stream.hpp"
 
 #include <fcntl.h>
 #include <gtest/gtest.h>
@@ -19,11 +19,11 @@
 
 namespace {
 
+using gaitopt::experiments::EvaluateStream;
+using gaitopt::experiments::StreamOptions;
+using gaitopt::experiments::StreamSummary;
 using gaitopt::objective::TestFunction;
 using gaitopt::objective::TestProblem;
-using gaitopt::results::EvaluateStream;
-using gaitopt::results::StreamOptions;
-using gaitopt::results::StreamSummary;
 
 std::vector<std::string> Lines(const std::string& text) {
   std::vector<std::string> lines;
@@ -86,7 +86,7 @@ TEST(EvaluationStream, OutputIsTheSameOnOneAndFourThreads) {
 TEST(EvaluationStream, GaitAnswerIsKeyedByTheProblemsOwnNames) {
   const gaitopt::objective::GaitProblem gait{gaitopt::objective::GaitSettings{}};
   const gaitopt::objective::Evaluation e = gait.Evaluate(std::vector<double>(65, 0.5));
-  const nlohmann::json j = gaitopt::results::EvaluationJson(gait, e);
+  const nlohmann::json j = gaitopt::experiments::EvaluationJson(gait, e);
   EXPECT_EQ(j["fitness"].get<double>(), e.value);
   EXPECT_EQ(j["violation_m"].get<double>(), e.constraints[0]);
   const std::vector<std::string> names = gait.MetricNames();

@@ -7,15 +7,15 @@
 #include <nlohmann/json.hpp>
 
 #include "cli_util.hpp"
+#include "experiments/campaign.hpp"
+#include "experiments/optimize.hpp"
+#include "experiments/replay.hpp"
+#include "experiments/sensitivity.hpp"
+#include "experiments/sweep.hpp"
 #include "objective/input_error.hpp"
 #include "objective/objective_factory.hpp"
 #include "optimizers/cmaes.hpp"
 #include "optimizers/ssga.hpp"
-#include "results/campaign.hpp"
-#include "results/optimize.hpp"
-#include "results/replay.hpp"
-#include "results/sensitivity.hpp"
-#include "results/sweep.hpp"
 
 namespace {
 
@@ -24,10 +24,11 @@ using gaitopt::objective::InputError;
 using gaitopt::testing_util::FreshDir;
 using gaitopt::testing_util::Slurp;
 namespace results = gaitopt::results;
+namespace experiments = gaitopt::experiments;
 namespace objective = gaitopt::objective;
 
-results::CampaignSpec SmallSphereCampaign(const std::string& out) {
-  results::CampaignSpec spec;
+experiments::CampaignSpec SmallSphereCampaign(const std::string& out) {
+  experiments::CampaignSpec spec;
   spec.optimizers = {"cmaes", "random"};
   spec.budget = 30;
   spec.seeds = 2;
@@ -40,10 +41,10 @@ results::CampaignSpec SmallSphereCampaign(const std::string& out) {
 }
 
 // Counts the observer's calls.
-struct CountingObserver : results::CampaignObserver {
+struct CountingObserver : experiments::CampaignObserver {
   int started = 0, recorded = 0, ended = 0;
   bool resuming = false;
-  void OnStarted(const results::CampaignStart& s, results::CampaignProgress&) override {
+  void OnStarted(const experiments::CampaignStart& s, experiments::CampaignProgress&) override {
     ++started;
     resuming = s.resuming;
   }
@@ -54,7 +55,7 @@ struct CountingObserver : results::CampaignObserver {
 TEST(Library, RunCampaignWritesTheFolderRecordsTheSenseAndResumesWithoutRerunning) {
   const std::string dir = FreshDir("lib_campaign");
   CountingObserver first;
-  const results::CampaignOutcome a = results::RunCampaign(SmallSphereCampaign(dir), &first);
+  const experiments::CampaignOutcome a = experiments::RunCampaign(SmallSphereCampaign(dir), &first);
   EXPECT_EQ(first.started, 1);
   EXPECT_EQ(first.recorded, 4);
   EXPECT_EQ(first.ended, 1);
@@ -71,7 +72,8 @@ TEST(Library, RunCampaignWritesTheFolderRecordsTheSenseAndResumesWithoutRerunnin
     EXPECT_TRUE(fs::exists(fs::path(dir) / f)) << f;
 
   CountingObserver second;
-  const results::CampaignOutcome b = results::RunCampaign(SmallSphereCampaign(dir), &second);
+  const experiments::CampaignOutcome b =
+      experiments::RunCampaign(SmallSphereCampaign(dir), &second);
   EXPECT_TRUE(b.resumed);
   EXPECT_TRUE(second.resuming);
   EXPECT_EQ(second.recorded, 0);
@@ -82,11 +84,11 @@ TEST(Library, RunCampaignWritesTheFolderRecordsTheSenseAndResumesWithoutRerunnin
 
 TEST(Library, CampaignWithAnotherConfigurationIsRefusedNamingTheKey) {
   const std::string dir = FreshDir("lib_other");
-  results::RunCampaign(SmallSphereCampaign(dir));
+  experiments::RunCampaign(SmallSphereCampaign(dir));
   auto spec = SmallSphereCampaign(dir);
   spec.budget = 31;
   try {
-    results::RunCampaign(spec);
+    experiments::RunCampaign(spec);
     FAIL() << "a different budget was accepted";
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("(budget was 30, now 31)"), std::string::npos) << e.what();
@@ -114,7 +116,7 @@ TEST(Library, CampaignSpecValidateNamesTheFirstProblem) {
 }
 
 TEST(Library, SpecErrorsNameTheFieldNotAFlag) {
-  results::OptimizeSpec optimize;
+  experiments::OptimizeSpec optimize;
   optimize.optimizer = "cmaes";
   optimize.out = "unused";
   optimize.budget = 0;
@@ -125,7 +127,7 @@ TEST(Library, SpecErrorsNameTheFieldNotAFlag) {
   optimize.threads = 1;
   optimize.out.clear();
   EXPECT_EQ(optimize.Validate().value_or(""), "out is empty: expected a new folder");
-  results::SensitivitySpec sensitivity;
+  experiments::SensitivitySpec sensitivity;
   sensitivity.out = "unused";
   sensitivity.points = 10001;
   EXPECT_EQ(sensitivity.Validate().value_or(""), "points 10001 is out of range: expected 2..10000");
@@ -137,19 +139,19 @@ TEST(Library, SpecErrorsNameTheFieldNotAFlag) {
 
 TEST(Library, OptimizeRecordsTheSameRunAsTheCampaign) {
   const std::string campaign = FreshDir("lib_same_campaign");
-  results::RunCampaign(SmallSphereCampaign(campaign));
-  results::OptimizeSpec spec;
+  experiments::RunCampaign(SmallSphereCampaign(campaign));
+  experiments::OptimizeSpec spec;
   spec.optimizer = "cmaes";
   spec.budget = 30;
   spec.seed = 2;
   spec.objective = objective::ResolveObjective("sphere", 3, {}, nullptr);
   spec.out = FreshDir("lib_same_run");
-  const results::OptimizeOutcome o = results::RunOptimize(spec);
+  const experiments::OptimizeOutcome o = experiments::RunOptimize(spec);
   EXPECT_EQ(o.result.evaluations, 30);
   for (const char* f : {"trace.csv", "best.json"})
     EXPECT_EQ(Slurp(spec.out + "/" + f), Slurp(campaign + "/runs/cmaes/2/" + f)) << f;
   // A second call into the same folder is refused: results are never overwritten.
-  EXPECT_THROW(results::RunOptimize(spec), InputError);
+  EXPECT_THROW(experiments::RunOptimize(spec), InputError);
 }
 
 TEST(Library, OptimizerOptionsValidateThemselvesOnDirectConstruction) {
@@ -167,7 +169,7 @@ TEST(Library, OptimizerOptionsValidateThemselvesOnDirectConstruction) {
 
 TEST(Library, ReportOfAManifestWithoutSenseSaysHowToRecordIt) {
   const std::string dir = FreshDir("lib_nosense");
-  results::RunCampaign(SmallSphereCampaign(dir));
+  experiments::RunCampaign(SmallSphereCampaign(dir));
   auto manifest = nlohmann::json::parse(Slurp(dir + "/manifest.json"));
   manifest.erase("sense");
   std::ofstream(dir + "/manifest.json") << manifest.dump(2);
@@ -178,12 +180,12 @@ TEST(Library, ReportOfAManifestWithoutSenseSaysHowToRecordIt) {
     EXPECT_NE(std::string(e.what()).find("records no sense"), std::string::npos) << e.what();
   }
   // Resuming (same configuration) records it again.
-  results::RunCampaign(SmallSphereCampaign(dir));
+  experiments::RunCampaign(SmallSphereCampaign(dir));
   EXPECT_EQ(results::ReadReportSpec(dir).sense, objective::Sense::kMinimize);
 }
 
 TEST(Library, OatRankingIsTheRangeOverFeasiblePointsOnly) {
-  std::vector<results::OatPoint> design(4);
+  std::vector<experiments::OatPoint> design(4);
   design[0] = {0, 0.0, {}};
   design[0].evaluation.value = 1;
   design[1] = {0, 1.0, {}};
@@ -193,7 +195,7 @@ TEST(Library, OatRankingIsTheRangeOverFeasiblePointsOnly) {
   design[2].evaluation.feasible = false;
   design[3] = {1, 1.0, {}};
   design[3].evaluation.value = 2;
-  const auto ranks = results::RankOneAtATime(design, {0, 1});
+  const auto ranks = experiments::RankOneAtATime(design, {0, 1});
   ASSERT_EQ(ranks.size(), 2u);
   EXPECT_EQ(ranks[0].range, 2.5);
   EXPECT_EQ(ranks[0].infeasible_points, 0);
@@ -202,9 +204,9 @@ TEST(Library, OatRankingIsTheRangeOverFeasiblePointsOnly) {
 }
 
 TEST(Library, SensitivitySpecRefusesMorrisPreconditions) {
-  results::SensitivitySpec spec;
+  experiments::SensitivitySpec spec;
   spec.objective = objective::ResolveObjective("sphere", 4, {}, nullptr);
-  spec.method = results::SensitivityMethod::kMorris;
+  spec.method = experiments::SensitivityMethod::kMorris;
   spec.out = "unused";
   EXPECT_FALSE(spec.Validate());
   spec.levels = 3;
@@ -219,38 +221,38 @@ TEST(Library, SensitivitySpecRefusesMorrisPreconditions) {
 }
 
 TEST(Library, SensitivityRanksTheSteepestSphereAxisFirst) {
-  results::SensitivitySpec spec;
+  experiments::SensitivitySpec spec;
   spec.objective = objective::ResolveObjective("sphere", 3, {}, nullptr);
   spec.base = {0.5, 0.5, 0.9};  // x2 sits far from the optimum: its profile spans the most
   spec.points = 3;
   spec.out = FreshDir("lib_oat");
-  const auto outcome = results::RunSensitivity(spec);
+  const auto outcome = experiments::RunSensitivity(spec);
   ASSERT_EQ(outcome.ranking.size(), 3u);
   EXPECT_EQ(outcome.ranking[0].second, 2);
   EXPECT_TRUE(fs::exists(spec.out + "/sensitivity_ranking.csv"));
 }
 
 TEST(Library, SweepRunsOneCampaignPerValueAndRefusesABadValueBeforeWriting) {
-  results::SweepSpec spec;
+  experiments::SweepSpec spec;
   spec.param = "random.batch";
   spec.values = {"1", "0"};
   spec.campaign = SmallSphereCampaign(FreshDir("lib_sweep_bad"));
   spec.campaign.optimizers = {"random"};
-  EXPECT_THROW(results::RunSweep(spec), InputError);
+  EXPECT_THROW(experiments::RunSweep(spec), InputError);
   EXPECT_FALSE(fs::exists(spec.campaign.out));
   spec.values = {"1", "4"};
   spec.campaign.out = FreshDir("lib_sweep");
-  const auto outcome = results::RunSweep(spec);
+  const auto outcome = experiments::RunSweep(spec);
   EXPECT_NE(outcome.csv.find("\n1,random,2,"), std::string::npos) << outcome.csv;
   EXPECT_NE(outcome.csv.find("\n4,random,2,"), std::string::npos) << outcome.csv;
   EXPECT_TRUE(fs::exists(spec.campaign.out + "/2_4/manifest.json"));
 }
 
 TEST(Library, ReplayRefusesAGenomeOfTheWrongLength) {
-  results::ReplaySpec spec;
+  experiments::ReplaySpec spec;
   spec.x = std::vector<double>(64, 0.5);
   spec.out = FreshDir("lib_replay");
-  EXPECT_THROW(results::RunReplay(spec), InputError);
+  EXPECT_THROW(experiments::RunReplay(spec), InputError);
   EXPECT_FALSE(fs::exists(spec.out));
 }
 

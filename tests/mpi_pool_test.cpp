@@ -8,11 +8,11 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "experiments/campaign.hpp"
+#include "experiments/optimize.hpp"
 #include "mpi/mpi_session.hpp"
 #include "objective/evaluator.hpp"
 #include "objective/objective_factory.hpp"
-#include "results/campaign.hpp"
-#include "results/optimize.hpp"
 
 namespace gaitopt {
 namespace {
@@ -39,14 +39,14 @@ TEST(MpiPool, AProblemAWorkerCannotBuildFailsItsRunWithTheReasonThenThePoolGoesO
   objective::Evaluator* pool = Pool();
   ASSERT_NE(pool, nullptr) << "run under mpirun -n 2 or more";
   Unbuildable u;
-  results::OptimizeSpec run;
+  experiments::OptimizeSpec run;
   run.optimizer = "random";
   run.budget = 8;
   run.evaluator = pool;
   {
     objective::DeclaredProblem declared(*pool, *u.problem, u.told);
     try {
-      results::RunOptimize(run, *u.problem);
+      experiments::RunOptimize(run, *u.problem);
       FAIL() << "the run ended although no worker could build its problem";
     } catch (const std::runtime_error& e) {
       const std::string what = e.what();
@@ -70,7 +70,7 @@ TEST(MpiPool, ACampaignWhoseWorkersCannotBuildItsProblemIsMarkedFailedWithTheRea
   const std::string out =
       (std::filesystem::temp_directory_path() / "gaitopt_mpi_pool_test_campaign").string();
   std::filesystem::remove_all(out);
-  results::CampaignSpec spec;
+  experiments::CampaignSpec spec;
   spec.optimizers = {"random"};
   spec.objective = "sleep";
   spec.dimension = 2;
@@ -78,9 +78,9 @@ TEST(MpiPool, ACampaignWhoseWorkersCannotBuildItsProblemIsMarkedFailedWithTheRea
   spec.seeds = 1;
   spec.out = out;
   spec.evaluator = pool;
-  const results::ResolvedCampaign campaign = results::ResolveCampaign(spec);
+  const experiments::ResolvedCampaign campaign = experiments::ResolveCampaign(spec);
   objective::DeclaredProblem declared(*pool, *u.problem, u.told);
-  EXPECT_THROW(results::RunCampaign(campaign, *u.problem, nullptr), std::runtime_error);
+  EXPECT_THROW(experiments::RunCampaign(campaign, *u.problem, nullptr), std::runtime_error);
   std::ifstream in(out + "/manifest.json");
   const nlohmann::json manifest = nlohmann::json::parse(in);
   EXPECT_EQ(manifest.value("status", ""), "failed");

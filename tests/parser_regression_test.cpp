@@ -7,8 +7,8 @@
 
 #include "app/cli.hpp"
 #include "app/run_setup.hpp"
+#include "experiments/sweep_values.hpp"
 #include "results/run_files.hpp"
-#include "results/sweep_values.hpp"
 
 namespace {
 
@@ -30,7 +30,7 @@ TEST(ParserRegression, GenomeJsonWithANumberBeyondDoubleIsRefusedAsInvalidJson) 
 // sweep_values_fuzzer: --range 1e308:-1e308:3 overflowed b - a and gave the values -nan, inf
 // (then refused later as settings, or used as folder names). Such ranges now give their values.
 TEST(ParserRegression, SweepRangeWhoseSpanOverflowsGivesFiniteValues) {
-  using gaitopt::results::ParseSweepValues;
+  using gaitopt::experiments::ParseSweepValues;
   EXPECT_EQ(ParseSweepValues(std::nullopt, std::string("1e308:-1e308:3"), false),
             (std::vector<std::string>{"1e+308", "0", "-1e+308"}));
   EXPECT_EQ(ParseSweepValues(std::nullopt, std::string("-1.7e308:1.7e308:2"), false),

@@ -12,12 +12,12 @@
 #include <vector>
 
 #include "cli_util.hpp"
+#include "experiments/campaign.hpp"
+#include "experiments/external_run.hpp"
+#include "experiments/sweep.hpp"
 #include "objective/input_error.hpp"
 #include "objective/objective_factory.hpp"
-#include "results/campaign.hpp"
-#include "results/external_run.hpp"
 #include "results/manifest.hpp"
-#include "results/sweep.hpp"
 
 namespace {
 
@@ -26,10 +26,11 @@ using gaitopt::objective::InputError;
 using gaitopt::testing_util::FreshDir;
 using gaitopt::testing_util::Slurp;
 namespace results = gaitopt::results;
+namespace experiments = gaitopt::experiments;
 namespace objective = gaitopt::objective;
 
-results::CampaignSpec SphereCampaign(const std::string& out) {
-  results::CampaignSpec spec;
+experiments::CampaignSpec SphereCampaign(const std::string& out) {
+  experiments::CampaignSpec spec;
   spec.optimizers = {"random"};
   spec.budget = 20;
   spec.seeds = 3;
@@ -46,25 +47,25 @@ nlohmann::json Manifest(const std::string& dir) {
 }
 
 // Records an external run into the campaign from inside the campaign, after its first run.
-struct ExternalRunMidway : results::CampaignObserver {
+struct ExternalRunMidway : experiments::CampaignObserver {
   std::string dir;
   const objective::Problem* problem = nullptr;
   int recorded = 0;
   void OnRunRecorded(const std::string&, std::uint64_t) override {
     if (++recorded != 1) return;
-    results::ExternalRun run(dir, "mine", 1, *problem, 20);
+    experiments::ExternalRun run(dir, "mine", 1, *problem, 20);
     for (int i = 0; i < 20; ++i) run.Budgeted().Evaluate(std::vector<double>{0.1 * i / 20, 0.5});
     run.Record({}, {"records_test"});
   }
 };
 
 TEST(Records, ExternalRunRecordedWhileACampaignRunsSurvivesTheCampaignsEnd) {
-  const results::CampaignSpec spec = SphereCampaign(FreshDir("rec_external"));
-  const auto problem = objective::MakeProblem(results::ResolveCampaign(spec).objective);
+  const experiments::CampaignSpec spec = SphereCampaign(FreshDir("rec_external"));
+  const auto problem = objective::MakeProblem(experiments::ResolveCampaign(spec).objective);
   ExternalRunMidway observer;
   observer.dir = spec.out;
   observer.problem = problem.get();
-  const results::CampaignOutcome outcome = results::RunCampaign(spec, &observer);
+  const experiments::CampaignOutcome outcome = experiments::RunCampaign(spec, &observer);
   EXPECT_EQ(observer.recorded, 3);
   const auto manifest = Manifest(spec.out);
   EXPECT_EQ(manifest["status"], "complete");
@@ -112,22 +113,22 @@ TEST(Records, ConcurrentManifestUpdatesFromTwoProcessesAreAllKept) {
 }
 
 // Fails the campaign after its first recorded run (as a full disk or a bug would).
-struct FailingObserver : results::CampaignObserver {
+struct FailingObserver : experiments::CampaignObserver {
   void OnRunRecorded(const std::string&, std::uint64_t) override {
     throw std::runtime_error("the observer broke");
   }
 };
 
 TEST(Records, FailedCampaignIsMarkedFailedWithItsErrorAndTheResumeSaysSo) {
-  const results::CampaignSpec spec = SphereCampaign(FreshDir("rec_failed"));
+  const experiments::CampaignSpec spec = SphereCampaign(FreshDir("rec_failed"));
   FailingObserver failing;
-  EXPECT_THROW(results::RunCampaign(spec, &failing), std::runtime_error);
+  EXPECT_THROW(experiments::RunCampaign(spec, &failing), std::runtime_error);
   const auto failed = Manifest(spec.out);
   EXPECT_EQ(failed["status"], "failed");
   EXPECT_EQ(failed["error"], "the observer broke");
   EXPECT_EQ(failed["sessions"][0]["error"], "the observer broke");
 
-  const results::CampaignOutcome resumed = results::RunCampaign(spec);
+  const experiments::CampaignOutcome resumed = experiments::RunCampaign(spec);
   EXPECT_TRUE(resumed.resumed);
   EXPECT_EQ(resumed.previous_failure, "the observer broke");
   EXPECT_EQ(resumed.runs.size(), 3u);
@@ -138,14 +139,14 @@ TEST(Records, FailedCampaignIsMarkedFailedWithItsErrorAndTheResumeSaysSo) {
 }
 
 TEST(Records, TemporaryFilesOfADeadProcessAreRemovedOnResumeAndALiveOnesKept) {
-  const results::CampaignSpec spec = SphereCampaign(FreshDir("rec_tmp"));
-  results::RunCampaign(spec);
+  const experiments::CampaignSpec spec = SphereCampaign(FreshDir("rec_tmp"));
+  experiments::RunCampaign(spec);
   // Linux pids are below 4194304 (the largest pid_max): no process has 4194305.
   const std::string dead = spec.out + "/runs/random/1/trace.csv.tmp.4194305";
   const std::string alive = spec.out + "/runs/random/2/trace.csv.tmp." + std::to_string(getpid());
   std::ofstream(dead) << "half";
   std::ofstream(alive) << "being written";
-  const results::CampaignOutcome again = results::RunCampaign(spec);
+  const experiments::CampaignOutcome again = experiments::RunCampaign(spec);
   EXPECT_TRUE(again.resumed);
   EXPECT_FALSE(fs::exists(dead));
   EXPECT_TRUE(fs::exists(alive));
@@ -168,21 +169,21 @@ TEST(Records, ContextNamesTheCompilerThatBuiltIt) {
 }
 
 TEST(Records, SweepWithAnotherBudgetIsRefusedOrWithFreshWrittenNextToTheOldOne) {
-  results::SweepSpec spec;
+  experiments::SweepSpec spec;
   spec.param = "random.batch";
   spec.values = {"1", "2"};
   spec.campaign = SphereCampaign(FreshDir("rec_sweep"));
   spec.campaign.seeds = 1;
-  results::RunSweep(spec);
+  experiments::RunSweep(spec);
   spec.campaign.budget = 21;
   try {
-    results::RunSweep(spec);
+    experiments::RunSweep(spec);
     ADD_FAILURE() << "a sweep with another budget was resumed";
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("budget was 20, now 21"), std::string::npos) << e.what();
   }
   spec.campaign.fresh = true;
-  const results::SweepOutcome fresh = results::RunSweep(spec);
+  const experiments::SweepOutcome fresh = experiments::RunSweep(spec);
   EXPECT_EQ(fresh.out, spec.campaign.out + ".1");
   EXPECT_TRUE(fs::exists(spec.campaign.out + ".1/1_1/manifest.json"));
   EXPECT_FALSE(fs::exists(spec.campaign.out + "/1_1.1"));

@@ -1,4 +1,4 @@
-#include "results/sensitivity.hpp"
+#include "experiments/sensitivity.hpp"
 
 #include <gtest/gtest.h>
 
@@ -8,7 +8,7 @@
 
 #include "objective/test_functions.hpp"
 
-namespace gaitopt::results {
+namespace gaitopt::experiments {
 namespace {
 
 TEST(OneAtATime, SphereProfilesAreTheAnalyticParabolas) {
@@ -73,4 +73,4 @@ TEST(Morris, SameSeedSameEffectsOnAnyThreadCount) {
 }
 
 }  // namespace
-}  // namespace gaitopt::results
+}  // namespace gaitopt::experiments

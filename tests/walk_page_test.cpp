@@ -10,11 +10,11 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "experiments/replay.hpp"
 #include "objective/gait_encoding.hpp"
 #include "objective/input_error.hpp"
 #include "objective/objective_factory.hpp"
 #include "results/manifest.hpp"
-#include "results/replay.hpp"
 #include "results/report_page.hpp"
 
 namespace gaitopt {
@@ -30,12 +30,12 @@ std::string Scratch(const std::string& name) {
 }
 
 std::string Replay(const std::string& out, const objective::Settings& kv) {
-  results::ReplaySpec spec;
+  experiments::ReplaySpec spec;
   spec.settings = objective::GaitSettingsFrom(kv, nullptr);
   spec.x = objective::ManualGenome(spec.settings.encoding);
   spec.source = "manual gait (Table 1)";
   spec.out = out;
-  results::RunReplay(spec);
+  experiments::RunReplay(spec);
   return out;
 }
 

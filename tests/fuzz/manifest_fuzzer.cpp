@@ -3,8 +3,8 @@
 // either refuse naming the file or return a manifest it can extend.
 #include <nlohmann/json.hpp>
 
+#include "experiments/campaign.hpp"
 #include "objective/input_error.hpp"
-#include "results/campaign.hpp"
 #include "tests/fuzz/records_fuzz.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
@@ -14,7 +14,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   static const nlohmann::json config = nlohmann::json::parse(fuzz::kManifest)["config"];
   std::string out = fuzz::ScratchFolder().string();
   fuzz::Expecting<objective::InputError>([&] {
-    const nlohmann::json manifest = results::PrepareCampaignFolder(&out, config, false);
+    const nlohmann::json manifest = experiments::PrepareCampaignFolder(&out, config, false);
     fuzz::Expect(out == fuzz::ScratchFolder().string(), "resume moved to another folder");
     // Targets may differ: a resume that changes only the targets is accepted and the campaign
     // then records the new ones (the reports are recomputed from the runs).

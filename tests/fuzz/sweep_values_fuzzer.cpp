@@ -4,9 +4,9 @@
 #include <cstdint>
 #include <string>
 
+#include "experiments/sweep_values.hpp"
 #include "objective/input_error.hpp"
 #include "objective/parse.hpp"
-#include "results/sweep_values.hpp"
 #include "tests/fuzz/fuzz_util.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
@@ -17,8 +17,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const bool range = mode != 'v';
   fuzz::Expecting<objective::InputError>([&] {
     const auto values =
-        results::ParseSweepValues(range ? std::nullopt : std::optional(text),
-                                  range ? std::optional(text) : std::nullopt, mode == 'l');
+        experiments::ParseSweepValues(range ? std::nullopt : std::optional(text),
+                                      range ? std::optional(text) : std::nullopt, mode == 'l');
     fuzz::Expect(!values.empty(), "no values");
     for (const auto& v : values) {
       fuzz::Expect(!v.empty(), "empty value");

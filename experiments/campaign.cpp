@@ -1,4 +1,4 @@
-#include "results/campaign.hpp"
+#include "experiments/campaign.hpp"
 
 #include <algorithm>
 #include <boost/version.hpp>
@@ -10,6 +10,8 @@
 #include <memory>
 #include <thread>
 
+#include "experiments/sweep_values.hpp"
+#include "objective/checks.hpp"
 #include "objective/gait_encoding.hpp"
 #include "objective/gait_problem.hpp"
 #include "objective/input_error.hpp"
@@ -19,10 +21,25 @@
 #include "results/folder_identity.hpp"
 #include "results/run_files.hpp"
 #include "results/statistics.hpp"
-#include "results/sweep_values.hpp"
 #include "sim/ode_runtime.hpp"
 
-namespace gaitopt::results {
+namespace gaitopt::experiments {
+
+using objective::CheckNoRepeats;
+using objective::CheckThreads;
+using results::ContextBlock;
+using results::ExportIoh;
+using results::FolderKind;
+using results::ManifestPath;
+using results::PrepareResultFolder;
+using results::ReadReportSpec;
+using results::ReadRuns;
+using results::RemoveStaleTemporaries;
+using results::ReportedOptimizers;
+using results::ReportSpec;
+using results::SignificanceWarning;
+using results::UpdateManifest;
+using results::WriteSummaryFiles;
 
 namespace fs = std::filesystem;
 
@@ -267,26 +284,9 @@ void AddObjectives(const objective::Problem& problem, nlohmann::json& manifest) 
   manifest["objectives"] = problem.ObjectiveNames();
   manifest["objective_senses"] = senses;
   manifest["reference_point"] = problem.ReferencePoint();
-  const auto* gait = dynamic_cast<const objective::GaitProblem*>(&problem);
-  if (!gait) return;
-  const objective::FitnessSettings& f = gait->Settings().fitness;
-  nlohmann::json references = nlohmann::json::object();
-  for (const auto& [label, walk] :
-       {std::pair<const char*, sim::WalkResult>{"manual", gait->ManualWalk()},
-        {"paper_table2", gait->EvaluateGait(objective::PaperOptimizedGait()).walk}}) {
-    references[label] = {{"distance_m", JsonNumber(walk.distance_m)},
-                         {"sway_m", JsonNumber(walk.sway_m)},
-                         {"min_height_m", JsonNumber(walk.min_height_m)}};
-  }
-  manifest["reference_gaits"] = references;
-  // Eq. (2)-(4) in metres, so that a plot can draw the weighted sum's iso-lines.
-  manifest["weighted_sum"] = {{"d_m", gait->ManualWalk().distance_m},
-                              {"s_m", gait->ManualWalk().sway_m},
-                              {"w", f.distance_weight},
-                              {"k_du", f.k_du},
-                              {"k_dl", f.k_dl},
-                              {"k_su", f.k_su},
-                              {"k_sl", f.k_sl}};
+  const nlohmann::json references = problem.ObjectiveSpaceReferences();
+  if (references.is_null()) return;
+  for (const auto& [key, value] : references.items()) manifest[key] = value;
 }
 
 // Records in the manifest that the session failed with `message` (best effort: the original
@@ -428,4 +428,4 @@ CampaignOutcome RunCampaign(const ResolvedCampaign& campaign, const objective::P
   return outcome;
 }
 
-}  // namespace gaitopt::results
+}  // namespace gaitopt::experiments

@@ -6,9 +6,10 @@
 #include <vector>
 
 #include "objective/gait_settings.hpp"
+#include "results/report_page.hpp"
 #include "sim/walk.hpp"
 
-namespace gaitopt::results {
+namespace gaitopt::experiments {
 
 // A replay: the replay command's options as values.
 struct ReplaySpec {
@@ -50,4 +51,13 @@ struct ReplayOutcome {
 // The replay command as a library call: validates, simulates, writes the three files.
 ReplayOutcome RunReplay(const ReplaySpec& spec);
 
-}  // namespace gaitopt::results
+// Replays `best` (results::FindBestRun) and, with `manual`, the manual gait under the campaign's
+// gait settings (results::CampaignGaitSettings) into OUT/best (and OUT/manual), and returns the
+// spec of a page whose viewer shows them, the manual gait as a ghost. `command` is recorded in the
+// replays' context blocks.
+results::ReportPageSpec ReplayReportGaits(const std::string& campaign, const results::BestRun& best,
+                                          const objective::GaitSettings& settings,
+                                          const std::string& out, bool manual,
+                                          const std::vector<std::string>& command);
+
+}  // namespace gaitopt::experiments

@@ -1,17 +1,21 @@
-#include "results/calibrate.hpp"
+#include "experiments/calibrate.hpp"
 
 #include <filesystem>
 #include <fstream>
 
+#include "experiments/optimize.hpp"
 #include "objective/checks.hpp"
 #include "objective/gait_settings.hpp"
 #include "objective/input_error.hpp"
 #include "objective/parse.hpp"
 #include "optimizers/registry.hpp"
-#include "results/optimize.hpp"
 #include "results/run_files.hpp"
 
-namespace gaitopt::results {
+namespace gaitopt::experiments {
+
+using results::CheckFreshOutput;
+using results::CsvNumber;
+using results::WriteFileAtomically;
 
 namespace {
 
@@ -168,4 +172,4 @@ CalibrateOutcome RunCalibrate(const CalibrateSpec& spec) {
   return outcome;
 }
 
-}  // namespace gaitopt::results
+}  // namespace gaitopt::experiments

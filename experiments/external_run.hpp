@@ -18,7 +18,7 @@
 #include "results/manifest.hpp"
 #include "results/run_files.hpp"
 
-namespace gaitopt::results {
+namespace gaitopt::experiments {
 
 // The objective settings of a problem as recorded in run.json and the campaign's identity
 // (every gait setting as text; empty for test functions).
@@ -41,11 +41,11 @@ class ExternalRun {
   // runs/<name>/<seed> of the campaign.
   const std::string& Folder() const { return folder_; }
 
-  // Writes trace.csv, best.json, run.json through RecordRun (optimizer `name`, the given
+  // Writes trace.csv, best.json, run.json through results::RecordRun (optimizer `name`, the given
   // options, termination budget_exhausted when the budget was spent, stalled otherwise) and
-  // adds `name` to the manifest's "external" list (through UpdateManifest: a campaign running
-  // meanwhile keeps it). Throws objective::InputError when no
-  // evaluation was made (nothing written). Returns the run's result.
+  // adds `name` to the manifest's "external" list (through results::UpdateManifest: a campaign
+  // running meanwhile keeps it). Throws objective::InputError when no evaluation was made (nothing
+  // written). Returns the run's result.
   optimizers::RunResult Record(const optimizers::OptionValues& options,
                                const std::vector<std::string>& command);
 
@@ -56,7 +56,7 @@ class ExternalRun {
   long budget_;
   int threads_;
   std::unique_ptr<objective::ThreadPool> pool_;
-  TraceRecorder trace_;
+  results::TraceRecorder trace_;
   std::unique_ptr<objective::BudgetedProblem> budgeted_;
   std::chrono::steady_clock::time_point start_;
   bool recorded_ = false;
@@ -64,16 +64,16 @@ class ExternalRun {
 
 // Rewrites DIR's summary.csv and stats.csv (and ioh/ when it exists) from the run records it
 // holds, external runs included; the runs and the manifest's configuration are untouched. With
-// a control, also DIR/ControlCsvName(control): the control against each other optimizer
-// (AgainstControl); the control is recorded in the manifest ("controls"), so that every later
-// summary (compare, an extension, summarize) rewrites that file too. Returns what the reports
+// a control, also DIR/results::ControlCsvName(control): the control against each other optimizer
+// (results::AgainstControl); the control is recorded in the manifest ("controls"), so that every
+// later summary (compare, an extension, summarize) rewrites that file too. Returns what the reports
 // were computed from. Throws objective::InputError when DIR holds no campaign or the control is
 // empty or has no runs in it (then nothing is written).
 struct RefreshOutcome {
-  ReportSpec report;
-  std::vector<RunRecord> runs;
+  results::ReportSpec report;
+  std::vector<results::RunRecord> runs;
 };
 RefreshOutcome RefreshCampaign(const std::string& campaign_dir,
                                const std::optional<std::string>& control = std::nullopt);
 
-}  // namespace gaitopt::results
+}  // namespace gaitopt::experiments

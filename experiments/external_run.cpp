@@ -1,20 +1,39 @@
-#include "results/external_run.hpp"
+#include "experiments/external_run.hpp"
 
 #include <algorithm>
 #include <cctype>
 #include <filesystem>
 #include <fstream>
 
+#include "experiments/campaign.hpp"
+#include "objective/checks.hpp"
 #include "objective/gait_problem.hpp"
 #include "objective/gait_settings.hpp"
 #include "objective/input_error.hpp"
 #include "optimizers/registry.hpp"
-#include "results/campaign.hpp"
 #include "results/manifest.hpp"
 #include "results/run_files.hpp"
 #include "results/summary_statistics.hpp"
 
-namespace gaitopt::results {
+namespace gaitopt::experiments {
+
+using objective::CheckThreads;
+using results::AgainstControl;
+using results::ConfigDifference;
+using results::ContextBlock;
+using results::ExportIoh;
+using results::IsValidRunName;
+using results::ManifestPath;
+using results::ReadManifest;
+using results::ReadReportSpec;
+using results::ReadRuns;
+using results::RecordRun;
+using results::ReportedOptimizers;
+using results::RunDescription;
+using results::RunFolder;
+using results::RunsOf;
+using results::UpdateManifest;
+using results::WriteSummaryFiles;
 
 namespace fs = std::filesystem;
 using objective::InputError;
@@ -31,11 +50,7 @@ nlohmann::json SettingsJson(const std::vector<std::pair<std::string, std::string
 
 std::vector<std::pair<std::string, std::string>> ObjectiveSettingsText(
     const objective::Problem& problem) {
-  std::vector<std::pair<std::string, std::string>> text;
-  if (const auto* gait = dynamic_cast<const objective::GaitProblem*>(&problem)) {
-    text = objective::RecordedSettings(gait->Settings());
-  }
-  return text;
+  return problem.RecordedSettings();
 }
 
 ExternalRun::ExternalRun(std::string campaign_dir, std::string name, std::uint64_t seed,
@@ -181,4 +196,4 @@ RefreshOutcome RefreshCampaign(const std::string& campaign_dir,
   return outcome;
 }
 
-}  // namespace gaitopt::results
+}  // namespace gaitopt::experiments

@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "experiments/interrupted.hpp"
 #include "objective/evaluator.hpp"
 #include "objective/objective_factory.hpp"
 #include "objective/problem.hpp"
@@ -19,7 +20,7 @@
 #include "results/campaign_report.hpp"
 #include "results/folder_identity.hpp"
 
-namespace gaitopt::results {
+namespace gaitopt::experiments {
 
 // Everything that determines a campaign's records (its identity for resuming).
 struct CampaignConfig {
@@ -40,12 +41,12 @@ struct CampaignConfig {
   nlohmann::json ToJson() const;
 };
 
-// The report spec of a configuration (what ReadReportSpec gives for its manifest).
-ReportSpec ReportSpecOf(const CampaignConfig& config, objective::Sense sense);
+// The report spec of a configuration (what results::ReadReportSpec gives for its manifest).
+results::ReportSpec ReportSpecOf(const CampaignConfig& config, objective::Sense sense);
 
 // One warning per optimizer of the configuration whose budget does not exceed its initial
 // population or sample (optimizers::TinyBudgetWarning), in the configuration's order; then one
-// when its seeds are too few for any pair to be significant (SignificanceWarning).
+// when its seeds are too few for any pair to be significant (results::SignificanceWarning).
 std::vector<std::string> CampaignWarnings(const CampaignConfig& config);
 
 // Live counters for a progress display (updated from the worker threads).
@@ -57,20 +58,6 @@ struct CampaignProgress {
   std::map<std::string, double> best;
   // One line per finished run found damaged and run again (guarded by mutex).
   std::vector<std::string> redone;
-};
-
-// A request to stop (a signal, a user's cancel) ended the work early. What was finished is
-// recorded; nothing is half-written. The message says how much and how to resume.
-class Interrupted : public std::runtime_error {
- public:
-  Interrupted(const std::string& message, long recorded, long total)
-      : std::runtime_error(message), recorded_(recorded), total_(total) {}
-  // Runs recorded (earlier sessions included) and runs of the whole campaign.
-  long Recorded() const { return recorded_; }
-  long Total() const { return total_; }
-
- private:
-  long recorded_, total_;
 };
 
 // What a campaign's folder holds when it starts (for an observer).
@@ -192,9 +179,9 @@ nlohmann::json CampaignIdentity(nlohmann::json config);
 struct CampaignOutcome {
   std::string out;
   bool resumed = false;
-  ReportSpec report;
+  results::ReportSpec report;
   // Every finished run of the folder (those of earlier sessions included).
-  std::vector<RunRecord> runs;
+  std::vector<results::RunRecord> runs;
   // Runs executed and evaluations spent by this call; its wall time.
   long runs_executed = 0, evaluations = 0;
   double wall_time_s = 0;
@@ -209,8 +196,8 @@ struct CampaignOutcome {
 // The compare command as a library call: resolves the spec, builds the objective, decides the
 // folder, writes the manifest, runs every missing (optimizer, seed) pair, then writes
 // summary.csv, stats.csv (and ioh/) and marks the manifest complete. Every manifest change goes
-// through UpdateManifest (an external run recorded meanwhile is kept). An error other than an
-// interrupt marks the manifest "failed" with its message and is rethrown; resuming removes the
+// through results::UpdateManifest (an external run recorded meanwhile is kept). An error other than
+// an interrupt marks the manifest "failed" with its message and is rethrown; resuming removes the
 // temporary files of a killed session.
 CampaignOutcome RunCampaign(const CampaignSpec& spec, CampaignObserver* observer = nullptr);
 // The same for a resolved campaign and its objective (a sweep builds every problem first).
@@ -222,7 +209,7 @@ CampaignOutcome RunCampaign(const ResolvedCampaign& campaign, const objective::P
 // thread pool of `threads`). Each run's files are written atomically when it finishes,
 // run.json last, so an interrupted campaign loses at most the runs in progress. Records do not
 // depend on the evaluator; `threads` is recorded in run.json. A finished run whose records are
-// damaged (ReadRun refuses them) is moved to DIR/damaged/<optimizer>/<seed>[.k], named in
+// damaged (results::ReadRun refuses them) is moved to DIR/damaged/<optimizer>/<seed>[.k], named in
 // progress->redone, and run again. Throws Interrupted (with no counts) when `stop` is set.
 void RunCampaignGrid(const CampaignConfig& config, const objective::Problem& problem,
                      const std::string& out, int threads, const nlohmann::json& context,
@@ -230,4 +217,4 @@ void RunCampaignGrid(const CampaignConfig& config, const objective::Problem& pro
                      const std::atomic<bool>* stop = nullptr,
                      objective::Evaluator* evaluator = nullptr);
 
-}  // namespace gaitopt::results
+}  // namespace gaitopt::experiments

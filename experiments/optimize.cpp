@@ -1,17 +1,23 @@
-#include "results/optimize.hpp"
+#include "experiments/optimize.hpp"
 
 #include <optional>
 
+#include "experiments/campaign.hpp"
+#include "experiments/external_run.hpp"
 #include "objective/checks.hpp"
 #include "objective/input_error.hpp"
 #include "objective/thread_pool.hpp"
 #include "optimizers/registry.hpp"
-#include "results/campaign.hpp"
-#include "results/external_run.hpp"
 #include "results/run_files.hpp"
 #include "results/run_folder.hpp"
 
-namespace gaitopt::results {
+namespace gaitopt::experiments {
+
+using results::CheckFreshOutput;
+using results::ContextBlock;
+using results::RecordRun;
+using results::RunDescription;
+using results::TraceRecorder;
 
 std::optional<std::string> OptimizeSpec::Validate() const {
   if (budget < 1) return "budget " + std::to_string(budget) + " is invalid: expected >= 1";
@@ -95,4 +101,4 @@ OptimizeOutcome RunOptimize(const OptimizeSpec& spec) {
              spec.objective.settings_text, &spec.objective);
 }
 
-}  // namespace gaitopt::results
+}  // namespace gaitopt::experiments

@@ -1,4 +1,4 @@
-#include "results/calibration_input.hpp"
+#include "experiments/calibration_input.hpp"
 
 #include <cmath>
 #include <filesystem>
@@ -10,7 +10,7 @@
 #include "objective/input_error.hpp"
 #include "objective/parse.hpp"
 
-namespace gaitopt::results {
+namespace gaitopt::experiments {
 
 namespace {
 
@@ -277,4 +277,4 @@ CalibrationSettings SplitCalibrationSettings(const objective::Settings& settings
   return split;
 }
 
-}  // namespace gaitopt::results
+}  // namespace gaitopt::experiments

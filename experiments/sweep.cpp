@@ -1,4 +1,4 @@
-#include "results/sweep.hpp"
+#include "experiments/sweep.hpp"
 
 #include <cctype>
 #include <cmath>
@@ -10,7 +10,14 @@
 #include "results/folder_identity.hpp"
 #include "results/run_files.hpp"
 
-namespace gaitopt::results {
+namespace gaitopt::experiments {
+
+using results::CsvNumber;
+using results::FinalStats;
+using results::FolderKind;
+using results::PrepareResultFolder;
+using results::SummarizeFinals;
+using results::WriteFileAtomically;
 
 namespace fs = std::filesystem;
 using objective::InputError;
@@ -128,4 +135,4 @@ SweepOutcome RunSweep(const SweepSpec& spec, SweepObserver* observer) {
   return {out, csv.str(), redone};
 }
 
-}  // namespace gaitopt::results
+}  // namespace gaitopt::experiments

@@ -1,4 +1,4 @@
-#include "results/transfer.hpp"
+#include "experiments/transfer.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -11,6 +11,7 @@
 #include <sstream>
 #include <tuple>
 
+#include "experiments/campaign.hpp"
 #include "objective/checks.hpp"
 #include "objective/evaluator.hpp"
 #include "objective/gait_problem.hpp"
@@ -18,13 +19,29 @@
 #include "objective/objective_factory.hpp"
 #include "objective/parse.hpp"
 #include "objective/thread_pool.hpp"
-#include "results/campaign.hpp"
 #include "results/campaign_report.hpp"
 #include "results/ranked_table.hpp"
 #include "results/run_files.hpp"
 #include "sim/instance.hpp"
 
-namespace gaitopt::results {
+namespace gaitopt::experiments {
+
+using results::CsvNumber;
+using results::ManifestPath;
+using results::Pairwise;
+using results::Quantile;
+using results::ReadManifest;
+using results::ReadReportSpec;
+using results::ReadRunBest;
+using results::ReadRuns;
+using results::RecordError;
+using results::ReportCost;
+using results::ReportSpec;
+using results::RunFolder;
+using results::RunRecord;
+using results::SignificantWins;
+using results::StatsCsv;
+using results::WriteFileAtomically;
 
 namespace {
 
@@ -365,4 +382,4 @@ TransferOutcome RunTransfer(const TransferSpec& spec) {
   return outcome;
 }
 
-}  // namespace gaitopt::results
+}  // namespace gaitopt::experiments

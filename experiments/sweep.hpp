@@ -4,9 +4,9 @@
 #include <string>
 #include <vector>
 
-#include "results/campaign.hpp"
+#include "experiments/campaign.hpp"
 
-namespace gaitopt::results {
+namespace gaitopt::experiments {
 
 // A sweep to run: `campaign` with `param` set to each of `values` in turn; campaign.out is the
 // sweep folder, campaign i is written to out/<i+1>_<value>.
@@ -52,9 +52,9 @@ struct SweepOutcome {
 
 // The sweep command as a library call: resolves every campaign and builds every objective
 // first (a bad value is refused before anything runs or is written, naming the value), decides
-// the folder as a campaign does (PrepareResultFolder: sweep.json holds the sweep's identity,
-// the values and every setting its records depend on), writes sweep.json, runs (or resumes)
-// each campaign, then sweep.csv.
+// the folder as a campaign does (results::PrepareResultFolder: sweep.json holds the sweep's
+// identity, the values and every setting its records depend on), writes sweep.json, runs (or
+// resumes) each campaign, then sweep.csv.
 SweepOutcome RunSweep(const SweepSpec& spec, SweepObserver* observer = nullptr);
 
-}  // namespace gaitopt::results
+}  // namespace gaitopt::experiments

@@ -11,12 +11,12 @@
 #include <string>
 #include <vector>
 
+#include "experiments/calibration_input.hpp"
 #include "objective/evaluator.hpp"
 #include "objective/objective_factory.hpp"
 #include "optimizers/optimizer.hpp"
-#include "results/calibration_input.hpp"
 
-namespace gaitopt::results {
+namespace gaitopt::experiments {
 
 // One calibration: the calibrate command's options as values.
 struct CalibrateSpec {
@@ -72,10 +72,10 @@ nlohmann::json StepCheckJson(const StepCheck& check);
 std::string FitCsv(const std::vector<FitRow>& rows);
 
 // Validates, reads the targets, runs the optimizer under the exact budget and records the run
-// with RecordRun, then writes targets.json, fit.csv and calibration.json (last). A folder that
-// holds the same calibration complete is reported as such (nothing rerun); one that holds the
+// with results::RecordRun, then writes targets.json, fit.csv and calibration.json (last). A folder
+// that holds the same calibration complete is reported as such (nothing rerun); one that holds the
 // same calibration incomplete is redone; any other non-empty folder is refused. Throws
 // objective::InputError on bad input (nothing written).
 CalibrateOutcome RunCalibrate(const CalibrateSpec& spec);
 
-}  // namespace gaitopt::results
+}  // namespace gaitopt::experiments

@@ -1,4 +1,4 @@
-#include "results/evaluation_stream.hpp"
+#include "experiments/evaluation_stream.hpp"
 
 #include <condition_variable>
 #include <deque>
@@ -14,7 +14,9 @@
 #include "objective/parse.hpp"
 #include "results/run_files.hpp"
 
-namespace gaitopt::results {
+namespace gaitopt::experiments {
+
+using results::JsonNumber;
 
 nlohmann::json EvaluationJson(const objective::Problem& problem, const objective::Evaluation& e) {
   nlohmann::json j = nlohmann::json::object();
@@ -202,4 +204,4 @@ StreamSummary EvaluateStream(const objective::Problem& problem, std::istream& in
   return summary;
 }
 
-}  // namespace gaitopt::results
+}  // namespace gaitopt::experiments

@@ -6,12 +6,21 @@
 #include <memory>
 #include <thread>
 
+#include "experiments/campaign.hpp"
 #include "objective/thread_pool.hpp"
 #include "optimizers/registry.hpp"
-#include "results/campaign.hpp"
 #include "results/run_folder.hpp"
 
-namespace gaitopt::results {
+namespace gaitopt::experiments {
+
+using results::ReadRun;
+using results::RecordError;
+using results::RecordRun;
+using results::ReportSpec;
+using results::RunDescription;
+using results::RunFolder;
+using results::SetAside;
+using results::TraceRecorder;
 
 namespace fs = std::filesystem;
 
@@ -153,4 +162,4 @@ void RunCampaignGrid(const CampaignConfig& config, const objective::Problem& pro
   if (error) std::rethrow_exception(error);
 }
 
-}  // namespace gaitopt::results
+}  // namespace gaitopt::experiments

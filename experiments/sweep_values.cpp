@@ -1,34 +1,15 @@
 // The values of a sweep from text (see sweep_values.hpp).
-#include "results/sweep_values.hpp"
+#include "experiments/sweep_values.hpp"
 
+#include "experiments/sweep.hpp"
 #include "objective/input_error.hpp"
 #include "objective/parse.hpp"
-#include "results/sweep.hpp"
 
-namespace gaitopt::results {
+namespace gaitopt::experiments {
+
+using objective::SplitList;
 
 using objective::InputError;
-
-std::vector<std::string> SplitList(const std::string& text, const std::string& what) {
-  std::vector<std::string> items;
-  size_t start = 0;
-  while (true) {
-    const size_t comma = text.find(',', start);
-    const std::string item =
-        text.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
-    if (item.empty()) throw InputError(what + " '" + text + "' has an empty item: expected a,b,c");
-    items.push_back(item);
-    if (comma == std::string::npos) break;
-    start = comma + 1;
-  }
-  return items;
-}
-
-void CheckNoRepeats(const std::vector<std::string>& items, const std::string& what) {
-  for (size_t i = 0; i < items.size(); ++i)
-    for (size_t j = i + 1; j < items.size(); ++j)
-      if (items[i] == items[j]) throw InputError(what + " lists '" + items[i] + "' twice");
-}
 
 std::vector<std::string> ParseSweepValues(const std::optional<std::string>& values,
                                           const std::optional<std::string>& range, bool log) {
@@ -60,4 +41,4 @@ std::vector<std::string> ParseSweepValues(const std::optional<std::string>& valu
   return SweepRange(*a, *b, *n, log);
 }
 
-}  // namespace gaitopt::results
+}  // namespace gaitopt::experiments

@@ -12,7 +12,7 @@
 #include "optimizers/optimizer.hpp"
 #include "results/run_files.hpp"
 
-namespace gaitopt::results {
+namespace gaitopt::experiments {
 
 // One run: the optimize command's options as values.
 struct OptimizeSpec {
@@ -56,14 +56,14 @@ struct OptimizeOutcome {
   // optimizers::TinyBudgetWarning); empty otherwise.
   std::vector<std::string> warnings;
   // Every evaluation of the run, as in its trace.csv.
-  TraceColumns trace;
+  results::TraceColumns trace;
 };
 
 // Validates, builds the objective and the optimizer, runs it under the exact budget and
-// records it with RecordRun. Throws objective::InputError on bad input (nothing written).
+// records it with results::RecordRun. Throws objective::InputError on bad input (nothing written).
 OptimizeOutcome RunOptimize(const OptimizeSpec& spec);
 // The same on a problem built by the caller (spec.objective is ignored; the records describe
 // `problem`). With spec.out empty nothing is written: the outcome holds the run's records.
 OptimizeOutcome RunOptimize(const OptimizeSpec& spec, const objective::Problem& problem);
 
-}  // namespace gaitopt::results
+}  // namespace gaitopt::experiments

@@ -1,16 +1,29 @@
-#include "results/replay.hpp"
+#include "experiments/replay.hpp"
 
 #include <cmath>
 #include <filesystem>
 #include <sstream>
 
 #include "objective/checks.hpp"
+#include "objective/gait_encoding.hpp"
+#include "objective/gait_json.hpp"
 #include "objective/input_error.hpp"
 #include "objective/objective_factory.hpp"
 #include "objective/parse.hpp"
 #include "results/run_files.hpp"
 
-namespace gaitopt::results {
+namespace gaitopt::experiments {
+
+using objective::GaitJson;
+using results::BestRun;
+using results::CheckFreshOutput;
+using results::ContextBlock;
+using results::CsvNumber;
+using results::JsonNumber;
+using results::ReadRunBest;
+using results::ReportPageSpec;
+using results::WalkLayout;
+using results::WriteFileAtomically;
 
 std::optional<std::string> ReplaySpec::Validate() const {
   if (auto problem = settings.Validate()) return problem;
@@ -126,4 +139,28 @@ ReplayOutcome RunReplay(const ReplaySpec& spec) {
   return outcome;
 }
 
-}  // namespace gaitopt::results
+ReportPageSpec ReplayReportGaits(const std::string& campaign, const BestRun& best,
+                                 const objective::GaitSettings& settings, const std::string& out,
+                                 bool manual, const std::vector<std::string>& command) {
+  ReportPageSpec spec;
+  spec.campaign = campaign;
+  auto replay = [&](const std::vector<double>& x, const std::string& source,
+                    const std::string& folder) {
+    ReplaySpec r;
+    r.settings = settings;
+    r.x = x;
+    r.source = source;
+    r.out = folder;
+    r.command = command;
+    RunReplay(r);
+    spec.viewer.replays.push_back(folder);
+  };
+  replay(ReadRunBest(best.folder), "best: " + best.optimizer + " seed " + std::to_string(best.seed),
+         out + "/best");
+  if (manual)
+    replay(objective::ManualGenome(settings.encoding), "manual gait (Table 1)", out + "/manual");
+  spec.viewer.layout = WalkLayout::kGhost;
+  return spec;
+}
+
+}  // namespace gaitopt::experiments

@@ -13,7 +13,7 @@
 #include "objective/problem.hpp"
 #include "objective/thread_pool.hpp"
 
-namespace gaitopt::results {
+namespace gaitopt::experiments {
 
 // One evaluated point of a one-at-a-time sweep.
 struct OatPoint {
@@ -120,4 +120,4 @@ struct SensitivityOutcome {
 // out/sensitivity.csv + sensitivity_ranking.csv (OAT) or morris.csv, and sensitivity.json.
 SensitivityOutcome RunSensitivity(const SensitivitySpec& spec);
 
-}  // namespace gaitopt::results
+}  // namespace gaitopt::experiments

@@ -9,7 +9,7 @@
 
 #include "objective/problem.hpp"
 
-namespace gaitopt::results {
+namespace gaitopt::experiments {
 
 // An evaluation as the JSON object `gaitopt evaluate --json` prints, keyed by the names of
 // objective::EvaluationFields (non-finite numbers as null); a multi-objective problem's answer
@@ -49,4 +49,4 @@ struct StreamSummary {
 StreamSummary EvaluateStream(const objective::Problem& problem, std::istream& in, std::ostream& out,
                              const StreamOptions& options);
 
-}  // namespace gaitopt::results
+}  // namespace gaitopt::experiments

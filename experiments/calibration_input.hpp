@@ -10,7 +10,7 @@
 #include "objective/objective_factory.hpp"
 #include "optimizers/optimizer.hpp"
 
-namespace gaitopt::results {
+namespace gaitopt::experiments {
 
 using objective::CalibrationProblem;
 using objective::FitParameter;
@@ -38,4 +38,4 @@ struct CalibrationSettings {
 };
 CalibrationSettings SplitCalibrationSettings(const objective::Settings& settings);
 
-}  // namespace gaitopt::results
+}  // namespace gaitopt::experiments

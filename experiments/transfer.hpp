@@ -11,7 +11,7 @@
 #include "objective/evaluator.hpp"
 #include "results/run_folder.hpp"
 
-namespace gaitopt::results {
+namespace gaitopt::experiments {
 
 // A transfer of a campaign's best gaits: what `gaitopt transfer` says, as values.
 struct TransferSpec {
@@ -76,20 +76,23 @@ struct TransferOutcome {
 // (objective.instance_*) with instance numbers from sim::kFirstHeldOutInstance on, which no
 // training setting reaches (objective.instance and objective.instances stay below it). Throws
 // objective::InputError for a campaign that is not a gait campaign, was trained on a held-out
-// number, or has no finished run; RecordError for a damaged transfer.csv.
+// number, or has no finished run; results::RecordError for a damaged transfer.csv.
 TransferOutcome RunTransfer(const TransferSpec& spec);
 
-// Reads DIR/transfer.csv (empty when absent); RecordError naming the file for a damaged row.
+// Reads DIR/transfer.csv (empty when absent); results::RecordError naming the file for a damaged
+// row.
 std::vector<TransferRow> ReadTransferCsv(const std::string& campaign);
 // The statistics of rows restricted to held-out robots 1..instances, in `optimizers` order.
 std::vector<TransferStats> SummarizeTransfer(const std::vector<std::string>& optimizers,
                                              const std::vector<TransferRow>& rows, int instances);
 // The per-run transferred fitness (median held-out fitness, a failed walk the worst) as run
-// records, for the pairwise statistics (Pairwise, StatsCsv) of summary_statistics.hpp.
-std::vector<RunRecord> TransferRecords(const std::vector<TransferRow>& rows, int instances);
+// records, for the pairwise statistics (results::Pairwise, results::StatsCsv) of
+// summary_statistics.hpp.
+std::vector<results::RunRecord> TransferRecords(const std::vector<TransferRow>& rows,
+                                                int instances);
 // The terminal table: one line per optimizer by median transferred fitness, significant
 // differences (Holm p < 0.05) named.
-std::string TransferTable(const ReportSpec& spec, const std::vector<TransferStats>& stats,
-                          const std::vector<RunRecord>& records);
+std::string TransferTable(const results::ReportSpec& spec, const std::vector<TransferStats>& stats,
+                          const std::vector<results::RunRecord>& records);
 
-}  // namespace gaitopt::results
+}  // namespace gaitopt::experiments

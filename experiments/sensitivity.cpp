@@ -1,4 +1,4 @@
-#include "results/sensitivity.hpp"
+#include "experiments/sensitivity.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -8,13 +8,18 @@
 #include <random>
 #include <sstream>
 
+#include "experiments/campaign.hpp"
 #include "objective/checks.hpp"
 #include "objective/input_error.hpp"
 #include "objective/parse.hpp"
-#include "results/campaign.hpp"
 #include "results/run_files.hpp"
 
-namespace gaitopt::results {
+namespace gaitopt::experiments {
+
+using results::CheckFreshOutput;
+using results::ContextBlock;
+using results::CsvNumber;
+using results::WriteFileAtomically;
 
 std::vector<OatPoint> OneAtATime(const objective::Problem& problem, const std::vector<double>& base,
                                  const std::vector<int>& parameters, int points,
@@ -292,4 +297,4 @@ SensitivityOutcome RunSensitivity(const SensitivitySpec& spec) {
   return outcome;
 }
 
-}  // namespace gaitopt::results
+}  // namespace gaitopt::experiments
