@@ -10,10 +10,8 @@
 #include <memory>
 #include <thread>
 
-#include "experiments/sweep_values.hpp"
 #include "objective/checks.hpp"
 #include "objective/gait_encoding.hpp"
-#include "objective/gait_problem.hpp"
 #include "objective/input_error.hpp"
 #include "objective/parse.hpp"
 #include "optimizers/registry.hpp"

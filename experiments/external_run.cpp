@@ -7,7 +7,6 @@
 
 #include "experiments/campaign.hpp"
 #include "objective/checks.hpp"
-#include "objective/gait_problem.hpp"
 #include "objective/gait_settings.hpp"
 #include "objective/input_error.hpp"
 #include "optimizers/registry.hpp"

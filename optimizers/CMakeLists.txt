@@ -9,7 +9,7 @@ target_link_libraries(gaitopt_optimizers
   PRIVATE gaitopt::pagmo Eigen3::Eigen NLopt::nlopt Ceres::ceres $<BUILD_INTERFACE:gaitopt_warnings>)
 # Public headers (nlopt_runner.hpp and pagmo/table.hpp are private: they need NLopt's and pagmo's
 # headers).
-install(FILES ceres_refine.hpp chain.hpp cmaes.hpp evolution_strategy.hpp nlopt_catalogue.hpp
+install(FILES ceres_refine.hpp chain.hpp cmaes.hpp entry.hpp evolution_strategy.hpp nlopt_catalogue.hpp
   optimizer.hpp options.hpp random_search.hpp registry.hpp snes.hpp ssga.hpp xnes.hpp
   DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/gaitopt/optimizers)
 install(FILES pagmo/algorithms.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/gaitopt/optimizers/pagmo)

@@ -8,9 +8,9 @@
 #include <string>
 #include <vector>
 
+#include "optimizers/entry.hpp"
 #include "optimizers/optimizer.hpp"
 #include "optimizers/options.hpp"
-#include "optimizers/registry.hpp"
 
 namespace gaitopt::optimizers {
 

@@ -7,22 +7,10 @@
 #include <utility>
 #include <vector>
 
+#include "optimizers/entry.hpp"
 #include "optimizers/optimizer.hpp"
 
 namespace gaitopt::optimizers {
-
-// One option as documented by `gaitopt list`.
-struct OptionDoc {
-  std::string key, default_value, range, description;
-};
-
-// One registered optimizer.
-struct OptimizerEntry {
-  std::string name;
-  // What it does, in one line.
-  std::string summary;
-  std::vector<OptionDoc> options;
-};
 
 // Every optimizer, in a stable order: the eight built-ins (ssga, cmaes, xnes, snes, crs2, isres,
 // ceres, random), the 19 pagmo.* in the pagmo table's order (the last

@@ -3,8 +3,6 @@
 #include <fstream>
 #include <sstream>
 
-#include "results/run_folder.hpp"
-
 namespace gaitopt::results {
 
 std::string ReadRecordText(const std::filesystem::path& path) {

@@ -1,11 +1,18 @@
-// Reading record files back: text and JSON with RecordError naming the file (internal to results/).
+// Reading record files back: text and JSON with RecordError naming the file.
 #pragma once
 
 #include <filesystem>
 #include <nlohmann/json.hpp>
+#include <stdexcept>
 #include <string>
 
 namespace gaitopt::results {
+
+// A damaged or inconsistent campaign record; the message names the file and what is wrong.
+class RecordError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
 
 // The whole file; RecordError naming it when it is missing or not readable.
 std::string ReadRecordText(const std::filesystem::path& path);

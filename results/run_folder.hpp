@@ -11,6 +11,7 @@
 #include "objective/problem.hpp"
 #include "optimizers/optimizer.hpp"
 #include "results/hypervolume.hpp"
+#include "results/record_json.hpp"
 #include "results/run_files.hpp"
 
 namespace gaitopt::results {
@@ -54,12 +55,6 @@ struct ReportSpec {
   // The controls of `summarize --control` (manifest "controls"): every summary rewrites their
   // stats_vs_<control>.csv, so that an extended campaign's stay current.
   std::vector<std::string> controls;
-};
-
-// A damaged or inconsistent campaign record; the message names the file and what is wrong.
-class RecordError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
 };
 
 // An optimizer's name as a file or folder name: a chain's '>' as '+' (names are otherwise

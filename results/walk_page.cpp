@@ -11,7 +11,6 @@
 #include "objective/input_error.hpp"
 #include "objective/parse.hpp"
 #include "results/run_files.hpp"
-#include "sim/model.hpp"
 
 namespace gaitopt::results {
 
@@ -57,6 +56,9 @@ std::string ScriptSafe(std::string text) {
   return text;
 }
 
+// The viewer draws the paper's three-legged robot: three feet, a contact column each.
+constexpr int kFeet = 3;
+
 struct GaitData {
   std::string json;
   size_t frames = 0;
@@ -73,8 +75,10 @@ GaitData OneGait(const std::string& dir, const std::string& label, double fps) {
   } catch (const nlohmann::json::exception& e) {
     throw InputError(summary_path + " is not valid JSON: " + e.what());
   }
+  // The robot comes from the record alone (replay.json's parts, in trajectory.csv's order).
   if (!summary.is_object() || !summary.contains("parts") || !summary["parts"].is_array() ||
-      summary["parts"].size() != static_cast<size_t>(sim::kBodies)) {
+      summary["parts"].empty() || !summary["parts"][0].is_object() ||
+      !summary["parts"][0].value("name", nlohmann::json()).is_string()) {
     throw InputError(summary_path +
                      " has no \"parts\" (the 16 parts' shapes): written by an older gaitopt; "
                      "rerun gaitopt replay");
@@ -89,8 +93,14 @@ GaitData OneGait(const std::string& dir, const std::string& label, double fps) {
     throw InputError(trajectory_path + " has no column '" + name + "'");
   };
   const size_t time_col = column("time_s"), step_col = column("step");
-  const size_t pose_col = column(std::string(sim::BodyNames()[0]) + ".x");
+  const size_t bodies = summary["parts"].size();
+  const size_t pose_col = column(summary["parts"][0]["name"].get<std::string>() + ".x");
+  if (pose_col + bodies * 7 > header.size())
+    throw InputError(trajectory_path + " has fewer pose columns than the " +
+                     std::to_string(bodies) + " parts of " + summary_path + " need");
   const size_t contact_col = column("foot1.contact");
+  if (contact_col + kFeet > header.size())
+    throw InputError(trajectory_path + " has fewer than 3 foot contact columns");
   std::ostringstream t, step, row, pose, contact, steps;
   size_t frames = 0, rows = 0;
   int last_step = 0, step_count = 0;
@@ -102,11 +112,11 @@ GaitData OneGait(const std::string& dir, const std::string& label, double fps) {
     step << sep << cells[step_col];
     row << sep << r;
     pose << sep << "[";
-    for (size_t i = 0; i < static_cast<size_t>(sim::kBodies) * 7; ++i)
+    for (size_t i = 0; i < bodies * 7; ++i)
       pose << (i ? "," : "") << NumberCell(cells[pose_col + i], trajectory_path, r);
     pose << "]";
     contact << sep << "[";
-    for (size_t l = 0; l < static_cast<size_t>(sim::kLegs); ++l)
+    for (size_t l = 0; l < static_cast<size_t>(kFeet); ++l)
       contact << (l ? "," : "") << (cells[contact_col + l] == "1" ? 1 : 0);
     contact << "]";
     ++frames;
@@ -138,7 +148,7 @@ GaitData OneGait(const std::string& dir, const std::string& label, double fps) {
   }
   if (rows == 0) throw InputError(trajectory_path + " has no samples");
   if (!last_taken) take(cells, rows - 1);  // the end of the walk is always shown
-  int foot_parts[sim::kLegs];
+  int foot_parts[kFeet];
   int legs = 0;
   nlohmann::json parts = nlohmann::json::array();
   for (size_t p = 0; p < summary["parts"].size(); ++p) {
@@ -147,9 +157,9 @@ GaitData OneGait(const std::string& dir, const std::string& label, double fps) {
                      {"shape", part.value("shape", "")},
                      {"size", part.value("size", nlohmann::json::array())},
                      {"leg", part.value("leg", -1)}});
-    if (part.value("leg", -1) >= 0 && legs < sim::kLegs) foot_parts[legs++] = static_cast<int>(p);
+    if (part.value("leg", -1) >= 0 && legs < kFeet) foot_parts[legs++] = static_cast<int>(p);
   }
-  if (legs != sim::kLegs) throw InputError(summary_path + ": expected 3 feet among the parts");
+  if (legs != kFeet) throw InputError(summary_path + ": expected 3 feet among the parts");
   nlohmann::json head = {{"label", label.empty() ? summary.value("source", dir) : label},
                          {"source", summary.value("source", "")},
                          {"folder", dir},

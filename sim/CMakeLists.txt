@@ -1,4 +1,4 @@
-add_library(gaitopt_sim STATIC spec.cpp model.cpp world.cpp walk.cpp ode_runtime.cpp instance.cpp)
+add_library(gaitopt_sim STATIC failure.cpp spec.cpp model.cpp world.cpp walk.cpp ode_runtime.cpp instance.cpp)
 add_library(gaitopt::sim ALIAS gaitopt_sim)
 target_include_directories(gaitopt_sim PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/gaitopt>)
@@ -11,4 +11,4 @@ target_link_options(gaitopt_sim INTERFACE
   "LINKER:--export-dynamic-symbol=dRandGetSeed"
   "LINKER:--export-dynamic-symbol=dRandSetSeed")
 target_compile_definitions(gaitopt_sim PRIVATE GAITOPT_ODE_VERSION="${ODE_VERSION}")
-install(FILES instance.hpp model.hpp ode_runtime.hpp spec.hpp walk.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/gaitopt/sim)
+install(FILES failure.hpp instance.hpp model.hpp ode_runtime.hpp spec.hpp walk.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/gaitopt/sim)

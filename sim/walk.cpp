@@ -16,20 +16,6 @@ constexpr double kForwardSign = 1.0;
 
 }  // namespace
 
-const char* FailureName(Failure failure) {
-  switch (failure) {
-    case Failure::kNone:
-      return "none";
-    case Failure::kNonFinite:
-      return "non_finite";
-    case Failure::kExplosion:
-      return "explosion";
-    case Failure::kSolverError:
-      return "solver_error";
-  }
-  return "unknown";
-}
-
 WalkResult SimulateWalk(const RobotSpec& spec, const SimSettings& settings, const Gait& gait,
                         const WalkRecording& recording) {
   return SimulateWalk(BuildRobotModel(spec, settings), gait, recording);

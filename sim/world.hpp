@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "sim/failure.hpp"
 #include "sim/model.hpp"
-#include "sim/walk.hpp"
 
 namespace gaitopt::sim {
 

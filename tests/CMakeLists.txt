@@ -80,6 +80,11 @@ endif()
 
 # The project's own code follows .clang-format.
 add_test(NAME FormatFollowsClangFormat COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-format.sh)
+# The layering of docs/architecture.md: no include cycle, no arrow upwards, no file over 450 lines.
+add_test(NAME LayersHaveNoCycleNoUpwardArrowNoLongFile
+  COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/check_layers.py ${PROJECT_SOURCE_DIR})
+add_test(NAME LayerCheckFailsOnCycleUpwardArrowAndLongFile
+  COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/check_layers_test.py)
 
 # MPI: the same records alone and under mpirun -n 1, 2, 4.
 if(GAITOPT_MPI_FOUND)

@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "optimizers/entry.hpp"
 #include "optimizers/optimizer.hpp"
-#include "optimizers/registry.hpp"
 
 namespace gaitopt::optimizers {
 
