@@ -11,6 +11,7 @@
 #include "objective/evaluation_fields.hpp"
 #include "objective/gait_json.hpp"
 #include "objective/objective_factory.hpp"
+#include "objective/registry.hpp"
 #include "results/run_files.hpp"
 
 namespace gaitopt::app {
@@ -75,15 +76,16 @@ int RunEvaluate(int argc, char** argv) {
 
   // A robust objective (objective.robust) or the gait on one robot, or its two objectives.
   const std::string objective_name = vm["objective"].as<std::string>();
-  if (objective_name != "gait" && objective_name != "gait2") {
+  const objective::ObjectiveEntry* entry = objective::FindObjective(objective_name);
+  if (!entry || !entry->listed || !entry->walks) {
     throw UsageError("--objective '" + objective_name +
                      "' is not a gait objective: expected gait or gait2");
   }
   std::unique_ptr<objective::GaitProblem> owned;
-  if (objective_name == "gait2") {
+  if (entry->objectives > 1) {
     // Refuses what gait2 cannot do (a robust objective) as compare does.
     const objective::ObjectiveSpec spec =
-        objective::ResolveObjective("gait2", std::nullopt, CollectSettings(vm), nullptr);
+        objective::ResolveObjective(objective_name, std::nullopt, CollectSettings(vm), nullptr);
     owned.reset(static_cast<objective::GaitProblem*>(objective::MakeProblem(spec).release()));
   } else {
     owned = objective::MakeGaitObjective(settings);

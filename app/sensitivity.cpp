@@ -10,6 +10,7 @@
 #include "app/run_setup.hpp"
 #include "mpi/mpi_session.hpp"
 #include "objective/parse.hpp"
+#include "objective/registry.hpp"
 #include "results/run_files.hpp"
 
 namespace gaitopt::app {
@@ -64,7 +65,8 @@ int RunSensitivity(int argc, char** argv) {
   if (vm.count("params")) spec.parameters = SplitList(vm["params"].as<std::string>(), "--params");
   if (auto problem = spec.Validate()) throw UsageError(*problem);  // before reading a genome
   spec.base_source = "centre";
-  if (spec.objective.name == "gait") {
+  if (const auto& entry = objective::ObjectiveNamed(spec.objective.name);
+      entry.walks && entry.objectives == 1) {
     spec.base_source = "manual gait (Table 1)";
     if (GenomeChosen(vm)) spec.base = ChooseGenome(vm, spec.objective.gait, &spec.base_source);
   } else if (GenomeChosen(vm)) {

@@ -14,6 +14,7 @@
 #include "objective/gait_encoding.hpp"
 #include "objective/input_error.hpp"
 #include "objective/parse.hpp"
+#include "objective/registry.hpp"
 #include "optimizers/registry.hpp"
 #include "results/campaign_report.hpp"
 #include "results/folder_identity.hpp"
@@ -236,9 +237,7 @@ ResolvedCampaign ResolveCampaign(const CampaignSpec& spec) {
     }
     config.targets = *spec.targets;
   } else {
-    config.targets = config.objective == "gait" || config.objective == "gait2"
-                         ? std::vector<double>{0.25, 0.3, 0.35, 0.4}
-                         : std::vector<double>{1, 1e-2, 1e-4, 1e-8};
+    config.targets = objective::ObjectiveNamed(config.objective).default_targets;
   }
   CheckNoRepeats(config.optimizers, "optimizers");
   try {

@@ -18,6 +18,7 @@
 #include "objective/input_error.hpp"
 #include "objective/objective_factory.hpp"
 #include "objective/parse.hpp"
+#include "objective/registry.hpp"
 #include "objective/thread_pool.hpp"
 #include "results/campaign_report.hpp"
 #include "results/ranked_table.hpp"
@@ -246,7 +247,8 @@ TransferOutcome RunTransfer(const TransferSpec& spec) {
     throw InputError("campaign '" + dir + "' is not a folder: expected a campaign folder");
   const nlohmann::json manifest = ReadManifest(dir);
   const ReportSpec report = ReadReportSpec(dir);
-  if (report.objective != "gait") {
+  const objective::ObjectiveEntry* entry = objective::FindObjective(report.objective);
+  if (!entry || !entry->instances || entry->objectives != 1) {
     throw InputError("campaign '" + dir + "' optimizes " + report.objective +
                      ": transfer walks gaits on robots, it needs a gait campaign");
   }
@@ -290,7 +292,7 @@ TransferOutcome RunTransfer(const TransferSpec& spec) {
   if (spec.evaluator) {
     for (const auto& robot : robots) {
       const objective::ObjectiveSpec built_from = objective::ResolveObjective(
-          "gait", std::nullopt, objective::RecordedSettings(robot->Settings()), nullptr);
+          report.objective, std::nullopt, robot->RecordedSettings(), nullptr);
       declared.push_back(
           std::make_unique<objective::DeclaredProblem>(*spec.evaluator, *robot, built_from));
     }

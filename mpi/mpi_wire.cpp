@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "objective/input_error.hpp"
+#include "objective/registry.hpp"
 
 namespace gaitopt::mpi {
 
@@ -147,7 +148,8 @@ ProblemBuilder::ProblemBuilder() : manual_walks_(std::make_unique<ManualWalks>()
 ProblemBuilder::~ProblemBuilder() = default;
 
 std::unique_ptr<objective::Problem> ProblemBuilder::Build(const ProblemMessage& message) {
-  if (message.name == "calibration") {
+  const objective::ObjectiveEntry* entry = objective::FindObjective(message.name);
+  if (entry && !entry->listed) {  // calibration: its fit and targets travel as JSON
     objective::ObjectiveSpec spec;
     spec.name = message.name;
     spec.dimension = message.dimension;
@@ -163,11 +165,13 @@ std::unique_ptr<objective::Problem> ProblemBuilder::Build(const ProblemMessage& 
     return objective::MakeProblem(spec);
   }
   std::optional<int> dimension;
-  if (message.name != "gait") dimension = message.dimension;
+  if (!entry || entry->dimension == 0) dimension = message.dimension;
   objective::Settings rest;
   const objective::ObjectiveSpec spec =
       objective::ResolveObjective(message.name, dimension, message.settings, &rest);
-  if (spec.name != "gait" || spec.gait.suite.robust != objective::RobustMode::kNone)
+  // One robot of the single-objective gait: its nominal manual walk is cached across problems.
+  if (!entry || !entry->instances || entry->objectives != 1 ||
+      spec.gait.suite.robust != objective::RobustMode::kNone)
     return objective::MakeProblem(spec);
   objective::GaitSettings nominal = spec.gait;
   nominal.suite.instance = 0;

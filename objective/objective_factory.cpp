@@ -1,9 +1,7 @@
 #include "objective/objective_factory.hpp"
 
-#include "objective/gait2_problem.hpp"
 #include "objective/input_error.hpp"
-#include "objective/robust_problem.hpp"
-#include "objective/test_functions.hpp"
+#include "objective/registry.hpp"
 
 namespace gaitopt::objective {
 
@@ -30,35 +28,30 @@ GaitSettings GaitSettingsFrom(const Settings& kv, Settings* rest) {
 
 ObjectiveSpec ResolveObjective(const std::string& name, std::optional<int> dimension,
                                const Settings& kv, Settings* rest) {
+  const ObjectiveEntry& entry = ObjectiveNamed(name);
   ObjectiveSpec spec;
   spec.name = name;
-  if (name == "gait" || name == "gait2") {
-    if (dimension && *dimension != kGaitDimension) {
+  spec.objectives = entry.objectives;
+  if (entry.walks) {
+    if (dimension && *dimension != entry.dimension) {
       throw InputError("dim " + std::to_string(*dimension) + " does not apply to " +
-                       (name == "gait" ? "the gait" : name) + ": its dimension is 65");
+                       (entry.objectives == 1 ? "the gait" : name) + ": its dimension is " +
+                       std::to_string(entry.dimension));
     }
-    spec.dimension = kGaitDimension;
-    spec.objectives = name == "gait2" ? 2 : 1;
+    spec.dimension = entry.dimension;
     spec.gait = GaitSettingsFrom(kv, rest);
-    if (name == "gait2" && spec.gait.suite.robust != RobustMode::kNone) {
-      throw InputError(
-          "objective gait2 walks one robot: objective.robust = " + RobustModeText(spec.gait.suite) +
-          " applies to the single-objective gait only");
+    if (!entry.robust && spec.gait.suite.robust != RobustMode::kNone) {
+      throw InputError("objective " + name +
+                       " walks one robot: objective.robust = " + RobustModeText(spec.gait.suite) +
+                       " applies to the single-objective gait only");
     }
     spec.settings_text = RecordedSettings(spec.gait);
     return spec;
   }
-  const auto function = ParseTestFunction(name);
-  if (!function) {
-    throw InputError(
-        "objective '" + name +
-        "' is unknown: expected gait, gait2, sphere, ellipsoid, rosenbrock, rastrigin or sleep");
-  }
-  spec.dimension = dimension ? *dimension : 10;
-  const int min_dim = *function == TestFunction::kRosenbrock ? 2 : 1;
-  if (spec.dimension < min_dim || spec.dimension > 100000) {
+  spec.dimension = dimension ? *dimension : kDefaultTestDimension;
+  if (spec.dimension < entry.min_dimension || spec.dimension > 100000) {
     throw InputError("dim " + std::to_string(spec.dimension) + " is out of range: expected " +
-                     std::to_string(min_dim) + "..100000 for " + name);
+                     std::to_string(entry.min_dimension) + "..100000 for " + name);
   }
   for (const auto& [key, value] : kv) {
     if (IsObjectiveKey(key)) {
@@ -73,44 +66,9 @@ ObjectiveSpec ResolveObjective(const std::string& name, std::optional<int> dimen
 }
 
 std::unique_ptr<Problem> MakeProblem(const ObjectiveSpec& spec) {
-  if (spec.name == "gait") return MakeGaitObjective(spec.gait);
-  if (spec.name == "calibration") {
-    if (!spec.calibration) throw InputError("objective calibration without its fit and targets");
-    return std::make_unique<CalibrationProblem>(spec.gait, spec.calibration->fit,
-                                                spec.calibration->targets);
-  }
-  if (spec.name == "gait2") {
-    try {
-      return std::make_unique<Gait2Problem>(spec.gait);
-    } catch (const std::invalid_argument& e) {
-      throw InputError(e.what());
-    }
-  }
-  const auto function = ParseTestFunction(spec.name);
-  if (!function) throw InputError("objective '" + spec.name + "' is unknown");
-  return std::make_unique<TestProblem>(*function, spec.dimension);
-}
-
-GaitProblem MakeGaitProblem(const GaitSettings& settings) {
-  try {
-    return GaitProblem(settings);
-  } catch (const InputError&) {
-    throw;
-  } catch (const std::invalid_argument& e) {
-    throw InputError(e.what());
-  }
-}
-
-std::unique_ptr<GaitProblem> MakeGaitObjective(const GaitSettings& settings) {
-  try {
-    if (settings.suite.robust != RobustMode::kNone)
-      return std::make_unique<RobustProblem>(settings);
-    return std::make_unique<GaitProblem>(settings);
-  } catch (const InputError&) {
-    throw;
-  } catch (const std::invalid_argument& e) {
-    throw InputError(e.what());
-  }
+  const ObjectiveEntry* entry = FindObjective(spec.name);
+  if (!entry) throw InputError("objective '" + spec.name + "' is unknown");
+  return entry->make(spec);
 }
 
 const char* SenseName(Sense sense) { return sense == Sense::kMaximize ? "maximize" : "minimize"; }

@@ -11,32 +11,10 @@
 #include "objective/gait_problem.hpp"
 #include "objective/gait_settings.hpp"
 #include "objective/problem.hpp"
+#include "objective/registry.hpp"
+#include "objective/robust_problem.hpp"
 
 namespace gaitopt::objective {
-
-// KEY=VALUE settings as text, in the order given.
-using Settings = std::vector<std::pair<std::string, std::string>>;
-
-// What a calibration fits and measures (objective "calibration", built by
-// experiments::RunCalibrate; no command line names it).
-struct CalibrationObjective {
-  std::vector<FitParameter> fit;
-  Targets targets;
-};
-
-// The objective of a run, resolved and validated (by ResolveObjective).
-struct ObjectiveSpec {
-  // "gait", "gait2", a test function name or "calibration".
-  std::string name = "gait";
-  int dimension = kGaitDimension;
-  // Number of objectives (2 for gait2, 1 otherwise).
-  int objectives = 1;
-  GaitSettings gait;
-  // Every gait setting as text (for the records); empty for test functions.
-  Settings settings_text;
-  // For "calibration": what is fitted and measured (`gait` holds the fixed settings).
-  std::optional<CalibrationObjective> calibration;
-};
 
 // Gait settings from the defaults and the pairs whose key starts with "sim." or "objective.";
 // other keys are appended to `rest` (or refused when rest is null). Validated; throws
@@ -54,13 +32,6 @@ ObjectiveSpec ResolveObjective(const std::string& name, std::optional<int> dimen
 // CalibrationProblem for "calibration"). Throws InputError when the gait settings leave no d_m,
 // s_m to normalize by.
 std::unique_ptr<Problem> MakeProblem(const ObjectiveSpec& spec);
-// Builds the gait Problem of one robot; InputError when the settings leave no d_m, s_m to
-// normalize by, or ask for a robust objective (use MakeGaitObjective).
-GaitProblem MakeGaitProblem(const GaitSettings& settings);
-// Builds the gait objective the settings describe: a RobustProblem when objective.robust is set,
-// the GaitProblem of one robot otherwise. InputError as MakeGaitProblem.
-std::unique_ptr<GaitProblem> MakeGaitObjective(const GaitSettings& settings);
-
 // "maximize" or "minimize" (as recorded in the files).
 const char* SenseName(Sense sense);
 // The inverse of SenseName; nullopt for any other text.

@@ -6,6 +6,7 @@
 #include <limits>
 #include <stdexcept>
 
+#include "objective/input_error.hpp"
 #include "objective/parse.hpp"
 
 namespace gaitopt::objective {
@@ -99,6 +100,28 @@ Evaluation RobustProblem::CombineParts(const std::vector<double>& x,
                           " instances; feasible on " + share + ")";
   }
   return e;
+}
+
+GaitProblem MakeGaitProblem(const GaitSettings& settings) {
+  try {
+    return GaitProblem(settings);
+  } catch (const InputError&) {
+    throw;
+  } catch (const std::invalid_argument& e) {
+    throw InputError(e.what());
+  }
+}
+
+std::unique_ptr<GaitProblem> MakeGaitObjective(const GaitSettings& settings) {
+  try {
+    if (settings.suite.robust != RobustMode::kNone)
+      return std::make_unique<RobustProblem>(settings);
+    return std::make_unique<GaitProblem>(settings);
+  } catch (const InputError&) {
+    throw;
+  } catch (const std::invalid_argument& e) {
+    throw InputError(e.what());
+  }
 }
 
 }  // namespace gaitopt::objective

@@ -42,4 +42,11 @@ class RobustProblem : public GaitProblem {
   std::vector<std::unique_ptr<GaitProblem>> instances_;
 };
 
+// Builds the gait Problem of one robot; InputError when the settings leave no d_m, s_m to
+// normalize by, or ask for a robust objective (use MakeGaitObjective).
+GaitProblem MakeGaitProblem(const GaitSettings& settings);
+// Builds the gait objective the settings describe: a RobustProblem when objective.robust is set,
+// the GaitProblem of one robot otherwise. InputError as MakeGaitProblem.
+std::unique_ptr<GaitProblem> MakeGaitObjective(const GaitSettings& settings);
+
 }  // namespace gaitopt::objective

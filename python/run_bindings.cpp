@@ -12,6 +12,7 @@
 #include "experiments/optimize.hpp"
 #include "experiments/sweep.hpp"
 #include "experiments/sweep_values.hpp"
+#include "objective/registry.hpp"
 #include "python/conversions.hpp"
 #include "python/interruptible.hpp"
 
@@ -36,7 +37,8 @@ experiments::CampaignSpec CampaignSpecOf(const std::vector<std::string>& optimiz
   spec.seeds = seeds;
   spec.first_seed = first_seed;
   spec.objective = problem.Name();
-  if (problem.Name() != "gait") spec.dimension = problem.Dimension();
+  const objective::ObjectiveEntry* entry = objective::FindObjective(problem.Name());
+  if (!entry || entry->dimension == 0) spec.dimension = problem.Dimension();
   for (auto& [key, value] : experiments::ObjectiveSettingsText(problem))
     if (key != swept) spec.settings.emplace_back(key, value);
   for (const auto& [key, value] : options) {

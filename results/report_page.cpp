@@ -9,6 +9,7 @@
 #include "objective/input_error.hpp"
 #include "objective/objective_factory.hpp"
 #include "objective/parse.hpp"
+#include "objective/registry.hpp"
 #include "results/campaign_report.hpp"
 #include "results/run_files.hpp"
 
@@ -112,7 +113,9 @@ BestRun FindBestRun(const std::string& campaign) {
 objective::GaitSettings CampaignGaitSettings(const std::string& campaign) {
   const nlohmann::json manifest = ReadManifest(campaign);
   const nlohmann::json& config = manifest["config"];
-  if (config.value("objective", "") != "gait")
+  const objective::ObjectiveEntry* entry =
+      objective::FindObjective(config.value("objective", std::string()));
+  if (!entry || !entry->walks || entry->objectives != 1)
     throw InputError(campaign + " is a campaign on " + config.value("objective", "?") +
                      ", not on the gait: it has no walk to show");
   objective::Settings kv;

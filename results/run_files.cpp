@@ -11,6 +11,7 @@
 #include "objective/gait_encoding.hpp"
 #include "objective/input_error.hpp"
 #include "objective/parse.hpp"
+#include "objective/registry.hpp"
 
 namespace gaitopt::results {
 
@@ -170,7 +171,10 @@ std::vector<double> ReadRunBest(const std::string& run_folder) {
   } catch (const nlohmann::json::exception& e) {
     throw objective::InputError(best.string() + " is not valid JSON: " + e.what());
   }
-  if (!j.is_object() || j.value("objective", nlohmann::json()) != "gait" || !j.contains("x")) {
+  const nlohmann::json name = j.is_object() ? j.value("objective", nlohmann::json()) : nullptr;
+  const objective::ObjectiveEntry* entry =
+      name.is_string() ? objective::FindObjective(name.get<std::string>()) : nullptr;
+  if (!entry || !entry->walks || entry->objectives != 1 || !j.contains("x")) {
     throw objective::InputError(best.string() + " is not the best point of a gait run");
   }
   std::vector<double> x;

@@ -1,0 +1,78 @@
+// The objective registry: every listed objective builds the problem its entry describes, and
+// what an objective supports is read from the entry, not from its name.
+#include <gtest/gtest.h>
+
+#include <set>
+
+#include "objective/input_error.hpp"
+#include "objective/objective_factory.hpp"
+#include "objective/registry.hpp"
+
+namespace gaitopt::objective {
+namespace {
+
+// Short walks: the registry's facts do not depend on the walk's length.
+const Settings kShortWalk{{"sim.step_time", "0.1"}, {"sim.settle_time", "0.1"}};
+
+TEST(ObjectiveRegistry, EveryListedObjectiveBuildsTheProblemItsEntryDescribes) {
+  std::set<std::string> names;
+  for (const ObjectiveEntry& entry : Objectives()) {
+    EXPECT_TRUE(names.insert(entry.name).second) << entry.name << " is listed twice";
+    EXPECT_FALSE(entry.summary.empty()) << entry.name;
+    if (!entry.listed) continue;
+    const ObjectiveSpec spec =
+        ResolveObjective(entry.name, std::nullopt, entry.walks ? kShortWalk : Settings{}, nullptr);
+    const auto problem = MakeProblem(spec);
+    EXPECT_EQ(problem->Name(), entry.name);
+    EXPECT_EQ(problem->Dimension(), entry.dimension ? entry.dimension : kDefaultTestDimension);
+    EXPECT_EQ(problem->NumObjectives(), entry.objectives) << entry.name;
+    EXPECT_EQ(spec.objectives, entry.objectives) << entry.name;
+    // A walking objective records its settings and decodes its points; a test function neither.
+    EXPECT_EQ(!problem->RecordedSettings().empty(), entry.walks) << entry.name;
+    EXPECT_EQ(!problem->Decoded(problem->Centre()).is_null(), entry.walks) << entry.name;
+    EXPECT_FALSE(entry.default_targets.empty()) << entry.name;
+  }
+  EXPECT_EQ(names.size(), 8u);
+}
+
+TEST(ObjectiveRegistry, AnUnknownNameIsRefusedWithTheListedNames) {
+  try {
+    ObjectiveNamed("gate");
+    FAIL() << "expected InputError";
+  } catch (const InputError& e) {
+    EXPECT_STREQ(e.what(),
+                 "objective 'gate' is unknown: expected gait, gait2, sphere, ellipsoid, "
+                 "rosenbrock, rastrigin or sleep");
+  }
+  // calibration is built by RunCalibrate, never named on a command line.
+  ASSERT_NE(FindObjective("calibration"), nullptr);
+  EXPECT_FALSE(FindObjective("calibration")->listed);
+  EXPECT_THROW(ResolveObjective("calibration", std::nullopt, {}, nullptr), InputError);
+}
+
+TEST(ObjectiveRegistry, CapabilitiesDecideWhatASettingMayAskFor) {
+  // gait takes a robust mode, gait2 does not (its entry says so, and the message names it).
+  EXPECT_TRUE(ObjectiveNamed("gait").robust);
+  EXPECT_FALSE(ObjectiveNamed("gait2").robust);
+  Settings robust = kShortWalk;
+  robust.emplace_back("objective.robust", "mean");
+  EXPECT_NO_THROW(ResolveObjective("gait", std::nullopt, robust, nullptr));
+  try {
+    ResolveObjective("gait2", std::nullopt, robust, nullptr);
+    FAIL() << "expected InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("objective gait2 walks one robot"), std::string::npos);
+  }
+  // A test function's dimension is the caller's, at least its entry's minimum.
+  EXPECT_EQ(ObjectiveNamed("rosenbrock").min_dimension, 2);
+  EXPECT_THROW(ResolveObjective("rosenbrock", 1, {}, nullptr), InputError);
+  EXPECT_EQ(ResolveObjective("sphere", 3, {}, nullptr).dimension, 3);
+  // A walking objective's dimension is fixed.
+  EXPECT_THROW(ResolveObjective("gait", 10, {}, nullptr), InputError);
+  EXPECT_EQ(ObjectiveNamed("gait").default_targets, (std::vector<double>{0.25, 0.3, 0.35, 0.4}));
+  EXPECT_EQ(ObjectiveNamed("rastrigin").default_targets,
+            (std::vector<double>{1, 1e-2, 1e-4, 1e-8}));
+}
+
+}  // namespace
+}  // namespace gaitopt::objective
