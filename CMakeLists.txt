@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.20)
-project(gaitopt VERSION 0.1.0 LANGUAGES CXX)
+project(gaitopt VERSION 0.2.0 LANGUAGES CXX)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -82,6 +82,26 @@ foreach(git_file .git/HEAD .git/index)
   endif()
 endforeach()
 
+# The shipped files (viewer, plot and video scripts, the paper's targets, robot files, examples),
+# laid out in the build tree as in an install, share/gaitopt/: the program and the Python module
+# find them next to themselves (results/share.hpp), never through this source path.
+set(GAITOPT_SHARE_DIR ${CMAKE_INSTALL_DATADIR}/gaitopt)
+set(GAITOPT_SHARED_SCRIPTS scripts/plot.py scripts/plot_analysis.py scripts/plot_common.py
+  scripts/video.py scripts/cdp.py)
+list(TRANSFORM GAITOPT_SHARED_SCRIPTS PREPEND ${PROJECT_SOURCE_DIR}/ OUTPUT_VARIABLE gaitopt_script_paths)
+add_custom_target(gaitopt_share ALL
+  COMMAND ${CMAKE_COMMAND} -E copy_directory ${PROJECT_SOURCE_DIR}/data
+          ${PROJECT_BINARY_DIR}/share/gaitopt/data
+  COMMAND ${CMAKE_COMMAND} -E copy_directory ${PROJECT_SOURCE_DIR}/examples
+          ${PROJECT_BINARY_DIR}/share/gaitopt/examples
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${PROJECT_BINARY_DIR}/share/gaitopt/scripts
+  COMMAND ${CMAKE_COMMAND} -E copy ${gaitopt_script_paths} ${PROJECT_BINARY_DIR}/share/gaitopt/scripts
+  COMMENT "Laying out build/share/gaitopt" VERBATIM)
+install(DIRECTORY data/ DESTINATION ${GAITOPT_SHARE_DIR}/data)
+install(DIRECTORY examples/ DESTINATION ${GAITOPT_SHARE_DIR}/examples)
+install(PROGRAMS ${gaitopt_script_paths} DESTINATION ${GAITOPT_SHARE_DIR}/scripts)
+install(FILES LICENSE CHANGELOG.md CITATION.cff DESTINATION ${CMAKE_INSTALL_DOCDIR})
+
 add_subdirectory(sim)
 add_subdirectory(objective)
 add_subdirectory(optimizers)
@@ -123,3 +143,26 @@ endif()
 if(GAITOPT_BUILD_FUZZERS)
   add_subdirectory(tests/fuzz)
 endif()
+
+# The Debian package: cpack -G DEB in the build folder gives gaitopt_VERSION_ARCH.deb with the
+# CLI, the libraries, headers and CMake package, the Python module in Debian's dist-packages, the
+# shipped files under /usr/share/gaitopt and the command reference. Run-time libraries come from
+# dpkg-shlibdeps; the programs the commands call and the -dev packages the CMake package links
+# are declared below.
+set(CPACK_GENERATOR DEB)
+set(CPACK_PACKAGE_NAME gaitopt)
+set(CPACK_PACKAGE_VENDOR "gaitopt developers")
+set(CPACK_PACKAGE_CONTACT "gaitopt developers <gaitopt-dev@localhost>")
+set(CPACK_PACKAGE_DESCRIPTION_SUMMARY
+  "fair, reproducible optimizer comparisons on a simulated three-legged robot's gait")
+set(CPACK_RESOURCE_FILE_LICENSE ${PROJECT_SOURCE_DIR}/LICENSE)
+set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
+set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
+set(CPACK_DEBIAN_PACKAGE_SECTION science)
+set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+set(CPACK_DEBIAN_PACKAGE_DEPENDS "python3, python3-matplotlib, python3-numpy, libjs-three")
+set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "chromium, ffmpeg, openmpi-bin")
+set(CPACK_DEBIAN_PACKAGE_SUGGESTS
+  "libode-dev, libeigen3-dev, libnlopt-cxx-dev, libceres-dev, libpagmo-dev, nlohmann-json3-dev, libboost-program-options-dev")
+include(CPack)
+

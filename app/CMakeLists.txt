@@ -7,8 +7,14 @@ target_include_directories(gaitopt_cli PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(gaitopt_cli
   PUBLIC gaitopt::experiments gaitopt::mpi Boost::program_options nlohmann_json::nlohmann_json
   PRIVATE gaitopt_warnings)
-target_compile_definitions(gaitopt_cli PRIVATE GAITOPT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 add_executable(gaitopt main.cpp)
 target_link_libraries(gaitopt PRIVATE gaitopt::cli gaitopt::mpi gaitopt_warnings)
 set_target_properties(gaitopt PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+add_dependencies(gaitopt gaitopt_share)
+# The command reference of the package (every command's --help), written after each link.
+add_custom_command(TARGET gaitopt POST_BUILD
+  COMMAND ${CMAKE_COMMAND} -DGAITOPT=$<TARGET_FILE:gaitopt> -DOUT=${PROJECT_BINARY_DIR}/commands.txt
+          -P ${PROJECT_SOURCE_DIR}/cmake/help_text.cmake
+  VERBATIM)
+install(FILES ${PROJECT_BINARY_DIR}/commands.txt DESTINATION ${CMAKE_INSTALL_DOCDIR})

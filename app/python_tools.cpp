@@ -6,6 +6,7 @@
 #include <iostream>
 
 #include "app/cli.hpp"
+#include "results/share.hpp"
 
 namespace gaitopt::app {
 
@@ -39,9 +40,7 @@ std::string FindPython() {
       "or point GAITOPT_PYTHON at an interpreter that has it");
 }
 
-std::string ScriptPath(const std::string& name) {
-  return std::string(GAITOPT_SOURCE_DIR) + "/scripts/" + name;
-}
+std::string ScriptPath(const std::string& name) { return results::SharePath("scripts/" + name); }
 
 int RunPythonScript(const std::string& script, const std::vector<std::string>& args) {
   std::string cmd = ShellQuote(FindPython()) + " " + ShellQuote(script);

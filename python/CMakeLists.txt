@@ -11,13 +11,15 @@ find_package(pybind11 2.10 CONFIG REQUIRED)
 pybind11_add_module(gaitopt_python MODULE gaitopt_module.cpp conversions.cpp problem_bindings.cpp
   budget_bindings.cpp run_bindings.cpp)
 target_link_libraries(gaitopt_python PRIVATE gaitopt::objective gaitopt::experiments gaitopt_warnings)
+target_compile_definitions(gaitopt_python PRIVATE GAITOPT_VERSION="${PROJECT_VERSION}")
 set_target_properties(gaitopt_python PROPERTIES
   OUTPUT_NAME gaitopt LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/python)
+add_dependencies(gaitopt_python gaitopt_share)
 configure_file(gaitopt.pyi ${PROJECT_BINARY_DIR}/python/gaitopt.pyi COPYONLY)
 
 set(GAITOPT_PYTHON_INSTALL_DIR
-  "lib/python${Python_VERSION_MAJOR}.${Python_VERSION_MINOR}/dist-packages"
-  CACHE STRING "Where cmake --install puts the Python module, relative to the prefix")
+  "lib/python3/dist-packages"
+  CACHE STRING "Where cmake --install puts the Python module, relative to the prefix (Debian's layout)")
 install(TARGETS gaitopt_python LIBRARY DESTINATION ${GAITOPT_PYTHON_INSTALL_DIR} COMPONENT python)
 install(FILES gaitopt.pyi DESTINATION ${GAITOPT_PYTHON_INSTALL_DIR} COMPONENT python)
 

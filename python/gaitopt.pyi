@@ -13,6 +13,7 @@ EvaluationDict = Dict[str, Union[float, bool, str]]
 # One numpy array per field, one entry per evaluated row.
 EvaluationColumns = Dict[str, npt.NDArray[Any]]
 
+__version__: str
 ode_version: str
 
 class BudgetExhausted(RuntimeError):

@@ -25,6 +25,7 @@ PYBIND11_MODULE(gaitopt, m) {
         "Import gaitopt before any other module that loads libode; evaluations would otherwise "
         "not be reproducible across threads.");
   }
+  m.attr("__version__") = GAITOPT_VERSION;
   m.attr("ode_version") = sim::OdeVersion();
 
   py::register_exception<objective::BudgetExhausted>(m, "BudgetExhausted", PyExc_RuntimeError);

@@ -3,19 +3,20 @@
 # reports (ranked_table, ioh_export) and pages (walk_page, report_page). It links no runner.
 add_library(gaitopt_results STATIC
   files.cpp folder_identity.cpp hypervolume.cpp ioh_export.cpp manifest.cpp ranked_table.cpp
-  record_json.cpp report_page.cpp run_files.cpp run_folder.cpp statistics.cpp summary_statistics.cpp
+  record_json.cpp report_page.cpp run_files.cpp run_folder.cpp share.cpp statistics.cpp
+  summary_statistics.cpp
   walk_page.cpp)
 add_library(gaitopt::results ALIAS gaitopt_results)
 target_include_directories(gaitopt_results PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/gaitopt>)
 target_link_libraries(gaitopt_results
   PUBLIC gaitopt::optimizers nlohmann_json::nlohmann_json
-  PRIVATE Boost::headers $<BUILD_INTERFACE:gaitopt_warnings>)
+  PRIVATE Boost::headers ${CMAKE_DL_LIBS} $<BUILD_INTERFACE:gaitopt_warnings>)
 target_compile_definitions(gaitopt_results PRIVATE
   GAITOPT_VERSION="${PROJECT_VERSION}" GAITOPT_GIT_REVISION="${GAITOPT_GIT_REVISION}"
-  GAITOPT_BUILD_TYPE="${CMAKE_BUILD_TYPE}" GAITOPT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  GAITOPT_BUILD_TYPE="${CMAKE_BUILD_TYPE}"
   GAITOPT_COMPILER="${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION}")
 install(FILES campaign_report.hpp files.hpp folder_identity.hpp hypervolume.hpp ioh_export.hpp
-  manifest.hpp ranked_table.hpp report_page.hpp run_files.hpp run_folder.hpp statistics.hpp
+  manifest.hpp ranked_table.hpp report_page.hpp run_files.hpp run_folder.hpp share.hpp statistics.hpp
   summary_statistics.hpp walk_page.hpp
   DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/gaitopt/results)

@@ -11,6 +11,7 @@
 #include "objective/input_error.hpp"
 #include "objective/parse.hpp"
 #include "results/run_files.hpp"
+#include "results/share.hpp"
 
 namespace gaitopt::results {
 
@@ -243,7 +244,7 @@ std::optional<std::string> WalkPageSpec::Validate() const {
   return std::nullopt;
 }
 
-std::string DefaultViewerDir() { return std::string(GAITOPT_SOURCE_DIR) + "/data/viewer"; }
+std::string DefaultViewerDir() { return SharePath("data/viewer"); }
 
 std::string ReadTextFile(const std::string& path, const std::string& what) {
   std::ifstream in(path, std::ios::binary);

@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
 # Installs what is missing (Debian packages only), then configures and builds gaitopt in build/.
+# dpkg-dev gives dpkg-shlibdeps, which `cpack -G DEB` uses for the package's dependencies.
 # libjs-three is inlined into the walk viewer pages; ffmpeg and chromium render the videos and
 # run the browser tests (which are skipped, with the reason, where Chromium cannot start).
 # Idempotent: packages already installed are left alone; a second run only rebuilds.
@@ -7,7 +8,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 
 packages=(
-  g++ make cmake pkg-config git clang-format python3 python3-matplotlib python3-numpy
+  g++ make cmake pkg-config git clang-format python3 python3-matplotlib python3-numpy dpkg-dev
   libode-dev libeigen3-dev libnlopt-cxx-dev libceres-dev libboost-program-options-dev
   nlohmann-json3-dev libgtest-dev libbenchmark-dev libopenmpi-dev openmpi-bin libpagmo-dev
   python3-dev pybind11-dev python3-pybind11 python3-scipy python3-deap python3-pytest

@@ -84,6 +84,14 @@ add_test(NAME FormatFollowsClangFormat COMMAND ${PROJECT_SOURCE_DIR}/scripts/che
 # The layering of docs/architecture.md: no include cycle, no arrow upwards, no file over 450 lines.
 add_test(NAME LayersHaveNoCycleNoUpwardArrowNoLongFile
   COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/check_layers.py ${PROJECT_SOURCE_DIR})
+# The install and the Debian package work with the source and build trees hidden (about 30 s).
+add_test(NAME InstalledTreeAndDebianPackageWorkWithoutTheSourceTree
+  COMMAND ${PROJECT_SOURCE_DIR}/tests/package/installed_test.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
+set_tests_properties(InstalledTreeAndDebianPackageWorkWithoutTheSourceTree PROPERTIES TIMEOUT 600)
+# The documentation site builds from the sources with warnings as errors (about 20 s).
+add_test(NAME DocsBuildWithZeroWarnings
+  COMMAND ${PROJECT_SOURCE_DIR}/scripts/docs.sh ${PROJECT_BINARY_DIR}/docs)
+set_tests_properties(DocsBuildWithZeroWarnings PROPERTIES TIMEOUT 600)
 add_test(NAME LayerCheckFailsOnCycleUpwardArrowAndLongFile
   COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/check_layers_test.py)
 

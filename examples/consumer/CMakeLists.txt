@@ -5,7 +5,7 @@ project(gaitopt_consumer LANGUAGES CXX)
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
-find_package(gaitopt 0.1 REQUIRED)
+find_package(gaitopt 0.2 REQUIRED)
 
 add_executable(gait_consumer main.cpp)
 target_link_libraries(gait_consumer PRIVATE gaitopt::optimizers gaitopt::results)
