@@ -14,6 +14,7 @@
 #include "app/run_setup.hpp"
 #include "experiments/campaign.hpp"
 #include "mpi/mpi_session.hpp"
+#include "objective/checks.hpp"
 #include "objective/parse.hpp"
 #include "results/campaign_report.hpp"
 
@@ -122,17 +123,20 @@ class ProgressPrinter : public experiments::CampaignObserver {
 }  // namespace
 
 void AddCampaignOptions(po::options_description& options) {
-  const unsigned hw = std::max(1u, std::thread::hardware_concurrency());
-  options.add_options()("optimizers",
-                        po::value<std::string>()->default_value("ssga,cmaes,crs2,isres"),
+  std::string optimizers;
+  for (const auto& name : experiments::kDefaultOptimizers)
+    optimizers += (optimizers.empty() ? "" : ",") + name;
+  options.add_options()("optimizers", po::value<std::string>()->default_value(optimizers),
                         "A,B,...: optimizers (names from gaitopt list, or X>Y chains)")(
-      "budget", po::value<long>()->default_value(1000), "N: evaluations per run (>= 1)")(
-      "seeds", po::value<int>()->default_value(5),
-      "K: repetitions; repetition i uses seed first-seed + i")(
-      "first-seed", po::value<unsigned long long>()->default_value(1),
-      "S: seed of the first repetition")("threads",
-                                         po::value<int>()->default_value(static_cast<int>(hw)),
-                                         "T: threads shared by the runs")(
+      "budget", po::value<long>()->default_value(experiments::kDefaultBudget),
+      "N: evaluations per run (>= 1)")("seeds",
+                                       po::value<int>()->default_value(experiments::kDefaultSeeds),
+                                       "K: repetitions; repetition i uses seed first-seed + i")(
+      "first-seed", po::value<unsigned long long>()->default_value(experiments::kDefaultFirstSeed),
+      "S: seed of the first repetition")(
+      "threads", po::value<int>()->default_value(objective::DefaultThreads()),
+      "T: threads shared by the runs (default: the host's "
+      "hardware threads, at most 256)")(
       "targets", po::value<std::string>(),
       "a,b,...: fitness targets for success rates and ECDFs (default gait 0.25,0.3,0.35,0.4; "
       "test functions 1,1e-2,1e-4,1e-8)")(

@@ -22,13 +22,21 @@
 
 namespace gaitopt::experiments {
 
+// The defaults of a campaign, in one place (CampaignSpec, CampaignConfig and the command line's
+// compare options all take them from here): the paper's steady-state GA against CMA-ES, CRS2-LM
+// and ISRES, 1,000 evaluations each, seeds 1 to 5.
+inline const std::vector<std::string> kDefaultOptimizers{"ssga", "cmaes", "crs2", "isres"};
+inline constexpr long kDefaultBudget = 1000;
+inline constexpr int kDefaultSeeds = 5;
+inline constexpr std::uint64_t kDefaultFirstSeed = 1;
+
 // Everything that determines a campaign's records (its identity for resuming).
 struct CampaignConfig {
-  std::vector<std::string> optimizers{"ssga", "cmaes", "crs2", "isres"};
-  long budget = 1000;
+  std::vector<std::string> optimizers = kDefaultOptimizers;
+  long budget = kDefaultBudget;
   // Repetitions; repetition i (0-based) runs every optimizer with seed first_seed + i.
-  int seeds = 5;
-  std::uint64_t first_seed = 1;
+  int seeds = kDefaultSeeds;
+  std::uint64_t first_seed = kDefaultFirstSeed;
   std::string objective = "gait";
   int dimension = 65;
   // Every objective setting as text (gait) and the optimizer settings given by the user.
@@ -100,12 +108,12 @@ class CampaignObserver {
 // A campaign to run: what the compare command's options say, as values.
 struct CampaignSpec {
   // Registry names or A>B chains, each listed once.
-  std::vector<std::string> optimizers{"ssga", "cmaes", "crs2", "isres"};
+  std::vector<std::string> optimizers = kDefaultOptimizers;
   // Evaluations per run, >= 1.
-  long budget = 1000;
+  long budget = kDefaultBudget;
   // Repetitions, >= 1; repetition i uses seed first_seed + i.
-  int seeds = 5;
-  std::uint64_t first_seed = 1;
+  int seeds = kDefaultSeeds;
+  std::uint64_t first_seed = kDefaultFirstSeed;
   // "gait" or a test function; dimension of a test function (nullopt: 10).
   std::string objective = "gait";
   std::optional<int> dimension;

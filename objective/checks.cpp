@@ -1,5 +1,8 @@
 #include "objective/checks.hpp"
 
+#include <algorithm>
+#include <thread>
+
 #include "objective/input_error.hpp"
 #include "objective/parse.hpp"
 
@@ -29,6 +32,11 @@ std::optional<std::string> ThreadsError(int threads) {
   if (threads >= 1 && threads <= kMaxThreads) return std::nullopt;
   return "threads " + std::to_string(threads) + " is out of range: expected 1.." +
          std::to_string(kMaxThreads);
+}
+
+int DefaultThreads() {
+  const unsigned hardware = std::thread::hardware_concurrency();
+  return static_cast<int>(std::clamp<unsigned>(hardware, 1, kMaxThreads));
 }
 
 int CheckThreads(int threads) {

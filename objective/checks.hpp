@@ -21,6 +21,9 @@ std::optional<std::string> PointError(const std::vector<double>& x, int dimensio
 
 // "threads 0 is out of range: expected 1..256", or nullopt for 1..kMaxThreads.
 std::optional<std::string> ThreadsError(int threads);
+// The default thread count of a command: the host's hardware threads, at most kMaxThreads (and
+// at least 1 when the host does not say).
+int DefaultThreads();
 // `threads` when it is in 1..kMaxThreads; throws InputError (ThreadsError's words) otherwise.
 int CheckThreads(int threads);
 

@@ -117,6 +117,30 @@ TEST(Newcomer, SigtermDuringCompareMarksTheCampaignInterruptedAndTheSameCommandR
   EXPECT_EQ(done["sessions"].back()["runs_executed"].get<long>(), 6 - recorded);
 }
 
+// `timeout -s INT` signals the child and then its process group: the two copies arrive
+// microseconds apart and must count as one stop: the campaign ends "interrupted" with exit 130,
+// not killed by the copy.
+TEST(Newcomer, AStopSignalRepeatedByAWrapperCountsOnce) {
+  const std::string dir = FreshDir("sigint_twice");
+  const std::string args =
+      std::string("compare --optimizers random,cmaes --budget 400 --seeds 3 --threads 2 --quiet") +
+      kFastGait + " --out " + dir;
+  const pid_t child = Spawn(args + " 2>/dev/null");
+  ASSERT_GT(child, 0);
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
+  while (!AnyRunRecorded(dir) && std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  ASSERT_TRUE(AnyRunRecorded(dir));
+  kill(child, SIGINT);
+  kill(child, SIGINT);  // the wrapper's copy
+  int status = 0;
+  waitpid(child, &status, 0);
+  ASSERT_TRUE(WIFEXITED(status)) << "killed by signal " << WTERMSIG(status);
+  if (WEXITSTATUS(status) == 0) GTEST_SKIP() << "the campaign finished before the signal";
+  EXPECT_EQ(WEXITSTATUS(status), 130);
+  EXPECT_EQ(nlohmann::json::parse(Slurp(dir + "/manifest.json"))["status"], "interrupted");
+}
+
 // Starts `gaitopt <command> --out DIR` (fast gait), sends SIGINT after 0.7 s and checks that it
 // exits 130 saying `says` and that DIR holds none of `unwritten`.
 void ExpectSigintWritesNothing(const std::string& command, const std::string& dir,
