@@ -1,30 +1,13 @@
 // gaitopt plot DIR: renders a campaign's PNGs with scripts/plot.py from the files alone.
-#include <sys/wait.h>
-
-#include <cstdlib>
-#include <filesystem>
 #include <iostream>
 
 #include "app/cli.hpp"
 #include "app/commands.hpp"
-#include "app/python_tools.hpp"
-#include "experiments/sweep_values.hpp"
+#include "objective/input_error.hpp"
 #include "objective/parse.hpp"
-#include "results/campaign_report.hpp"
-#include "results/summary_statistics.hpp"
+#include "results/figures.hpp"
 
 namespace gaitopt::app {
-
-namespace fs = std::filesystem;
-
-namespace {
-
-std::string PlotScript() {
-  if (const char* env = std::getenv("GAITOPT_PLOT_SCRIPT")) return env;
-  return ScriptPath("plot.py");
-}
-
-}  // namespace
 
 int RunPlot(int argc, char** argv) {
   po::options_description options("gaitopt plot options");
@@ -51,70 +34,17 @@ int RunPlot(int argc, char** argv) {
           &vm, &positional)) {
     return 0;
   }
-  const std::string dir = vm["dir"].as<std::string>();
-  if (!fs::exists(dir)) throw UsageError("'" + dir + "' does not exist: expected a gaitopt folder");
-  bool known = false;
-  for (const char* marker :
-       {"manifest.json", "sweep.json", "sensitivity.json", "replay.json", "calibration.json"})
-    known = known || fs::exists(fs::path(dir) / marker);
-  if (!known) {
-    throw UsageError(
-        "'" + dir +
-        "' is not a gaitopt folder: expected a campaign (manifest.json), sweep "
-        "(sweep.json), sensitivity (sensitivity.json), replay (replay.json) or calibration "
-        "(calibration.json)");
-  }
-  // The records are checked first: a damaged run is refused with the file named, never drawn.
-  std::vector<fs::path> campaigns;
-  if (fs::exists(fs::path(dir) / "manifest.json")) campaigns.push_back(dir);
-  if (fs::exists(fs::path(dir) / "sweep.json")) {
-    for (const auto& entry : fs::directory_iterator(dir))
-      if (fs::exists(entry.path() / "manifest.json")) campaigns.push_back(entry.path());
-  }
-  std::vector<std::string> only;
-  if (vm.count("optimizers")) {
-    if (!fs::exists(fs::path(dir) / "manifest.json"))
-      throw UsageError("--optimizers applies to a campaign folder (manifest.json), not '" + dir +
-                       "'");
-    only = objective::SplitList(vm["optimizers"].as<std::string>(), "--optimizers");
-    objective::CheckNoRepeats(only, "--optimizers");
-  }
-  for (const auto& campaign : campaigns) {
-    try {
-      const results::ReportSpec spec = results::ReadReportSpec(campaign.string());
-      const auto runs = results::ReadRuns(campaign.string(), spec);
-      for (const auto& name : only) {
-        if (!results::RunsOf(runs, name).empty()) continue;
-        const std::string with_runs = results::OptimizersWithRuns(spec, runs);
-        throw UsageError("--optimizers item '" + name + "' has no finished runs in " +
-                         campaign.string() + ": expected some of " +
-                         (with_runs.empty() ? "(none has finished runs yet)" : with_runs));
-      }
-    } catch (const results::RecordError& e) {
-      throw UsageError(std::string(e.what()) + ": cannot plot " + campaign.string() +
-                       " (resume the campaign with the same command to redo damaged runs)");
-    }
-  }
-  const std::string script = PlotScript();
-  if (!fs::exists(script))
-    throw UsageError("plot script not found at " + script + " (set GAITOPT_PLOT_SCRIPT)");
-  const std::string python = FindPython();
-  std::string cmd = ShellQuote(python) + " " + ShellQuote(script) + " " + ShellQuote(dir);
-  if (vm.count("weighted")) {
-    const std::string weighted = vm["weighted"].as<std::string>();
-    if (!fs::exists(fs::path(weighted) / "manifest.json"))
-      throw UsageError("--weighted '" + weighted + "' is not a campaign folder (no manifest.json)");
-    cmd += " --weighted " + ShellQuote(weighted);
-  }
-  if (!only.empty()) {
-    std::string list;
-    for (const auto& name : only) list += (list.empty() ? "" : ",") + name;
-    cmd += " --only " + ShellQuote(list);
-  }
-  const int status = std::system(cmd.c_str());
-  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
-    std::cerr << "gaitopt: error: the plot script failed (" << cmd << ")\n";
-    return WIFEXITED(status) && WEXITSTATUS(status) == 2 ? 2 : 1;
+  results::PlotSpec spec;
+  spec.dir = vm["dir"].as<std::string>();
+  if (vm.count("weighted")) spec.weighted = vm["weighted"].as<std::string>();
+  if (vm.count("optimizers"))
+    spec.only = objective::SplitList(vm["optimizers"].as<std::string>(), "--optimizers");
+  try {
+    results::Plot(spec);
+  } catch (const std::runtime_error& e) {
+    if (dynamic_cast<const objective::InputError*>(&e)) throw;
+    std::cerr << "gaitopt: error: " << e.what() << "\n";
+    return 1;
   }
   return 0;
 }

@@ -25,7 +25,7 @@ int RunReplay(int argc, char** argv) {
                         &vm, nullptr, SettingsHelp())) {
     return 0;
   }
-  const WalkOutputs outputs = CheckWalkOutputs(vm);  // before anything is written
+  const WalkOutputs outputs = WalkOutputsFrom(vm);  // before anything is written
   experiments::ReplaySpec spec;
   spec.settings = GaitSettingsFrom(CollectSettings(vm), nullptr);
   spec.x = ChooseGenome(vm, spec.settings, &spec.source);
@@ -40,7 +40,7 @@ int RunReplay(int argc, char** argv) {
   if (outputs.Any()) {
     results::WalkPageSpec page;
     page.replays = {spec.out};
-    WriteWalkOutputs(outputs, page);
+    PrintWalkOutputs(outputs, page);
   }
   return 0;
 }

@@ -1,13 +1,13 @@
 // gaitopt report DIR: a campaign's report page (DIR/report/index.html) from its records: the
 // figures of gaitopt plot, and the best gait replayed (and the manual gait) for the viewer.
+#include "experiments/report.hpp"
+
 #include <filesystem>
 #include <iostream>
 
 #include "app/cli.hpp"
 #include "app/commands.hpp"
-#include "app/python_tools.hpp"
 #include "app/run_setup.hpp"
-#include "experiments/replay.hpp"
 #include "results/report_page.hpp"
 #include "results/run_files.hpp"
 
@@ -33,21 +33,14 @@ int RunReport(int argc, char** argv) {
                         &vm, &positional)) {
     return 0;
   }
-  const std::string dir = vm["dir"].as<std::string>();
-  if (!fs::exists(fs::path(dir) / "manifest.json"))
-    throw UsageError("'" + dir + "' is not a campaign folder (no manifest.json)");
-  const std::string out = vm.count("out") ? vm["out"].as<std::string>() : dir + "/report";
-  results::CheckFreshOutput(out);
-  const results::BestRun best = results::FindBestRun(dir);
-  const objective::GaitSettings settings = results::CampaignGaitSettings(dir);
-  // The figures first (gaitopt plot's script), so a failure leaves no report folder.
-  if (RunPythonScript(ScriptPath("plot.py"), {dir}) != 0)
-    throw UsageError("the plot script failed on " + dir);
-  const results::ReportPageSpec spec = experiments::ReplayReportGaits(
-      dir, best, settings, out, !vm.count("no-manual"), CommandLine(argc, argv, "report"));
-  const size_t bytes = results::WriteReportPage(spec, out + "/index.html");
-  std::cout << "best gait: " << best.optimizer << " seed " << best.seed << ", " << best.value
-            << "\nwrote " << out << "/index.html (" << bytes / 1024 << " kB)\n";
+  experiments::CampaignReportSpec spec;
+  spec.campaign = vm["dir"].as<std::string>();
+  if (vm.count("out")) spec.out = vm["out"].as<std::string>();
+  spec.manual = !vm.count("no-manual");
+  spec.command = CommandLine(argc, argv, "report");
+  const experiments::CampaignReportOutcome o = experiments::RunReport(spec);
+  std::cout << "best gait: " << o.best.optimizer << " seed " << o.best.seed << ", " << o.best.value
+            << "\nwrote " << o.page << " (" << o.bytes / 1024 << " kB)\n";
   return 0;
 }
 

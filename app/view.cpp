@@ -26,7 +26,7 @@ int RunView(int argc, char** argv) {
                         &vm, &positional)) {
     return 0;
   }
-  const WalkOutputs outputs = CheckWalkOutputs(vm);
+  const WalkOutputs outputs = WalkOutputsFrom(vm);
   if (!outputs.Any()) throw UsageError("view writes nothing: give --html, --video or --gif");
   results::WalkPageSpec page;
   if (vm.count("replay")) page.replays = vm["replay"].as<std::vector<std::string>>();
@@ -34,7 +34,7 @@ int RunView(int argc, char** argv) {
   page.layout = outputs.layout;
   page.fps = outputs.fps;
   if (auto problem = page.Validate()) throw UsageError(*problem);
-  WriteWalkOutputs(outputs, page);
+  PrintWalkOutputs(outputs, page);
   return 0;
 }
 

@@ -5,24 +5,19 @@
 #include <string>
 
 #include "app/cli.hpp"
-#include "results/walk_page.hpp"
+#include "results/walk_media.hpp"
 
 namespace gaitopt::app {
 
 // Adds --html FILE, --video FILE, --gif FILE, --layout side|ghost, --fps N.
 void AddWalkOutputOptions(po::options_description& options);
 
-// The requested outputs, checked before anything runs: each a new file in an existing folder,
-// ffmpeg and Chromium present for videos. UsageError naming the value otherwise.
-struct WalkOutputs {
-  std::string html, video, gif;
-  double fps = 30;
-  results::WalkLayout layout = results::WalkLayout::kSideBySide;
-  bool Any() const { return !html.empty() || !video.empty() || !gif.empty(); }
-};
-WalkOutputs CheckWalkOutputs(const po::variables_map& vm);
+// The requested outputs from the options, checked before anything runs
+// (results::CheckWalkOutputs). UsageError naming the value otherwise.
+using results::WalkOutputs;
+WalkOutputs WalkOutputsFrom(const po::variables_map& vm);
 
-// Writes the outputs of `outputs` from the replays of `page` and prints what it wrote.
-void WriteWalkOutputs(const WalkOutputs& outputs, results::WalkPageSpec page);
+// Writes the outputs (results::WriteWalkOutputs) and prints what it wrote.
+void PrintWalkOutputs(const WalkOutputs& outputs, const results::WalkPageSpec& page);
 
 }  // namespace gaitopt::app

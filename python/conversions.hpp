@@ -57,5 +57,6 @@ py::dict CampaignDict(const std::string& out, const results::ReportSpec& report,
 void BindProblems(py::module_& m);
 void BindBudgets(py::module_& m);
 void BindRuns(py::module_& m);
+void BindMedia(py::module_& m);
 
 }  // namespace gaitopt::python

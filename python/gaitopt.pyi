@@ -159,6 +159,22 @@ def compare(optimizers: Sequence[str], problem: Problem, budget: int, seeds: int
     **{'ssga.population': 20}); extend=True adds optimizers to the campaign in out, keeping its
     runs. Ctrl-C: KeyboardInterrupt, the manifest says "interrupted"."""
 
+def plot(dir: str, *, weighted: Optional[str] = None,
+         optimizers: Sequence[str] = ...) -> None:
+    """Draws a gaitopt folder's figures into it, as `gaitopt plot DIR` does."""
+    ...
+
+def report(dir: str, *, out: str = '', manual: bool = True) -> Dict[str, Any]:
+    """A campaign's report page, as `gaitopt report DIR` writes it: {'page', 'bytes',
+    'best_optimizer', 'best_seed', 'best_value'}."""
+    ...
+
+def view(replays: Sequence[str], *, html: str = '', video: str = '', gif: str = '',
+         layout: str = 'side', fps: float = 30.0, labels: Sequence[str] = ...) -> List[str]:
+    """The walk viewer of 1 to 6 replay folders as `gaitopt view` writes it (html, video, gif);
+    one line per file written."""
+    ...
+
 def sweep(param: str, optimizers: Sequence[str], problem: Problem, budget: int, seeds: int,
           out: str, *, values: Union[str, Sequence[Union[float, int, str]], None] = None,
           range: Optional[str] = None, log: bool = False, first_seed: int = 1,

@@ -33,4 +33,5 @@ PYBIND11_MODULE(gaitopt, m) {
   gaitopt::python::BindProblems(m);
   gaitopt::python::BindBudgets(m);
   gaitopt::python::BindRuns(m);
+  gaitopt::python::BindMedia(m);
 }

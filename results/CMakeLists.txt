@@ -2,8 +2,8 @@
 # record_json, manifest, folder_identity), metrics (statistics, summary_statistics, hypervolume),
 # reports (ranked_table, ioh_export) and pages (walk_page, report_page). It links no runner.
 add_library(gaitopt_results STATIC
-  files.cpp folder_identity.cpp hypervolume.cpp ioh_export.cpp manifest.cpp ranked_table.cpp
-  record_json.cpp report_page.cpp run_files.cpp run_folder.cpp share.cpp statistics.cpp
+  figures.cpp files.cpp folder_identity.cpp hypervolume.cpp ioh_export.cpp manifest.cpp ranked_table.cpp
+  record_json.cpp report_page.cpp run_files.cpp run_folder.cpp share.cpp statistics.cpp tools.cpp walk_media.cpp
   summary_statistics.cpp
   walk_page.cpp)
 add_library(gaitopt::results ALIAS gaitopt_results)
@@ -16,7 +16,7 @@ target_compile_definitions(gaitopt_results PRIVATE
   GAITOPT_VERSION="${PROJECT_VERSION}" GAITOPT_GIT_REVISION="${GAITOPT_GIT_REVISION}"
   GAITOPT_BUILD_TYPE="${CMAKE_BUILD_TYPE}"
   GAITOPT_COMPILER="${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION}")
-install(FILES campaign_report.hpp files.hpp folder_identity.hpp hypervolume.hpp ioh_export.hpp
-  manifest.hpp ranked_table.hpp report_page.hpp run_files.hpp run_folder.hpp share.hpp statistics.hpp
+install(FILES campaign_report.hpp figures.hpp files.hpp folder_identity.hpp hypervolume.hpp ioh_export.hpp
+  manifest.hpp ranked_table.hpp report_page.hpp run_files.hpp run_folder.hpp share.hpp statistics.hpp tools.hpp walk_media.hpp
   summary_statistics.hpp walk_page.hpp
   DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/gaitopt/results)

@@ -239,8 +239,9 @@ std::optional<std::string> WalkPageSpec::Validate() const {
     return std::to_string(labels.size()) + " labels for " + std::to_string(replays.size()) +
            " replays: expected one each";
   }
-  if (!(fps > 0 && fps <= 240))
-    return "fps " + objective::FormatNumber(fps) + " is invalid: expected (0, 240]";
+  if (!(fps > 0 && fps <= kMaxFps))
+    return "fps " + objective::FormatNumber(fps) + " is invalid: expected (0, " +
+           objective::FormatNumber(kMaxFps) + "]";
   return std::nullopt;
 }
 

@@ -17,6 +17,9 @@ enum class WalkLayout {
   kGhost,
 };
 
+/// The largest frame rate of a viewer page and of its videos, 1/s.
+inline constexpr double kMaxFps = 60;
+
 // The viewer's inputs: replay folders and where the page's parts come from.
 struct WalkPageSpec {
   // Replay folders (gaitopt replay --out), the first is the main gait; 1 to 6.
@@ -24,11 +27,11 @@ struct WalkPageSpec {
   // One label per replay, or empty for each replay's own source ("manual gait (Table 1)", ...).
   std::vector<std::string> labels;
   WalkLayout layout = WalkLayout::kSideBySide;
-  // Frame rate of the embedded poses, thinned from trajectory.csv, 1/s, (0, 240].
+  // Frame rate of the embedded poses, thinned from trajectory.csv, 1/s, (0, kMaxFps].
   double fps = 30;
   // Folder holding three.min.js and examples/js/controls/OrbitControls.js (Debian's libjs-three).
   std::string three_dir = "/usr/share/javascript/three";
-  // Folder holding viewer.js, viewer.css and walk.html; empty: the source tree's data/viewer.
+  // Folder holding viewer.js, viewer.css and walk.html; empty: the shipped data/viewer.
   std::string viewer_dir;
 
   // The first problem in words, or nullopt when valid.

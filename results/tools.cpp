@@ -1,14 +1,14 @@
-#include "app/python_tools.hpp"
+#include "results/tools.hpp"
 
 #include <sys/wait.h>
 
 #include <cstdlib>
 #include <iostream>
 
-#include "app/cli.hpp"
+#include "objective/input_error.hpp"
 #include "results/share.hpp"
 
-namespace gaitopt::app {
+namespace gaitopt::results {
 
 namespace {
 
@@ -34,13 +34,13 @@ std::string FindPython() {
     if (HasMatplotlib(c)) return c;
   std::string tried;
   for (const auto& c : candidates) tried += (tried.empty() ? "" : ", ") + c;
-  throw UsageError(
+  throw objective::InputError(
       "no Python with matplotlib found (tried " + tried +
       "): install it with `apt-get install python3-matplotlib` (scripts/setup.sh does), "
       "or point GAITOPT_PYTHON at an interpreter that has it");
 }
 
-std::string ScriptPath(const std::string& name) { return results::SharePath("scripts/" + name); }
+std::string ScriptPath(const std::string& name) { return SharePath("scripts/" + name); }
 
 int RunPythonScript(const std::string& script, const std::vector<std::string>& args) {
   std::string cmd = ShellQuote(FindPython()) + " " + ShellQuote(script);
@@ -55,4 +55,17 @@ bool HaveProgram(const std::string& program) {
   return std::system(cmd.c_str()) == 0;
 }
 
-}  // namespace gaitopt::app
+void CheckVideoTools(const std::string& what) {
+  if (!HaveProgram("ffmpeg"))
+    throw objective::InputError(what +
+                                " needs ffmpeg, which is not on PATH (apt-get install ffmpeg)");
+  bool chromium = false;
+  for (const char* c : {"/usr/bin/chromium", "chromium", "chromium-browser", "google-chrome"})
+    chromium = chromium || HaveProgram(c);
+  if (const char* env = std::getenv("GAITOPT_CHROMIUM")) chromium = HaveProgram(env);
+  if (!chromium)
+    throw objective::InputError(what +
+                                " needs Chromium, which is not found (apt-get install chromium)");
+}
+
+}  // namespace gaitopt::results

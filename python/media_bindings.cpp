@@ -1,0 +1,96 @@
+// Figures, pages and videos as library calls: gaitopt.plot, gaitopt.report and gaitopt.view call
+// the same functions as gaitopt plot, report and view (results/figures, experiments/report,
+// results/walk_media), with the GIL released while they run.
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include "experiments/report.hpp"
+#include "objective/input_error.hpp"
+#include "python/conversions.hpp"
+#include "results/figures.hpp"
+#include "results/walk_media.hpp"
+
+namespace gaitopt::python {
+
+namespace py = pybind11;
+using namespace pybind11::literals;
+
+void BindMedia(py::module_& m) {
+  m.def(
+      "plot",
+      [](const std::string& dir, std::optional<std::string> weighted,
+         std::vector<std::string> optimizers) {
+        results::PlotSpec spec;
+        spec.dir = dir;
+        spec.weighted = std::move(weighted);
+        spec.only = std::move(optimizers);
+        py::gil_scoped_release release;
+        results::Plot(spec);
+      },
+      "dir"_a, py::kw_only(), "weighted"_a = py::none(),
+      "optimizers"_a = std::vector<std::string>(),
+      "Draws the figures of a gaitopt folder into it, as `gaitopt plot DIR` does: a campaign's\n"
+      "convergence.png, final.png and ecdf.png (fronts.png for gait2, transfer.png after\n"
+      "transfer), sweep.png, the sensitivity, replay and calibration figures. optimizers: draw\n"
+      "only these of a campaign; weighted: a gait campaign whose best gaits a gait2 campaign's\n"
+      "fronts.png shows. Raises ValueError for a folder that is not gaitopt's or holds a damaged\n"
+      "record (nothing is drawn), RuntimeError when the plot script fails.");
+  m.def(
+      "report",
+      [](const std::string& dir, const std::string& out, bool manual) {
+        experiments::CampaignReportSpec spec;
+        spec.campaign = dir;
+        spec.out = out;
+        spec.manual = manual;
+        spec.command = {"python: gaitopt.report", dir};
+        experiments::CampaignReportOutcome o;
+        {
+          py::gil_scoped_release release;
+          o = experiments::RunReport(spec);
+        }
+        py::dict d;
+        d["page"] = o.page;
+        d["bytes"] = o.bytes;
+        d["best_optimizer"] = o.best.optimizer;
+        d["best_seed"] = o.best.seed;
+        d["best_value"] = o.best.value;
+        return d;
+      },
+      "dir"_a, py::kw_only(), "out"_a = "", "manual"_a = true,
+      "A campaign's report page, as `gaitopt report DIR` writes it: draws its figures, replays\n"
+      "its best gait (and, with manual=True, the manual gait) into OUT/best and OUT/manual and\n"
+      "writes OUT/index.html (OUT defaults to DIR/report and must be new). Returns {'page',\n"
+      "'bytes', 'best_optimizer', 'best_seed', 'best_value'}. Raises ValueError before writing\n"
+      "anything when DIR is not a gait campaign with a finished feasible run or OUT exists.");
+  m.def(
+      "view",
+      [](const std::vector<std::string>& replays, const std::string& html, const std::string& video,
+         const std::string& gif, const std::string& layout, double fps,
+         const std::vector<std::string>& labels) {
+        results::WalkOutputs outputs;
+        outputs.html = html;
+        outputs.video = video;
+        outputs.gif = gif;
+        outputs.fps = fps;
+        if (layout == "ghost") {
+          outputs.layout = results::WalkLayout::kGhost;
+        } else if (layout != "side") {
+          throw objective::InputError("layout '" + layout + "' is invalid: expected side or ghost");
+        }
+        if (!outputs.Any())
+          throw objective::InputError("view needs html, video or gif: a file to write");
+        results::WalkPageSpec page;
+        page.replays = replays;
+        page.labels = labels;
+        py::gil_scoped_release release;
+        return results::WriteWalkOutputs(outputs, page);
+      },
+      "replays"_a, py::kw_only(), "html"_a = "", "video"_a = "", "gif"_a = "", "layout"_a = "side",
+      "fps"_a = 30.0, "labels"_a = std::vector<std::string>(),
+      "The 3-D walk viewer of 1 to 6 replay folders (gaitopt replay --out), as `gaitopt view`\n"
+      "writes it: html (a self-contained page), video (.mp4) and gif (.gif: the page rendered in\n"
+      "headless Chromium, encoded by ffmpeg), each a new file; layout 'side' or 'ghost'; fps in\n"
+      "(0, 60]. Returns one line per file written. Raises ValueError before writing anything.");
+}
+
+}  // namespace gaitopt::python
