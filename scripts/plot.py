@@ -176,7 +176,8 @@ def plot_campaign(campaign, weighted=None, only=None):
     for name in names:
         values = np.array([c[-1] if len(c) else np.nan for c in runs[name]])
         finals.append(values[np.isfinite(values)])
-    ax.boxplot(finals, labels=names, showfliers=False)
+    # Black medians: the default orange (C1) is the second-ranked optimizer's colour.
+    ax.boxplot(finals, labels=names, showfliers=False, medianprops={"color": "black"})
     if len(names) > 5:
         plt.setp(ax.get_xticklabels(), rotation=30, ha="right")
     rng = np.random.default_rng(0)  # jitter only, fixed for reproducible figures

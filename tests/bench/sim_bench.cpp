@@ -105,7 +105,7 @@ BENCHMARK(BM_WalkModelOnceOrPerWalk)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 
-// The accuracy reference of tests/sim_accuracy_test.cpp: the exact solver at a 4x smaller step,
+// The accuracy reference of tests/sim/sim_accuracy_test.cpp: the exact solver at a 4x smaller step,
 // default (fused) model, manual gait.
 const gaitopt::sim::WalkResult& ReferenceWalk() {
   static const gaitopt::sim::WalkResult walk = [] {

@@ -140,7 +140,7 @@ TEST(Model, BuiltModelHasTheBodiesJointsAndMassOfTheSpec) {
 }
 
 // One model, built once and walked many times (also from two threads in
-// tests/determinism_test.cpp), gives bit for bit the walks of a model built per walk.
+// tests/objective/determinism_test.cpp), gives bit for bit the walks of a model built per walk.
 TEST(Model, SharedModelWalksBitIdenticallyToAModelBuiltPerWalk) {
   for (const Model kind : {Model::kFused, Model::kJointed}) {
     const SimSettings settings = WithModel(kind);

@@ -41,8 +41,8 @@ PaperGaits WalkPaperGaits(const objective::GaitSettings& s) {
 }
 
 // The adoption rules (docs/calibration.md; the step-size rule is also
-// tests/sim_accuracy_test.cpp, the fused/jointed rule tests/model_test.cpp), each true when it
-// holds: the manual gait walks the paper's 8.6 cm within 25 %; Table 2 walks at least 1.8 times
+// tests/sim/sim_accuracy_test.cpp, the fused/jointed rule tests/sim/model_test.cpp), each true when
+// it holds: the manual gait walks the paper's 8.6 cm within 25 %; Table 2 walks at least 1.8 times
 // as far with less sway, so it beats the manual gait (fitness > 0.2, the manual gait's own value
 // by eqs. (2)-(4)); both bodies stay above 15 cm; and both gaits' distance and sway agree within
 // 5 % with the exact solver at dt/4.

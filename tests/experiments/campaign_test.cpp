@@ -229,7 +229,7 @@ TEST(Campaign, ResumeOfAFailedCampaignSaysWithWhatItFailed) {
   const std::string args =
       "compare --optimizers random --objective sphere --dim 2 --budget 20 --seeds 1 --out " + dir;
   ASSERT_EQ(RunGaitopt(args + " --quiet").exit_code, 0);
-  // As a session that failed leaves it (tests/records_test.cpp makes one fail for real).
+  // As a session that failed leaves it (tests/results/records_test.cpp makes one fail for real).
   auto manifest = nlohmann::json::parse(Slurp(dir + "/manifest.json"));
   manifest["status"] = "failed";
   manifest["error"] = "cannot write 'x': No space left on device";
