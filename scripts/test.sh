@@ -8,7 +8,7 @@
 #               tests labelled `parallel` under ThreadSanitizer (build-tsan/, preset tsan).
 #               Also enabled by GAITOPT_SANITIZERS=1.
 # --fuzz S      also runs every fuzz target of tests/fuzz for S seconds (scripts/fuzz.sh S).
-# .ci/run runs scripts/test.sh, then scripts/hardening.sh --fuzz 20.
+# .ci/run runs scripts/test.sh, then scripts/hardening.sh --fuzz 10.
 # Each stage prints its wall time ("stage NAME: N s").
 set -euo pipefail
 cd "$(dirname "$0")/.."
