@@ -79,6 +79,9 @@ if(GAITOPT_TEST_PYTHON3)
   add_test(NAME ReadmeCommandsRunAsWritten
     COMMAND ${GAITOPT_TEST_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/readme_commands_test.py
       ${PROJECT_SOURCE_DIR}/README.md ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/readme_scratch)
+  # The longest test (about 3.5 min: every page's command blocks): started first, so that a clean
+  # clone's ctest -j2 (no cost data yet) runs the rest beside it instead of after it.
+  set_tests_properties(ReadmeCommandsRunAsWritten PROPERTIES COST 10000)
 endif()
 
 # The project's own code follows .clang-format.
@@ -89,11 +92,12 @@ add_test(NAME LayersHaveNoCycleNoUpwardArrowNoLongFile
 # The install and the Debian package work with the source and build trees hidden (about 30 s).
 add_test(NAME InstalledTreeAndDebianPackageWorkWithoutTheSourceTree
   COMMAND ${PROJECT_SOURCE_DIR}/tests/package/installed_test.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
-set_tests_properties(InstalledTreeAndDebianPackageWorkWithoutTheSourceTree PROPERTIES TIMEOUT 600)
+set_tests_properties(InstalledTreeAndDebianPackageWorkWithoutTheSourceTree PROPERTIES TIMEOUT 600
+  COST 1000)
 # The documentation site builds from the sources with warnings as errors (about 20 s).
 add_test(NAME DocsBuildWithZeroWarnings
   COMMAND ${PROJECT_SOURCE_DIR}/scripts/docs.sh ${PROJECT_BINARY_DIR}/docs)
-set_tests_properties(DocsBuildWithZeroWarnings PROPERTIES TIMEOUT 600)
+set_tests_properties(DocsBuildWithZeroWarnings PROPERTIES TIMEOUT 600 COST 1000)
 add_test(NAME LayerCheckFailsOnCycleUpwardArrowAndLongFile
   COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/check_layers_test.py)
 
