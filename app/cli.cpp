@@ -125,10 +125,10 @@ nlohmann::json ParseJson(const std::string& text, const std::string& what) {
 std::string ForCommandLine(const std::string& message) {
   // The fields of the library's specs whose names are also flags (an underscore is a dash).
   static const char* const kFields[] = {
-      "budget", "threads", "out",   "seeds",   "optimizers", "points",    "trajectories",
-      "levels", "radius",  "every", "targets", "fit",        "param",     "params",
-      "range",  "values",  "run",   "dim",     "objective",  "instances", "fps",
-      "html",   "video",   "gif",   "weighted"};
+      "budget", "threads", "out",   "seeds",    "optimizers", "points",    "trajectories",
+      "levels", "radius",  "every", "targets",  "fit",        "param",     "params",
+      "range",  "values",  "run",   "dim",      "objective",  "instances", "fps",
+      "html",   "video",   "gif",   "weighted", "layout"};
   for (const char* field : kFields) {
     const std::string f = field;
     if (message.compare(0, f.size(), f) != 0 || message.size() == f.size()) continue;

@@ -21,12 +21,7 @@ WalkOutputs WalkOutputsFrom(const po::variables_map& vm) {
   if (vm.count("video")) o.video = vm["video"].as<std::string>();
   if (vm.count("gif")) o.gif = vm["gif"].as<std::string>();
   o.fps = vm["fps"].as<double>();
-  const std::string layout = vm["layout"].as<std::string>();
-  if (layout == "ghost") {
-    o.layout = results::WalkLayout::kGhost;
-  } else if (layout != "side") {
-    throw UsageError("--layout '" + layout + "' is invalid: expected side or ghost");
-  }
+  o.layout = results::ParseWalkLayout(vm["layout"].as<std::string>());
   results::CheckWalkOutputs(o);
   return o;
 }

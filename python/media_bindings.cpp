@@ -72,11 +72,7 @@ void BindMedia(py::module_& m) {
         outputs.video = video;
         outputs.gif = gif;
         outputs.fps = fps;
-        if (layout == "ghost") {
-          outputs.layout = results::WalkLayout::kGhost;
-        } else if (layout != "side") {
-          throw objective::InputError("layout '" + layout + "' is invalid: expected side or ghost");
-        }
+        outputs.layout = results::ParseWalkLayout(layout);
         if (!outputs.Any())
           throw objective::InputError("view needs html, video or gif: a file to write");
         results::WalkPageSpec page;

@@ -1,7 +1,5 @@
 #include "results/figures.hpp"
 
-#include <sys/wait.h>
-
 #include <cstdlib>
 #include <filesystem>
 #include <stdexcept>
@@ -78,19 +76,18 @@ void Plot(const PlotSpec& spec) {
   const std::string script = PlotScript();
   if (!fs::exists(script))
     throw InputError("plot script not found at " + script + " (set GAITOPT_PLOT_SCRIPT)");
-  std::string cmd =
-      ShellQuote(FindPython()) + " " + ShellQuote(script) + " " + ShellQuote(spec.dir);
-  if (spec.weighted) cmd += " --weighted " + ShellQuote(*spec.weighted);
+  std::vector<std::string> args{spec.dir};
+  if (spec.weighted) args.insert(args.end(), {"--weighted", *spec.weighted});
   if (!spec.only.empty()) {
     std::string list;
     for (const auto& name : spec.only) list += (list.empty() ? "" : ",") + name;
-    cmd += " --only " + ShellQuote(list);
+    args.insert(args.end(), {"--only", list});
   }
-  const int status = std::system(cmd.c_str());
-  if (WIFEXITED(status) && WEXITSTATUS(status) == 0) return;
-  if (WIFEXITED(status) && WEXITSTATUS(status) == 2)
-    throw InputError("the plot script refused " + spec.dir + " (" + cmd + ")");
-  throw std::runtime_error("the plot script failed (" + cmd + ")");
+  const int code = RunPythonScript(script, args);
+  if (code == 0) return;
+  if (code == 2) throw InputError("the plot script refused " + spec.dir + " (" + script + ")");
+  throw std::runtime_error("the plot script failed on " + spec.dir + " (" + script + ", exit " +
+                           std::to_string(code) + ")");
 }
 
 }  // namespace gaitopt::results

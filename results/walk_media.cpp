@@ -46,6 +46,12 @@ void RenderVideo(const std::string& page_path, const std::string& out, const std
 
 }  // namespace
 
+WalkLayout ParseWalkLayout(const std::string& text) {
+  if (text == "ghost") return WalkLayout::kGhost;
+  if (text != "side") throw InputError("layout '" + text + "' is invalid: expected side or ghost");
+  return WalkLayout::kSideBySide;
+}
+
 void CheckWalkOutputs(const WalkOutputs& o) {
   if (!(o.fps > 0 && o.fps <= kMaxFps))
     throw InputError("fps " + objective::FormatNumber(o.fps) + " is invalid: expected (0, " +

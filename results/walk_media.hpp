@@ -19,6 +19,9 @@ struct WalkOutputs {
   bool Any() const { return !html.empty() || !video.empty() || !gif.empty(); }
 };
 
+/// "side" or "ghost" as a layout; objective::InputError "layout 'x' is invalid" otherwise.
+WalkLayout ParseWalkLayout(const std::string& text);
+
 /// Checks the outputs before anything runs: each a new file (never overwritten) in an existing
 /// folder with its extension (.html, .mp4, .gif), fps in (0, kMaxFps], ffmpeg and Chromium
 /// present for a video (CheckVideoTools). Throws objective::InputError naming the value.
