@@ -4,7 +4,6 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <map>
 #include <memory>
 #include <optional>
@@ -48,39 +47,6 @@ namespace {
 
 using objective::InputError;
 
-constexpr const char* kHeader =
-    "optimizer,seed,instance,robot,value,penalized,feasible,violation_m,distance_m,sway_m,"
-    "min_height_m,failure";
-constexpr int kColumns = 12;
-
-std::string TransferPath(const std::string& campaign) { return campaign + "/transfer.csv"; }
-
-// A failure reason as one CSV field (no separators, no line breaks).
-std::string Field(std::string text) {
-  for (char& c : text)
-    if (c == ',' || c == '\n' || c == '\r' || c == '"') c = ';';
-  return text;
-}
-
-std::string CsvText(const std::vector<TransferRow>& rows) {
-  std::ostringstream out;
-  out << kHeader << "\n";
-  for (const auto& r : rows) {
-    out << r.optimizer << "," << r.seed << "," << r.instance << "," << r.robot << ","
-        << CsvNumber(r.value) << "," << CsvNumber(r.penalized) << "," << (r.feasible ? 1 : 0) << ","
-        << CsvNumber(r.violation_m) << "," << CsvNumber(r.distance_m) << "," << CsvNumber(r.sway_m)
-        << "," << CsvNumber(r.min_height_m) << "," << Field(r.failure) << "\n";
-  }
-  return out.str();
-}
-
-double Number(const std::string& text, bool* ok) {
-  if (text.empty()) return std::nan("");
-  const auto v = objective::ParseReal(text);
-  if (!v) *ok = false;
-  return v ? *v : 0.0;
-}
-
 // Median of a run's values with NaN (a failed walk) the worst; NaN when not finite.
 double MedianOrNan(std::vector<double> values) {
   for (double& v : values)
@@ -107,54 +73,6 @@ std::optional<std::string> TransferSpec::Validate() const {
   }
   if (auto problem = objective::ThreadsError(threads)) return problem;
   return std::nullopt;
-}
-
-std::vector<TransferRow> ReadTransferCsv(const std::string& campaign) {
-  const std::string path = TransferPath(campaign);
-  std::vector<TransferRow> rows;
-  std::ifstream in(path);
-  if (!in) return rows;
-  std::string line;
-  if (!std::getline(in, line) || line != kHeader)
-    throw RecordError(path + ": the header is not the transfer header (" + kHeader + ")");
-  int number = 1;
-  while (std::getline(in, line)) {
-    ++number;
-    std::vector<std::string> f;
-    std::stringstream fields(line);
-    std::string item;
-    while (std::getline(fields, item, ',')) f.push_back(item);
-    if (!line.empty() && line.back() == ',') f.emplace_back();
-    bool ok = f.size() == kColumns;
-    TransferRow r;
-    if (ok) {
-      r.optimizer = f[0];
-      const auto seed = objective::ParseInteger(f[1]);
-      const auto instance = objective::ParseInteger(f[2]);
-      const auto robot = objective::ParseInteger(f[3]);
-      ok = seed && instance && robot && *seed >= 0 && *instance >= 0 && *instance <= 10000 &&
-           (f[6] == "0" || f[6] == "1");
-      if (ok) {
-        r.seed = static_cast<std::uint64_t>(*seed);
-        r.instance = static_cast<int>(*instance);
-        r.robot = *robot;
-        r.value = Number(f[4], &ok);
-        r.penalized = Number(f[5], &ok);
-        r.feasible = f[6] == "1";
-        r.violation_m = Number(f[7], &ok);
-        r.distance_m = Number(f[8], &ok);
-        r.sway_m = Number(f[9], &ok);
-        r.min_height_m = Number(f[10], &ok);
-        r.failure = f[11];
-      }
-    }
-    if (!ok) {
-      throw RecordError(path + ": line " + std::to_string(number) +
-                        " is not a transfer row (edited?): remove the file to transfer afresh");
-    }
-    rows.push_back(r);
-  }
-  return rows;
 }
 
 std::vector<TransferStats> SummarizeTransfer(const std::vector<std::string>& optimizers,
@@ -365,7 +283,7 @@ TransferOutcome RunTransfer(const TransferSpec& spec) {
       return std::tie(ra, a.optimizer, a.seed, a.instance) <
              std::tie(rb, b.optimizer, b.seed, b.instance);
     });
-    WriteFileAtomically(TransferPath(dir), CsvText(rows));
+    WriteFileAtomically(results::TransferPath(dir), results::TransferCsv(rows));
   }
   outcome.rows = rows;
   outcome.stats = SummarizeTransfer(report.optimizers, rows, spec.instances);

@@ -10,6 +10,7 @@
 
 #include "objective/evaluator.hpp"
 #include "results/run_folder.hpp"
+#include "results/transfer_records.hpp"
 
 namespace gaitopt::experiments {
 
@@ -32,21 +33,8 @@ struct TransferSpec {
   std::optional<std::string> Validate() const;
 };
 
-// One walk of one run's best gait on one robot: a row of transfer.csv.
-struct TransferRow {
-  std::string optimizer;
-  std::uint64_t seed = 0;
-  // 0: the campaign's own (nominal or training) robot; j >= 1: held-out robot j.
-  int instance = 0;
-  // The robot's instance number (sim::DrawInstance): the campaign's objective.instance for 0,
-  // sim::kFirstHeldOutInstance + j - 1 for held-out robot j.
-  std::int64_t robot = 0;
-  // Fitness (NaN when the walk failed), penalized value, feasibility, height violation (m).
-  double value = 0, penalized = 0, violation_m = 0;
-  bool feasible = false;
-  double distance_m = 0, sway_m = 0, min_height_m = 0;
-  std::string failure;
-};
+// A row of transfer.csv (results/transfer_records, its one writer and reader).
+using results::TransferRow;
 
 // Per optimizer, over its runs: the fitness of the best gait on the campaign's robot (median
 // over runs), the median over runs of each run's median and worst held-out fitness (a failed
@@ -81,7 +69,7 @@ TransferOutcome RunTransfer(const TransferSpec& spec);
 
 // Reads DIR/transfer.csv (empty when absent); results::RecordError naming the file for a damaged
 // row.
-std::vector<TransferRow> ReadTransferCsv(const std::string& campaign);
+using results::ReadTransferCsv;
 // The statistics of rows restricted to held-out robots 1..instances, in `optimizers` order.
 std::vector<TransferStats> SummarizeTransfer(const std::vector<std::string>& optimizers,
                                              const std::vector<TransferRow>& rows, int instances);

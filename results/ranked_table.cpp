@@ -24,11 +24,14 @@ std::string SignificantWins(const std::vector<PairStats>& pairs, const std::stri
   return wins;
 }
 
-std::string RankedTable(const ReportSpec& spec, const std::vector<RunRecord>& runs) {
-  struct Row {
-    std::string name;
-    FinalStats stats;
-  };
+namespace {
+
+struct Row {
+  std::string name;
+  FinalStats stats;
+};
+
+std::vector<Row> RankedRows(const ReportSpec& spec, const std::vector<RunRecord>& runs) {
   std::vector<Row> rows;
   for (const auto& name : spec.optimizers) {
     if (!RunsOf(runs, name).empty()) rows.push_back({name, SummarizeFinals(spec, runs, name)});
@@ -36,6 +39,20 @@ std::string RankedTable(const ReportSpec& spec, const std::vector<RunRecord>& ru
   std::stable_sort(rows.begin(), rows.end(), [&](const Row& l, const Row& r) {
     return ReportCost(spec, l.stats.median) < ReportCost(spec, r.stats.median);
   });
+  return rows;
+}
+
+}  // namespace
+
+std::vector<std::string> RankedOptimizers(const ReportSpec& spec,
+                                          const std::vector<RunRecord>& runs) {
+  std::vector<std::string> names;
+  for (const auto& row : RankedRows(spec, runs)) names.push_back(row.name);
+  return names;
+}
+
+std::string RankedTable(const ReportSpec& spec, const std::vector<RunRecord>& runs) {
+  const std::vector<Row> rows = RankedRows(spec, runs);
   const auto pairs = Pairwise(spec, runs);
   std::ostringstream out;
   char buf[512];

@@ -9,7 +9,14 @@
 
 namespace gaitopt::results {
 
-// The ranked table for the terminal (by median final value), significant differences marked.
+// The optimizers of the spec that have runs, ranked by median final value, best first (ties
+// keep the spec's order; a median that is not finite ranks last): the order of RankedTable's
+// rows, which the figures and the plot data (plot_data.hpp) follow too.
+std::vector<std::string> RankedOptimizers(const ReportSpec& spec,
+                                          const std::vector<RunRecord>& runs);
+
+// The ranked table for the terminal (by median final value, RankedOptimizers), significant
+// differences marked.
 std::string RankedTable(const ReportSpec& spec, const std::vector<RunRecord>& runs);
 
 // The comparisons with a control (AgainstControl) for the terminal: a line with the control's

@@ -124,14 +124,20 @@ RunRecord ReadRun(const std::string& folder, const ReportSpec& spec, const std::
   std::optional<Front2D> front;
   std::vector<size_t> objective_columns;
   const size_t feasible_column = column_of("feasible");
+  const size_t value_column = column_of("value");
+  struct Candidate {
+    Costs2 costs;
+    RunRecord::FeasiblePoint point;
+  };
+  std::vector<Candidate> candidates;  // the feasible evaluations of a two-objective run
   if (spec.objectives.size() == 2 && hv_column < header.size()) {
     for (const auto& name : spec.objectives) {
       objective_columns.push_back(column_of(name));
       if (objective_columns.back() == header.size())
         throw RecordError(trace_path.string() + ": the header has no " + name + " column");
     }
-    if (feasible_column == header.size())
-      throw RecordError(trace_path.string() + ": the header has no feasible column");
+    if (feasible_column == header.size() || value_column == header.size())
+      throw RecordError(trace_path.string() + ": the header has no feasible or value column");
     const auto reference = objective::ToCosts(spec.objective_senses, spec.reference_point);
     front.emplace(Costs2{reference[0], reference[1]});
   }
@@ -167,6 +173,11 @@ RunRecord ReadRun(const std::string& folder, const ReportSpec& spec, const std::
       }
       const auto costs = objective::ToCosts(spec.objective_senses, values);
       front->Insert({costs[0], costs[1]});
+      const std::string& value = cells[value_column];
+      const auto parsed =
+          value.empty() ? std::optional<double>(std::nan("")) : objective::ParseReal(value);
+      if (!parsed) throw RecordError(where + ": value '" + value + "' is not a number");
+      candidates.push_back({{costs[0], costs[1]}, {values[0], values[1], *parsed}});
     }
   }
   if (row != r.evaluations) {
@@ -177,12 +188,33 @@ RunRecord ReadRun(const std::string& folder, const ReportSpec& spec, const std::
   r.final_best_feasible = r.best_feasible.empty() ? std::nan("") : r.best_feasible.back();
   if (!r.hypervolume.empty()) r.final_hypervolume = r.hypervolume.back();
   if (front) r.final_front = front->Points();
+  // Sorted by the costs (the trace's order among equal points), a point is non-dominated when
+  // its second cost is below every earlier one's.
+  std::stable_sort(
+      candidates.begin(), candidates.end(), [](const Candidate& a, const Candidate& b) {
+        return a.costs.f0 < b.costs.f0 || (a.costs.f0 == b.costs.f0 && a.costs.f1 < b.costs.f1);
+      });
+  double lowest_f1 = INFINITY;
+  for (const auto& c : candidates) {
+    if (!r.feasible_front.empty() && !(c.costs.f1 < lowest_f1)) continue;
+    lowest_f1 = c.costs.f1;
+    r.feasible_front.push_back(c.point);
+  }
 
   // best.json: written before run.json, so a complete run has it.
   const fs::path best_path = dir / "best.json";
   const nlohmann::json best = ReadRecordJson(best_path);
   if (RecordField(best, "objective", V::string, best_path).get<std::string>() != spec.objective)
     throw RecordError(best_path.string() + ": objective differs from manifest.json's");
+  if (best.contains("feasible"))
+    r.best_point_feasible = RecordField(best, "feasible", V::boolean, best_path).get<bool>();
+  if (best.contains("metrics")) {
+    for (const auto& [name, v] : RecordField(best, "metrics", V::object, best_path).items()) {
+      if (!v.is_number() && !v.is_null())
+        throw RecordError(best_path.string() + ": metrics." + name + " holds " + v.dump());
+      r.best_point_metrics[name] = v.is_number() ? v.get<double>() : std::nan("");
+    }
+  }
   if (best.contains("x")) {
     const auto& x = RecordField(best, "x", V::array, best_path);
     if (static_cast<long long>(x.size()) != spec.dimension)

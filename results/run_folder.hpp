@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <map>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -36,6 +37,17 @@ struct RunRecord {
   // Two-objective runs: the feasible non-dominated points of the whole run that dominate the
   // reference point, as costs (both minimized: ToCosts of the recorded objectives), f0 ascending.
   std::vector<Costs2> final_front;
+  // Two-objective runs: every feasible evaluation that no other one weakly dominates (of equal
+  // points the first), the reference point aside, as its objectives in their own signs
+  // (ReportSpec::objectives' order) and its trace value; f0's cost ascending.
+  struct FeasiblePoint {
+    double f0 = 0, f1 = 0, value = 0;
+  };
+  std::vector<FeasiblePoint> feasible_front;
+  // best.json's headline point (the best feasible one, else the best): whether it is feasible,
+  // and its metrics by name (NaN for null).
+  bool best_point_feasible = false;
+  std::map<std::string, double> best_point_metrics;
 };
 
 // What the report needs to know about the campaign (from manifest.json).
