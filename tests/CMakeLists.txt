@@ -56,6 +56,7 @@ add_gaitopt_test(evaluation_stream_test experiments/evaluation_stream_test.cpp L
 add_dependencies(evaluation_stream_test gaitopt)
 add_gaitopt_test(library_test experiments/library_test.cpp LIBS gaitopt::experiments LABELS parallel)
 add_gaitopt_test(records_test results/records_test.cpp LIBS gaitopt::experiments LABELS parallel)
+add_gaitopt_test(plot_data_test results/plot_data_test.cpp LIBS gaitopt::experiments nlohmann_json::nlohmann_json)
 add_gaitopt_test(calibrate_test experiments/calibrate_test.cpp LIBS gaitopt::experiments)
 add_dependencies(calibrate_test gaitopt)
 add_gaitopt_test(newcomer_cli_test cli/newcomer_cli_test.cpp LIBS nlohmann_json::nlohmann_json)
