@@ -164,6 +164,16 @@ def plot(dir: str, *, weighted: Optional[str] = None,
     """Draws a gaitopt folder's figures into it, as `gaitopt plot DIR` does."""
     ...
 
+def plot_data(dir: str, *, weighted: Optional[str] = None,
+              optimizers: Sequence[str] = ...) -> Dict[str, Any]:
+    """What the figures of a gaitopt folder draw, as the plot script's JSON (docs/records.md,
+    "Plot data"): {'kind', 'version', 'dir', ...}; a campaign's optimizers in rank order."""
+    ...
+
+def folder_kind(dir: str) -> str:
+    """'campaign', 'sweep', 'sensitivity', 'replay' or 'calibration'."""
+    ...
+
 def report(dir: str, *, out: str = '', manual: bool = True) -> Dict[str, Any]:
     """A campaign's report page, as `gaitopt report DIR` writes it: {'page', 'bytes',
     'best_optimizer', 'best_seed', 'best_value'}."""

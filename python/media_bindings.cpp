@@ -1,6 +1,7 @@
 // Figures, pages and videos as library calls: gaitopt.plot, gaitopt.report and gaitopt.view call
 // the same functions as gaitopt plot, report and view (results/figures, experiments/report,
-// results/walk_media), with the GIL released while they run.
+// results/walk_media), with the GIL released while they run; gaitopt.plot_data and
+// gaitopt.folder_kind return what the figures are drawn from (results/plot_data).
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
@@ -8,6 +9,7 @@
 #include "objective/input_error.hpp"
 #include "python/conversions.hpp"
 #include "results/figures.hpp"
+#include "results/plot_data.hpp"
 #include "results/walk_media.hpp"
 
 namespace gaitopt::python {
@@ -35,6 +37,37 @@ void BindMedia(py::module_& m) {
       "only these of a campaign; weighted: a gait campaign whose best gaits a gait2 campaign's\n"
       "fronts.png shows. Raises ValueError for a folder that is not gaitopt's or holds a damaged\n"
       "record (nothing is drawn), RuntimeError when the plot script fails.");
+  m.def(
+      "plot_data",
+      [](const std::string& dir, std::optional<std::string> weighted,
+         std::vector<std::string> optimizers) {
+        results::PlotDataOptions options;
+        options.weighted = std::move(weighted);
+        options.only = std::move(optimizers);
+        std::string text;
+        {
+          py::gil_scoped_release release;
+          text = results::PlotData(dir, options).dump();
+        }
+        return py::module_::import("json").attr("loads")(text);
+      },
+      "dir"_a, py::kw_only(), "weighted"_a = py::none(),
+      "optimizers"_a = std::vector<std::string>(),
+      "What the figures of a gaitopt folder draw, as the dict the plot script is given (the\n"
+      "JSON of docs/records.md, 'Plot data'): 'kind' ('campaign', 'sweep', 'sensitivity',\n"
+      "'replay' or 'calibration'), 'version', 'dir' and the kind's fields; a campaign's\n"
+      "'optimizers' in rank order, each with its 'runs' and their best-so-far 'trace' as\n"
+      "[evaluation, value] pairs (None: no feasible point yet). optimizers and weighted as for\n"
+      "plot. Raises ValueError for a folder that is not gaitopt's or holds a damaged record.");
+  m.def(
+      "folder_kind",
+      [](const std::string& dir) {
+        return results::RecordKindName(results::DetectFolderKind(dir));
+      },
+      "dir"_a,
+      "The kind of a gaitopt folder: 'campaign' (manifest.json), 'sweep' (sweep.json),\n"
+      "'sensitivity', 'replay' or 'calibration' (their .json), the first found. Raises ValueError\n"
+      "naming the folder when it is none of them.");
   m.def(
       "report",
       [](const std::string& dir, const std::string& out, bool manual) {

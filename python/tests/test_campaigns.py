@@ -98,14 +98,13 @@ def test_resume_and_plot_keep_working_with_external_runs(campaign):
     if plotted.returncode != 0 and "matplotlib" in plotted.stderr:
         pytest.skip("no matplotlib")
     assert plotted.returncode == 0, plotted.stderr
-    # The plot script reads the runs of every reported optimizer, external ones included.
-    import importlib.util
-    spec = importlib.util.spec_from_file_location(
-        "plot", os.path.join(os.path.dirname(__file__), "..", "..", "scripts", "plot.py"))
-    plot = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(plot)
-    _, runs = plot.load(campaign)
-    assert len(runs["randsearch"]) == 2 and len(runs["ssga"]) == 2
+    # The plot data (what the plot script draws) holds every reported optimizer's runs, the
+    # external ones included and marked.
+    data = gaitopt.plot_data(campaign)
+    runs = {o["name"]: o for o in data["optimizers"]}
+    assert len(runs["randsearch"]["runs"]) == 2 and len(runs["ssga"]["runs"]) == 2
+    assert runs["randsearch"]["external"] and not runs["ssga"]["external"]
+    assert gaitopt.folder_kind(campaign) == "campaign"
     assert os.path.getsize(os.path.join(campaign, "convergence.png")) > 0
 
 
