@@ -1,4 +1,5 @@
-// gaitopt plot DIR: renders a campaign's PNGs with scripts/plot.py from the files alone.
+// gaitopt plot DIR: renders a folder's PNGs: the library reads its records into the plot data
+// (results/plot_data), scripts/plot.py draws it (results::Plot).
 #include <iostream>
 
 #include "app/cli.hpp"

@@ -1,5 +1,6 @@
 // The figures of a gaitopt folder (campaign, sweep, sensitivity, replay, calibration), drawn by
-// the shipped plot script from the folder's records alone.
+// the shipped plot script from the folder's plot data (plot_data.hpp): the library reads the
+// records, the script only draws.
 #pragma once
 
 #include <optional>
@@ -19,15 +20,19 @@ struct PlotSpec {
   std::vector<std::string> only;
 };
 
-/// Checks the folder before anything is drawn: its kind (manifest.json, sweep.json,
-/// sensitivity.json, replay.json or calibration.json), every campaign's records (a damaged run
-/// is refused with the file named, never drawn) and `only`. Throws objective::InputError.
+/// Checks the folder before anything is drawn by reading its plot data (PlotData): its kind
+/// (DetectFolderKind), every record the figures draw (a damaged run is refused with the file
+/// named, never drawn), `only` and `weighted`; a campaign without a finished run is refused.
+/// Throws objective::InputError.
 void CheckPlotSpec(const PlotSpec& spec);
 
-/// Draws the folder's figures into it (CheckPlotSpec first): convergence.png, final.png,
-/// ecdf.png (+ transfer.png, fronts.png) for a campaign, sweep.png, the sensitivity and replay
-/// figures, calibration_fit.png and calibration_loss.png. Throws InputError on bad input (also
-/// when the script refuses it) and std::runtime_error naming the command when the script fails.
+/// Draws the folder's figures into it: reads its plot data (as CheckPlotSpec), writes it to a
+/// temporary file in the folder (plot_data.N.json.tmp.PID, removed afterwards) and runs the plot
+/// script on that file alone: convergence.png, final.png, ecdf.png (+ transfer.png, fronts.png)
+/// for a campaign, sweep.png, the sensitivity and replay figures, calibration_fit.png and
+/// calibration_loss.png. Throws InputError on bad input (also when the script refuses it),
+/// WriteError when the folder is not writable and std::runtime_error naming the command when the
+/// script fails.
 void Plot(const PlotSpec& spec);
 
 }  // namespace gaitopt::results

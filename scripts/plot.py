@@ -1,7 +1,12 @@
 #!/usr/bin/env python3
-"""Renders the figures of a gaitopt folder from its files alone.
+"""Renders the figures of a gaitopt folder from its plot data: the JSON that the gaitopt library
+writes for it (results/plot_data, docs/records.md "Plot data"; `gaitopt plot DIR` writes it and
+runs this script on it, Python's gaitopt.plot_data returns it). The script reads no record of its
+own: the library reads the folder, merges external runs, ranks the optimizers and knows the kind.
 
-A campaign folder (manifest.json):
+Usage: plot.py PLOT_DATA.json (or - for stdin)
+
+A campaign:
 
 convergence.png  median best-so-far feasible value against evaluations, IQR band per optimizer
                  (the gait: the manual gait's fitness 0.2 as a reference line)
@@ -13,17 +18,17 @@ fronts.png       a two-objective campaign (gait2): each run's feasible non-domin
                  against sway), the hypervolume's reference point, the manual and Table 2 gaits, the
                  eq. (2) weighted sum's optimum on the fronts with its iso-fitness line, and with
                  --weighted DIR the best gaits of the single-objective campaign DIR
-transfer.png     when transfer.csv is present (gaitopt transfer): each run's best gait on the
+transfer.png     after gaitopt transfer (the data's transfer block): each run's best gait on the
                  campaign's robot against its median on the held-out robots, and the feasible
                  share of the held-out walks, per optimizer
-A sweep folder (sweep.json): sweep.png, final best feasible value against the swept value per
+A sweep:         sweep.png, final best feasible value against the swept value per
                  optimizer (median with IQR bars), plus each value's campaign figures
-A sensitivity folder (sensitivity.json): oat -> sensitivity_heatmap.png (fitness, parameters x
-                 values) and sensitivity_ranking.png; morris -> morris.png (mu* against sigma)
-A replay folder (replay.json): gait.png (the robot at the end of each of the 16 steps, as the
+A sensitivity:   oat -> sensitivity_heatmap.png (fitness, parameters x values) and
+                 sensitivity_ranking.png; morris -> morris.png (mu* against sigma)
+A replay:        gait.png (the robot at the end of each of the 16 steps, as the
                  paper's Figure 4), path.png (top view of the body centre's path and the sway per
                  step) and joints.png (target against actual angle of each joint)
-A calibration folder (calibration.json): calibration_fit.png (each measured quantity's target,
+A calibration:   calibration_fit.png (each measured quantity's target,
                  with its tolerance band or bound, against the simulated value of the fit) and
                  calibration_loss.png (best-so-far loss against evaluations, log scale)
 """
@@ -32,44 +37,9 @@ import os
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))  # its siblings, however loaded
-from plot_common import np, plt, number, read_csv, save, series_styles  # noqa: E402
+from plot_common import np, plt, expand, number, save, series_styles  # noqa: E402
 from plot_analysis import (plot_calibration, plot_fronts, plot_replay,  # noqa: E402
                            plot_sensitivity, plot_transfer)
-
-
-def reported(manifest):
-    """The campaign's optimizers, then its external ones (gaitopt.record_run), each once."""
-    names = list(manifest["config"]["optimizers"])
-    names += [n for n in manifest.get("external", []) if n not in names]
-    return names
-
-
-def load(campaign):
-    with open(os.path.join(campaign, "manifest.json")) as f:
-        manifest = json.load(f)
-    runs = {}
-    for name in reported(manifest):
-        folder = os.path.join(campaign, "runs", name.replace(">", "+"))
-        curves = []
-        if os.path.isdir(folder):
-            for seed in sorted(os.listdir(folder), key=lambda s: int(s) if s.isdigit() else 0):
-                run_dir = os.path.join(folder, seed)
-                if not os.path.exists(os.path.join(run_dir, "run.json")):
-                    continue  # unfinished run
-                curves.append(read_best_feasible(os.path.join(run_dir, "trace.csv")))
-        runs[name] = curves
-    return manifest, runs
-
-
-def read_best_feasible(path):
-    with open(path) as f:
-        header = f.readline().strip().split(",")
-        column = header.index("best_feasible")
-        values = []
-        for line in f:
-            cell = line.rstrip("\n").split(",")[column]
-            values.append(float(cell) if cell else np.nan)
-    return np.array(values)
 
 
 def stack(curves, budget):
@@ -83,63 +53,31 @@ def stack(curves, budget):
     return matrix
 
 
-def final_median(curves, maximize):
-    values = np.array([c[-1] if len(c) else np.nan for c in curves], dtype=float)
-    values = np.where(np.isfinite(values), values, -np.inf if maximize else np.inf)
-    return float(np.median(values)) if len(values) else (-np.inf if maximize else np.inf)
-
-
-def ranked(names, runs, maximize):
-    """The names ordered by final median, best first (ties keep the campaign's order)."""
-    key = {n: final_median(runs[n], maximize) for n in names}
-    return sorted(names, key=lambda n: -key[n] if maximize else key[n])
-
-
 def outside_legend(ax):
     """The legend to the right of the axes, never over the curves."""
     ax.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), borderaxespad=0.0, fontsize="small")
 
 
-def plot_campaign(campaign, weighted=None, only=None):
-    manifest, runs = load(campaign)
-    config = manifest["config"]
-    budget = int(config["budget"])
-    if manifest.get("sense") not in ("maximize", "minimize"):
-        sys.stderr.write("%s/manifest.json records no sense (maximize or minimize): it was written by an "
-                         "older gaitopt; rerun the same command to resume it and record it\n" % campaign)
-        return 2
-    maximize = manifest["sense"] == "maximize"
-    names = [n for n in reported(manifest) if runs.get(n)]
-    if not names:
-        sys.stderr.write("no finished runs in %s\n" % campaign)
-        return 2
-    if only is not None:
-        unknown = [n for n in only if n not in names]
-        if unknown:
-            sys.stderr.write("--optimizers: %s has no finished runs in %s (expected some of %s)\n"
-                             % (", ".join(unknown), campaign, ", ".join(names)))
-            return 2
-        drawn = "%d of its %d optimizers" % (len(only), len(names))
-        names = list(only)
-    else:
-        drawn = None
-    title = "%s (n = %d), budget %d, %d seeds" % (config["objective"], config["dimension"], budget,
-                                                   config["seeds"])
+def plot_campaign(data):
+    campaign = data["dir"]
+    budget = int(data["budget"])
+    maximize = data["maximize"]
+    # The library's rank order (the ranked table's): legends and the box plot read in it.
+    names = [o["name"] for o in data["optimizers"]]
+    runs = {o["name"]: [expand(r["trace"], r["evaluations"]) for r in o["runs"]] for o in data["optimizers"]}
+    drawn = "%d of its %d optimizers" % (len(names), data["optimizers_with_runs"]) if data["subset"] else None
+    title = "%s (n = %d), budget %d, %d seeds" % (data["objective"], data["dimension"], budget, data["seeds"])
     if drawn:
         title += ", " + drawn
     # The status comes from the run records, not the manifest (whose status a failed summary
     # stage can leave at "running").
-    recorded = sum(len(runs.get(n, [])) for n in config["optimizers"])
-    total = len(config["optimizers"]) * int(config["seeds"])
+    recorded, total = data["runs_recorded"], data["runs_expected"]
     if recorded < total:
         title += " - unfinished: %d of %d runs" % (recorded, total)
-        print("%s is unfinished (status %s): %d of %d runs recorded" %
-              (campaign, manifest.get("status", "unknown"), recorded, total))
-    elif manifest.get("status") != "complete":
+        print("%s is unfinished (status %s): %d of %d runs recorded" % (campaign, data["status"], recorded, total))
+    elif data["status"] != "complete":
         print("%s: all %d runs are recorded but manifest.json says %s (gaitopt summarize sets it)" %
-              (campaign, total, manifest.get("status", "unknown")))
-    # Best final median first: legends and the box plot read in rank order.
-    names = ranked(names, runs, maximize)
+              (campaign, total, data["status"]))
     style = dict(zip(names, series_styles(len(names))))
     x = np.arange(1, budget + 1)
 
@@ -227,30 +165,24 @@ def plot_campaign(campaign, weighted=None, only=None):
     print("wrote %s/{convergence,final,ecdf}.png" % campaign)
     if drawn:
         print("drawn: %s (%s)" % (", ".join(names), drawn))
-    if manifest.get("objectives"):
-        plot_fronts(campaign, manifest, names, style, weighted)
-    if os.path.exists(os.path.join(campaign, "transfer.csv")):
-        return plot_transfer(campaign)
+    if data.get("two_objective"):
+        plot_fronts(data, names, style)
+    if data.get("transfer"):
+        return plot_transfer(data)
     return 0
 
 
-def plot_sweep(folder):
-    with open(os.path.join(folder, "sweep.json")) as f:
-        sweep = json.load(f)
-    header, rows = read_csv(os.path.join(folder, "sweep.csv"))
-    col = {h: i for i, h in enumerate(header)}
-    values = sweep["values"]
-    try:
-        xs = [float(v) for v in values]
-        numeric = True
-    except ValueError:
-        xs = list(range(len(values)))
-        numeric = False
+def plot_sweep(data):
+    folder = data["dir"]
+    values = data["values"]
+    numeric = data["numbers"] is not None
+    xs = list(data["numbers"]) if numeric else list(range(len(values)))
     fig, ax = plt.subplots(figsize=(8, 5))
     colors = plt.rcParams["axes.prop_cycle"].by_key()["color"]
-    for k, name in enumerate(sweep["optimizers"]):
-        pts = [(xs[values.index(r[col["value"]])], number(r[col["median"]]), number(r[col["q25"]]), number(r[col["q75"]]))
-               for r in rows if r[col["optimizer"]] == name]
+    series = data["series"]
+    for k, line in enumerate(series):
+        name = line["optimizer"]
+        pts = [(xs[p["index"]], number(p["median"]), number(p["q25"]), number(p["q75"])) for p in line["points"]]
         if not pts:
             continue
         pts.sort()
@@ -258,58 +190,49 @@ def plot_sweep(folder):
         med = np.array([p[1] for p in pts])
         lo = med - np.array([p[2] for p in pts])
         hi = np.array([p[3] for p in pts]) - med
-        ax.errorbar(x + (k - len(sweep["optimizers"]) / 2) * 0.0, med, yerr=[lo, hi], marker="o", capsize=4,
+        ax.errorbar(x + (k - len(series) / 2) * 0.0, med, yerr=[lo, hi], marker="o", capsize=4,
                     color=colors[k % len(colors)], label=name)
     if numeric and min(xs) > 0 and max(xs) / min(xs) > 20:
         ax.set_xscale("log")
     if not numeric:
         ax.set_xticks(xs)
         ax.set_xticklabels(values)
-    if sweep["objective"] == "gait":
+    if data["maximize"]:
         ax.axhline(0.2, color="black", linestyle="--", linewidth=1, label="manual gait, f = 0.2")
         ax.set_ylabel("final best feasible fitness (median, IQR bars)")
     else:
         ax.set_yscale("log")
         ax.set_ylabel("final best value (median, IQR bars)")
-    ax.set_xlabel(sweep["param"])
-    ax.set_title("Sweep of %s" % sweep["param"])
+    ax.set_xlabel(data["param"])
+    ax.set_title("Sweep of %s" % data["param"])
     ax.grid(alpha=0.3)
     ax.legend()
     save(fig, folder, "sweep.png", 110)
-    for entry in sorted(os.listdir(folder)):
-        sub = os.path.join(folder, entry)
-        if os.path.exists(os.path.join(sub, "manifest.json")):
-            plot_campaign(sub)
+    for campaign in data["campaigns"]:
+        plot_campaign(campaign)
     print("wrote %s/sweep.png" % folder)
     return 0
 
 
-def main(folder, weighted=None, only=None):
-    if os.path.exists(os.path.join(folder, "manifest.json")):
-        return plot_campaign(folder, weighted, only)
-    if only is not None:
-        sys.stderr.write("--optimizers applies to a campaign folder (manifest.json), not %s\n" % folder)
+PLOTS = {"campaign": plot_campaign, "sweep": plot_sweep, "sensitivity": plot_sensitivity,
+         "replay": plot_replay, "calibration": plot_calibration}
+
+
+def main(path):
+    if path == "-":
+        data = json.load(sys.stdin)
+    else:
+        with open(path) as f:
+            data = json.load(f)
+    if data.get("version") != 1 or data.get("kind") not in PLOTS:
+        sys.stderr.write("%s is not gaitopt plot data of version 1 (kind %s): expected the JSON that "
+                         "gaitopt plot writes\n" % (path, data.get("kind")))
         return 2
-    if os.path.exists(os.path.join(folder, "sweep.json")):
-        return plot_sweep(folder)
-    if os.path.exists(os.path.join(folder, "sensitivity.json")):
-        return plot_sensitivity(folder)
-    if os.path.exists(os.path.join(folder, "replay.json")):
-        return plot_replay(folder)
-    if os.path.exists(os.path.join(folder, "calibration.json")):
-        return plot_calibration(folder)
-    sys.stderr.write("%s is not a gaitopt campaign, sweep, sensitivity, replay or calibration folder\n" % folder)
-    return 2
+    return PLOTS[data["kind"]](data)
 
 
 if __name__ == "__main__":
-    args = sys.argv[1:]
-    options = {}
-    while len(args) >= 3 and args[-2] in ("--weighted", "--only"):
-        options[args[-2]] = args[-1]
-        args = args[:-2]
-    if len(args) != 1:
-        sys.stderr.write("usage: plot.py FOLDER [--weighted SINGLE_OBJECTIVE_CAMPAIGN] [--only A,B,...]\n")
+    if len(sys.argv) != 2:
+        sys.stderr.write("usage: plot.py PLOT_DATA.json (the JSON gaitopt plot writes; - for stdin)\n")
         sys.exit(2)
-    only = options["--only"].split(",") if "--only" in options else None
-    sys.exit(main(args[0], options.get("--weighted"), only))
+    sys.exit(main(sys.argv[1]))

@@ -1,29 +1,17 @@
-"""The figures of a sensitivity, replay or calibration folder (plot.py dispatches here)."""
-import json
-import os
+"""The figures of a sensitivity, replay or calibration folder and a campaign's fronts and transfer
+figures (plot.py dispatches here), each from its plot data (docs/records.md, "Plot data")."""
 
-from plot_common import np, plt, number, read_csv, save
+from plot_common import np, plt, number, numbers, expand, save
 
 
-def plot_sensitivity(folder):
-    with open(os.path.join(folder, "sensitivity.json")) as f:
-        meta = json.load(f)
+def plot_sensitivity(meta):
+    folder = meta["dir"]
     what = "%s around %s" % (meta["objective"], meta["base_source"])
     if meta["method"] == "oat":
-        header, rows = read_csv(os.path.join(folder, "sensitivity.csv"))
-        col = {h: i for i, h in enumerate(header)}
-        names = []
-        for r in rows:
-            if r[col["parameter"]] not in names:
-                names.append(r[col["parameter"]])
+        names = meta["parameters"]
         points = meta["points"]
-        grid = np.full((len(names), points), np.nan)
-        values = np.linspace(0, 1, points)
-        for r in rows:
-            i = names.index(r[col["parameter"]])
-            j = int(round(float(r[col["value"]]) * (points - 1)))
-            if r[col["feasible"]] == "1":  # infeasible points stay blank
-                grid[i, j] = number(r[col["fitness"]])
+        # Parameters x values; an infeasible point is null (blank).
+        grid = np.array([numbers(row) for row in meta["grid"]], dtype=float).reshape(len(names), points)
         fig, ax = plt.subplots(figsize=(7, max(4, 0.16 * len(names) + 1.5)))
         image = ax.imshow(grid, aspect="auto", cmap="viridis", extent=(-0.5 / (points - 1), 1 + 0.5 / (points - 1),
                                                                         len(names) - 0.5, -0.5))
@@ -48,11 +36,9 @@ def plot_sensitivity(folder):
         save(fig, folder, "sensitivity_ranking.png", 110)
         print("wrote %s/{sensitivity_heatmap,sensitivity_ranking}.png" % folder)
     else:
-        header, rows = read_csv(os.path.join(folder, "morris.csv"))
-        col = {h: i for i, h in enumerate(header)}
-        names = [r[col["parameter"]] for r in rows]
-        mu_star = np.array([number(r[col["mu_star"]]) for r in rows])
-        sigma = np.array([number(r[col["sigma"]]) for r in rows])
+        names = meta["parameters"]
+        mu_star = numbers(meta["mu_star"])
+        sigma = numbers(meta["sigma"])
         fig, ax = plt.subplots(figsize=(7, 6))
         ax.scatter(mu_star, sigma, s=18)
         for i in np.argsort(-mu_star)[:10]:
@@ -75,50 +61,48 @@ def quat_matrix(w, x, y, z):
                      [2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)]])
 
 
-def plot_replay(folder):
-    with open(os.path.join(folder, "replay.json")) as f:
-        meta = json.load(f)
-    header, rows = read_csv(os.path.join(folder, "trajectory.csv"))
-    col = {h: i for i, h in enumerate(header)}
-    data = np.array([[number(c) for c in r] for r in rows])
-    t = data[:, col["time_s"]]
-    step = data[:, col["step"]].astype(int)
-    radius = meta["geometry"]["body_circumradius"]
+def plot_replay(meta):
+    folder = meta["dir"]
+    t = numbers(meta["time_s"])
+    step = numbers(meta["step"]).astype(int)
+    # Each body's position per sample (samples x 3), the first body's (the torso's) orientation.
+    positions = [np.stack([numbers(b["x"]), numbers(b["y"]), numbers(b["z"])], axis=1) for b in meta["bodies"]]
+    orientation = [numbers(meta["orientation"][c]) for c in ("qw", "qx", "qy", "qz")]
+    radius = meta["body_circumradius_m"]
     headings = [-2 * np.pi / 3, 0.0, 2 * np.pi / 3]
     what = "%s: distance %.1f cm, sway %.1f cm" % (meta["source"], 100 * meta["distance_m"], 100 * meta["sway_m"])
 
-    def pos(row, body):
-        return np.array([row[col[body + "." + c]] for c in ("x", "y", "z")])
+    def pos(i, body=0):
+        return positions[body][i]
 
     # The robot at the end of each step of the first cycle (the paper's Figure 4); dx from the
     # start of the gait (the end of settling), where the walk's distance is measured from.
     fig = plt.figure(figsize=(13, 13))
     last_step = max(step.max(), 1)
     settled = np.where(step == 0)[0]
-    x0 = pos(data[settled[-1]] if len(settled) else data[0], "torso")
+    x0 = pos(settled[-1] if len(settled) else 0)
     cycles = (last_step + 15) // 16
     drawn = min(last_step, 16)
     if cycles > 1:
         # The figure draws one cycle: its title gives that cycle's distance and the whole walk's.
-        end = data[np.where(step == drawn)[0][-1]]
+        end = np.where(step == drawn)[0][-1]
         gait_title = "%s: first of %d cycles drawn (steps 1-16): distance %.1f cm; whole walk of %d steps: distance %.1f cm, sway %.1f cm" % (
-            meta["source"], cycles, 100 * (pos(end, "torso")[0] - x0[0]), last_step, 100 * meta["distance_m"], 100 * meta["sway_m"])
+            meta["source"], cycles, 100 * (pos(end)[0] - x0[0]), last_step, 100 * meta["distance_m"], 100 * meta["sway_m"])
     else:
         gait_title = what
     for s in range(1, drawn + 1):
         idx = np.where(step == s)[0]
         if len(idx) == 0:
             continue
-        row = data[idx[-1]]
+        row = idx[-1]
         ax = fig.add_subplot(4, 4, s, projection="3d")
-        torso = pos(row, "torso")
-        R = quat_matrix(*[row[col["torso." + c]] for c in ("qw", "qx", "qy", "qz")])
+        torso = pos(row)
+        R = quat_matrix(*[q[row] for q in orientation])
         vertices = [torso + R @ np.array([radius * np.cos(h), radius * np.sin(h), 0]) for h in headings]
         tri = np.array(vertices + [vertices[0]])
         ax.plot(tri[:, 0], tri[:, 1], tri[:, 2], color="tab:gray", linewidth=2.5)
-        for leg in range(3):
-            chain = [vertices[leg]] + [pos(row, "leg%d.%s" % (leg + 1, b)) for b in ("mount", "link1", "link2", "link3", "foot")]
-            chain = np.array(chain)
+        for leg, bodies in enumerate(meta["legs"][:3]):  # each leg's bodies, mount to foot
+            chain = np.array([vertices[leg]] + [pos(row, b) for b in bodies])
             ax.plot(chain[:, 0], chain[:, 1], chain[:, 2], color=["tab:blue", "tab:red", "tab:green"][leg], linewidth=2)
             ax.scatter(*chain[-1], color="black", s=8)
         span = 0.16
@@ -134,7 +118,7 @@ def plot_replay(folder):
 
     # Top view of the path and the sway per step.
     fig, (ax, bx) = plt.subplots(1, 2, figsize=(13, 5))
-    xs, ys = data[:, col["torso.x"]], data[:, col["torso.y"]]
+    xs, ys = positions[0][:, 0], positions[0][:, 1]
     sc = ax.scatter(100 * xs, 100 * ys, c=np.where(step > 0, step, 0), cmap="viridis", s=4)
     fig.colorbar(sc, ax=ax, label="gait step (0 = settling)")
     ax.set_xlabel("x, walking axis (cm)")
@@ -142,10 +126,8 @@ def plot_replay(folder):
     ax.set_aspect("equal", adjustable="datalim")
     ax.set_title("Body centre path, top view")
     ax.grid(alpha=0.3)
-    sh, srows = read_csv(os.path.join(folder, "steps.csv"))
-    scol = {h: i for i, h in enumerate(sh)}
-    steps = [int(r[scol["step"]]) for r in srows]
-    lateral = [100 * number(r[scol["lateral_range_m"]]) for r in srows]
+    steps = [int(v) for v in meta["steps"]["step"]]
+    lateral = [100 * number(v) for v in meta["steps"]["lateral_range_m"]]
     bx.bar(steps, lateral)
     bx.set_xlabel("step")
     bx.set_ylabel("lateral range within the step (cm)")
@@ -156,10 +138,10 @@ def plot_replay(folder):
 
     # Target against actual angle of each joint.
     fig, axes = plt.subplots(3, 3, figsize=(13, 9), sharex=True)
-    for j in range(9):
+    for j, joint in enumerate(meta["joints"][:9]):
         ax = axes[j // 3][j % 3]
-        ax.plot(t, data[:, col["joint%d.target" % (j + 1)]], color="black", linestyle="--", linewidth=1, label="target")
-        ax.plot(t, data[:, col["joint%d.angle" % (j + 1)]], color="tab:blue", linewidth=1.2, label="actual")
+        ax.plot(t, numbers(joint["target"]), color="black", linestyle="--", linewidth=1, label="target")
+        ax.plot(t, numbers(joint["angle"]), color="tab:blue", linewidth=1.2, label="actual")
         ax.set_title("leg %d, joint %d (%s)" % (j // 3 + 1, j + 1, "yaw" if j % 3 == 0 else "roll"), fontsize=9)
         ax.set_ylim(-1.15, 1.15)
         ax.grid(alpha=0.3)
@@ -174,39 +156,37 @@ def plot_replay(folder):
     return 0
 
 
-def plot_calibration(folder):
-    header, rows = read_csv(os.path.join(folder, "fit.csv"))
-    col = {name: i for i, name in enumerate(header)}
+def plot_calibration(data):
+    folder = data["dir"]
+    rows = data["fit"]
     fig, ax = plt.subplots(figsize=(max(6.0, 0.9 * len(rows) + 2), 4.2))
     for i, row in enumerate(rows):
-        target, tol = row[col["target"]], number(row[col["tolerance"]])
-        simulated = number(row[col["simulated"]])
-        if ".." in target:
-            lo, hi = (float(v) for v in target.split(".."))
+        target, tol = row["target"], number(row["tolerance"])
+        simulated = number(row["simulated"])
+        if "low" in target:
+            lo, hi = target["low"], target["high"]
             ax.add_patch(plt.Rectangle((i - 0.3, lo), 0.6, hi - lo, color="C0", alpha=0.25))
-        elif target.startswith(">="):
-            lo = float(target[2:])
+        elif "at_least" in target:
+            lo = target["at_least"]
             ax.plot([i - 0.3, i + 0.3], [lo, lo], color="C0", lw=2)
             ax.annotate("", (i, lo + tol), (i, lo), arrowprops=dict(arrowstyle="->", color="C0"))
-        elif target.startswith("<="):
-            hi = float(target[2:])
+        elif "at_most" in target:
+            hi = target["at_most"]
             ax.plot([i - 0.3, i + 0.3], [hi, hi], color="C0", lw=2)
             ax.annotate("", (i, hi - tol), (i, hi), arrowprops=dict(arrowstyle="->", color="C0"))
         else:
-            ax.errorbar(i, float(target), yerr=tol, fmt="s", color="C0", capsize=4,
+            ax.errorbar(i, target["value"], yerr=tol, fmt="s", color="C0", capsize=4,
                         label="target +- tolerance" if i == 0 else None)
         ax.plot(i, simulated, "o", color="C3", label="simulated (fit)" if i == 0 else None)
     ax.set_xticks(range(len(rows)))
-    ax.set_xticklabels(["%s\n%s" % (r[col["gait"]], r[col["quantity"]]) for r in rows], fontsize=7)
+    ax.set_xticklabels(["%s\n%s" % (r["gait"], r["quantity"]) for r in rows], fontsize=7)
     ax.set_ylabel("value (m or kg)")
     ax.set_title("calibration: targets (blue) against the fitted simulation (red)")
     ax.legend(loc="best", fontsize=8)
     save(fig, folder, "calibration_fit.png", 120)
 
-    header, rows = read_csv(os.path.join(folder, "trace.csv"))
-    col = {name: i for i, name in enumerate(header)}
-    evals = [int(r[col["evaluation"]]) for r in rows]
-    best = [number(r[col["best"]]) for r in rows]
+    evals = np.arange(1, data["evaluations"] + 1)
+    best = expand(data["loss"], data["evaluations"])
     fig, ax = plt.subplots(figsize=(6, 4))
     ax.plot(evals, best, color="C3")
     ax.set_yscale("log")
@@ -217,37 +197,24 @@ def plot_calibration(folder):
     return 0
 
 
-def plot_transfer(campaign):
-    """transfer.png from transfer.csv: per optimizer, each run's best gait on the campaign's robot
-    against its median fitness on the held-out robots (a failed walk counts as the worst), and the
-    share of held-out walks that stay feasible."""
-    header, rows = read_csv(os.path.join(campaign, "transfer.csv"))
-    col = {h: i for i, h in enumerate(header)}
-    names, nominal, held = [], {}, {}
-    for r in rows:
-        name, seed = r[col["optimizer"]], r[col["seed"]]
-        if name not in names:
-            names.append(name)
-        value = number(r[col["value"]])
-        if r[col["instance"]] == "0":
-            nominal[(name, seed)] = value
-        else:
-            held.setdefault((name, seed), []).append((value, r[col["feasible"]] == "1"))
-    names = [n for n in names if any(k[0] == n for k in held)]
-    if not names:
-        return 0
-    instances = max(len(v) for v in held.values())
+def plot_transfer(data):
+    """transfer.png from the transfer walks: per optimizer, each run's best gait on the campaign's
+    robot against its median fitness on the held-out robots (a failed walk counts as the worst),
+    and the share of held-out walks that stay feasible."""
+    campaign = data["dir"]
+    transfer = data["transfer"]
+    names = [o["name"] for o in transfer["optimizers"]]
+    instances = transfer["instances"]
     fig, (ax, bx) = plt.subplots(1, 2, figsize=(11, 4.8), gridspec_kw={"width_ratios": [3, 1]})
     colors = plt.rcParams["axes.prop_cycle"].by_key()["color"]
     shares = []
-    for k, name in enumerate(names):
-        keys = sorted((key for key in held if key[0] == name), key=lambda key: int(key[1]))
+    for k, optimizer in enumerate(transfer["optimizers"]):
         medians = []
-        for key in keys:
-            values = np.array([v if np.isfinite(v) else -np.inf for v, _ in held[key]])
-            medians.append(np.median(values))
+        for run in optimizer["runs"]:  # by seed
+            values = numbers(run["held_out"])
+            medians.append(np.median(np.where(np.isfinite(values), values, -np.inf)))
         medians = np.array(medians)
-        own = np.array([nominal.get(key, np.nan) for key in keys])
+        own = np.array([number(run["nominal"]) for run in optimizer["runs"]])
         color = colors[k % len(colors)]
         finite = medians[np.isfinite(medians)]
         if len(finite):
@@ -257,8 +224,7 @@ def plot_transfer(campaign):
         for o, m in zip(own, medians):
             if np.isfinite(o) and np.isfinite(m):
                 ax.plot([k - 0.2, k + 0.2], [o, m], color=color, alpha=0.4, linewidth=0.8)
-        walks = [f for key in keys for _, f in held[key]]
-        shares.append(sum(walks) / len(walks) if walks else 0.0)
+        shares.append(optimizer["feasible_share"])
     ax.set_xticks(range(len(names)))
     ax.set_xticklabels(names)
     ax.axhline(0.2, color="black", linestyle="--", linewidth=1, label="manual gait, f = 0.2")
@@ -277,59 +243,20 @@ def plot_transfer(campaign):
     return 0
 
 
-def pareto_front(points):
-    """The feasible non-dominated (distance max, sway min) points of [(d, s, value)], by distance."""
-    front = []
-    for d, s, v in sorted(points, key=lambda p: (-p[0], p[1])):
-        if not front or s < front[-1][1]:
-            front.append((d, s, v))
-    return front[::-1]
-
-
-def read_objective_points(trace):
-    """(distance_m, sway_m, fitness) of every feasible evaluation of a two-objective trace."""
-    header, rows = read_csv(trace)
-    col = {h: i for i, h in enumerate(header)}
-    points = []
-    for r in rows:
-        if r[col["feasible"]] == "1" and r[col["distance_m"]] and r[col["sway_m"]]:
-            points.append((float(r[col["distance_m"]]), float(r[col["sway_m"]]), number(r[col["value"]])))
-    return points
-
-
-def weighted_bests(campaign):
-    """(optimizer, distance_m, sway_m) of each run's best feasible gait of a single-objective campaign."""
-    out = []
-    runs = os.path.join(campaign, "runs")
-    for name in sorted(os.listdir(runs)) if os.path.isdir(runs) else []:
-        for seed in sorted(os.listdir(os.path.join(runs, name))):
-            path = os.path.join(runs, name, seed, "best.json")
-            if not os.path.exists(path):
-                continue
-            with open(path) as f:
-                best = json.load(f)
-            metrics = best.get("metrics", {})
-            if best.get("feasible") and metrics.get("distance_m") is not None:
-                out.append((name.replace("+", ">"), metrics["distance_m"], metrics["sway_m"]))
-    return out
-
-
-def plot_fronts(campaign, manifest, names, style, weighted=None):
+def plot_fronts(data, names, style):
     """fronts.png: each run's final feasible non-dominated set (distance against sway) per optimizer,
     the reference point's box, the manual and Table 2 gaits, the best gaits of a single-objective
     (weighted-sum) campaign when given, and the eq. (2) weighted sum's optimum on the fronts with
     its iso-fitness line."""
+    campaign = data["dir"]
+    two = data["two_objective"]
+    runs = {o["name"]: o["runs"] for o in data["optimizers"]}
     fig, ax = plt.subplots(figsize=(8, 5.5))
     every = []
     for name in names:
-        folder = os.path.join(campaign, "runs", name.replace(">", "+"))
-        seeds = sorted(os.listdir(folder), key=lambda s: int(s) if s.isdigit() else 0) if os.path.isdir(folder) else []
         first = True
-        for seed in seeds:
-            trace = os.path.join(folder, seed, "trace.csv")
-            if not os.path.exists(os.path.join(folder, seed, "run.json")):
-                continue
-            front = pareto_front(read_objective_points(trace))
+        for run in runs[name]:  # by seed
+            front = [tuple(number(v) for v in p) for p in run["front"]]  # (distance, sway, value)
             every += front
             if not front:
                 continue
@@ -338,29 +265,27 @@ def plot_fronts(campaign, manifest, names, style, weighted=None):
             ax.step(d, s, where="pre", color=style[name][0], linestyle=style[name][1], alpha=0.8,
                     marker="o", markersize=3, label=name if first else None)
             first = False
-    ref = manifest.get("reference_point", [0, None])
+    ref = [o["reference"] for o in two["objectives"]]
     if ref[1] is not None:
         ax.axvline(ref[0], color="grey", linewidth=0.8)
         ax.axhline(ref[1], color="grey", linewidth=0.8, linestyle=":",
                    label="hypervolume reference (%.2f m, %.3f m)" % (ref[0], ref[1]))
-    gaits = manifest.get("reference_gaits", {})
+    gaits = two["reference_gaits"]  # each gait's (distance, sway)
     for key, label, marker in (("manual", "manual gait (Table 1)", "s"), ("paper_table2", "paper's GA gait (Table 2)", "D")):
         g = gaits.get(key)
-        if g and g.get("distance_m") is not None:
-            ax.plot(g["distance_m"], g["sway_m"], marker, color="black", markersize=8, markerfacecolor="none",
-                    label=label)
-    if weighted:
-        bests = weighted_bests(weighted)
-        if bests:
-            ax.plot([b[1] for b in bests], [b[2] for b in bests], "x", markersize=7, color="crimson",
-                    label="eq. (2) best gaits of %s\n(%d runs of %d optimizers)"
-                    % (os.path.basename(os.path.normpath(weighted)), len(bests), len({b[0] for b in bests})))
-    ws = manifest.get("weighted_sum")
-    if ws and every:
+        if g:
+            ax.plot(g[0], g[1], marker, color="black", markersize=8, markerfacecolor="none", label=label)
+    weighted = data.get("weighted")
+    if weighted and weighted["points"]:
+        bests = weighted["points"]
+        ax.plot([b[0] for b in bests], [b[1] for b in bests], "x", markersize=7, color="crimson",
+                label="eq. (2) best gaits of %s\n(%d runs of %d optimizers)"
+                % (weighted["label"], len(bests), weighted["optimizers"]))
+    slope = two.get("iso_fitness_slope")
+    if slope is not None and every:
         # Eq. (2) is linear in (distance, sway): its maximum over the fronts is a front point, where an
         # iso-fitness line of this slope (sway per metre of distance) touches the front.
         best = max(every, key=lambda p: p[2])
-        slope = (ws["w"] / ((ws["k_du"] - ws["k_dl"]) * ws["d_m"])) / ((1 - ws["w"]) / ((ws["k_su"] - ws["k_sl"]) * ws["s_m"]))
         ax.plot(best[0], best[1], "*", color="gold", markeredgecolor="black", markersize=16,
                 label="weighted sum's optimum on the fronts, f = %.3f" % best[2])
         xlim, ylim = ax.get_xlim(), ax.get_ylim()
@@ -372,7 +297,7 @@ def plot_fronts(campaign, manifest, names, style, weighted=None):
     ax.set_xlabel("distance walked (m, maximized)")
     ax.set_ylabel("accumulated side sway (m, minimized)")
     ax.set_title("Feasible non-dominated fronts, one per run (%s, %d evaluations)"
-                 % (manifest["config"]["objective"], manifest["config"]["budget"]))
+                 % (data["objective"], data["budget"]))
     ax.grid(alpha=0.3)
     ax.legend(loc="center left", bbox_to_anchor=(1.01, 0.5), fontsize=8)
     save(fig, campaign, "fronts.png", 110)

@@ -1,4 +1,5 @@
-"""What the figure scripts share: matplotlib without a display, saving, reading CSV records."""
+"""What the figure scripts share: matplotlib without a display, saving, the plot data's numbers
+(null for none) and best-so-far traces as arrays, the series' styles."""
 import os
 import sys
 
@@ -20,15 +21,23 @@ def save(fig, folder, name, dpi, metadata=None):
     plt.close(fig)
 
 
-def read_csv(path):
-    with open(path) as f:
-        header = f.readline().strip().split(",")
-        rows = [line.rstrip("\n").split(",") for line in f if line.strip()]
-    return header, rows
+def number(value):
+    """A number of the plot data: null (None) is NaN."""
+    return np.nan if value is None else float(value)
 
 
-def number(cell):
-    return float(cell) if cell not in ("", None) else np.nan
+def numbers(values):
+    """A list of the plot data's numbers as a float array (null is NaN)."""
+    return np.array([number(v) for v in values], dtype=float)
+
+
+def expand(trace, length):
+    """A best-so-far trace, [evaluation, value] at each change (docs/records.md, "Plot data"), as
+    one value per evaluation 1..length: NaN before the first point."""
+    curve = np.full(length, np.nan)
+    for evaluation, value in trace:
+        curve[evaluation - 1:] = number(value)
+    return curve
 
 
 LINE_STYLES = ("-", "--", "-.", ":")
