@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <fstream>
 #include <iostream>
+#include <set>
 #include <sstream>
 
 #include "objective/checks.hpp"
@@ -122,24 +123,18 @@ nlohmann::json ParseJson(const std::string& text, const std::string& what) {
   }
 }
 
-std::string ForCommandLine(const std::string& message) {
-  // The fields of the library's specs whose names are also flags (an underscore is a dash).
-  static const char* const kFields[] = {
+std::string ForCommandLine(const objective::InputError& error) {
+  // The fields of the library's specs that are also flags (an underscore is a dash); the
+  // others (a setting key, an optimizer option, a positional folder) keep their names.
+  static const std::set<std::string> kFlags = {
       "budget", "threads", "out",   "seeds",    "optimizers", "points",    "trajectories",
       "levels", "radius",  "every", "targets",  "fit",        "param",     "params",
       "range",  "values",  "run",   "dim",      "objective",  "instances", "fps",
       "html",   "video",   "gif",   "weighted", "layout"};
-  for (const char* field : kFields) {
-    const std::string f = field;
-    if (message.compare(0, f.size(), f) != 0 || message.size() == f.size()) continue;
-    const char next = message[f.size()];
-    if (next == ' ' || next == ':') {
-      std::string flag = f;
-      std::replace(flag.begin(), flag.end(), '_', '-');
-      return "--" + flag + message.substr(f.size());
-    }
-  }
-  return message;
+  if (!kFlags.count(error.field())) return error.what();
+  std::string flag = error.field();
+  std::replace(flag.begin(), flag.end(), '_', '-');
+  return error.Renamed("--" + flag);
 }
 
 void CheckGenome(const std::vector<double>& x, int dim, const std::string& where) {

@@ -50,9 +50,10 @@ nlohmann::json ParseJson(const std::string& text, const std::string& what);
 inline constexpr const char* kOptimizerNameHelp =
     "NAME: a built-in (ssga, cmaes, crs2, isres, ceres, random), pagmo.NAME (pagmo2's "
     "algorithms), nlopt.NAME (NLopt's), every one listed by gaitopt list; or a chain A>B";
-// A library error message as the command line says it: a leading field name of a library spec
-// ("budget 0 is invalid ...", "out 'c' holds ...") becomes its flag ("--budget 0 ...").
-std::string ForCommandLine(const std::string& message);
+// A library error as the command line says it: when the error's field() is a spec field that is
+// also a flag ("budget", "out"), its name at the start of the message becomes the flag
+// ("--budget 0 is invalid ..."); other errors are said as they are.
+std::string ForCommandLine(const objective::InputError& error);
 // Checks a genome: `dim` finite values in [0,1]; UsageError naming the bad value otherwise.
 void CheckGenome(const std::vector<double>& x, int dim, const std::string& where);
 // Parses and checks genome JSON text {"x": [...]}; UsageError naming `where` otherwise.

@@ -97,7 +97,7 @@ int RunCommand(int argc, char** argv) {
     std::cerr << "gaitopt: " << e.what() << "\n";
     return InterruptExitCode();
   } catch (const UsageError& e) {
-    std::cerr << "gaitopt: error: " << ForCommandLine(e.what()) << "\n";
+    std::cerr << "gaitopt: error: " << ForCommandLine(e) << "\n";
     return 2;
   } catch (const gaitopt::results::RecordError& e) {  // a damaged record, named
     std::cerr << "gaitopt: error: " << e.what() << "\n";

@@ -32,16 +32,22 @@ nlohmann::json StepCheckJson(const StepCheck& check) {
           {"floor_m", check.floor_m}};
 }
 
-std::optional<std::string> CalibrateSpec::Validate() const {
-  if (budget < 1) return "budget " + std::to_string(budget) + " is invalid: expected >= 1";
+std::optional<objective::InputError> CalibrateSpec::Validate() const {
+  const std::string b = std::to_string(budget);
+  if (budget < 1)
+    return objective::FieldError("budget", b, ">= 1", " " + b + " is invalid: expected >= 1");
   if (auto problem = objective::ThreadsError(threads)) return problem;
-  if (fit.empty()) return "fit: no setting to fit: expected at least one KEY:lo:hi";
+  if (fit.empty()) {
+    return objective::FieldError("fit", "", "at least one KEY:lo:hi",
+                                 ": no setting to fit: expected at least one KEY:lo:hi");
+  }
   try {
     optimizers::CheckOptimizerSettings({optimizer}, optimizer_settings);
-  } catch (const std::invalid_argument& e) {
-    return std::string(e.what());
+  } catch (const objective::InputError& e) {
+    return e;
   }
-  if (out.empty()) return "out is empty: expected a new folder";
+  if (out.empty())
+    return objective::FieldError("out", "", "a new folder", " is empty: expected a new folder");
   return std::nullopt;
 }
 
@@ -88,9 +94,10 @@ CalibrateOutcome RunCalibrate(const CalibrateSpec& spec) {
     } catch (const nlohmann::json::exception&) {
     }
     if (recorded != identity) {
-      throw InputError("out '" + spec.out +
-                       "' holds a different calibration: choose a new folder; existing results "
-                       "are never overwritten");
+      throw InputError("out", "", "",
+                       "out '" + spec.out +
+                           "' holds a different calibration: choose a new folder; existing results "
+                           "are never overwritten");
     }
     if (fs::exists(out / "calibration.json", ec)) {
       std::ifstream in(out / "calibration.json");

@@ -13,6 +13,7 @@
 
 #include "experiments/calibration_input.hpp"
 #include "objective/evaluator.hpp"
+#include "objective/input_error.hpp"
 #include "objective/objective_factory.hpp"
 #include "optimizers/optimizer.hpp"
 
@@ -41,7 +42,7 @@ struct CalibrateSpec {
   objective::Evaluator* evaluator = nullptr;
 
   // The first problem in words, or nullopt.
-  std::optional<std::string> Validate() const;
+  std::optional<objective::InputError> Validate() const;
 };
 
 // One row of fit.csv.

@@ -1,5 +1,6 @@
 #include "experiments/calibration_input.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -128,8 +129,9 @@ objective::StepCheck ParseStepCheck(const nlohmann::json& j, const std::string& 
 
 bool IsRealSimKey(const std::string& key) {
   if (key.rfind("sim.", 0) != 0) return false;
-  objective::GaitSettings scratch;
-  return !objective::ApplySetting(scratch, key, "0.5");
+  for (const auto& k : objective::SettingKeys())
+    if (k.key == key) return k.real;
+  return false;
 }
 
 }  // namespace
@@ -220,12 +222,12 @@ Targets ParseTargets(const nlohmann::json& j, const std::string& what,
 
 Targets ReadTargets(const std::string& path) {
   std::ifstream in(path);
-  if (!in) throw InputError("targets '" + path + "' cannot be read");
+  if (!in) throw InputError("targets", "", "", "targets '" + path + "' cannot be read");
   nlohmann::json j;
   try {
     j = nlohmann::json::parse(in);
   } catch (const nlohmann::json::exception& e) {
-    throw InputError("targets '" + path + "' is not valid JSON: " + e.what());
+    throw InputError("targets", "", "", "targets '" + path + "' is not valid JSON: " + e.what());
   }
   return ParseTargets(j, "targets file " + path, fs::path(path).parent_path().string());
 }
@@ -236,31 +238,38 @@ FitParameter ParseFitParameter(const std::string& text) {
   std::istringstream in(text);
   while (std::getline(in, part, ':')) parts.push_back(part);
   if (parts.size() < 3 || parts.size() > 4 || (parts.size() == 4 && parts[3] != "log")) {
-    throw InputError("fit '" + text + "' is malformed: expected KEY:lo:hi or KEY:lo:hi:log");
+    throw InputError("fit", "", "",
+                     "fit '" + text + "' is malformed: expected KEY:lo:hi or KEY:lo:hi:log");
   }
   FitParameter p;
   p.key = parts[0];
   objective::GaitSettings scratch;
-  const auto problem = objective::ApplySetting(scratch, p.key, "0.5");
-  if (problem && problem->rfind("unknown setting", 0) == 0) throw InputError("fit: " + *problem);
+  const bool known = std::any_of(objective::SettingKeys().begin(), objective::SettingKeys().end(),
+                                 [&](const objective::SettingKey& k) { return k.key == p.key; });
+  if (!known)
+    throw InputError(std::string("fit: ") + objective::ApplySetting(scratch, p.key, "0.5")->what());
   if (!IsRealSimKey(p.key)) {
-    throw InputError("fit '" + text + "': '" + p.key +
-                     "' cannot be fitted: expected a real-valued sim.* setting");
+    throw InputError("fit", "", "",
+                     "fit '" + text + "': '" + p.key +
+                         "' cannot be fitted: expected a real-valued sim.* setting");
   }
   const auto lo = objective::ParseReal(parts[1]), hi = objective::ParseReal(parts[2]);
   if (!lo || !hi) {
-    throw InputError("fit '" + text + "': range ends must be finite numbers, got '" + parts[1] +
-                     "' and '" + parts[2] + "'");
+    throw InputError("fit", "", "",
+                     "fit '" + text + "': range ends must be finite numbers, got '" + parts[1] +
+                         "' and '" + parts[2] + "'");
   }
   p.lo = *lo;
   p.hi = *hi;
   p.log = parts.size() == 4;
   if (!(p.lo < p.hi)) {
-    throw InputError("fit '" + text + "': the range " + parts[1] + ".." + parts[2] +
-                     " is empty: expected lo < hi");
+    throw InputError("fit", "", "",
+                     "fit '" + text + "': the range " + parts[1] + ".." + parts[2] +
+                         " is empty: expected lo < hi");
   }
   if (p.log && !(p.lo > 0)) {
-    throw InputError("fit '" + text + "': a log range needs lo > 0, got " + parts[1]);
+    throw InputError("fit", "", "",
+                     "fit '" + text + "': a log range needs lo > 0, got " + parts[1]);
   }
   return p;
 }

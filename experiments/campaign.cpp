@@ -18,6 +18,7 @@
 #include "optimizers/registry.hpp"
 #include "results/campaign_report.hpp"
 #include "results/folder_identity.hpp"
+#include "results/reporter.hpp"
 #include "results/run_files.hpp"
 #include "results/statistics.hpp"
 #include "sim/ode_runtime.hpp"
@@ -27,7 +28,6 @@ namespace gaitopt::experiments {
 using objective::CheckNoRepeats;
 using objective::CheckThreads;
 using results::ContextBlock;
-using results::ExportIoh;
 using results::FolderKind;
 using results::ManifestPath;
 using results::PrepareResultFolder;
@@ -38,7 +38,6 @@ using results::ReportedOptimizers;
 using results::ReportSpec;
 using results::SignificanceWarning;
 using results::UpdateManifest;
-using results::WriteSummaryFiles;
 
 namespace fs = std::filesystem;
 
@@ -191,10 +190,11 @@ nlohmann::json PrepareCampaignFolder(std::string* out, const nlohmann::json& con
         for (const auto& name : *extension) names += (names.empty() ? "" : ", ") + name;
         if (!extend && !fresh) {
           throw objective::InputError(
+              "out", "", "",
               "out '" + *out + "' holds a campaign of the same configuration without " + names +
-              " (" + path +
-              "): pass --extend (extend=True) to add their runs to it, keeping the runs it "
-              "has, --fresh to start afresh next to it, or use another --out");
+                  " (" + path +
+                  "): pass --extend (extend=True) to add their runs to it, keeping the runs it "
+                  "has, --fresh to start afresh next to it, or use another --out");
         }
         if (!extend) return recorded;  // fresh: a new folder next to it
         if (added) *added = *extension;
@@ -209,17 +209,21 @@ ResolvedCampaign ResolveCampaign(const CampaignSpec& spec) {
   ResolvedCampaign resolved;
   resolved.spec = spec;
   CampaignConfig& config = resolved.config;
-  if (spec.optimizers.empty()) throw InputError("optimizers is empty: expected a,b,c");
+  using objective::FieldError;
+  if (spec.optimizers.empty())
+    throw FieldError("optimizers", "", "a,b,c", " is empty: expected a,b,c");
   config.optimizers = spec.optimizers;
+  const std::string budget = std::to_string(spec.budget), seeds = std::to_string(spec.seeds);
   if (spec.budget < 1)
-    throw InputError("budget " + std::to_string(spec.budget) + " is invalid: expected >= 1");
+    throw FieldError("budget", budget, ">= 1", " " + budget + " is invalid: expected >= 1");
   config.budget = spec.budget;
   if (spec.seeds < 1)
-    throw InputError("seeds " + std::to_string(spec.seeds) + " is invalid: expected >= 1");
+    throw FieldError("seeds", seeds, ">= 1", " " + seeds + " is invalid: expected >= 1");
   config.seeds = spec.seeds;
   config.first_seed = spec.first_seed;
   CheckThreads(spec.threads);
-  if (spec.out.empty()) throw InputError("out is empty: expected a campaign folder");
+  if (spec.out.empty())
+    throw FieldError("out", "", "a campaign folder", " is empty: expected a campaign folder");
   if (spec.fresh && spec.extend)
     throw InputError(
         "fresh and extend exclude each other: --fresh starts a new folder, --extend "
@@ -233,7 +237,8 @@ ResolvedCampaign ResolveCampaign(const CampaignSpec& spec) {
   if (spec.targets) {
     for (double t : *spec.targets) {
       if (!std::isfinite(t))
-        throw InputError("targets item " + objective::FormatNumber(t) + " is not finite");
+        throw InputError("targets", "", "",
+                         "targets item " + objective::FormatNumber(t) + " is not finite");
     }
     config.targets = *spec.targets;
   } else {
@@ -251,11 +256,11 @@ ResolvedCampaign ResolveCampaign(const CampaignSpec& spec) {
   return resolved;
 }
 
-std::optional<std::string> CampaignSpec::Validate() const {
+std::optional<objective::InputError> CampaignSpec::Validate() const {
   try {
     ResolveCampaign(*this);
   } catch (const objective::InputError& e) {
-    return std::string(e.what());
+    return e;
   }
   return std::nullopt;
 }
@@ -391,10 +396,10 @@ CampaignOutcome RunCampaign(const ResolvedCampaign& campaign, const objective::P
   try {
     outcome.report = ReadReportSpec(out);
     outcome.runs = ReadRuns(out, outcome.report);
-    WriteSummaryFiles(out, outcome.report, outcome.runs);
-    // An export made earlier is kept up to date (an extended campaign's holds every optimizer).
-    if (campaign.spec.export_ioh || fs::exists(fs::path(out) / "ioh"))
-      ExportIoh(out, outcome.report, outcome.runs, context["gaitopt_version"].get<std::string>());
+    auto reporters = results::DefaultReporters(out, campaign.spec.export_ioh,
+                                               context["gaitopt_version"].get<std::string>());
+    for (const auto& extra : campaign.spec.reporters) reporters.push_back(extra);
+    results::WriteReports(out, outcome.report, outcome.runs, reporters);
   } catch (const std::exception& e) {
     MarkFailed(out, e.what(), outcome.runs_executed);
     throw;

@@ -14,11 +14,13 @@
 
 #include "experiments/interrupted.hpp"
 #include "objective/evaluator.hpp"
+#include "objective/input_error.hpp"
 #include "objective/objective_factory.hpp"
 #include "objective/problem.hpp"
 #include "optimizers/optimizer.hpp"
-#include "results/campaign_report.hpp"
 #include "results/folder_identity.hpp"
+#include "results/reporter.hpp"
+#include "results/run_folder.hpp"
 
 namespace gaitopt::experiments {
 
@@ -138,6 +140,9 @@ struct CampaignSpec {
   bool extend = false;
   // Also write the IOHprofiler export (out/ioh).
   bool export_ioh = false;
+  // Reporters run after the default ones (summary, IOH) at the end of every session, on every
+  // recorded run: a library user's own report files (results/reporter.hpp).
+  std::vector<std::shared_ptr<results::CampaignReporter>> reporters;
   // The command (or call) that started it, for the context blocks.
   std::vector<std::string> command;
   // When set (e.g. from a signal handler), no new run starts and the runs in progress stop at
@@ -146,7 +151,7 @@ struct CampaignSpec {
   const std::atomic<bool>* stop = nullptr;
 
   // The first problem in words (as ResolveCampaign would throw it), or nullopt when valid.
-  std::optional<std::string> Validate() const;
+  std::optional<objective::InputError> Validate() const;
 };
 
 // A spec checked and resolved: its configuration (the campaign's identity) and objective.

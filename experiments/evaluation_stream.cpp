@@ -11,6 +11,7 @@
 
 #include "objective/budgeted_problem.hpp"
 #include "objective/evaluation_fields.hpp"
+#include "objective/input_error.hpp"
 #include "objective/parse.hpp"
 #include "results/run_files.hpp"
 
@@ -52,13 +53,13 @@ std::vector<double> ParseGenomeLine(const std::string& line, int dimension) {
   while (fields >> token) {
     const auto v = objective::ParseReal(token);
     if (!v) {
-      throw std::invalid_argument("value " + std::to_string(x.size() + 1) + " = '" + token +
+      throw objective::InputError("value " + std::to_string(x.size() + 1) + " = '" + token +
                                   "' is not a finite number: expected a number in [0, 1]");
     }
     x.push_back(*v);
   }
   if (x.empty()) return x;
-  if (auto problem = objective::PointError(x, dimension)) throw std::invalid_argument(*problem);
+  if (auto problem = objective::PointError(x, dimension)) throw objective::InputError(*problem);
   return x;
 }
 
@@ -87,7 +88,8 @@ struct Job {
 StreamSummary EvaluateStream(const objective::Problem& problem, std::istream& in, std::ostream& out,
                              const StreamOptions& options) {
   if (options.threads < 1) {
-    throw std::invalid_argument("threads = " + std::to_string(options.threads) + ": expected >= 1");
+    throw objective::InputError("threads", "", "",
+                                "threads = " + std::to_string(options.threads) + ": expected >= 1");
   }
   const int dimension = problem.Dimension();
   // Lines read but not yet written; bounds memory when input arrives faster than answers.

@@ -20,7 +20,6 @@ using objective::CheckThreads;
 using results::AgainstControl;
 using results::ConfigDifference;
 using results::ContextBlock;
-using results::ExportIoh;
 using results::IsValidRunName;
 using results::ManifestPath;
 using results::ReadManifest;
@@ -32,7 +31,6 @@ using results::RunDescription;
 using results::RunFolder;
 using results::RunsOf;
 using results::UpdateManifest;
-using results::WriteSummaryFiles;
 
 namespace fs = std::filesystem;
 using objective::InputError;
@@ -95,9 +93,10 @@ ExternalRun::ExternalRun(std::string campaign_dir, std::string name, std::uint64
                      ConfigDifference(campaign_settings, settings) + ")");
   }
   if (budget_ != config.value("budget", 0L)) {
-    throw InputError("budget " + std::to_string(budget_) + " differs from campaign '" +
-                     campaign_dir_ + "': expected its budget " +
-                     std::to_string(config.value("budget", 0L)));
+    throw InputError("budget", "", "",
+                     "budget " + std::to_string(budget_) + " differs from campaign '" +
+                         campaign_dir_ + "': expected its budget " +
+                         std::to_string(config.value("budget", 0L)));
   }
   folder_ = RunFolder(campaign_dir_, name_, seed_);
   if (fs::exists(fs::path(folder_) / "run.json")) {
@@ -112,7 +111,7 @@ ExternalRun::ExternalRun(std::string campaign_dir, std::string name, std::uint64
 
 optimizers::RunResult ExternalRun::Record(const optimizers::OptionValues& options,
                                           const std::vector<std::string>& command) {
-  if (recorded_) throw InputError("run '" + folder_ + "' is already recorded");
+  if (recorded_) throw InputError("run", "", "", "run '" + folder_ + "' is already recorded");
   const auto& wrapper = *budgeted_;
   if (wrapper.Used() == 0 || !wrapper.Best()) {
     throw InputError("external run '" + name_ + "' seed " + std::to_string(seed_) +
@@ -172,11 +171,10 @@ RefreshOutcome RefreshCampaign(const std::string& campaign_dir,
                      [&](nlohmann::json& manifest) { manifest["controls"] = controls; });
     }
   }
-  WriteSummaryFiles(campaign_dir, outcome.report, outcome.runs);
-  if (fs::exists(fs::path(campaign_dir) / "ioh")) {
-    ExportIoh(campaign_dir, outcome.report, outcome.runs,
-              ContextBlock({})["gaitopt_version"].get<std::string>());
-  }
+  results::WriteReports(
+      campaign_dir, outcome.report, outcome.runs,
+      results::DefaultReporters(campaign_dir, false,
+                                ContextBlock({})["gaitopt_version"].get<std::string>()));
   // The status follows the run records: every run of the grid recorded and summarized is a
   // complete campaign (a session whose summary stage failed left it "running" or "failed").
   UpdateManifest(campaign_dir, [&](nlohmann::json& manifest) {

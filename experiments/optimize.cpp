@@ -19,15 +19,18 @@ using results::RecordRun;
 using results::RunDescription;
 using results::TraceRecorder;
 
-std::optional<std::string> OptimizeSpec::Validate() const {
-  if (budget < 1) return "budget " + std::to_string(budget) + " is invalid: expected >= 1";
+std::optional<objective::InputError> OptimizeSpec::Validate() const {
+  const std::string b = std::to_string(budget);
+  if (budget < 1)
+    return objective::FieldError("budget", b, ">= 1", " " + b + " is invalid: expected >= 1");
   if (auto problem = objective::ThreadsError(threads)) return problem;
   try {
     optimizers::CheckOptimizerSettings({optimizer}, optimizer_settings);
-  } catch (const std::invalid_argument& e) {
-    return std::string(e.what());
+  } catch (const objective::InputError& e) {
+    return e;
   }
-  if (out.empty()) return "out is empty: expected a new folder";
+  if (out.empty())
+    return objective::FieldError("out", "", "a new folder", " is empty: expected a new folder");
   return std::nullopt;
 }
 

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "objective/evaluator.hpp"
+#include "objective/input_error.hpp"
 #include "objective/objective_factory.hpp"
 #include "optimizers/optimizer.hpp"
 #include "results/run_files.hpp"
@@ -45,7 +46,7 @@ struct OptimizeSpec {
   objective::Evaluator* evaluator = nullptr;
 
   // The first problem in words (budget, threads, optimizer and its options), or nullopt.
-  std::optional<std::string> Validate() const;
+  std::optional<objective::InputError> Validate() const;
 };
 
 // What the run did; `optimizer` is its name with every option resolved.

@@ -25,12 +25,16 @@ using results::ReportPageSpec;
 using results::WalkLayout;
 using results::WriteFileAtomically;
 
-std::optional<std::string> ReplaySpec::Validate() const {
+std::optional<objective::InputError> ReplaySpec::Validate() const {
   if (auto problem = settings.Validate()) return problem;
   if (auto problem = objective::PointError(x, objective::kGaitDimension, "the genome"))
-    return problem;
-  if (every < 1) return "every " + std::to_string(every) + " is invalid: expected >= 1";
-  if (out.empty()) return "out is empty: expected a new folder";
+    return objective::InputError(*problem);
+  if (every < 1) {
+    const std::string e = std::to_string(every);
+    return objective::FieldError("every", e, ">= 1", " " + e + " is invalid: expected >= 1");
+  }
+  if (out.empty())
+    return objective::FieldError("out", "", "a new folder", " is empty: expected a new folder");
   return std::nullopt;
 }
 

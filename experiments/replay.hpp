@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "objective/gait_settings.hpp"
+#include "objective/input_error.hpp"
 #include "results/report_page.hpp"
 #include "sim/walk.hpp"
 
@@ -25,7 +26,7 @@ struct ReplaySpec {
   std::vector<std::string> command;
 
   // The first problem in words, or nullopt when valid.
-  std::optional<std::string> Validate() const;
+  std::optional<objective::InputError> Validate() const;
 };
 
 // trajectory.csv: time_s, step (1..16, 0 while settling), per body x,y,z and quaternion, foot

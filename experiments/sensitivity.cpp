@@ -152,35 +152,41 @@ std::vector<int> ParameterIndices(const objective::Problem& problem,
     }
     if (found < 0) {
       throw objective::InputError(
+          "params", "", "",
           "params item '" + item + "' is unknown: expected a parameter name (" +
-          problem.VariableName(0) + ", " + problem.VariableName(1) + ", ..., " +
-          problem.VariableName(n - 1) + ") or an index 0.." + std::to_string(n - 1));
+              problem.VariableName(0) + ", " + problem.VariableName(1) + ", ..., " +
+              problem.VariableName(n - 1) + ") or an index 0.." + std::to_string(n - 1));
     }
     out.push_back(found);
   }
   return out;
 }
 
-std::optional<std::string> SensitivitySpec::Validate() const {
+std::optional<objective::InputError> SensitivitySpec::Validate() const {
   if (auto problem = objective::ThreadsError(threads)) return problem;
   // The upper bounds keep a design's size (points x parameters, trajectories x (n + 1)) to what
   // a run can evaluate and record: a million evaluations of the gait take about half a day.
   if (points < 2 || points > kMaxPoints)
-    return "points " + std::to_string(points) + " is out of range: expected 2.." +
-           std::to_string(kMaxPoints);
-  if (trajectories < 1 || trajectories > kMaxTrajectories)
-    return "trajectories " + std::to_string(trajectories) + " is out of range: expected 1.." +
-           std::to_string(kMaxTrajectories);
-  if (levels < 2 || levels % 2 || levels > kMaxPoints)
-    return "levels " + std::to_string(levels) + " is invalid: expected an even number in 2.." +
-           std::to_string(kMaxPoints);
+    return objective::OutOfRange("points", std::to_string(points),
+                                 "2.." + std::to_string(kMaxPoints));
+  if (trajectories < 1 || trajectories > kMaxTrajectories) {
+    return objective::OutOfRange("trajectories", std::to_string(trajectories),
+                                 "1.." + std::to_string(kMaxTrajectories));
+  }
+  if (levels < 2 || levels % 2 || levels > kMaxPoints) {
+    const std::string expected = "an even number in 2.." + std::to_string(kMaxPoints);
+    return objective::FieldError(
+        "levels", std::to_string(levels), expected,
+        " " + std::to_string(levels) + " is invalid: expected " + expected);
+  }
   if (!(radius > 0 && radius <= 0.5))
-    return "radius " + objective::FormatNumber(radius) + " is out of range: expected (0, 0.5]";
+    return objective::OutOfRange("radius", objective::FormatNumber(radius), "(0, 0.5]");
   if (!base.empty()) {
     if (auto problem = objective::PointError(base, objective.dimension, "the base point"))
-      return problem;
+      return objective::InputError(*problem);
   }
-  if (out.empty()) return "out is empty: expected a new folder";
+  if (out.empty())
+    return objective::FieldError("out", "", "a new folder", " is empty: expected a new folder");
   return std::nullopt;
 }
 

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "objective/evaluator.hpp"
+#include "objective/input_error.hpp"
 #include "objective/objective_factory.hpp"
 #include "objective/problem.hpp"
 #include "objective/thread_pool.hpp"
@@ -106,7 +107,7 @@ struct SensitivitySpec {
 
   // The first problem in words, or nullopt when valid (the folder and parameters are checked
   // by RunSensitivity).
-  std::optional<std::string> Validate() const;
+  std::optional<objective::InputError> Validate() const;
 };
 
 // What a sensitivity run found: (score, parameter) most sensitive first (OAT: the fitness range

@@ -9,6 +9,7 @@
 #include "objective/parse.hpp"
 #include "results/folder_identity.hpp"
 #include "results/run_files.hpp"
+#include "results/summary_statistics.hpp"
 
 namespace gaitopt::experiments {
 
@@ -24,10 +25,12 @@ using objective::InputError;
 
 std::vector<std::string> SweepRange(double a, double b, long long n, bool log) {
   if (n < 2 || n > 1000)
-    throw InputError("range has " + std::to_string(n) + " values: expected 2..1000");
+    throw InputError("range", "", "",
+                     "range has " + std::to_string(n) + " values: expected 2..1000");
   if (log && (a <= 0 || b <= 0))
-    throw InputError("range " + objective::FormatNumber(a) + ":" + objective::FormatNumber(b) +
-                     " with --log needs a > 0 and b > 0");
+    throw InputError("range", "", "",
+                     "range " + objective::FormatNumber(a) + ":" + objective::FormatNumber(b) +
+                         " with --log needs a > 0 and b > 0");
   std::vector<std::string> out;
   for (long long i = 0; i < n; ++i) {
     const double t = static_cast<double>(i) / static_cast<double>(n - 1);
@@ -36,8 +39,9 @@ std::vector<std::string> SweepRange(double a, double b, long long n, bool log) {
                      : std::isfinite(b - a) ? a + t * (b - a)
                                             : a * (1 - t) + b * t;
     if (!std::isfinite(v)) {
-      throw InputError("range " + objective::FormatNumber(a) + ":" + objective::FormatNumber(b) +
-                       " gives a value that is not a finite number");
+      throw InputError("range", "", "",
+                       "range " + objective::FormatNumber(a) + ":" + objective::FormatNumber(b) +
+                           " gives a value that is not a finite number");
     }
     out.push_back(objective::FormatNumber(v));
   }
@@ -53,14 +57,17 @@ std::string SweepFolderName(size_t i, const std::string& value) {
 
 SweepOutcome RunSweep(const SweepSpec& spec, SweepObserver* observer) {
   const std::string& key = spec.param;
-  if (key.empty()) throw InputError("param is empty: expected a setting or optimizer option");
+  if (key.empty())
+    throw InputError("param", "", "", "param is empty: expected a setting or optimizer option");
   if (spec.values.empty()) throw InputError("the sweep has no values");
   for (size_t i = 0; i < spec.values.size(); ++i)
     for (size_t j = i + 1; j < spec.values.size(); ++j)
       if (spec.values[i] == spec.values[j])
         throw InputError("the sweep lists the value '" + spec.values[i] + "' twice");
   for (const auto& [k, v] : spec.campaign.settings)
-    if (k == key) throw InputError("param " + key + " is also given by --set/--config: remove one");
+    if (k == key)
+      throw InputError("param", "", "",
+                       "param " + key + " is also given by --set/--config: remove one");
 
   // Resolve every campaign first: a bad value is refused before anything runs or is written.
   std::vector<ResolvedCampaign> campaigns;
@@ -72,14 +79,16 @@ SweepOutcome RunSweep(const SweepSpec& spec, SweepObserver* observer) {
     try {
       campaigns.push_back(ResolveCampaign(c));
     } catch (const InputError& e) {
-      throw InputError("param " + key + " value '" + spec.values[i] + "': " + e.what());
+      throw InputError("param", "", "",
+                       "param " + key + " value '" + spec.values[i] + "': " + e.what());
     }
   }
   for (size_t i = 0; i < campaigns.size(); ++i) {
     try {
       problems.push_back(objective::MakeProblem(campaigns[i].objective));
     } catch (const InputError& e) {
-      throw InputError("param " + key + " value '" + spec.values[i] + "': " + e.what());
+      throw InputError("param", "", "",
+                       "param " + key + " value '" + spec.values[i] + "': " + e.what());
     }
   }
   // The sweep's identity: the swept values and everything else its campaigns' records depend

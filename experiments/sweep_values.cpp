@@ -20,9 +20,10 @@ std::vector<std::string> ParseSweepValues(const std::optional<std::string>& valu
     for (std::string item : SplitList(*values, "values")) {
       item.erase(0, item.find_first_not_of(" \t"));  // "0.1, 0.2": spaces are not values
       item.erase(item.find_last_not_of(" \t") + 1);
-      if (item.empty()) throw InputError("values has an empty item: expected v1,v2,...");
+      if (item.empty())
+        throw InputError("values", "", "", "values has an empty item: expected v1,v2,...");
       for (const auto& seen : items)
-        if (seen == item) throw InputError("values lists '" + item + "' twice");
+        if (seen == item) throw InputError("values", "", "", "values lists '" + item + "' twice");
       items.push_back(item);
     }
     return items;
@@ -30,13 +31,14 @@ std::vector<std::string> ParseSweepValues(const std::optional<std::string>& valu
   const std::string& text = *range;
   const auto c1 = text.find(':'), c2 = text.rfind(':');
   if (c1 == std::string::npos || c1 == c2)
-    throw InputError("range '" + text + "' is malformed: expected a:b:n");
+    throw InputError("range", "", "", "range '" + text + "' is malformed: expected a:b:n");
   const auto a = objective::ParseReal(text.substr(0, c1)),
              b = objective::ParseReal(text.substr(c1 + 1, c2 - c1 - 1));
   const auto n = objective::ParseInteger(text.substr(c2 + 1));
   if (!a || !b || !n || *n < 2 || *n > 1000) {
-    throw InputError("range '" + text +
-                     "' is malformed: expected numbers a:b and an integer n in 2..1000");
+    throw InputError(
+        "range", "", "",
+        "range '" + text + "' is malformed: expected numbers a:b and an integer n in 2..1000");
   }
   return SweepRange(*a, *b, *n, log);
 }

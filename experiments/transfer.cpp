@@ -99,12 +99,14 @@ using RunKey = std::pair<std::string, std::uint64_t>;
 
 }  // namespace
 
-std::optional<std::string> TransferSpec::Validate() const {
-  if (campaign.empty()) return std::string("campaign is empty: expected a campaign folder");
-  if (instances < 1 || instances > 10000) {
-    return "instances " + std::to_string(instances) +
-           " is out of range: expected 1..10000 held-out robots";
+std::optional<objective::InputError> TransferSpec::Validate() const {
+  if (campaign.empty()) {
+    return objective::FieldError("campaign", "", "a campaign folder",
+                                 " is empty: expected a campaign folder");
   }
+  if (instances < 1 || instances > 10000)
+    return objective::OutOfRange("instances", std::to_string(instances),
+                                 "1..10000 held-out robots");
   if (auto problem = objective::ThreadsError(threads)) return problem;
   return std::nullopt;
 }
@@ -260,7 +262,7 @@ TransferOutcome RunTransfer(const TransferSpec& spec) {
     if (!value.is_string())
       throw RecordError(ManifestPath(dir) + ": objective setting " + key + " is not text");
     if (auto problem = objective::ApplySetting(settings, key, value.get<std::string>()))
-      throw RecordError(ManifestPath(dir) + ": " + *problem);
+      throw RecordError(ManifestPath(dir) + ": " + problem->what());
   }
   if (settings.suite.instance >= sim::kFirstHeldOutInstance) {
     throw InputError(

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "objective/evaluator.hpp"
+#include "objective/input_error.hpp"
 #include "results/run_folder.hpp"
 
 namespace gaitopt::experiments {
@@ -29,7 +30,7 @@ struct TransferSpec {
   objective::Evaluator* evaluator = nullptr;
 
   // The first problem in words ("instances 0 is out of range ..."), or nullopt when valid.
-  std::optional<std::string> Validate() const;
+  std::optional<objective::InputError> Validate() const;
 };
 
 // One walk of one run's best gait on one robot: a row of transfer.csv.

@@ -8,7 +8,7 @@ target_include_directories(gaitopt_objective PUBLIC $<BUILD_INTERFACE:${PROJECT_
 target_link_libraries(gaitopt_objective PUBLIC gaitopt::sim Threads::Threads nlohmann_json::nlohmann_json PRIVATE $<BUILD_INTERFACE:gaitopt_warnings>)
 install(FILES budgeted_problem.hpp calibration_problem.hpp checks.hpp evaluation_fields.hpp evaluator.hpp
   gait_encoding.hpp gait_json.hpp gait2_problem.hpp gait_problem.hpp
-  gait_settings.hpp input_error.hpp objective_factory.hpp parse.hpp problem.hpp registry.hpp robust_problem.hpp test_functions.hpp
+  fields.hpp gait_settings.hpp input_error.hpp objective_factory.hpp parse.hpp problem.hpp registry.hpp robust_problem.hpp test_functions.hpp
   thread_pool.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/gaitopt/objective)
 
 # The pagmo2 bridge: a Problem as a pagmo UDP, in its own library so only its users link pagmo.

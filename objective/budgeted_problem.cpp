@@ -4,6 +4,7 @@
 #include <cmath>
 #include <string>
 
+#include "objective/input_error.hpp"
 #include "objective/parse.hpp"
 
 namespace gaitopt::objective {
@@ -12,11 +13,12 @@ BudgetedProblem::BudgetedProblem(const Problem& problem, long budget, Evaluator*
                                  EvaluationSink* sink)
     : problem_(problem), budget_(budget), evaluator_(evaluator), sink_(sink) {
   if (budget < 1)
-    throw std::invalid_argument("budget = " + std::to_string(budget) + ": expected >= 1");
+    throw objective::InputError("budget", "", "",
+                                "budget = " + std::to_string(budget) + ": expected >= 1");
 }
 
 void BudgetedProblem::Check(const std::vector<double>& x) const {
-  if (auto problem = PointError(x, Dimension())) throw std::invalid_argument(*problem);
+  if (auto problem = PointError(x, Dimension())) throw objective::InputError(*problem);
 }
 
 void BudgetedProblem::Account(const std::vector<double>& x, const Evaluation& e) {

@@ -56,16 +56,20 @@ std::string FitParameter::Text() const {
 CalibrationProblem::CalibrationProblem(GaitSettings base, std::vector<FitParameter> fit,
                                        Targets targets)
     : base_(std::move(base)), fit_(std::move(fit)), targets_(std::move(targets)) {
-  if (fit_.empty()) throw InputError("fit: no setting to fit: expected at least one");
+  if (fit_.empty())
+    throw InputError("fit", "", "", "fit: no setting to fit: expected at least one");
   std::set<std::string> keys;
   for (const auto& p : fit_) {
-    if (!keys.insert(p.key).second) throw InputError("fit: '" + p.key + "' is fitted twice");
+    if (!keys.insert(p.key).second)
+      throw InputError("fit", "", "", "fit: '" + p.key + "' is fitted twice");
     for (double end : {p.lo, p.hi}) {
       GaitSettings s = base_;
-      ApplySetting(s, p.key, FormatNumber(end));
-      if (auto problem = s.Validate()) {
-        throw InputError("fit '" + p.Text() + "': the range end " + FormatNumber(end) +
-                         " is invalid: " + *problem);
+      auto problem = ApplySetting(s, p.key, FormatNumber(end));
+      if (!problem) problem = s.Validate();
+      if (problem) {
+        throw InputError("fit", "", "",
+                         "fit '" + p.Text() + "': the range end " + FormatNumber(end) +
+                             " is invalid: " + problem->what());
       }
     }
   }
@@ -73,7 +77,8 @@ CalibrationProblem::CalibrationProblem(GaitSettings base, std::vector<FitParamet
     if (auto problem = ReferenceSettings(base_).Validate()) {
       throw InputError("step_check.divisor = " + std::to_string(targets_.step_check.divisor) +
                        " is invalid for sim.dt = " + FormatNumber(base_.sim.dt) +
-                       ": the reference step " + targets_.step_check.StepText() + ": " + *problem);
+                       ": the reference step " + targets_.step_check.StepText() + ": " +
+                       problem->what());
     }
   }
 }
@@ -122,8 +127,11 @@ std::vector<double> CalibrationProblem::Centre() const {
 
 GaitSettings CalibrationProblem::SettingsAt(const std::vector<double>& x) const {
   GaitSettings s = base_;
-  for (size_t i = 0; i < fit_.size(); ++i)
-    ApplySetting(s, fit_[i].key, FormatNumber(fit_[i].At(x.at(i))));
+  for (size_t i = 0; i < fit_.size(); ++i) {
+    // Within the range's ends, which the constructor applied: every key's range is an interval.
+    if (auto problem = ApplySetting(s, fit_[i].key, FormatNumber(fit_[i].At(x.at(i)))))
+      throw std::logic_error(problem->what());
+  }
   return s;
 }
 
@@ -149,9 +157,11 @@ std::vector<double> CalibrationProblem::Simulate(const std::vector<double>& x,
   std::vector<double> out;
   failure->clear();
   const double nan = std::numeric_limits<double>::quiet_NaN();
-  if (auto problem = s.Validate()) *failure = "invalid settings: " + *problem;
-  if (auto problem = reference.Validate(); check && failure->empty() && problem)
-    *failure = "invalid reference settings (" + targets_.step_check.StepText() + "): " + *problem;
+  if (auto problem = s.Validate()) *failure = std::string("invalid settings: ") + problem->what();
+  if (auto problem = reference.Validate(); check && failure->empty() && problem) {
+    *failure =
+        "invalid reference settings (" + targets_.step_check.StepText() + "): " + problem->what();
+  }
   // Walks `gait` under `settings`; sets *failure (labelled) on the first failed walk.
   auto walk = [&](const TargetGait& g, const GaitSettings& settings, const std::string& label) {
     sim::WalkResult w;

@@ -28,10 +28,9 @@ std::optional<std::string> PointError(const std::vector<double>& x, int dimensio
   return where + ": " + *problem;
 }
 
-std::optional<std::string> ThreadsError(int threads) {
+std::optional<InputError> ThreadsError(int threads) {
   if (threads >= 1 && threads <= kMaxThreads) return std::nullopt;
-  return "threads " + std::to_string(threads) + " is out of range: expected 1.." +
-         std::to_string(kMaxThreads);
+  return OutOfRange("threads", std::to_string(threads), "1.." + std::to_string(kMaxThreads));
 }
 
 int DefaultThreads() {
@@ -40,7 +39,7 @@ int DefaultThreads() {
 }
 
 int CheckThreads(int threads) {
-  if (auto problem = ThreadsError(threads)) throw InputError(*problem);
+  if (auto problem = ThreadsError(threads)) throw *problem;
   return threads;
 }
 

@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "objective/input_error.hpp"
+
 namespace gaitopt::objective {
 
 // Largest thread count a command or library call accepts.
@@ -20,7 +22,7 @@ std::optional<std::string> PointError(const std::vector<double>& x, int dimensio
                                       const std::string& where);
 
 // "threads 0 is out of range: expected 1..256", or nullopt for 1..kMaxThreads.
-std::optional<std::string> ThreadsError(int threads);
+std::optional<InputError> ThreadsError(int threads);
 // The default thread count of a command: the host's hardware threads, at most kMaxThreads (and
 // at least 1 when the host does not say).
 int DefaultThreads();

@@ -2,6 +2,8 @@
 
 #include <stdexcept>
 
+#include "objective/input_error.hpp"
+
 namespace gaitopt::objective {
 namespace {
 
@@ -27,7 +29,7 @@ std::vector<EvaluationField> EvaluationFields(const Problem& problem, const Eval
   const std::vector<std::string> constraints = problem.ConstraintNames();
   const std::vector<std::string> metrics = problem.MetricNames();
   if (e.constraints.size() != constraints.size() || e.metrics.size() != metrics.size()) {
-    throw std::invalid_argument(
+    throw objective::InputError(
         "evaluation of " + problem.Name() + " has " + std::to_string(e.constraints.size()) +
         " constraints and " + std::to_string(e.metrics.size()) + " metrics: expected " +
         std::to_string(constraints.size()) + " and " + std::to_string(metrics.size()));

@@ -63,22 +63,6 @@ constexpr double kTable2[sim::kJoints][sim::kSteps] = {
 
 }  // namespace
 
-std::optional<std::string> EncodingSettings::Validate() const {
-  std::ostringstream out;
-  if (!(std::isfinite(ks_min) && std::isfinite(ks_max) && ks_min >= 0 && ks_min < ks_max)) {
-    out << "ks range [" << ks_min << ", " << ks_max
-        << "] is invalid: expected 0 <= ks_min < ks_max";
-  } else if (!(std::isfinite(kd_min) && std::isfinite(kd_max) && kd_min >= 0 && kd_min < kd_max)) {
-    out << "kd range [" << kd_min << ", " << kd_max
-        << "] is invalid: expected 0 <= kd_min < kd_max";
-  } else if (!(std::isfinite(angle_range) && angle_range > 0 && angle_range <= 2)) {
-    out << "angle_range = " << angle_range << " rad is out of range: expected (0, 2]";
-  } else {
-    return std::nullopt;
-  }
-  return out.str();
-}
-
 const sim::Gait& ManualGait() {
   static const sim::Gait gait{FromPaperLayout(kTable1), 10.0, 0.8};
   return gait;

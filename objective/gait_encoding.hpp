@@ -23,9 +23,7 @@ struct EncodingSettings {
   double kd_min = 0.0, kd_max = 1.6;
   // Largest adjustment of a joint angle around the manual gait (x = 0 or 1), rad, (0, 2].
   double angle_range = 0.1;
-
-  // First problem in words, or nullopt when valid.
-  std::optional<std::string> Validate() const;
+  // The ranges are checked by GaitSettings::Validate() (objective/gait_settings.hpp).
 };
 
 // Table 1: the manually designed gait, ks = 10.0, kd = 0.8.

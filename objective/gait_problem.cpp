@@ -8,6 +8,7 @@
 
 #include "objective/gait_encoding.hpp"
 #include "objective/gait_json.hpp"
+#include "objective/input_error.hpp"
 #include "sim/instance.hpp"
 
 namespace gaitopt::objective {
@@ -27,9 +28,9 @@ double Fitness(double f_d, double f_s, const FitnessSettings& f) {
 namespace {
 
 void CheckSingleRobot(const GaitSettings& settings) {
-  if (auto problem = settings.Validate()) throw std::invalid_argument(*problem);
+  if (auto problem = settings.Validate()) throw *problem;
   if (settings.suite.robust != RobustMode::kNone) {
-    throw std::invalid_argument(
+    throw objective::InputError(
         "objective.robust = " + RobustModeText(settings.suite) +
         " asks for a robust objective over " + std::to_string(settings.suite.instances) +
         " robots, not one walk: walk one robot with objective.robust = none and "
@@ -52,7 +53,7 @@ GaitProblem::GaitProblem(const GaitSettings& settings, const sim::WalkResult& no
 }
 
 GaitProblem::GaitProblem(const GaitSettings& settings, RobustBase) : settings_(settings) {
-  if (auto problem = settings_.Validate()) throw std::invalid_argument(*problem);
+  if (auto problem = settings_.Validate()) throw *problem;
   Build(nullptr);  // instance 0: a robust mode needs objective.instance = 0
 }
 
@@ -68,11 +69,11 @@ void GaitProblem::Build(const sim::WalkResult* nominal_manual) {
     manual_ = sim::SimulateWalk(settings_.robot, settings_.sim, ManualGait());
   }
   if (manual_.failure != sim::Failure::kNone) {
-    throw std::invalid_argument("the manual gait's simulation failed under these settings (" +
+    throw objective::InputError("the manual gait's simulation failed under these settings (" +
                                 manual_.failure_reason + "): no d_m, s_m to normalize by");
   }
   if (!(manual_.distance_m > 0) || !(manual_.sway_m > 0)) {
-    throw std::invalid_argument(
+    throw objective::InputError(
         "the manual gait does not walk forward under these settings (d_m = " +
         std::to_string(manual_.distance_m) + " m, s_m = " + std::to_string(manual_.sway_m) +
         " m): eqs. (3)-(4) need d_m > 0 and s_m > 0");

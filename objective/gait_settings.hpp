@@ -7,7 +7,9 @@
 #include <utility>
 #include <vector>
 
+#include "objective/fields.hpp"
 #include "objective/gait_encoding.hpp"
+#include "objective/input_error.hpp"
 #include "sim/instance.hpp"
 #include "sim/spec.hpp"
 
@@ -28,9 +30,6 @@ struct FitnessSettings {
   double penalty_weight = 100.0;
   // Penalized value of a failed simulation (no fitness exists), finite.
   double failure_value = -100.0;
-
-  // First problem in words, or nullopt when valid.
-  std::optional<std::string> Validate() const;
 };
 
 // How a robust objective folds the fitness (and the constraint) over its robot instances.
@@ -61,8 +60,6 @@ struct SuiteSettings {
 
   // True when the settings differ from the nominal single robot (the keys are then recorded).
   bool Active() const { return instance != 0 || robust != RobustMode::kNone; }
-  // First problem in words (naming the objective.* key), or nullopt when valid.
-  std::optional<std::string> Validate() const;
 };
 
 // "none", "mean", "cvar:ALPHA" or "worst".
@@ -76,19 +73,21 @@ struct GaitSettings {
   FitnessSettings fitness;
   SuiteSettings suite;
 
-  // First problem in words, or nullopt when valid.
-  std::optional<std::string> Validate() const;
+  // The first problem, or nullopt when valid: every key's range (SettingKeys(); the error's
+  // field() names the key), then the relations between fields (ks_min < ks_max, k_du > k_dl,
+  // control_period a multiple of dt, a robust mode with instance 0, ...).
+  std::optional<InputError> Validate() const;
 };
 
-// One settable key ("sim.friction", "objective.angle_range", ...).
-struct SettingKey {
-  std::string key;
+// One settable key ("sim.friction", "objective.angle_range", ...): a field of GaitSettings
+// declared as the optimizers' options are (objective/fields.hpp). Its range is part of the
+// declaration (the sim ranges come from sim::RobotSpecRanges() and its siblings), and text is
+// parsed and range-checked once, when the key is set.
+struct SettingKey : Field<GaitSettings> {
+  // Unit of the value ("" for none).
   std::string unit;
-  std::string description;
-  // Current value as text.
-  std::function<std::string(const GaitSettings&)> get;
-  // Parses text into the field; returns a problem in words on a malformed value.
-  std::function<std::optional<std::string>(GaitSettings&, const std::string&)> set;
+  // Whether the value is a real number (a key a calibration can fit).
+  bool real = false;
   // Whether the key is part of the records of these settings (null: always). The suite's keys
   // are recorded only when the suite is active, so records without them stay as they were.
   std::function<bool(const GaitSettings&)> recorded;
@@ -99,9 +98,10 @@ const std::vector<SettingKey>& SettingKeys();
 // The recorded keys (SettingKey::recorded) with their values as text, in SettingKeys() order:
 // what run.json and manifest.json record and what rebuilds the settings.
 std::vector<std::pair<std::string, std::string>> RecordedSettings(const GaitSettings& settings);
-// Applies KEY=VALUE; returns the problem in words (unknown key, malformed value). Range checks
-// happen in GaitSettings::Validate().
-std::optional<std::string> ApplySetting(GaitSettings& settings, const std::string& key,
-                                        const std::string& value);
+// Applies KEY=VALUE: the error (its field() the key) for an unknown key or a value that is
+// malformed or out of the key's range, nullopt when applied. Relations between keys are checked
+// by GaitSettings::Validate().
+std::optional<InputError> ApplySetting(GaitSettings& settings, const std::string& key,
+                                       const std::string& value);
 
 }  // namespace gaitopt::objective

@@ -34,24 +34,27 @@ ObjectiveSpec ResolveObjective(const std::string& name, std::optional<int> dimen
   spec.objectives = entry.objectives;
   if (entry.walks) {
     if (dimension && *dimension != entry.dimension) {
-      throw InputError("dim " + std::to_string(*dimension) + " does not apply to " +
-                       (entry.objectives == 1 ? "the gait" : name) + ": its dimension is " +
-                       std::to_string(entry.dimension));
+      throw InputError("dim", "", "",
+                       "dim " + std::to_string(*dimension) + " does not apply to " +
+                           (entry.objectives == 1 ? "the gait" : name) + ": its dimension is " +
+                           std::to_string(entry.dimension));
     }
     spec.dimension = entry.dimension;
     spec.gait = GaitSettingsFrom(kv, rest);
     if (!entry.robust && spec.gait.suite.robust != RobustMode::kNone) {
-      throw InputError("objective " + name +
-                       " walks one robot: objective.robust = " + RobustModeText(spec.gait.suite) +
-                       " applies to the single-objective gait only");
+      throw InputError("objective", "", "",
+                       "objective " + name + " walks one robot: objective.robust = " +
+                           RobustModeText(spec.gait.suite) +
+                           " applies to the single-objective gait only");
     }
     spec.settings_text = RecordedSettings(spec.gait);
     return spec;
   }
   spec.dimension = dimension ? *dimension : kDefaultTestDimension;
   if (spec.dimension < entry.min_dimension || spec.dimension > 100000) {
-    throw InputError("dim " + std::to_string(spec.dimension) + " is out of range: expected " +
-                     std::to_string(entry.min_dimension) + "..100000 for " + name);
+    throw InputError("dim", "", "",
+                     "dim " + std::to_string(spec.dimension) + " is out of range: expected " +
+                         std::to_string(entry.min_dimension) + "..100000 for " + name);
   }
   for (const auto& [key, value] : kv) {
     if (IsObjectiveKey(key)) {
@@ -67,7 +70,7 @@ ObjectiveSpec ResolveObjective(const std::string& name, std::optional<int> dimen
 
 std::unique_ptr<Problem> MakeProblem(const ObjectiveSpec& spec) {
   const ObjectiveEntry* entry = FindObjective(spec.name);
-  if (!entry) throw InputError("objective '" + spec.name + "' is unknown");
+  if (!entry) throw InputError("objective", "", "", "objective '" + spec.name + "' is unknown");
   return entry->make(spec);
 }
 

@@ -100,7 +100,9 @@ std::vector<std::string> SplitList(const std::string& text, const std::string& w
 void CheckNoRepeats(const std::vector<std::string>& items, const std::string& what) {
   for (size_t i = 0; i < items.size(); ++i)
     for (size_t j = i + 1; j < items.size(); ++j)
-      if (items[i] == items[j]) throw InputError(what + " lists '" + items[i] + "' twice");
+      if (items[i] == items[j])
+        throw InputError(what, items[i], "each item once",
+                         what + " lists '" + items[i] + "' twice");
 }
 
 }  // namespace gaitopt::objective

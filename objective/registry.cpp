@@ -27,7 +27,8 @@ std::unique_ptr<Problem> MakeGait2(const ObjectiveSpec& spec) {
 }
 
 std::unique_ptr<Problem> MakeCalibration(const ObjectiveSpec& spec) {
-  if (!spec.calibration) throw InputError("objective calibration without its fit and targets");
+  if (!spec.calibration)
+    throw InputError("objective", "", "", "objective calibration without its fit and targets");
   return std::make_unique<CalibrationProblem>(spec.gait, spec.calibration->fit,
                                               spec.calibration->targets);
 }
@@ -103,7 +104,8 @@ std::string ListedObjectives() {
 const ObjectiveEntry& ObjectiveNamed(const std::string& name) {
   const ObjectiveEntry* e = FindObjective(name);
   if (!e || !e->listed)
-    throw InputError("objective '" + name + "' is unknown: expected " + ListedObjectives());
+    throw InputError("objective", "", "",
+                     "objective '" + name + "' is unknown: expected " + ListedObjectives());
   return *e;
 }
 

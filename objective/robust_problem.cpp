@@ -33,7 +33,7 @@ double RobustFold(const SuiteSettings& suite, std::vector<double> values, bool l
 
 RobustProblem::RobustProblem(const GaitSettings& settings) : GaitProblem(settings, RobustBase{}) {
   if (settings.suite.robust == RobustMode::kNone)
-    throw std::invalid_argument("RobustProblem needs objective.robust = mean, cvar:ALPHA or worst");
+    throw objective::InputError("RobustProblem needs objective.robust = mean, cvar:ALPHA or worst");
   GaitSettings one = settings;
   one.suite.robust = RobustMode::kNone;
   for (int k = 1; k <= settings.suite.instances; ++k) {

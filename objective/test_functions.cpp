@@ -5,6 +5,8 @@
 #include <stdexcept>
 #include <thread>
 
+#include "objective/input_error.hpp"
+
 namespace gaitopt::objective {
 
 std::optional<TestFunction> ParseTestFunction(const std::string& name) {
@@ -66,14 +68,15 @@ double TestProblem::ValueAt(const std::vector<double>& x) const {
 TestProblem MakeTestProblem(const std::string& name, int dim) {
   const auto function = ParseTestFunction(name);
   if (!function) {
-    throw std::invalid_argument(
+    throw objective::InputError(
         "test function '" + name +
         "' is unknown: expected sphere, ellipsoid, rosenbrock, rastrigin or sleep");
   }
   const int min_dim = *function == TestFunction::kRosenbrock ? 2 : 1;
   if (dim < min_dim || dim > 100000) {
-    throw std::invalid_argument("dim " + std::to_string(dim) + " is out of range: expected " +
-                                std::to_string(min_dim) + "..100000 for " + name);
+    throw objective::InputError("dim", "", "",
+                                "dim " + std::to_string(dim) + " is out of range: expected " +
+                                    std::to_string(min_dim) + "..100000 for " + name);
   }
   return TestProblem(*function, dim);
 }

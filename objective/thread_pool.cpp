@@ -4,11 +4,14 @@
 #include <stdexcept>
 #include <string>
 
+#include "objective/input_error.hpp"
+
 namespace gaitopt::objective {
 
 ThreadPool::ThreadPool(int threads) : threads_(threads) {
   if (threads < 1)
-    throw std::invalid_argument("threads = " + std::to_string(threads) + ": expected >= 1");
+    throw objective::InputError("threads", "", "",
+                                "threads = " + std::to_string(threads) + ": expected >= 1");
   if (threads > 1)
     for (int i = 0; i < threads; ++i) workers_.emplace_back([this] { WorkerLoop(); });
 }

@@ -8,7 +8,7 @@
 
 namespace gaitopt::optimizers {
 
-std::optional<std::string> CeresOptions::Validate() const {
+std::optional<objective::InputError> CeresOptions::Validate() const {
   return ValidateFields("ceres", CeresFields(), *this);
 }
 

@@ -1,6 +1,7 @@
 // Local refinement with Ceres' line-search minimizer (L-BFGS) and central differences.
 #pragma once
 
+#include "objective/input_error.hpp"
 #include "optimizers/optimizer.hpp"
 #include "optimizers/options.hpp"
 
@@ -17,7 +18,7 @@ struct CeresOptions {
   double probe_sigma = 0.02;
 
   // The first option out of its range, in words, or nullopt.
-  std::optional<std::string> Validate() const;
+  std::optional<objective::InputError> Validate() const;
 };
 
 const std::vector<OptionField<CeresOptions>>& CeresFields();

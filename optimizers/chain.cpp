@@ -4,7 +4,7 @@
 
 namespace gaitopt::optimizers {
 
-std::optional<std::string> ChainOptions::Validate() const {
+std::optional<objective::InputError> ChainOptions::Validate() const {
   return ValidateFields("chain", ChainFields(), *this);
 }
 

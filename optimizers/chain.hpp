@@ -3,6 +3,7 @@
 
 #include <memory>
 
+#include "objective/input_error.hpp"
 #include "optimizers/optimizer.hpp"
 #include "optimizers/options.hpp"
 
@@ -13,7 +14,7 @@ struct ChainOptions {
   double split = 0.8;
 
   // The first option out of its range, in words, or nullopt.
-  std::optional<std::string> Validate() const;
+  std::optional<objective::InputError> Validate() const;
 };
 
 const std::vector<OptionField<ChainOptions>>& ChainFields();

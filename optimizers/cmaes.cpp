@@ -10,7 +10,7 @@
 
 namespace gaitopt::optimizers {
 
-std::optional<std::string> CmaesOptions::Validate() const {
+std::optional<objective::InputError> CmaesOptions::Validate() const {
   return ValidateFields("cmaes", CmaesFields(), *this);
 }
 

@@ -1,6 +1,7 @@
 // CMA-ES with Hansen's tutorial defaults, optional IPOP restarts, on the box [0,1]^n.
 #pragma once
 
+#include "objective/input_error.hpp"
 #include "optimizers/optimizer.hpp"
 #include "optimizers/options.hpp"
 
@@ -20,7 +21,7 @@ struct CmaesOptions {
   double tolx = 1e-11;
 
   // The first option out of its range, in words, or nullopt.
-  std::optional<std::string> Validate() const;
+  std::optional<objective::InputError> Validate() const;
 };
 
 const std::vector<OptionField<CmaesOptions>>& CmaesFields();

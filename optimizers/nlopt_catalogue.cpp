@@ -4,6 +4,7 @@
 #include <cstring>
 #include <stdexcept>
 
+#include "objective/input_error.hpp"
 #include "optimizers/nlopt_runner.hpp"
 
 namespace gaitopt::optimizers {
@@ -221,7 +222,7 @@ OptimizerEntry Entry(const std::string& name, const std::string& summary,
 
 }  // namespace
 
-std::optional<std::string> NloptOptions::Validate() const {
+std::optional<objective::InputError> NloptOptions::Validate() const {
   return ValidateFields("", {PopulationField(), XtolField(), LocalField(), LocalXtolField()},
                         *this);
 }
@@ -264,7 +265,7 @@ std::unique_ptr<Optimizer> MakeNloptOptimizer(const std::string& name,
     return std::make_unique<NloptOptimizer>(row, nullptr,
                                             ApplyFields(name, Fields(row, nullptr), settings));
   }
-  throw std::invalid_argument("unknown optimizer '" + name + "'");
+  throw objective::InputError("unknown optimizer '" + name + "'");
 }
 
 }  // namespace gaitopt::optimizers

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "objective/input_error.hpp"
 #include "optimizers/entry.hpp"
 #include "optimizers/optimizer.hpp"
 #include "optimizers/options.hpp"
@@ -32,7 +33,7 @@ struct NloptOptions {
 
   // The first field out of its range (named with its value and the expected range), or
   // nullopt. Every field is checked, also those a row does not use.
-  std::optional<std::string> Validate() const;
+  std::optional<objective::InputError> Validate() const;
 };
 
 // The registry entries of every catalogue algorithm built into this NLopt ("nlopt.GN_DIRECT_L",

@@ -4,7 +4,7 @@
 
 namespace gaitopt::optimizers {
 
-std::optional<std::string> RandomSearchOptions::Validate() const {
+std::optional<objective::InputError> RandomSearchOptions::Validate() const {
   return ValidateFields("random", RandomSearchFields(), *this);
 }
 

@@ -1,6 +1,7 @@
 // Uniform random search: the floor that every optimizer must beat.
 #pragma once
 
+#include "objective/input_error.hpp"
 #include "optimizers/optimizer.hpp"
 #include "optimizers/options.hpp"
 
@@ -11,7 +12,7 @@ struct RandomSearchOptions {
   int batch = 16;
 
   // The first option out of its range, in words, or nullopt.
-  std::optional<std::string> Validate() const;
+  std::optional<objective::InputError> Validate() const;
 };
 
 // The option fields of RandomSearchOptions.

@@ -3,6 +3,7 @@
 #include <functional>
 #include <stdexcept>
 
+#include "objective/input_error.hpp"
 #include "objective/parse.hpp"
 #include "optimizers/ceres_refine.hpp"
 #include "optimizers/chain.hpp"
@@ -94,7 +95,7 @@ const Registered& Find(const std::string& name) {
     if (r.entry.name == name) return r;
   std::vector<std::string> names;
   for (const auto& r : Table()) names.push_back(r.entry.name);
-  throw std::invalid_argument("unknown optimizer '" + name + "'" +
+  throw objective::InputError("unknown optimizer '" + name + "'" +
                               objective::DidYouMean(name, names) + ": expected one of " +
                               KnownNames());
 }
@@ -117,7 +118,7 @@ std::unique_ptr<Optimizer> MakeOptimizer(const std::string& spec, const OptionVa
   if (gt == std::string::npos) return Find(spec).make(settings);
   const std::string first = spec.substr(0, gt), second = spec.substr(gt + 1);
   if (second.find('>') != std::string::npos) {
-    throw std::invalid_argument("optimizer '" + spec + "': a chain joins exactly two (A>B)");
+    throw objective::InputError("optimizer '" + spec + "': a chain joins exactly two (A>B)");
   }
   return std::make_unique<Chain>(Find(first).make(settings), Find(second).make(settings),
                                  ApplyFields("chain", ChainFields(), settings));
@@ -143,7 +144,7 @@ void CheckOptimizerSettings(const std::vector<std::string>& specs, const OptionV
     if (!used) {
       std::string names;
       for (const auto& s : specs) names += (names.empty() ? "" : ", ") + s;
-      throw std::invalid_argument("setting '" + key + "' names no optimizer of this run (" + names +
+      throw objective::InputError("setting '" + key + "' names no optimizer of this run (" + names +
                                   "); keys start with sim., objective., or an optimizer's name");
     }
   }
@@ -151,10 +152,10 @@ void CheckOptimizerSettings(const std::vector<std::string>& specs, const OptionV
     const auto optimizer = MakeOptimizer(spec, settings);  // validates keys and values
     if (objective) {
       if (auto problem = ObjectivesError(*optimizer, objective->first, objective->second))
-        throw std::invalid_argument(*problem);
+        throw objective::InputError(*problem);
     }
     if (!dimension) continue;
-    if (auto problem = optimizer->CheckDimension(*dimension)) throw std::invalid_argument(*problem);
+    if (auto problem = optimizer->CheckDimension(*dimension)) throw objective::InputError(*problem);
   }
 }
 

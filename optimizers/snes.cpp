@@ -8,7 +8,7 @@
 
 namespace gaitopt::optimizers {
 
-std::optional<std::string> SnesOptions::Validate() const {
+std::optional<objective::InputError> SnesOptions::Validate() const {
   return ValidateFields("snes", SnesFields(), *this);
 }
 

@@ -3,6 +3,7 @@
 // Wierstra et al., JMLR 15 (2014), Table 1.
 #pragma once
 
+#include "objective/input_error.hpp"
 #include "optimizers/optimizer.hpp"
 #include "optimizers/options.hpp"
 
@@ -29,7 +30,7 @@ struct SnesOptions {
   // Restart from a uniform random point when the largest step size falls below this.
   double tolx = 1e-11;
 
-  std::optional<std::string> Validate() const;
+  std::optional<objective::InputError> Validate() const;
 };
 
 const std::vector<OptionField<SnesOptions>>& SnesFields();

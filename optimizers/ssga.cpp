@@ -6,10 +6,14 @@
 
 namespace gaitopt::optimizers {
 
-std::optional<std::string> SsgaOptions::Validate() const {
+std::optional<objective::InputError> SsgaOptions::Validate() const {
   if (auto problem = ValidateFields("ssga", SsgaFields(), *this)) return problem;
   const int replaced = std::max(1, static_cast<int>(preplacement * population));
-  if (replaced > population) return "ssga: more replaced than the population holds";
+  if (replaced > population) {
+    return objective::InputError("ssga.preplacement", objective::FormatNumber(preplacement),
+                                 "at most the population",
+                                 "ssga.preplacement: more replaced than the population holds");
+  }
   return std::nullopt;
 }
 

@@ -1,6 +1,7 @@
 // The paper's optimizer: GALib's steady-state GA (GASteadyStateGA) on real genes in [0,1].
 #pragma once
 
+#include "objective/input_error.hpp"
 #include "optimizers/optimizer.hpp"
 #include "optimizers/options.hpp"
 
@@ -26,7 +27,7 @@ struct SsgaOptions {
   // Put the centre point (the manual gait) into the initial population.
   bool include_centre = false;
 
-  std::optional<std::string> Validate() const;
+  std::optional<objective::InputError> Validate() const;
 };
 
 const std::vector<OptionField<SsgaOptions>>& SsgaFields();

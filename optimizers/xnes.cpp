@@ -8,7 +8,7 @@
 
 namespace gaitopt::optimizers {
 
-std::optional<std::string> XnesOptions::Validate() const {
+std::optional<objective::InputError> XnesOptions::Validate() const {
   return ValidateFields("xnes", XnesFields(), *this);
 }
 

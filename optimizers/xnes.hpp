@@ -2,6 +2,7 @@
 // Wierstra et al., "Natural Evolution Strategies", JMLR 15 (2014), Table 1.
 #pragma once
 
+#include "objective/input_error.hpp"
 #include "optimizers/optimizer.hpp"
 #include "optimizers/options.hpp"
 
@@ -34,7 +35,7 @@ struct XnesOptions {
   // Restart from a uniform random point when sigma * max row norm of B falls below this.
   double tolx = 1e-11;
 
-  std::optional<std::string> Validate() const;
+  std::optional<objective::InputError> Validate() const;
 };
 
 const std::vector<OptionField<XnesOptions>>& XnesFields();

@@ -132,7 +132,7 @@ py::dict ToColumns(const Problem& problem, const std::vector<Evaluation>& es) {
 
 // threads, checked by the library's rule (ValueError otherwise).
 int CheckThreads(int threads) {
-  if (auto problem = objective::ThreadsError(threads)) throw py::value_error(*problem);
+  if (auto problem = objective::ThreadsError(threads)) throw py::value_error(problem->what());
   return threads;
 }
 

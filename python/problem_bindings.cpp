@@ -58,9 +58,9 @@ objective::GaitSettings GaitSettingsOf(const py::kwargs& kwargs) {
     std::string name = SettingKey(py::str(key));
     if (name == "instance" || name == "robust" || name == "instances") name = "objective." + name;
     if (auto error = objective::ApplySetting(settings, name, SettingText(value)))
-      throw py::value_error(*error);
+      throw py::value_error(error->what());
   }
-  if (auto error = settings.Validate()) throw py::value_error(*error);
+  if (auto error = settings.Validate()) throw py::value_error(error->what());
   return settings;
 }
 

@@ -3,7 +3,7 @@
 # reports (ranked_table, ioh_export) and pages (walk_page, report_page). It links no runner.
 add_library(gaitopt_results STATIC
   figures.cpp files.cpp folder_identity.cpp hypervolume.cpp ioh_export.cpp manifest.cpp ranked_table.cpp
-  record_json.cpp report_page.cpp run_files.cpp run_folder.cpp share.cpp statistics.cpp tools.cpp walk_media.cpp
+  record_json.cpp report_page.cpp reporter.cpp run_files.cpp run_folder.cpp share.cpp statistics.cpp tools.cpp walk_media.cpp
   summary_statistics.cpp
   walk_page.cpp)
 add_library(gaitopt::results ALIAS gaitopt_results)
@@ -17,6 +17,6 @@ target_compile_definitions(gaitopt_results PRIVATE
   GAITOPT_BUILD_TYPE="${CMAKE_BUILD_TYPE}"
   GAITOPT_COMPILER="${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION}")
 install(FILES campaign_report.hpp figures.hpp files.hpp folder_identity.hpp hypervolume.hpp ioh_export.hpp
-  manifest.hpp ranked_table.hpp report_page.hpp run_files.hpp run_folder.hpp share.hpp statistics.hpp tools.hpp walk_media.hpp
+  manifest.hpp ranked_table.hpp report_page.hpp reporter.hpp run_files.hpp run_folder.hpp share.hpp statistics.hpp tools.hpp walk_media.hpp
   summary_statistics.hpp walk_page.hpp
   DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/gaitopt/results)

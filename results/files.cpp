@@ -55,11 +55,13 @@ void CheckFreshOutput(const std::string& out) {
   std::error_code ec;
   if (fs::exists(out, ec)) {
     if (!fs::is_directory(out, ec))
-      throw objective::InputError("out '" + out + "' exists and is not a folder");
+      throw objective::InputError("out", "", "", "out '" + out + "' exists and is not a folder");
     if (!fs::is_empty(out, ec)) {
-      throw objective::InputError("out '" + out + "' already holds files" +
-                                  (fs::exists(fs::path(out) / "run.json") ? " (another run)" : "") +
-                                  ": choose a new folder; existing results are never overwritten");
+      throw objective::InputError(
+          "out", "", "",
+          "out '" + out + "' already holds files" +
+              (fs::exists(fs::path(out) / "run.json") ? " (another run)" : "") +
+              ": choose a new folder; existing results are never overwritten");
     }
   }
 }

@@ -58,7 +58,7 @@ nlohmann::json PrepareResultFolder(std::string* out, const nlohmann::json& ident
   std::error_code ec;
   if (fs::exists(*out, ec)) {
     if (!fs::is_directory(*out, ec))
-      throw InputError("out '" + *out + "' exists and is not a folder");
+      throw InputError("out", "", "", "out '" + *out + "' exists and is not a folder");
     const fs::path path = fs::path(*out) / kind.file;
     if (fs::exists(path)) {
       std::ifstream in(path);
@@ -72,17 +72,19 @@ nlohmann::json PrepareResultFolder(std::string* out, const nlohmann::json& ident
       const nlohmann::json old_identity = kind.identity_of(recorded, path.string());
       if (old_identity == identity) return recorded;  // resume
       if (!fresh) {
-        throw InputError("out '" + *out + "' holds a " + kind.what +
-                         " with a different configuration in " + path.string() + " (" +
-                         ConfigDifference(old_identity, identity) +
-                         "): use the same options to resume it, another --out, or --fresh to "
-                         "start afresh in a new folder next to it");
+        throw InputError("out", "", "",
+                         "out '" + *out + "' holds a " + kind.what +
+                             " with a different configuration in " + path.string() + " (" +
+                             ConfigDifference(old_identity, identity) +
+                             "): use the same options to resume it, another --out, or --fresh to "
+                             "start afresh in a new folder next to it");
       }
       *out = FreshSibling(*out);
     } else if (!fs::is_empty(*out, ec)) {
       if (!fresh) {
-        throw InputError("out '" + *out + "' is not empty and holds no " + kind.what +
-                         ": choose a new folder (or --fresh)");
+        throw InputError("out", "", "",
+                         "out '" + *out + "' is not empty and holds no " + kind.what +
+                             ": choose a new folder (or --fresh)");
       }
       *out = FreshSibling(*out);
     }

@@ -88,8 +88,11 @@ std::string SummaryTable(const std::string& campaign) {
 
 }  // namespace
 
-std::optional<std::string> ReportPageSpec::Validate() const {
-  if (campaign.empty()) return "campaign is empty: expected a campaign folder";
+std::optional<objective::InputError> ReportPageSpec::Validate() const {
+  if (campaign.empty()) {
+    return objective::FieldError("campaign", "", "a campaign folder",
+                                 " is empty: expected a campaign folder");
+  }
   if (!viewer.replays.empty())
     if (auto problem = viewer.Validate()) return problem;
   return std::nullopt;

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "objective/gait_settings.hpp"
+#include "objective/input_error.hpp"
 #include "results/walk_page.hpp"
 
 namespace gaitopt::results {
@@ -22,7 +23,7 @@ struct ReportPageSpec {
   WalkPageSpec viewer;
 
   // The first problem in words, or nullopt when valid.
-  std::optional<std::string> Validate() const;
+  std::optional<objective::InputError> Validate() const;
 };
 
 // The campaign's best finished run by final best feasible value (in the campaign's sense).

@@ -156,14 +156,16 @@ std::vector<double> ReadRunBest(const std::string& run_folder) {
   const fs::path best = fs::path(run_folder) / "best.json";
   if (!fs::exists(run_folder))
     throw objective::InputError(
+        "run", "", "",
         "run '" + run_folder + "' does not exist: expected a run folder (DIR/runs/OPTIMIZER/SEED)");
   if (!fs::is_directory(run_folder))
     throw objective::InputError(
+        "run", "", "",
         "run '" + run_folder +
-        "' is not a folder: expected a run folder (DIR/runs/OPTIMIZER/SEED)");
+            "' is not a folder: expected a run folder (DIR/runs/OPTIMIZER/SEED)");
   if (!fs::exists(best))
-    throw objective::InputError("run '" + run_folder +
-                                "' holds no best.json: expected a run folder");
+    throw objective::InputError(
+        "run", "", "", "run '" + run_folder + "' holds no best.json: expected a run folder");
   std::ifstream in(best);
   nlohmann::json j;
   try {

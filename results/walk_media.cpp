@@ -48,14 +48,16 @@ void RenderVideo(const std::string& page_path, const std::string& out, const std
 
 WalkLayout ParseWalkLayout(const std::string& text) {
   if (text == "ghost") return WalkLayout::kGhost;
-  if (text != "side") throw InputError("layout '" + text + "' is invalid: expected side or ghost");
+  if (text != "side")
+    throw InputError("layout", "", "", "layout '" + text + "' is invalid: expected side or ghost");
   return WalkLayout::kSideBySide;
 }
 
 void CheckWalkOutputs(const WalkOutputs& o) {
   if (!(o.fps > 0 && o.fps <= kMaxFps))
-    throw InputError("fps " + objective::FormatNumber(o.fps) + " is invalid: expected (0, " +
-                     objective::FormatNumber(kMaxFps) + "]");
+    throw InputError("fps", "", "",
+                     "fps " + objective::FormatNumber(o.fps) + " is invalid: expected (0, " +
+                         objective::FormatNumber(kMaxFps) + "]");
   if (!o.html.empty()) CheckNewFile("html", o.html, ".html");
   if (!o.video.empty()) CheckNewFile("video", o.video, ".mp4");
   if (!o.gif.empty()) CheckNewFile("gif", o.gif, ".gif");

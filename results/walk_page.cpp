@@ -231,17 +231,20 @@ std::string PageFrom(const WalkPageSpec& spec, const std::string& data) {
 
 }  // namespace
 
-std::optional<std::string> WalkPageSpec::Validate() const {
-  if (replays.empty()) return "no replay folder given: expected 1 to 6";
+std::optional<objective::InputError> WalkPageSpec::Validate() const {
+  if (replays.empty()) return objective::InputError("no replay folder given: expected 1 to 6");
   if (replays.size() > kMaxGaits)
-    return std::to_string(replays.size()) + " replay folders: expected 1 to 6";
+    return objective::InputError(std::to_string(replays.size()) +
+                                 " replay folders: expected 1 to 6");
   if (!labels.empty() && labels.size() != replays.size()) {
-    return std::to_string(labels.size()) + " labels for " + std::to_string(replays.size()) +
-           " replays: expected one each";
+    return objective::InputError(std::to_string(labels.size()) + " labels for " +
+                                 std::to_string(replays.size()) + " replays: expected one each");
   }
-  if (!(fps > 0 && fps <= kMaxFps))
-    return "fps " + objective::FormatNumber(fps) + " is invalid: expected (0, " +
-           objective::FormatNumber(kMaxFps) + "]";
+  if (!(fps > 0 && fps <= kMaxFps)) {
+    const std::string v = objective::FormatNumber(fps);
+    const std::string expected = "(0, " + objective::FormatNumber(kMaxFps) + "]";
+    return objective::FieldError("fps", v, expected, " " + v + " is invalid: expected " + expected);
+  }
   return std::nullopt;
 }
 

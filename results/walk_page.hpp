@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "objective/input_error.hpp"
+
 namespace gaitopt::results {
 
 // How several gaits share the scene.
@@ -35,7 +37,7 @@ struct WalkPageSpec {
   std::string viewer_dir;
 
   // The first problem in words, or nullopt when valid.
-  std::optional<std::string> Validate() const;
+  std::optional<objective::InputError> Validate() const;
 };
 
 // The viewer's data as JSON text: per gait its label, the 16 parts' shapes and sizes (from

@@ -27,25 +27,30 @@ double Scaled(std::mt19937_64& rng, double nominal, double spread) {
   return nominal * (1.0 + spread * (2.0 * Uniform01(rng) - 1.0));
 }
 
-std::optional<std::string> CheckRange(const char* name, double value, double hi) {
-  if (std::isfinite(value) && value >= 0 && value <= hi) return std::nullopt;
-  std::ostringstream out;
-  out << name << " = " << value << " is out of range: expected [0, " << hi << "]";
-  return out.str();
-}
-
 }  // namespace
 
+const std::vector<RealRange<InstanceRanges>>& InstanceRangeLimits() {
+  using I = InstanceRanges;
+  static const std::vector<RealRange<I>> limits = {
+      {"friction_spread", &I::friction_spread, 0, 0.9, true, true, ""},
+      {"slip_spread", &I::slip_spread, 0, 0.9, true, true, ""},
+      {"mass_spread", &I::mass_spread, 0, 0.5, true, true, ""},
+      {"servo_spread", &I::servo_spread, 0, 0.5, true, true, ""},
+      {"filter_spread", &I::filter_spread, 0, 0.9, true, true, ""},
+      {"max_slope", &I::max_slope, 0, 0.26, true, true, "rad"},
+      {"max_joint_offset", &I::max_joint_offset, 0, 0.1, true, true, "rad"},
+  };
+  return limits;
+}
+
 std::optional<std::string> InstanceRanges::Validate() const {
-  const struct {
-    const char* name;
-    double value, hi;
-  } checks[] = {{"friction_spread", friction_spread, 0.9},  {"slip_spread", slip_spread, 0.9},
-                {"mass_spread", mass_spread, 0.5},          {"servo_spread", servo_spread, 0.5},
-                {"filter_spread", filter_spread, 0.9},      {"max_slope", max_slope, 0.26},
-                {"max_joint_offset", max_joint_offset, 0.1}};
-  for (const auto& c : checks)
-    if (auto problem = CheckRange(c.name, c.value, c.hi)) return problem;
+  for (const auto& r : InstanceRangeLimits()) {
+    const double v = this->*r.member;
+    if (std::isfinite(v) && v >= r.lo && v <= r.hi) continue;
+    std::ostringstream out;
+    out << r.name << " = " << v << " is out of range: expected [0, " << r.hi << "]";
+    return out.str();
+  }
   return std::nullopt;
 }
 

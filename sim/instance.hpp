@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "sim/spec.hpp"
 
@@ -37,9 +38,13 @@ struct InstanceRanges {
   // Largest servo zero offset, rad, [0, 0.1]; each of the 9 servos independently.
   double max_joint_offset = 0.03490658503988659;  // 2 degrees
 
-  // First problem in words (naming the field), or nullopt when valid.
+  // First problem in words (naming the field), or nullopt when valid: the ranges of
+  // InstanceRangeLimits().
   std::optional<std::string> Validate() const;
 };
+
+// The valid range of each member of InstanceRanges, [0, hi], in settings-key order.
+const std::vector<RealRange<InstanceRanges>>& InstanceRangeLimits();
 
 // Robot instance `instance` (>= 0) of `nominal`: instance 0 is `nominal` itself, bit for bit.
 // A pure function: the draws come from std::mt19937_64 (fully specified by the C++ standard)

@@ -8,14 +8,15 @@
 namespace gaitopt::sim {
 namespace {
 
-// Checks lo < value <= hi (or lo <= value when lo_inclusive) and describes a violation.
-std::optional<std::string> Check(const char* name, double value, double lo, double hi,
-                                 bool lo_inclusive, const char* unit) {
-  const bool ok = std::isfinite(value) && (lo_inclusive ? value >= lo : value > lo) && value <= hi;
+// Checks a value against its range and describes a violation.
+template <typename S>
+std::optional<std::string> Check(const RealRange<S>& r, double value) {
+  const bool ok = std::isfinite(value) && (r.lo_inclusive ? value >= r.lo : value > r.lo) &&
+                  (r.hi_inclusive ? value <= r.hi : value < r.hi);
   if (ok) return std::nullopt;
   std::ostringstream out;
-  out << name << " = " << value << " is out of range: expected " << (lo_inclusive ? "[" : "(") << lo
-      << ", " << hi << "]" << (unit[0] ? " " : "") << unit;
+  out << r.name << " = " << value << " is out of range: expected " << (r.lo_inclusive ? "[" : "(")
+      << r.lo << ", " << r.hi << (r.hi_inclusive ? "]" : ")") << (r.unit[0] ? " " : "") << r.unit;
   return out.str();
 }
 
@@ -33,47 +34,70 @@ int StepCount(double duration, double dt) {
 
 }  // namespace
 
-std::optional<std::string> RobotSpec::Validate() const {
+const std::vector<RealRange<RobotSpec>>& RobotSpecRanges() {
   constexpr double kInf = 1e300;
-  const struct {
-    const char* name;
-    double value, lo, hi;
-    bool lo_inclusive;
-    const char* unit;
-  } checks[] = {
-      {"body_circumradius", body_circumradius, 0.02, 0.5, false, "m"},
-      {"body_thickness", body_thickness, 0.0, 0.1, false, "m"},
-      {"body_mass", body_mass, 0.0, kInf, false, "kg"},
-      {"mount_height", mount_height, 0.0, 0.2, false, "m"},
-      {"mount_mass", mount_mass, 0.0, kInf, false, "kg"},
-      {"link1_length", link1_length, 0.0, 0.2, false, "m"},
-      {"link1_mass", link1_mass, 0.0, kInf, false, "kg"},
-      {"link2_length", link2_length, 0.0, 0.3, false, "m"},
-      {"link2_mass", link2_mass, 0.0, kInf, false, "kg"},
-      {"link3_length", link3_length, 0.0, 0.3, false, "m"},
-      {"link3_mass", link3_mass, 0.0, kInf, false, "kg"},
-      {"knee_axis_sign", knee_axis_sign, -1.0, 1.0, true, ""},
-      {"foot_radius", foot_radius, 0.0, 0.05, false, "m"},
-      {"foot_mass", foot_mass, 0.0, kInf, false, "kg"},
-      {"servo_max_torque", servo_max_torque, 0.0, kInf, false, "N*m"},
-      {"servo_max_speed", servo_max_speed, 0.0, kInf, false, "rad/s"},
-      {"velocity_filter_time_constant", velocity_filter_time_constant, 0.0, 1.0, true, "s"},
-      {"joint_limit", joint_limit, 0.0, M_PI, false, "rad"},
-      {"friction", friction, 0.0, kInf, true, ""},
-      {"contact_slip", contact_slip, 0.0, kInf, true, "m/(N*s)"},
-      {"contact_stiffness", contact_stiffness, 0.0, kInf, false, "N/m"},
-      {"contact_damping", contact_damping, 0.0, kInf, true, "N*s/m"},
-      {"gravity", gravity, 0.0, kInf, false, "m/s^2"},
-      {"ground_slope", ground_slope, 0.0, M_PI / 6, true, "rad"},
-      {"ground_slope_direction", ground_slope_direction, -kInf, kInf, true, "rad"},
+  using R = RobotSpec;
+  static const std::vector<RealRange<R>> ranges = {
+      {"body_circumradius", &R::body_circumradius, 0.02, 0.5, false, true, "m"},
+      {"body_thickness", &R::body_thickness, 0.0, 0.1, false, true, "m"},
+      {"body_mass", &R::body_mass, 0.0, kInf, false, true, "kg"},
+      {"mount_height", &R::mount_height, 0.0, 0.2, false, true, "m"},
+      {"mount_mass", &R::mount_mass, 0.0, kInf, false, true, "kg"},
+      {"link1_length", &R::link1_length, 0.0, 0.2, false, true, "m"},
+      {"link1_mass", &R::link1_mass, 0.0, kInf, false, true, "kg"},
+      {"link2_length", &R::link2_length, 0.0, 0.3, false, true, "m"},
+      {"link2_mass", &R::link2_mass, 0.0, kInf, false, true, "kg"},
+      {"link3_length", &R::link3_length, 0.0, 0.3, false, true, "m"},
+      {"link3_mass", &R::link3_mass, 0.0, kInf, false, true, "kg"},
+      {"knee_axis_sign", &R::knee_axis_sign, -1.0, 1.0, true, true, ""},
+      {"foot_radius", &R::foot_radius, 0.0, 0.05, false, true, "m"},
+      {"foot_mass", &R::foot_mass, 0.0, kInf, false, true, "kg"},
+      {"servo_max_torque", &R::servo_max_torque, 0.0, kInf, false, true, "N*m"},
+      {"servo_max_speed", &R::servo_max_speed, 0.0, kInf, false, true, "rad/s"},
+      {"velocity_filter_time_constant", &R::velocity_filter_time_constant, 0.0, 1.0, true, true,
+       "s"},
+      {"joint_limit", &R::joint_limit, 0.0, M_PI, false, true, "rad"},
+      {"friction", &R::friction, 0.0, kInf, true, true, ""},
+      {"contact_slip", &R::contact_slip, 0.0, kInf, true, true, "m/(N*s)"},
+      {"contact_stiffness", &R::contact_stiffness, 0.0, kInf, false, true, "N/m"},
+      {"contact_damping", &R::contact_damping, 0.0, kInf, true, true, "N*s/m"},
+      {"gravity", &R::gravity, 0.0, kInf, false, true, "m/s^2"},
+      {"ground_slope", &R::ground_slope, 0.0, M_PI / 6, true, true, "rad"},
+      {"ground_slope_direction", &R::ground_slope_direction, -kInf, kInf, true, true, "rad"},
   };
-  for (const auto& c : checks) {
-    if (auto problem = Check(c.name, c.value, c.lo, c.hi, c.lo_inclusive, c.unit)) return problem;
+  return ranges;
+}
+
+const std::vector<RealRange<SimSettings>>& SimSettingsRanges() {
+  using S = SimSettings;
+  static const std::vector<RealRange<S>> ranges = {
+      {"dt", &S::dt, kMinDt, 0.02, true, true, "s"},
+      {"control_period", &S::control_period, 0.0, 0.05, false, true, "s"},
+      {"quickstep_sor", &S::quickstep_sor, 0.0, 2.0, false, false, ""},
+      {"step_time", &S::step_time, 0.0, 10.0, false, true, "s"},
+      {"settle_time", &S::settle_time, 0.0, 10.0, true, true, "s"},
+      {"flip_tilt", &S::flip_tilt, 0.0, M_PI, false, true, "rad"},
+  };
+  return ranges;
+}
+
+const std::vector<IntRange<SimSettings>>& SimSettingsIntRanges() {
+  using S = SimSettings;
+  static const std::vector<IntRange<S>> ranges = {
+      {"quickstep_iterations", &S::quickstep_iterations, 1, 1000},
+      {"cycles", &S::cycles, 1, 100},
+  };
+  return ranges;
+}
+
+std::optional<std::string> RobotSpec::Validate() const {
+  for (const auto& r : RobotSpecRanges()) {
+    if (auto problem = Check(r, this->*r.member)) return problem;
   }
   for (int j = 0; j < kJoints; ++j) {
     const std::string name = "joint_zero_offset[" + std::to_string(j) + "]";
-    if (auto problem = Check(name.c_str(), joint_zero_offset[j], -0.2, 0.2, true, "rad"))
-      return problem;
+    const RealRange<RobotSpec> offset{name.c_str(), nullptr, -0.2, 0.2, true, true, "rad"};
+    if (auto problem = Check(offset, joint_zero_offset[j])) return problem;
   }
   if (knee_axis_sign != 1.0 && knee_axis_sign != -1.0) {
     return "knee_axis_sign = " + std::to_string(knee_axis_sign) + " is invalid: expected 1 or -1";
@@ -91,24 +115,17 @@ double RobotSpec::StandingHeight() const {
 }
 
 std::optional<std::string> SimSettings::Validate() const {
-  if (auto p = Check("dt", dt, kMinDt, 0.02, true, "s")) return p;
-  if (quickstep_iterations < 1 || quickstep_iterations > 1000) {
-    return "quickstep_iterations = " + std::to_string(quickstep_iterations) +
-           " is out of range: expected an integer in [1, 1000]";
+  for (const auto& r : SimSettingsRanges()) {
+    if (auto problem = Check(r, this->*r.member)) return problem;
   }
-  if (!(quickstep_sor > 0 && quickstep_sor < 2)) {
-    std::ostringstream out;
-    out << "quickstep_sor = " << quickstep_sor << " is out of range: expected (0, 2)";
-    return out.str();
+  for (const auto& r : SimSettingsIntRanges()) {
+    const int v = this->*r.member;
+    if (v < r.lo || v > r.hi) {
+      return std::string(r.name) + " = " + std::to_string(v) +
+             " is out of range: expected an integer in [" + std::to_string(r.lo) + ", " +
+             std::to_string(r.hi) + "]";
+    }
   }
-  if (auto p = Check("step_time", step_time, 0.0, 10.0, false, "s")) return p;
-  if (auto p = Check("settle_time", settle_time, 0.0, 10.0, true, "s")) return p;
-  if (cycles < 1 || cycles > 100) {
-    return "cycles = " + std::to_string(cycles) +
-           " is out of range: expected an integer in [1, 100]";
-  }
-  if (auto p = Check("flip_tilt", flip_tilt, 0.0, M_PI, false, "rad")) return p;
-  if (auto p = Check("control_period", control_period, 0.0, 0.05, false, "s")) return p;
   {
     const double ratio = control_period / dt;
     if (ratio < 1 - 1e-9 || std::abs(ratio - std::round(ratio)) > 1e-6 * ratio) {

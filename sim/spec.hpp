@@ -4,6 +4,7 @@
 #include <array>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace gaitopt::sim {
 
@@ -12,6 +13,28 @@ inline constexpr int kLegs = 3;
 inline constexpr int kJointsPerLeg = 3;
 inline constexpr int kJoints = kLegs * kJointsPerLeg;
 inline constexpr int kSteps = 16;
+
+// The valid range of one real member of a settings struct S: finite, lo < value (lo <= value when
+// lo_inclusive) and value <= hi (value < hi when !hi_inclusive). The ranges are declared once, in
+// these tables: Validate() checks them and the settings keys (objective/gait_settings) range-check
+// text with them.
+template <typename S>
+struct RealRange {
+  const char* name;
+  double S::*member;
+  double lo, hi;
+  bool lo_inclusive, hi_inclusive;
+  // Unit ("" for none).
+  const char* unit;
+};
+
+// The valid range [lo, hi] of one integer member of a settings struct S.
+template <typename S>
+struct IntRange {
+  const char* name;
+  int S::*member;
+  long lo, hi;
+};
 
 // The fixed physical description of the robot (sections 2-3 of the paper). Lengths in metres,
 // masses in kilograms. The body is an equilateral triangle; leg L hangs straight down from vertex
@@ -83,7 +106,8 @@ struct RobotSpec {
   // joint to target + offset. Not a settings key: robot instances set it (sim/instance.hpp).
   std::array<double, kJoints> joint_zero_offset{};
 
-  // First problem in words, or nullopt when valid.
+  // First problem in words, or nullopt when valid: every range of RobotSpecRanges(), the zero
+  // offsets, knee_axis_sign +-1.
   std::optional<std::string> Validate() const;
   // Total mass, kg.
   double TotalMass() const;
@@ -145,7 +169,8 @@ struct SimSettings {
   // Body tilt beyond which the walk counts as flipped, rad, (0, pi].
   double flip_tilt = 1.5707963267948966;
 
-  // First problem in words, or nullopt when valid.
+  // First problem in words, or nullopt when valid: the ranges of SimSettingsRanges() and
+  // SimSettingsIntRanges(), control_period a whole multiple of dt, step_time >= dt.
   std::optional<std::string> Validate() const;
   // The step counts below round duration / dt and saturate at INT_MAX (0 for NaN), so they are
   // defined for any settings; within Validate()'s ranges they are at most 1e6.
@@ -156,6 +181,12 @@ struct SimSettings {
   // Physics steps per servo update (control_period / dt, rounded, at least 1).
   int PhysicsStepsPerControl() const;
 };
+
+// The ranges of RobotSpec's real members (joint_zero_offset aside), in settings-key order.
+const std::vector<RealRange<RobotSpec>>& RobotSpecRanges();
+// The ranges of SimSettings' real and integer members.
+const std::vector<RealRange<SimSettings>>& SimSettingsRanges();
+const std::vector<IntRange<SimSettings>>& SimSettingsIntRanges();
 
 // A gait to play back: 16 keyframes of 9 target angles (rad) and the two gains of eq. (1).
 struct Gait {

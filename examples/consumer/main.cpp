@@ -28,9 +28,9 @@ int main(int argc, char** argv) {
       const auto eq = kv.find('=');
       if (eq == std::string::npos) throw std::invalid_argument("'" + kv + "': expected KEY=VALUE");
       if (auto problem = objective::ApplySetting(settings, kv.substr(0, eq), kv.substr(eq + 1)))
-        throw std::invalid_argument(*problem);
+        throw *problem;
     }
-    if (auto problem = settings.Validate()) throw std::invalid_argument(*problem);
+    if (auto problem = settings.Validate()) throw *problem;
     // The gait on one robot, or the robust objective when objective.robust is set.
     const auto owned = objective::MakeGaitObjective(settings);
     const objective::GaitProblem& gait = *owned;

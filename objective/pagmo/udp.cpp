@@ -4,6 +4,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "objective/input_error.hpp"
+
 namespace gaitopt::pagmo_bridge {
 
 pagmo::vector_double FitnessVector(const objective::Evaluation& e, objective::Sense sense,
@@ -30,12 +32,12 @@ pagmo::vector_double FitnessVector(const objective::Evaluation& e,
 Udp::Udp(std::shared_ptr<const objective::Problem> problem, ConstraintMode mode,
          std::shared_ptr<objective::Evaluator> evaluator)
     : problem_(std::move(problem)), mode_(mode), evaluator_(std::move(evaluator)) {
-  if (!problem_) throw std::invalid_argument("pagmo UDP: null problem");
+  if (!problem_) throw objective::InputError("pagmo UDP: null problem");
 }
 
 Udp::Udp(objective::BudgetedProblem* budgeted, ConstraintMode mode)
     : budgeted_(budgeted), mode_(mode) {
-  if (!budgeted_) throw std::invalid_argument("pagmo UDP: null budgeted problem");
+  if (!budgeted_) throw objective::InputError("pagmo UDP: null budgeted problem");
 }
 
 const objective::Problem& Udp::Inner() const {
@@ -53,7 +55,7 @@ std::vector<double> Udp::Clamped(const double* x) const {
 pagmo::vector_double Udp::fitness(const pagmo::vector_double& x) const {
   const objective::Problem& inner = Inner();
   if (static_cast<int>(x.size()) != inner.Dimension()) {
-    throw std::invalid_argument("pagmo UDP: point has " + std::to_string(x.size()) +
+    throw objective::InputError("pagmo UDP: point has " + std::to_string(x.size()) +
                                 " values, expected " + std::to_string(inner.Dimension()));
   }
   const std::vector<double> point = Clamped(x.data());
@@ -79,7 +81,7 @@ pagmo::vector_double Udp::batch_fitness(const pagmo::vector_double& xs) const {
   const objective::Problem& inner = Inner();
   const auto n = static_cast<std::size_t>(inner.Dimension());
   if (xs.size() % n != 0) {
-    throw std::invalid_argument("pagmo UDP: batch of " + std::to_string(xs.size()) +
+    throw objective::InputError("pagmo UDP: batch of " + std::to_string(xs.size()) +
                                 " values is not a multiple of the dimension " + std::to_string(n));
   }
   std::vector<std::vector<double>> points(xs.size() / n);

@@ -8,6 +8,7 @@
 #include <pagmo/population.hpp>
 #include <stdexcept>
 
+#include "objective/input_error.hpp"
 #include "objective/pagmo/udp.hpp"
 #include "optimizers/options.hpp"
 #include "optimizers/pagmo/table.hpp"
@@ -108,7 +109,7 @@ std::pair<Termination, std::string> PagmoOptimizer::DoRun(objective::BudgetedPro
 const PagmoRow& FindRow(const std::string& name) {
   for (const auto& row : pagmo_table::Table())
     if ("pagmo." + row.name == name) return row;
-  throw std::invalid_argument("unknown optimizer '" + name + "'");
+  throw objective::InputError("unknown optimizer '" + name + "'");
 }
 
 }  // namespace

@@ -523,14 +523,15 @@ PagmoOptions Defaults(const PagmoRow& row) {
   return o;
 }
 
-std::optional<std::string> PagmoOptions::Validate() const {
+std::optional<objective::InputError> PagmoOptions::Validate() const {
   if (row->check) {
-    if (auto problem = row->check(*this)) return problem;
+    if (auto problem = row->check(*this)) return objective::InputError(*problem);
   }
   try {
     row->make(*this, 1, 1);
   } catch (const std::invalid_argument& e) {
-    return "pagmo." + row->name + ": pagmo refuses these options: " + e.what();
+    return objective::InputError("pagmo." + row->name +
+                                 ": pagmo refuses these options: " + e.what());
   }
   return std::nullopt;
 }

@@ -10,6 +10,7 @@
 #include <variant>
 #include <vector>
 
+#include "objective/input_error.hpp"
 #include "optimizers/options.hpp"
 
 namespace gaitopt::optimizers::pagmo_table {
@@ -48,7 +49,7 @@ struct PagmoOptions {
 
   // The row's own check (e.g. gaco's ker <= population), then pagmo's constructor's checks of
   // options that depend on each other; the first problem in words, or nullopt.
-  std::optional<std::string> Validate() const;
+  std::optional<objective::InputError> Validate() const;
 };
 
 // One option of a row: its field and its default.

@@ -134,7 +134,7 @@ def test_settings_take_every_key_dotted_or_underscored():
 def test_bad_settings_are_refused_naming_them():
     with pytest.raises(ValueError, match="sim.frobnicate"):
         gaitopt.GaitProblem(sim_frobnicate=1)
-    with pytest.raises(ValueError, match="friction = -1"):
+    with pytest.raises(ValueError, match="friction = '-1'"):
         gaitopt.GaitProblem(**{"sim.friction": -1})
     with pytest.raises(ValueError, match="'abc'"):
         gaitopt.GaitProblem(**{"sim.dt": "abc"})
@@ -263,8 +263,8 @@ def test_a_robust_problem_walks_k_robots_the_same_on_two_threads_as_the_cli():
 
 def test_bad_suite_settings_are_value_errors_naming_the_key():
     for kwargs, text in [({"robust": "median"}, "objective.robust = 'median' is unknown"),
-                         ({"robust": "cvar:1.5"}, "objective.robust = cvar:1.5"),
-                         ({"robust": "mean", "instances": 0}, "objective.instances = 0"),
+                         ({"robust": "cvar:1.5"}, "objective.robust = 'cvar:1.5'"),
+                         ({"robust": "mean", "instances": 0}, "objective.instances = '0'"),
                          ({"objective_instance_mass_spread": 2}, "non-physical")]:
         with pytest.raises(ValueError, match=re.escape(text)):
             gaitopt.GaitProblem(**kwargs)

@@ -112,9 +112,10 @@ TEST(Cli, UnknownSetKeyIsRejected) {
 }
 
 TEST(Cli, OutOfRangeSettingsAreRejected) {
-  ExpectUsageError(RunGaitopt("evaluate --manual --set sim.step_time=0"), "step_time = 0");
-  ExpectUsageError(RunGaitopt("evaluate --manual --set sim.dt=-0.001"), "dt = -0.001");
-  ExpectUsageError(RunGaitopt("evaluate --manual --set sim.friction=-1"), "friction = -1");
+  ExpectUsageError(RunGaitopt("evaluate --manual --set sim.step_time=0"),
+                   "step_time = '0' is out of range: expected a number in (0, 10]");
+  ExpectUsageError(RunGaitopt("evaluate --manual --set sim.dt=-0.001"), "dt = '-0.001'");
+  ExpectUsageError(RunGaitopt("evaluate --manual --set sim.friction=-1"), "friction = '-1'");
   ExpectUsageError(RunGaitopt("evaluate --manual --set sim.dt=abc"), "'abc'");
 }
 

@@ -131,11 +131,12 @@ namespace {
 TEST(SuiteSettings, BadInputExitsTwoNamingTheSetting) {
   const std::pair<const char*, const char*> cases[] = {
       {"objective.robust=median", "objective.robust = 'median' is unknown"},
-      {"objective.robust=cvar:1.5", "objective.robust = cvar:1.5: alpha is out of range"},
+      {"objective.robust=cvar:1.5", "objective.robust = 'cvar:1.5': alpha is out of range"},
       {"objective.robust=cvar:0", "expected cvar:ALPHA with ALPHA in (0, 1]"},
-      {"objective.instances=0", "objective.instances = 0 is out of range"},
-      {"objective.instance_servo_spread=1", "objective.instance_servo_spread = 1 is out of range"},
-      {"objective.instance=-2", "objective.instance = -2 is out of range"},
+      {"objective.instances=0", "objective.instances = '0' is out of range"},
+      {"objective.instance_servo_spread=1",
+       "objective.instance_servo_spread = '1' is out of range"},
+      {"objective.instance=-2", "objective.instance = '-2' is out of range"},
   };
   for (const auto& [setting, message] : cases) {
     const Outcome o = RunGaitopt(std::string("evaluate --manual --set objective.robust=mean ") +

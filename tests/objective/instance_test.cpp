@@ -135,27 +135,30 @@ TEST(Instance, AWalkOnAnInstanceIsDeterministicAndDiffersFromTheNominal) {
 TEST(Instance, BadSuiteSettingsAreRefusedNamingTheKey) {
   auto problem = [](const std::string& key, const std::string& value) -> std::string {
     GaitSettings s;
-    if (auto p = objective::ApplySetting(s, key, value)) return *p;
-    if (auto p = s.Validate()) return *p;
+    if (auto p = objective::ApplySetting(s, key, value)) return p->what();
+    if (auto p = s.Validate()) return p->what();
     return "";
   };
   EXPECT_NE(problem("objective.robust", "median").find("objective.robust = 'median' is unknown"),
             std::string::npos);
-  EXPECT_NE(problem("objective.robust", "cvar:1.5").find("objective.robust = cvar:1.5"),
+  EXPECT_NE(problem("objective.robust", "cvar:1.5").find("objective.robust = 'cvar:1.5'"),
             std::string::npos);
   EXPECT_NE(problem("objective.robust", "cvar:0").find("(0, 1]"), std::string::npos);
-  EXPECT_NE(problem("objective.instances", "0").find("objective.instances = 0 is out of range"),
+  EXPECT_NE(problem("objective.instances", "0").find("objective.instances = '0' is out of range"),
             std::string::npos);
-  EXPECT_NE(problem("objective.instance", "-1").find("objective.instance = -1"), std::string::npos);
+  EXPECT_NE(problem("objective.instance", "-1").find("objective.instance = '-1'"),
+            std::string::npos);
   EXPECT_NE(problem("objective.instance_mass_spread", "1.2")
-                .find("objective.instance_mass_spread = 1.2 is out of range: expected [0, 0.5]"),
+                .find("objective.instance_mass_spread = '1.2' is out of range: expected a number "
+                      "in [0, 0.5]"),
             std::string::npos);
   EXPECT_NE(problem("objective.instance_max_slope", "1").find("non-physical"), std::string::npos);
   GaitSettings both;
   both.suite.instance = 2;
   both.suite.robust = objective::RobustMode::kMean;
   ASSERT_TRUE(both.Validate());
-  EXPECT_NE(both.Validate()->find("contradictory"), std::string::npos);
+  EXPECT_NE(std::string(both.Validate()->what()).find("contradictory"), std::string::npos);
+  EXPECT_EQ(both.Validate()->field(), "objective.instance");
   EXPECT_EQ(problem("objective.robust", "cvar:0.25"), "");
 }
 

@@ -69,7 +69,7 @@ TEST(NloptOptions, ValidateNamesEveryBadFieldWithItsValueAndRange) {
   auto problem = [](auto change) {
     NloptOptions o;
     change(o);
-    return o.Validate().value_or("(accepted)");
+    return o.Validate() ? std::string(o.Validate()->what()) : std::string("(accepted)");
   };
   EXPECT_EQ(problem([](NloptOptions& o) { o.population = 0; }),
             "population = '0' is out of range: expected auto or integer in [1, 10000000]");

@@ -183,16 +183,26 @@ TEST(Settings, IntegerSettingBeyondIntRangeIsRefusedNamingKeyAndValue) {
   // 2^32 + 1: a narrowing cast made it 1, a valid cycle count.
   const auto problem = objective::ApplySetting(settings, "sim.cycles", "4294967297");
   ASSERT_TRUE(problem.has_value());
-  EXPECT_NE(problem->find("sim.cycles = 4294967297"), std::string::npos) << *problem;
-  EXPECT_NE(problem->find("2147483647"), std::string::npos) << *problem;
+  // The key's range is part of its declaration: the text is refused when it is parsed.
+  EXPECT_EQ(std::string(problem->what()),
+            "sim.cycles = '4294967297' is out of range: expected an integer in [1, 100]");
+  EXPECT_EQ(problem->field(), "sim.cycles");
+  EXPECT_EQ(problem->value(), "4294967297");
+  EXPECT_EQ(problem->expected(), "integer in [1, 100]");
   EXPECT_EQ(settings.sim.cycles, 1);
   const auto low = objective::ApplySetting(settings, "sim.quickstep_iterations", "-2147483649");
   ASSERT_TRUE(low.has_value());
-  EXPECT_NE(low->find("sim.quickstep_iterations = -2147483649"), std::string::npos) << *low;
+  EXPECT_NE(std::string(low->what()).find("sim.quickstep_iterations = '-2147483649'"),
+            std::string::npos)
+      << *low;
   EXPECT_EQ(settings.sim.quickstep_iterations, 20);
-  EXPECT_FALSE(objective::ApplySetting(settings, "sim.cycles", "2147483647").has_value());
-  EXPECT_EQ(settings.sim.cycles, INT_MAX);
-  EXPECT_NE(settings.Validate()->find("cycles = 2147483647"), std::string::npos);
+  EXPECT_TRUE(objective::ApplySetting(settings, "sim.cycles", "2147483647").has_value());
+  EXPECT_FALSE(objective::ApplySetting(settings, "sim.cycles", "100").has_value());
+  EXPECT_EQ(settings.sim.cycles, 100);
+  // A value set in C++ outside the range is found by Validate(), naming the key.
+  settings.sim.cycles = INT_MAX;
+  ASSERT_TRUE(settings.Validate());
+  EXPECT_EQ(settings.Validate()->field(), "sim.cycles");
 }
 
 }  // namespace

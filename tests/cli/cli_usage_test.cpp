@@ -27,7 +27,7 @@ void ExpectUsageError(const Outcome& o, const std::string& mentions) {
   EXPECT_NE(o.err.find(mentions), std::string::npos) << o.err;
 }
 
-TEST(Newcomer, OptionPrefixesAreNotGuessedAndTheClosestNameIsSuggested) {
+TEST(CliSpelling, OptionPrefixesAreNotGuessedAndTheClosestNameIsSuggested) {
   const std::string dir = FreshDir("prefix");
   ExpectUsageError(RunGaitopt("compare --seed 2 --budget 5 --out " + dir),
                    "unrecognised option '--seed' (did you mean --seeds?)");
@@ -40,7 +40,7 @@ TEST(Newcomer, OptionPrefixesAreNotGuessedAndTheClosestNameIsSuggested) {
   EXPECT_FALSE(fs::exists(dir));  // nothing started
 }
 
-TEST(Newcomer, UnknownSettingOptionAndOptimizerNamesSuggestTheClosest) {
+TEST(CliSpelling, UnknownSettingOptionAndOptimizerNamesSuggestTheClosest) {
   const std::string dir = FreshDir("closest");
   const Outcome setting = RunGaitopt("evaluate --manual --set sim.frction=1");
   ExpectUsageError(setting, "unknown setting 'sim.frction' (did you mean sim.friction?)");
@@ -73,7 +73,7 @@ bool AnyRunRecorded(const std::string& dir) {
   return false;
 }
 
-TEST(Newcomer, SigtermDuringCompareMarksTheCampaignInterruptedAndTheSameCommandResumes) {
+TEST(CliInterrupt, SigtermDuringCompareMarksTheCampaignInterruptedAndTheSameCommandResumes) {
   const std::string dir = FreshDir("sigterm");
   const std::string err = dir + ".err";
   const std::string args =
@@ -120,7 +120,7 @@ TEST(Newcomer, SigtermDuringCompareMarksTheCampaignInterruptedAndTheSameCommandR
 // `timeout -s INT` signals the child and then its process group: the two copies arrive
 // microseconds apart and must count as one stop: the campaign ends "interrupted" with exit 130,
 // not killed by the copy.
-TEST(Newcomer, AStopSignalRepeatedByAWrapperCountsOnce) {
+TEST(CliInterrupt, AStopSignalRepeatedByAWrapperCountsOnce) {
   const std::string dir = FreshDir("sigint_twice");
   const std::string args =
       std::string("compare --optimizers random,cmaes --budget 400 --seeds 3 --threads 2 --quiet") +
@@ -158,19 +158,19 @@ void ExpectSigintWritesNothing(const std::string& command, const std::string& di
   for (const auto& file : unwritten) EXPECT_FALSE(fs::exists(dir + "/" + file)) << file;
 }
 
-TEST(Newcomer, SigintDuringSensitivityWritesNothingAndExits130) {
+TEST(CliInterrupt, SigintDuringSensitivityWritesNothingAndExits130) {
   ExpectSigintWritesNothing("sensitivity --method morris --trajectories 200 --threads 2",
                             FreshDir("sigint"), "interrupted: nothing written",
                             {"sensitivity.json"});
 }
 
-TEST(Newcomer, SigintDuringOptimizeWritesNothingAndExits130) {
+TEST(CliInterrupt, SigintDuringOptimizeWritesNothingAndExits130) {
   ExpectSigintWritesNothing("optimize --optimizer random --budget 100000",
                             FreshDir("sigint_optimize"), "interrupted",
                             {"run.json", "trace.csv", "best.json"});
 }
 
-TEST(Newcomer, SweepValuesErrorsNameTheFlag) {
+TEST(CliSweep, SweepValuesErrorsNameTheFlag) {
   const Outcome o = RunGaitopt(
       "sweep --param random.batch --values 2,2 --objective sphere --dim 2 --optimizers random "
       "--budget 6 --seeds 1 --quiet --out " +
@@ -178,7 +178,7 @@ TEST(Newcomer, SweepValuesErrorsNameTheFlag) {
   ExpectUsageError(o, "--values lists '2' twice");
 }
 
-TEST(Newcomer, ChangingOnlyTheTargetsRecomputesTheReportsFromTheExistingRuns) {
+TEST(CliCampaign, ChangingOnlyTheTargetsRecomputesTheReportsFromTheExistingRuns) {
   const std::string dir = FreshDir("targets");
   const std::string base =
       "compare --objective sphere --dim 3 --optimizers random --budget 20 --seeds 2 --quiet "
@@ -200,7 +200,7 @@ TEST(Newcomer, ChangingOnlyTheTargetsRecomputesTheReportsFromTheExistingRuns) {
                    "optimizer_options: random: random.batch was 16, now 2");
 }
 
-TEST(Newcomer, SweepFreshStartsNextToAnotherSweepAndTheRefusalNamesOldAndNewValues) {
+TEST(CliSweep, SweepFreshStartsNextToAnotherSweepAndTheRefusalNamesOldAndNewValues) {
   const std::string dir = FreshDir("sweep_fresh");
   const std::string tail =
       " --objective sphere --dim 2 --optimizers random --budget 6 --seeds 1 --quiet --out " + dir;
@@ -215,7 +215,7 @@ TEST(Newcomer, SweepFreshStartsNextToAnotherSweepAndTheRefusalNamesOldAndNewValu
             nlohmann::json({"1", "2"}));  // the old sweep untouched
 }
 
-TEST(Newcomer, SweepValuesAreTrimmedAndDuplicatesRefused) {
+TEST(CliSweep, SweepValuesAreTrimmedAndDuplicatesRefused) {
   const std::string dir = FreshDir("sweep_values");
   const std::string tail =
       " --objective sphere --dim 2 --optimizers random --budget 4 --seeds 1 --quiet --out " + dir;
@@ -228,7 +228,7 @@ TEST(Newcomer, SweepValuesAreTrimmedAndDuplicatesRefused) {
   EXPECT_TRUE(fs::exists(dir + "/2_2/manifest.json"));
 }
 
-TEST(Newcomer, GenomeNumberThatOverflowsADoubleIsAUsageError) {
+TEST(CliInput, GenomeNumberThatOverflowsADoubleIsAUsageError) {
   for (const std::string& big : std::vector<std::string>{"1e400", std::string(400, '9')}) {
     std::string x = "[" + big;
     for (int i = 1; i < 65; ++i) x += ",0.5";
@@ -243,7 +243,7 @@ TEST(Newcomer, GenomeNumberThatOverflowsADoubleIsAUsageError) {
   }
 }
 
-TEST(Newcomer, ReplayRecordsItsWholeCommand) {
+TEST(CliReplay, ReplayRecordsItsWholeCommand) {
   const std::string dir = FreshDir("replay_command");
   ASSERT_EQ(RunGaitopt("replay --manual --every 50 --out " + dir + kFastGait).exit_code, 0);
   const auto replay = nlohmann::json::parse(Slurp(dir + "/replay.json"));
@@ -254,19 +254,19 @@ TEST(Newcomer, ReplayRecordsItsWholeCommand) {
   EXPECT_EQ(command[4], "50");
 }
 
-TEST(Newcomer, PlotWithoutAFolderOrWithAMissingOneSaysSo) {
+TEST(CliPlot, PlotWithoutAFolderOrWithAMissingOneSaysSo) {
   ExpectUsageError(RunGaitopt("plot"), "plot needs a folder: gaitopt plot DIR");
   const std::string missing = FreshDir("plot_missing");
   ExpectUsageError(RunGaitopt("plot " + missing), "'" + missing + "' does not exist");
 }
 
-TEST(Newcomer, PrintGaitLabelsRowsAsJointsAndColumnsAsSteps) {
+TEST(CliReplay, PrintGaitLabelsRowsAsJointsAndColumnsAsSteps) {
   const Outcome o = RunGaitopt("evaluate --manual --print-gait" + std::string(kFastGait));
   ASSERT_EQ(o.exit_code, 0) << o.err;
   EXPECT_NE(o.out.find("joint\\step      1      2"), std::string::npos) << o.out;
 }
 
-TEST(Newcomer, CeresWithoutRoomForOneGradientSaysNoCeresRunTookPlace) {
+TEST(CliOptimizerWarnings, CeresWithoutRoomForOneGradientSaysNoCeresRunTookPlace) {
   const std::string dir = FreshDir("ceres_small");
   const Outcome o =
       RunGaitopt("optimize --optimizer ceres --objective sphere --dim 20 --budget 30 --out " + dir);
@@ -277,7 +277,7 @@ TEST(Newcomer, CeresWithoutRoomForOneGradientSaysNoCeresRunTookPlace) {
   EXPECT_EQ(o.out.find("last Ceres run: )"), std::string::npos) << o.out;
 }
 
-TEST(Newcomer, MorrisWithParamsSaysItMovesEveryParameter) {
+TEST(CliSensitivity, MorrisWithParamsSaysItMovesEveryParameter) {
   const std::string dir = FreshDir("morris_params");
   const Outcome o = RunGaitopt(
       "sensitivity --method morris --objective sphere --dim 6 --trajectories 2 --params 0,1 "
@@ -293,7 +293,7 @@ TEST(Newcomer, MorrisWithParamsSaysItMovesEveryParameter) {
 }
 
 // n = 65, so crs2's and isres's populations are n + 1 = 66 at budget 40.
-TEST(Newcomer, ABudgetWithinTheInitialPopulationWarnsOncePerOptimizerNamingBoth) {
+TEST(CliOptimizerWarnings, ABudgetWithinTheInitialPopulationWarnsOncePerOptimizerNamingBoth) {
   const std::string dir = FreshDir("tiny");
   const Outcome tiny = RunGaitopt(
       "compare --objective sphere --dim 65 --optimizers crs2,isres,cmaes --budget 40 --seeds 2 "

@@ -16,11 +16,15 @@
 #include "objective/objective_factory.hpp"
 #include "optimizers/cmaes.hpp"
 #include "optimizers/ssga.hpp"
+#include "results/manifest.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
 using gaitopt::objective::InputError;
+
+// The message of a Validate() result ("" when valid).
+std::string Problem(const std::optional<InputError>& error) { return error ? error->what() : ""; }
 using gaitopt::testing_util::FreshDir;
 using gaitopt::testing_util::Slurp;
 namespace results = gaitopt::results;
@@ -52,7 +56,7 @@ struct CountingObserver : experiments::CampaignObserver {
   void OnRunsEnded() override { ++ended; }
 };
 
-TEST(Library, RunCampaignWritesTheFolderRecordsTheSenseAndResumesWithoutRerunning) {
+TEST(CampaignRunner, RunCampaignWritesTheFolderRecordsTheSenseAndResumesWithoutRerunning) {
   const std::string dir = FreshDir("lib_campaign");
   CountingObserver first;
   const experiments::CampaignOutcome a = experiments::RunCampaign(SmallSphereCampaign(dir), &first);
@@ -82,7 +86,7 @@ TEST(Library, RunCampaignWritesTheFolderRecordsTheSenseAndResumesWithoutRerunnin
   EXPECT_EQ(b.runs[0].final_best_feasible, a.runs[0].final_best_feasible);
 }
 
-TEST(Library, CampaignWithAnotherConfigurationIsRefusedNamingTheKey) {
+TEST(CampaignRunner, CampaignWithAnotherConfigurationIsRefusedNamingTheKey) {
   const std::string dir = FreshDir("lib_other");
   experiments::RunCampaign(SmallSphereCampaign(dir));
   auto spec = SmallSphereCampaign(dir);
@@ -95,49 +99,56 @@ TEST(Library, CampaignWithAnotherConfigurationIsRefusedNamingTheKey) {
   }
 }
 
-TEST(Library, CampaignSpecValidateNamesTheFirstProblem) {
+TEST(SpecErrors, CampaignSpecValidateNamesTheFirstProblem) {
   auto spec = SmallSphereCampaign("unused");
   EXPECT_FALSE(spec.Validate());
   spec.budget = 0;
-  EXPECT_EQ(spec.Validate().value_or(""), "budget 0 is invalid: expected >= 1");
+  EXPECT_EQ(Problem(spec.Validate()), "budget 0 is invalid: expected >= 1");
   spec = SmallSphereCampaign("unused");
   spec.optimizers = {"cmaes", "cmaes"};
-  EXPECT_EQ(spec.Validate().value_or(""), "optimizers lists 'cmaes' twice");
+  EXPECT_EQ(Problem(spec.Validate()), "optimizers lists 'cmaes' twice");
   spec = SmallSphereCampaign("unused");
   spec.settings = {{"cmaes.sigma0", "7"}};
-  EXPECT_NE(spec.Validate().value_or("").find("cmaes.sigma0"), std::string::npos);
+  EXPECT_NE(Problem(spec.Validate()).find("cmaes.sigma0"), std::string::npos);
   spec = SmallSphereCampaign("unused");
   spec.settings = {{"sim.friction", "1"}};
-  EXPECT_EQ(spec.Validate().value_or(""),
-            "setting 'sim.friction' applies to the gait, not to sphere");
+  EXPECT_EQ(Problem(spec.Validate()), "setting 'sim.friction' applies to the gait, not to sphere");
   spec = SmallSphereCampaign("unused");
   spec.threads = 0;
-  EXPECT_EQ(spec.Validate().value_or(""), "threads 0 is out of range: expected 1..256");
+  EXPECT_EQ(Problem(spec.Validate()), "threads 0 is out of range: expected 1..256");
 }
 
-TEST(Library, SpecErrorsNameTheFieldNotAFlag) {
+TEST(SpecErrors, SpecErrorsNameTheFieldNotAFlag) {
   experiments::OptimizeSpec optimize;
   optimize.optimizer = "cmaes";
   optimize.out = "unused";
   optimize.budget = 0;
-  EXPECT_EQ(optimize.Validate().value_or(""), "budget 0 is invalid: expected >= 1");
+  EXPECT_EQ(Problem(optimize.Validate()), "budget 0 is invalid: expected >= 1");
+  // The error carries the field, its value and what was expected: a front end maps the field to
+  // its own name for it (the command line's --budget) from these, not from the message's words.
+  EXPECT_EQ(optimize.Validate()->field(), "budget");
+  EXPECT_EQ(optimize.Validate()->value(), "0");
+  EXPECT_EQ(optimize.Validate()->expected(), ">= 1");
+  EXPECT_EQ(optimize.Validate()->Renamed("--budget"), "--budget 0 is invalid: expected >= 1");
   optimize.budget = 10;
   optimize.threads = 257;
-  EXPECT_EQ(optimize.Validate().value_or(""), "threads 257 is out of range: expected 1..256");
+  EXPECT_EQ(Problem(optimize.Validate()), "threads 257 is out of range: expected 1..256");
   optimize.threads = 1;
   optimize.out.clear();
-  EXPECT_EQ(optimize.Validate().value_or(""), "out is empty: expected a new folder");
+  EXPECT_EQ(Problem(optimize.Validate()), "out is empty: expected a new folder");
   experiments::SensitivitySpec sensitivity;
   sensitivity.out = "unused";
   sensitivity.points = 10001;
-  EXPECT_EQ(sensitivity.Validate().value_or(""), "points 10001 is out of range: expected 2..10000");
+  EXPECT_EQ(Problem(sensitivity.Validate()), "points 10001 is out of range: expected 2..10000");
+  EXPECT_EQ(sensitivity.Validate()->field(), "points");
+  EXPECT_EQ(sensitivity.Validate()->expected(), "2..10000");
   sensitivity.points = 3;
   sensitivity.trajectories = 1000000;
-  EXPECT_EQ(sensitivity.Validate().value_or(""),
+  EXPECT_EQ(Problem(sensitivity.Validate()),
             "trajectories 1000000 is out of range: expected 1..10000");
 }
 
-TEST(Library, OptimizeRecordsTheSameRunAsTheCampaign) {
+TEST(OptimizeRunner, OptimizeRecordsTheSameRunAsTheCampaign) {
   const std::string campaign = FreshDir("lib_same_campaign");
   experiments::RunCampaign(SmallSphereCampaign(campaign));
   experiments::OptimizeSpec spec;
@@ -154,10 +165,10 @@ TEST(Library, OptimizeRecordsTheSameRunAsTheCampaign) {
   EXPECT_THROW(experiments::RunOptimize(spec), InputError);
 }
 
-TEST(Library, OptimizerOptionsValidateThemselvesOnDirectConstruction) {
+TEST(SpecErrors, OptimizerOptionsValidateThemselvesOnDirectConstruction) {
   gaitopt::optimizers::SsgaOptions ssga;
   ssga.population = 1;
-  EXPECT_EQ(ssga.Validate().value_or(""),
+  EXPECT_EQ(Problem(ssga.Validate()),
             "ssga.population = '1' is out of range: expected an integer in [2, 100000]");
   EXPECT_THROW(gaitopt::optimizers::Ssga{ssga}, std::invalid_argument);
   gaitopt::optimizers::CmaesOptions cmaes;
@@ -167,7 +178,7 @@ TEST(Library, OptimizerOptionsValidateThemselvesOnDirectConstruction) {
   EXPECT_THROW(gaitopt::optimizers::Cmaes{cmaes}, std::invalid_argument);
 }
 
-TEST(Library, ReportOfAManifestWithoutSenseSaysHowToRecordIt) {
+TEST(CampaignReports, ReportOfAManifestWithoutSenseSaysHowToRecordIt) {
   const std::string dir = FreshDir("lib_nosense");
   experiments::RunCampaign(SmallSphereCampaign(dir));
   auto manifest = nlohmann::json::parse(Slurp(dir + "/manifest.json"));
@@ -184,7 +195,7 @@ TEST(Library, ReportOfAManifestWithoutSenseSaysHowToRecordIt) {
   EXPECT_EQ(results::ReadReportSpec(dir).sense, objective::Sense::kMinimize);
 }
 
-TEST(Library, OatRankingIsTheRangeOverFeasiblePointsOnly) {
+TEST(SensitivityRunner, OatRankingIsTheRangeOverFeasiblePointsOnly) {
   std::vector<experiments::OatPoint> design(4);
   design[0] = {0, 0.0, {}};
   design[0].evaluation.value = 1;
@@ -203,24 +214,23 @@ TEST(Library, OatRankingIsTheRangeOverFeasiblePointsOnly) {
   EXPECT_EQ(ranks[1].infeasible_points, 1);
 }
 
-TEST(Library, SensitivitySpecRefusesMorrisPreconditions) {
+TEST(SensitivityRunner, SensitivitySpecRefusesMorrisPreconditions) {
   experiments::SensitivitySpec spec;
   spec.objective = objective::ResolveObjective("sphere", 4, {}, nullptr);
   spec.method = experiments::SensitivityMethod::kMorris;
   spec.out = "unused";
   EXPECT_FALSE(spec.Validate());
   spec.levels = 3;
-  EXPECT_EQ(spec.Validate().value_or(""),
-            "levels 3 is invalid: expected an even number in 2..10000");
+  EXPECT_EQ(Problem(spec.Validate()), "levels 3 is invalid: expected an even number in 2..10000");
   spec.levels = 4;
   spec.radius = 0.75;
-  EXPECT_EQ(spec.Validate().value_or(""), "radius 0.75 is out of range: expected (0, 0.5]");
+  EXPECT_EQ(Problem(spec.Validate()), "radius 0.75 is out of range: expected (0, 0.5]");
   spec.radius = 0.5;
   spec.base = {0.5, 0.5};
-  EXPECT_EQ(spec.Validate().value_or(""), "the base point has 2 values: expected 4");
+  EXPECT_EQ(Problem(spec.Validate()), "the base point has 2 values: expected 4");
 }
 
-TEST(Library, SensitivityRanksTheSteepestSphereAxisFirst) {
+TEST(SensitivityRunner, SensitivityRanksTheSteepestSphereAxisFirst) {
   experiments::SensitivitySpec spec;
   spec.objective = objective::ResolveObjective("sphere", 3, {}, nullptr);
   spec.base = {0.5, 0.5, 0.9};  // x2 sits far from the optimum: its profile spans the most
@@ -232,7 +242,7 @@ TEST(Library, SensitivityRanksTheSteepestSphereAxisFirst) {
   EXPECT_TRUE(fs::exists(spec.out + "/sensitivity_ranking.csv"));
 }
 
-TEST(Library, SweepRunsOneCampaignPerValueAndRefusesABadValueBeforeWriting) {
+TEST(SweepRunner, SweepRunsOneCampaignPerValueAndRefusesABadValueBeforeWriting) {
   experiments::SweepSpec spec;
   spec.param = "random.batch";
   spec.values = {"1", "0"};
@@ -248,7 +258,7 @@ TEST(Library, SweepRunsOneCampaignPerValueAndRefusesABadValueBeforeWriting) {
   EXPECT_TRUE(fs::exists(spec.campaign.out + "/2_4/manifest.json"));
 }
 
-TEST(Library, ReplayRefusesAGenomeOfTheWrongLength) {
+TEST(ReplayRunner, ReplayRefusesAGenomeOfTheWrongLength) {
   experiments::ReplaySpec spec;
   spec.x = std::vector<double>(64, 0.5);
   spec.out = FreshDir("lib_replay");
