@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "objective/evaluator.hpp"
+#include "objective/input_error.hpp"
 #include "results/run_folder.hpp"
 #include "results/transfer_records.hpp"
 
@@ -30,7 +31,7 @@ struct TransferSpec {
   objective::Evaluator* evaluator = nullptr;
 
   // The first problem in words ("instances 0 is out of range ..."), or nullopt when valid.
-  std::optional<std::string> Validate() const;
+  std::optional<objective::InputError> Validate() const;
 };
 
 // A row of transfer.csv (results/transfer_records, its one writer and reader).

@@ -226,9 +226,10 @@ Json CampaignPlotData(const std::string& dir, const PlotDataOptions& options) {
     for (const auto& name : options.only) {
       if (!RunsOf(runs, name).empty()) continue;
       const std::string some = OptimizersWithRuns(spec, runs);
-      throw InputError("optimizers item '" + name + "' has no finished runs in " + dir +
-                       ": expected some of " +
-                       (some.empty() ? "(none has finished runs yet)" : some));
+      throw InputError("optimizers", "", "",
+                       "optimizers item '" + name + "' has no finished runs in " + dir +
+                           ": expected some of " +
+                           (some.empty() ? "(none has finished runs yet)" : some));
     }
     names.erase(std::remove_if(names.begin(), names.end(),
                                [&](const std::string& name) {

@@ -151,11 +151,13 @@ RecordKind DetectFolderKind(const std::string& dir) {
 Json PlotData(const std::string& dir, const PlotDataOptions& options) {
   const RecordKind kind = DetectFolderKind(dir);
   if (!options.only.empty() && kind != RecordKind::kCampaign)
-    throw InputError("optimizers applies to a campaign folder (manifest.json), not '" + dir +
-                     "' (a " + RecordKindName(kind) + " folder)");
+    throw InputError("optimizers", "", "",
+                     "optimizers applies to a campaign folder (manifest.json), not '" + dir +
+                         "' (a " + RecordKindName(kind) + " folder)");
   if (options.weighted && !fs::exists(fs::path(*options.weighted) / "manifest.json"))
-    throw InputError("weighted '" + *options.weighted +
-                     "' is not a campaign folder (no manifest.json)");
+    throw InputError(
+        "weighted", "", "",
+        "weighted '" + *options.weighted + "' is not a campaign folder (no manifest.json)");
   switch (kind) {
     case RecordKind::kCampaign:
       return CampaignPlotData(dir, options);
