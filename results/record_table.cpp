@@ -8,8 +8,6 @@
 
 namespace gaitopt::results {
 
-namespace {
-
 std::vector<std::string> SplitCells(const std::string& line) {
   std::vector<std::string> cells;
   std::string cell;
@@ -18,8 +16,6 @@ std::vector<std::string> SplitCells(const std::string& line) {
   if (!line.empty() && line.back() == ',') cells.emplace_back();
   return cells;
 }
-
-}  // namespace
 
 RecordTable::RecordTable(const std::filesystem::path& path) : path_(path.string()) {
   std::istringstream in(ReadRecordText(path));

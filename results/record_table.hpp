@@ -10,6 +10,9 @@
 
 namespace gaitopt::results {
 
+// The cells of one line of a gaitopt CSV record (no quoting; a trailing comma ends an empty cell).
+std::vector<std::string> SplitCells(const std::string& line);
+
 class RecordTable {
  public:
   // Reads the file: the header line, then one row per non-empty line, each with the header's

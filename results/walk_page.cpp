@@ -10,6 +10,7 @@
 
 #include "objective/input_error.hpp"
 #include "objective/parse.hpp"
+#include "results/record_table.hpp"
 #include "results/run_files.hpp"
 #include "results/share.hpp"
 
@@ -21,15 +22,6 @@ using objective::InputError;
 namespace {
 
 constexpr size_t kMaxGaits = 6;
-
-std::vector<std::string> SplitCsvLine(const std::string& line) {
-  std::vector<std::string> cells;
-  std::string cell;
-  std::istringstream in(line);
-  while (std::getline(in, cell, ',')) cells.push_back(cell);
-  if (!line.empty() && line.back() == ',') cells.emplace_back();
-  return cells;
-}
 
 // A CSV cell that must be a finite number; the text is kept verbatim (it is valid JSON).
 const std::string& NumberCell(const std::string& cell, const std::string& path, size_t row) {
@@ -87,7 +79,7 @@ GaitData OneGait(const std::string& dir, const std::string& label, double fps) {
   std::istringstream csv(ReadTextFile(trajectory_path, "the trajectory"));
   std::string line;
   std::getline(csv, line);
-  const std::vector<std::string> header = SplitCsvLine(line);
+  const std::vector<std::string> header = SplitCells(line);
   auto column = [&](const std::string& name) {
     for (size_t i = 0; i < header.size(); ++i)
       if (header[i] == name) return i;
@@ -126,7 +118,7 @@ GaitData OneGait(const std::string& dir, const std::string& label, double fps) {
   double next_time = 0;
   while (std::getline(csv, line)) {
     if (line.empty()) continue;
-    cells = SplitCsvLine(line);
+    cells = SplitCells(line);
     if (cells.size() != header.size()) {
       throw InputError(trajectory_path + " row " + std::to_string(rows + 1) + " has " +
                        std::to_string(cells.size()) + " cells, the header " +
