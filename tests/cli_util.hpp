@@ -42,6 +42,13 @@ inline Outcome RunGaitopt(const std::string& args, const std::string& input = ""
   return o;
 }
 
+// A usage error: exit code 2, nothing on standard output, and `mentions` in the message.
+inline void ExpectUsageError(const Outcome& o, const std::string& mentions) {
+  EXPECT_EQ(o.exit_code, 2) << o.err;
+  EXPECT_TRUE(o.out.empty()) << o.out;
+  EXPECT_NE(o.err.find(mentions), std::string::npos) << o.err;
+}
+
 inline std::string WriteTemp(const std::string& name, const std::string& text) {
   const std::string path = ::testing::TempDir() + "/" + std::to_string(getpid()) + "_" + name;
   std::ofstream(path) << text;

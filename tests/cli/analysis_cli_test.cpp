@@ -10,6 +10,7 @@
 namespace {
 
 namespace fs = std::filesystem;
+using gaitopt::testing_util::ExpectUsageError;
 using gaitopt::testing_util::FreshDir;
 using gaitopt::testing_util::Outcome;
 using gaitopt::testing_util::RunGaitopt;
@@ -22,7 +23,7 @@ void ExpectPngs(const std::string& dir, std::initializer_list<const char*> names
   }
 }
 
-TEST(Sweep, TwoValueSweepWritesSweepCsvWithBothValuesAndPlots) {
+TEST(CliSweep, TwoValueSweepWritesSweepCsvWithBothValuesAndPlots) {
   const std::string dir = FreshDir("sweep");
   const Outcome o = RunGaitopt(
       "sweep --param cmaes.sigma0 --values 0.1,0.4 --optimizers cmaes,random "
@@ -47,7 +48,7 @@ TEST(Sweep, TwoValueSweepWritesSweepCsvWithBothValuesAndPlots) {
   ExpectPngs(dir, {"sweep.png"});
 }
 
-TEST(Sweep, RangeOfASimulationSettingResolvesEveryValue) {
+TEST(CliSweep, RangeOfASimulationSettingResolvesEveryValue) {
   const std::string dir = FreshDir("range");
   const Outcome o = RunGaitopt(
       "sweep --param sim.step_time --range 0.1:0.15:2 --optimizers random --budget 4 "
@@ -58,7 +59,7 @@ TEST(Sweep, RangeOfASimulationSettingResolvesEveryValue) {
   EXPECT_EQ(manifest["config"]["objective_settings"]["sim.step_time"], "0.15");
 }
 
-TEST(Sweep, BadKeysAndValuesAreRefused) {
+TEST(CliSweep, BadKeysAndValuesAreRefused) {
   const std::string dir = FreshDir("badsweep");
   const std::string tail = " --objective sphere --dim 2 --budget 10 --seeds 1 --quiet --out " + dir;
   Outcome o = RunGaitopt("sweep --param sim.nothing --values 1,2" + tail);
@@ -77,8 +78,41 @@ TEST(Sweep, BadKeysAndValuesAreRefused) {
   EXPECT_EQ(o.exit_code, 2);
   EXPECT_FALSE(fs::exists(dir));
 }
+TEST(CliSweep, SweepValuesErrorsNameTheFlag) {
+  const Outcome o = RunGaitopt(
+      "sweep --param random.batch --values 2,2 --objective sphere --dim 2 --optimizers random "
+      "--budget 6 --seeds 1 --quiet --out " +
+      FreshDir("sweep_flag"));
+  ExpectUsageError(o, "--values lists '2' twice");
+}
+TEST(CliSweep, SweepFreshStartsNextToAnotherSweepAndTheRefusalNamesOldAndNewValues) {
+  const std::string dir = FreshDir("sweep_fresh");
+  const std::string tail =
+      " --objective sphere --dim 2 --optimizers random --budget 6 --seeds 1 --quiet --out " + dir;
+  ASSERT_EQ(RunGaitopt("sweep --param random.batch --values 1,2" + tail).exit_code, 0);
+  const Outcome refused = RunGaitopt("sweep --param random.batch --values 1,3" + tail);
+  ExpectUsageError(refused, "values was [\"1\",\"2\"], now [\"1\",\"3\"]");
+  const Outcome fresh = RunGaitopt("sweep --param random.batch --values 1,3 --fresh" + tail);
+  ASSERT_EQ(fresh.exit_code, 0) << fresh.err;
+  EXPECT_TRUE(fs::exists(dir + ".1/sweep.csv"));
+  EXPECT_TRUE(fs::exists(dir + ".1/2_3/manifest.json"));
+  EXPECT_EQ(nlohmann::json::parse(Slurp(dir + "/sweep.json"))["values"],
+            nlohmann::json({"1", "2"}));  // the old sweep untouched
+}
+TEST(CliSweep, SweepValuesAreTrimmedAndDuplicatesRefused) {
+  const std::string dir = FreshDir("sweep_values");
+  const std::string tail =
+      " --objective sphere --dim 2 --optimizers random --budget 4 --seeds 1 --quiet --out " + dir;
+  ExpectUsageError(RunGaitopt("sweep --param random.batch --values '1, 2,1'" + tail),
+                   "--values lists '1' twice");
+  EXPECT_FALSE(fs::exists(dir));
+  ASSERT_EQ(RunGaitopt("sweep --param random.batch --values '1, 2'" + tail).exit_code, 0);
+  EXPECT_EQ(nlohmann::json::parse(Slurp(dir + "/sweep.json"))["values"],
+            nlohmann::json({"1", "2"}));
+  EXPECT_TRUE(fs::exists(dir + "/2_2/manifest.json"));
+}
 
-TEST(Replay, ManualGaitEndsWhereEvaluateSaysToTheLastBit) {
+TEST(CliReplay, ManualGaitEndsWhereEvaluateSaysToTheLastBit) {
   const std::string dir = FreshDir("replay");
   ASSERT_EQ(RunGaitopt("replay --manual --out " + dir).exit_code, 0);
   const auto replay = nlohmann::json::parse(Slurp(dir + "/replay.json"));
@@ -96,7 +130,7 @@ TEST(Replay, ManualGaitEndsWhereEvaluateSaysToTheLastBit) {
   ExpectPngs(dir, {"gait.png", "path.png", "joints.png"});
 }
 
-TEST(Replay, MissingGenomeOrRunFolderIsRefused) {
+TEST(CliReplay, MissingGenomeOrRunFolderIsRefused) {
   Outcome o = RunGaitopt("replay --genome /nonexistent.json --out " + FreshDir("r1"));
   EXPECT_EQ(o.exit_code, 2);
   EXPECT_NE(o.err.find("/nonexistent.json"), std::string::npos);
@@ -135,7 +169,7 @@ std::map<std::string, std::string> PngText(const std::string& path) {
   return text;
 }
 
-TEST(Replay, MultiCycleGaitFigureTitlesTheCycleItDrawsAndTheWholeWalk) {
+TEST(CliReplay, MultiCycleGaitFigureTitlesTheCycleItDrawsAndTheWholeWalk) {
   const std::string dir = FreshDir("replay_cycles");
   ASSERT_EQ(RunGaitopt("replay --manual --set sim.cycles=2 --out " + dir).exit_code, 0);
   const auto replay = nlohmann::json::parse(Slurp(dir + "/replay.json"));
@@ -157,7 +191,7 @@ TEST(Replay, MultiCycleGaitFigureTitlesTheCycleItDrawsAndTheWholeWalk) {
   EXPECT_EQ(PngText(one + "/gait.png").at("Description"), "panels: steps 1-16 of 16");
 }
 
-TEST(Sensitivity, OatOnTheGaitNamesParametersAndPlots) {
+TEST(CliSensitivity, OatOnTheGaitNamesParametersAndPlots) {
   const std::string dir = FreshDir("oat");
   const Outcome o = RunGaitopt(
       "sensitivity --manual --method oat --params ks,step3.joint5 --points 3 --threads 2 "
@@ -171,7 +205,7 @@ TEST(Sensitivity, OatOnTheGaitNamesParametersAndPlots) {
   ExpectPngs(dir, {"sensitivity_heatmap.png", "sensitivity_ranking.png"});
 }
 
-TEST(Sensitivity, MorrisWritesEffectsAndPlots) {
+TEST(CliSensitivity, MorrisWritesEffectsAndPlots) {
   const std::string dir = FreshDir("morris");
   const Outcome o = RunGaitopt(
       "sensitivity --objective ellipsoid --dim 4 --method morris --trajectories 6 --out " + dir);

@@ -20,12 +20,6 @@ std::string Genome(int count, const std::string& value) {
   return s;
 }
 
-void ExpectUsageError(const Outcome& o, const std::string& mentions) {
-  EXPECT_EQ(o.exit_code, 2) << o.err;
-  EXPECT_TRUE(o.out.empty()) << o.out;
-  EXPECT_NE(o.err.find(mentions), std::string::npos) << o.err;
-}
-
 TEST(Cli, ManualGaitJsonHasEveryField) {
   const Outcome o = RunGaitopt("evaluate --manual --json");
   ASSERT_EQ(o.exit_code, 0) << o.err;
@@ -137,6 +131,7 @@ TEST(Cli, HelpListsSettingsWithDefaultsAndUnits) {
 
 namespace {
 
+using gaitopt::testing_util::ExpectUsageError;
 using gaitopt::testing_util::FreshDir;
 using gaitopt::testing_util::RunGaitopt;
 

@@ -15,17 +15,13 @@
 namespace {
 
 namespace fs = std::filesystem;
+using gaitopt::testing_util::ExpectUsageError;
 using gaitopt::testing_util::FreshDir;
 using gaitopt::testing_util::Outcome;
 using gaitopt::testing_util::RunGaitopt;
 using gaitopt::testing_util::Slurp;
 
 const char* kFastGait = " --set sim.step_time=0.1 --set sim.settle_time=0.1";
-
-void ExpectUsageError(const Outcome& o, const std::string& mentions) {
-  EXPECT_EQ(o.exit_code, 2) << o.err;
-  EXPECT_NE(o.err.find(mentions), std::string::npos) << o.err;
-}
 
 TEST(CliSpelling, OptionPrefixesAreNotGuessedAndTheClosestNameIsSuggested) {
   const std::string dir = FreshDir("prefix");
@@ -170,14 +166,6 @@ TEST(CliInterrupt, SigintDuringOptimizeWritesNothingAndExits130) {
                             {"run.json", "trace.csv", "best.json"});
 }
 
-TEST(CliSweep, SweepValuesErrorsNameTheFlag) {
-  const Outcome o = RunGaitopt(
-      "sweep --param random.batch --values 2,2 --objective sphere --dim 2 --optimizers random "
-      "--budget 6 --seeds 1 --quiet --out " +
-      FreshDir("sweep_flag"));
-  ExpectUsageError(o, "--values lists '2' twice");
-}
-
 TEST(CliCampaign, ChangingOnlyTheTargetsRecomputesTheReportsFromTheExistingRuns) {
   const std::string dir = FreshDir("targets");
   const std::string base =
@@ -198,34 +186,6 @@ TEST(CliCampaign, ChangingOnlyTheTargetsRecomputesTheReportsFromTheExistingRuns)
   // A setting that changes the runs is still refused, naming old and new values.
   ExpectUsageError(RunGaitopt(base + " --targets 0.5 --set random.batch=2"),
                    "optimizer_options: random: random.batch was 16, now 2");
-}
-
-TEST(CliSweep, SweepFreshStartsNextToAnotherSweepAndTheRefusalNamesOldAndNewValues) {
-  const std::string dir = FreshDir("sweep_fresh");
-  const std::string tail =
-      " --objective sphere --dim 2 --optimizers random --budget 6 --seeds 1 --quiet --out " + dir;
-  ASSERT_EQ(RunGaitopt("sweep --param random.batch --values 1,2" + tail).exit_code, 0);
-  const Outcome refused = RunGaitopt("sweep --param random.batch --values 1,3" + tail);
-  ExpectUsageError(refused, "values was [\"1\",\"2\"], now [\"1\",\"3\"]");
-  const Outcome fresh = RunGaitopt("sweep --param random.batch --values 1,3 --fresh" + tail);
-  ASSERT_EQ(fresh.exit_code, 0) << fresh.err;
-  EXPECT_TRUE(fs::exists(dir + ".1/sweep.csv"));
-  EXPECT_TRUE(fs::exists(dir + ".1/2_3/manifest.json"));
-  EXPECT_EQ(nlohmann::json::parse(Slurp(dir + "/sweep.json"))["values"],
-            nlohmann::json({"1", "2"}));  // the old sweep untouched
-}
-
-TEST(CliSweep, SweepValuesAreTrimmedAndDuplicatesRefused) {
-  const std::string dir = FreshDir("sweep_values");
-  const std::string tail =
-      " --objective sphere --dim 2 --optimizers random --budget 4 --seeds 1 --quiet --out " + dir;
-  ExpectUsageError(RunGaitopt("sweep --param random.batch --values '1, 2,1'" + tail),
-                   "--values lists '1' twice");
-  EXPECT_FALSE(fs::exists(dir));
-  ASSERT_EQ(RunGaitopt("sweep --param random.batch --values '1, 2'" + tail).exit_code, 0);
-  EXPECT_EQ(nlohmann::json::parse(Slurp(dir + "/sweep.json"))["values"],
-            nlohmann::json({"1", "2"}));
-  EXPECT_TRUE(fs::exists(dir + "/2_2/manifest.json"));
 }
 
 TEST(CliInput, GenomeNumberThatOverflowsADoubleIsAUsageError) {
