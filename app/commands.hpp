@@ -16,5 +16,6 @@ int RunCalibrate(int argc, char** argv);
 int RunView(int argc, char** argv);
 int RunReport(int argc, char** argv);
 int RunTransfer(int argc, char** argv);
+int RunReference(int argc, char** argv);
 
 }  // namespace gaitopt::app

@@ -13,10 +13,12 @@
 #include "app/interrupt.hpp"
 #include "app/run_setup.hpp"
 #include "experiments/campaign.hpp"
+#include "experiments/reference_campaign.hpp"
 #include "mpi/mpi_session.hpp"
 #include "objective/checks.hpp"
 #include "objective/parse.hpp"
 #include "results/campaign_report.hpp"
+#include "results/reference_archive.hpp"
 
 namespace gaitopt::app {
 
@@ -184,7 +186,11 @@ int RunCompare(int argc, char** argv) {
   AddCampaignOptions(options);
   options.add_options()("extend",
                         "when DIR holds this campaign without some of --optimizers (every other "
-                        "option the same), add their runs to it, keeping the runs it has");
+                        "option the same), add their runs to it, keeping the runs it has")(
+      "reference", po::value<std::string>(),
+      "NAME: start DIR as the shipped reference field NAME (gaitopt reference list) and run only "
+      "the --optimizers it lacks, on its budget, seeds and settings (the field's when --budget, "
+      "--seeds, --first-seed are not given; any other value is refused, naming it)");
   po::variables_map vm;
   if (!ParseCommandLine(
           argc, argv, options,
@@ -196,6 +202,15 @@ int RunCompare(int argc, char** argv) {
   }
   experiments::CampaignSpec spec = CampaignSpecFrom(vm, CommandLine(argc, argv, "compare"));
   spec.extend = vm.count("extend") > 0;
+  const std::string reference = vm.count("reference") ? vm["reference"].as<std::string>() : "";
+  if (!reference.empty()) {
+    // The field's run shape where the command line gives none.
+    const nlohmann::json field = results::ReadReferenceField(reference);
+    const nlohmann::json& config = field["manifest"]["config"];
+    if (vm["budget"].defaulted()) spec.budget = config.value("budget", spec.budget);
+    if (vm["seeds"].defaulted()) spec.seeds = config.value("seeds", spec.seeds);
+    if (vm["first-seed"].defaulted()) spec.first_seed = config.value("first_seed", spec.first_seed);
+  }
   spec.stop = InterruptFlag();
   // Under mpirun/srun: the pool over every rank (alone: nullptr, a pool of its own).
   if (auto* session = mpi::Session::Current(); session && !spec.Validate())
@@ -203,7 +218,9 @@ int RunCompare(int argc, char** argv) {
   const bool quiet = vm.count("quiet") > 0;
   ProgressPrinter printer;
   const experiments::CampaignOutcome outcome =
-      experiments::RunCampaign(spec, quiet ? nullptr : &printer);
+      reference.empty()
+          ? experiments::RunCampaign(spec, quiet ? nullptr : &printer)
+          : experiments::RunReferenceCampaign(reference, spec, quiet ? nullptr : &printer);
   if (quiet && !outcome.previous_failure.empty())
     std::cerr << PreviousFailure(outcome.previous_failure) << "\n";
   for (const auto& line : outcome.redone) std::cerr << "gaitopt: redone: " << line << "\n";

@@ -30,6 +30,7 @@ Commands:
   calibrate  fit sim.* settings to measured walks (system identification)
   summarize  rewrite a campaign's summaries from its runs (external runs included)
   transfer   walk a gait campaign's best gaits on held-out robot instances (overfitting)
+  reference  the shipped reference fields: list, archive a campaign as one, check it reruns
   plot       render the PNG figures of a campaign, sweep, sensitivity or replay folder
   view       the 3-D walk viewer page (and MP4/GIF videos) of one or more replay folders
   report     a campaign's report page: table, statistics, figures, the best gait's viewer
@@ -89,9 +90,11 @@ int RunCommand(int argc, char** argv) {
     if (command == "view") return RunView(argc - 1, argv + 1);
     if (command == "report") return RunReport(argc - 1, argv + 1);
     if (command == "transfer") return RunTransfer(argc - 1, argv + 1);
-    std::cerr << "gaitopt: error: unknown command '" << command
-              << "': expected evaluate, optimize, list, compare, sweep, sensitivity, calibrate, "
-                 "replay, summarize, transfer, plot, view or report (see gaitopt --help)\n";
+    if (command == "reference") return RunReference(argc - 1, argv + 1);
+    std::cerr
+        << "gaitopt: error: unknown command '" << command
+        << "': expected evaluate, optimize, list, compare, sweep, sensitivity, calibrate, "
+           "replay, summarize, transfer, reference, plot, view or report (see gaitopt --help)\n";
     return 2;
   } catch (const gaitopt::experiments::Interrupted& e) {
     std::cerr << "gaitopt: " << e.what() << "\n";

@@ -11,6 +11,7 @@
 
 #include "objective/input_error.hpp"
 #include "objective/parse.hpp"
+#include "results/best_so_far.hpp"
 #include "results/record_json.hpp"
 
 namespace gaitopt::results {
@@ -29,78 +30,9 @@ std::vector<std::string> SplitCsv(const std::string& line) {
   return cells;
 }
 
-}  // namespace
-
-std::string SafeOptimizerName(const std::string& optimizer) {
-  std::string safe = optimizer;
-  std::replace(safe.begin(), safe.end(), '>', '+');
-  return safe;
-}
-
-std::string RunFolder(const std::string& out, const std::string& optimizer, std::uint64_t seed) {
-  return (fs::path(out) / "runs" / SafeOptimizerName(optimizer) / std::to_string(seed)).string();
-}
-
-void RecordRun(const std::string& folder, const objective::Problem& problem,
-               const RunDescription& run, const TraceRecorder& trace,
-               const optimizers::RunResult& result, const nlohmann::json& context) {
-  std::error_code ec;
-  std::filesystem::create_directories(folder, ec);
-  if (ec) throw objective::InputError("cannot create --out '" + folder + "': " + ec.message());
-  WriteFileAtomically(folder + "/trace.csv", trace.Csv());
-  WriteFileAtomically(folder + "/best.json", BestJson(problem, result).dump(2) + "\n");
-  nlohmann::json run_json = RunJson(run, result, context);
-  if (problem.Parts() > 1) {
-    // A robust evaluation walks Parts() robots: the budget counts evaluations, this the walks.
-    run_json["simulations_per_evaluation"] = problem.Parts();
-    run_json["simulations"] = result.evaluations * problem.Parts();
-  }
-  WriteFileAtomically(folder + "/run.json", run_json.dump(2) + "\n");
-}
-
-RunRecord ReadRun(const std::string& folder, const ReportSpec& spec, const std::string& optimizer,
-                  std::uint64_t seed) {
-  using V = nlohmann::json::value_t;
-  const fs::path dir(folder);
-  const fs::path run_path = dir / "run.json";
-  const nlohmann::json run = ReadRecordJson(run_path);
-  RunRecord r;
-  r.optimizer = optimizer;
-  r.seed = seed;
-  const auto recorded_optimizer =
-      RecordField(run, "optimizer", V::string, run_path).get<std::string>();
-  if (recorded_optimizer != optimizer) {
-    throw RecordError(run_path.string() + ": optimizer '" + recorded_optimizer + "', expected '" +
-                      optimizer + "' (the folder's)");
-  }
-  const auto recorded_seed =
-      RecordField(run, "seed", V::number_unsigned, run_path).get<std::uint64_t>();
-  if (recorded_seed != seed) {
-    throw RecordError(run_path.string() + ": seed " + std::to_string(recorded_seed) +
-                      ", expected " + std::to_string(seed) + " (the folder's)");
-  }
-  const long budget = RecordField(run, "budget", V::number_integer, run_path).get<long>();
-  if (budget != spec.budget) {
-    throw RecordError(run_path.string() + ": budget " + std::to_string(budget) +
-                      " differs from manifest.json's " + std::to_string(spec.budget));
-  }
-  if (RecordField(run, "dimension", V::number_integer, run_path).get<long long>() !=
-          spec.dimension ||
-      RecordField(run, "objective", V::string, run_path).get<std::string>() != spec.objective) {
-    throw RecordError(run_path.string() + ": objective or dimension differs from manifest.json's");
-  }
-  r.evaluations = RecordField(run, "evaluations", V::number_integer, run_path).get<long>();
-  if (r.evaluations < 0 || r.evaluations > spec.budget) {
-    throw RecordError(run_path.string() + ": evaluations " + std::to_string(r.evaluations) +
-                      " is not in 0.." + std::to_string(spec.budget));
-  }
-  r.wall_time_s = RecordField(run, "wall_time_s", V::number_float, run_path).get<double>();
-  r.evaluation_time_s =
-      run.contains("evaluation_time_s")
-          ? RecordField(run, "evaluation_time_s", V::number_float, run_path).get<double>()
-          : 0.0;
-  r.termination = RecordField(run, "termination", V::string, run_path).get<std::string>();
-
+// trace.csv into r: best_feasible, and for a two-objective run its hypervolume and fronts.
+void ReadTrace(const fs::path& dir, const fs::path& run_path, const ReportSpec& spec,
+               RunRecord& r) {
   // trace.csv: the header, then exactly one complete row per evaluation, numbered 1, 2, ...
   const fs::path trace_path = dir / "trace.csv";
   const std::string trace = ReadRecordText(trace_path);
@@ -199,6 +131,90 @@ RunRecord ReadRun(const std::string& folder, const ReportSpec& spec, const std::
     if (!r.feasible_front.empty() && !(c.costs.f1 < lowest_f1)) continue;
     lowest_f1 = c.costs.f1;
     r.feasible_front.push_back(c.point);
+  }
+}
+
+}  // namespace
+
+std::string SafeOptimizerName(const std::string& optimizer) {
+  std::string safe = optimizer;
+  std::replace(safe.begin(), safe.end(), '>', '+');
+  return safe;
+}
+
+std::string RunFolder(const std::string& out, const std::string& optimizer, std::uint64_t seed) {
+  return (fs::path(out) / "runs" / SafeOptimizerName(optimizer) / std::to_string(seed)).string();
+}
+
+void RecordRun(const std::string& folder, const objective::Problem& problem,
+               const RunDescription& run, const TraceRecorder& trace,
+               const optimizers::RunResult& result, const nlohmann::json& context) {
+  std::error_code ec;
+  std::filesystem::create_directories(folder, ec);
+  if (ec) throw objective::InputError("cannot create --out '" + folder + "': " + ec.message());
+  WriteFileAtomically(folder + "/trace.csv", trace.Csv());
+  WriteFileAtomically(folder + "/best.json", BestJson(problem, result).dump(2) + "\n");
+  nlohmann::json run_json = RunJson(run, result, context);
+  if (problem.Parts() > 1) {
+    // A robust evaluation walks Parts() robots: the budget counts evaluations, this the walks.
+    run_json["simulations_per_evaluation"] = problem.Parts();
+    run_json["simulations"] = result.evaluations * problem.Parts();
+  }
+  WriteFileAtomically(folder + "/run.json", run_json.dump(2) + "\n");
+}
+
+RunRecord ReadRun(const std::string& folder, const ReportSpec& spec, const std::string& optimizer,
+                  std::uint64_t seed) {
+  using V = nlohmann::json::value_t;
+  const fs::path dir(folder);
+  const fs::path run_path = dir / "run.json";
+  const nlohmann::json run = ReadRecordJson(run_path);
+  RunRecord r;
+  r.optimizer = optimizer;
+  r.seed = seed;
+  const auto recorded_optimizer =
+      RecordField(run, "optimizer", V::string, run_path).get<std::string>();
+  if (recorded_optimizer != optimizer) {
+    throw RecordError(run_path.string() + ": optimizer '" + recorded_optimizer + "', expected '" +
+                      optimizer + "' (the folder's)");
+  }
+  const auto recorded_seed =
+      RecordField(run, "seed", V::number_unsigned, run_path).get<std::uint64_t>();
+  if (recorded_seed != seed) {
+    throw RecordError(run_path.string() + ": seed " + std::to_string(recorded_seed) +
+                      ", expected " + std::to_string(seed) + " (the folder's)");
+  }
+  const long budget = RecordField(run, "budget", V::number_integer, run_path).get<long>();
+  if (budget != spec.budget) {
+    throw RecordError(run_path.string() + ": budget " + std::to_string(budget) +
+                      " differs from manifest.json's " + std::to_string(spec.budget));
+  }
+  if (RecordField(run, "dimension", V::number_integer, run_path).get<long long>() !=
+          spec.dimension ||
+      RecordField(run, "objective", V::string, run_path).get<std::string>() != spec.objective) {
+    throw RecordError(run_path.string() + ": objective or dimension differs from manifest.json's");
+  }
+  r.evaluations = RecordField(run, "evaluations", V::number_integer, run_path).get<long>();
+  if (r.evaluations < 0 || r.evaluations > spec.budget) {
+    throw RecordError(run_path.string() + ": evaluations " + std::to_string(r.evaluations) +
+                      " is not in 0.." + std::to_string(spec.budget));
+  }
+  r.wall_time_s = RecordField(run, "wall_time_s", V::number_float, run_path).get<double>();
+  r.evaluation_time_s =
+      run.contains("evaluation_time_s")
+          ? RecordField(run, "evaluation_time_s", V::number_float, run_path).get<double>()
+          : 0.0;
+  r.termination = RecordField(run, "termination", V::string, run_path).get<std::string>();
+
+  if (run.contains("trace")) {
+    // An archived run (results/reference_archive): its best-so-far trace alone.
+    if (RecordField(run, "trace", V::string, run_path).get<std::string>() != kBestSoFarTrace)
+      throw RecordError(run_path.string() + ": trace '" + run["trace"].dump() +
+                        "' is unknown: expected \"" + kBestSoFarTrace + "\"");
+    r.best_feasible = ReadBestSoFar((dir / kBestSoFarFile).string(), r.evaluations);
+    r.final_best_feasible = r.best_feasible.empty() ? std::nan("") : r.best_feasible.back();
+  } else {
+    ReadTrace(dir, run_path, spec, r);
   }
 
   // best.json: written before run.json, so a complete run has it.

@@ -55,6 +55,7 @@ add_gaitopt_test(sensitivity_test experiments/sensitivity_test.cpp LIBS gaitopt:
 add_gaitopt_test(evaluation_stream_test experiments/evaluation_stream_test.cpp LIBS gaitopt::experiments)
 add_dependencies(evaluation_stream_test gaitopt)
 add_gaitopt_test(runners_test experiments/runners_test.cpp LIBS gaitopt::experiments LABELS parallel)
+add_gaitopt_test(reference_test experiments/reference_test.cpp LIBS gaitopt::experiments)
 add_gaitopt_test(records_test results/records_test.cpp LIBS gaitopt::experiments LABELS parallel)
 add_gaitopt_test(plot_data_test results/plot_data_test.cpp LIBS gaitopt::experiments nlohmann_json::nlohmann_json)
 add_gaitopt_test(calibrate_test experiments/calibrate_test.cpp LIBS gaitopt::experiments)

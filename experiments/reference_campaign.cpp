@@ -1,0 +1,203 @@
+#include "experiments/reference_campaign.hpp"
+
+#include <algorithm>
+#include <filesystem>
+#include <map>
+
+#include "objective/input_error.hpp"
+#include "objective/parse.hpp"
+#include "results/best_so_far.hpp"
+#include "results/manifest.hpp"
+#include "results/record_json.hpp"
+#include "results/reference_archive.hpp"
+#include "results/run_folder.hpp"
+
+namespace gaitopt::experiments {
+
+namespace fs = std::filesystem;
+using Json = nlohmann::json;
+using objective::InputError;
+
+namespace {
+
+// The value of `key` as the message shows it.
+std::string Shown(const Json& config, const std::string& key) {
+  if (!config.contains(key)) return "none";
+  const Json& v = config[key];
+  return v.is_string() ? v.get<std::string>() : v.dump();
+}
+
+// The first difference between the field's configuration and the campaign's, in words.
+void CheckSameConfiguration(const std::string& name, const Json& field, const Json& mine) {
+  Json a = CampaignIdentity(field), b = CampaignIdentity(mine);
+  for (Json* j : {&a, &b}) {
+    j->erase("optimizers");
+    j->erase("optimizer_options");
+  }
+  std::vector<std::string> keys;
+  for (const Json* j : {&a, &b})
+    for (const auto& [key, value] : j->items()) keys.push_back(key);
+  std::sort(keys.begin(), keys.end());
+  keys.erase(std::unique(keys.begin(), keys.end()), keys.end());
+  for (const auto& key : keys) {
+    if (a.value(key, Json()) == b.value(key, Json())) continue;
+    if (key == "objective_settings" && a[key].is_object() && b[key].is_object()) {
+      for (const auto& [setting, value] : a[key].items()) {
+        if (b[key].value(setting, Json()) == value) continue;
+        throw InputError("settings", Shown(b[key], setting), Shown(a[key], setting),
+                         "settings: reference '" + name + "' was run with " + setting + " = " +
+                             Shown(a[key], setting) + ", this campaign has " +
+                             Shown(b[key], setting) + ": expected the field's settings");
+      }
+      for (const auto& [setting, value] : b[key].items()) {
+        if (!a[key].contains(setting)) {
+          throw InputError("settings", Shown(b[key], setting), "none",
+                           "settings: this campaign sets " + setting + ", which reference '" +
+                               name + "' does not record");
+        }
+      }
+    }
+    const std::string field_name = key == "first_seed" ? "first_seed" : key;
+    throw InputError(field_name, Shown(b, key), Shown(a, key),
+                     field_name + " " + Shown(b, key) + " differs from reference '" + name +
+                         "', which was run with " + key + " " + Shown(a, key) +
+                         ": expected the field's " + key);
+  }
+}
+
+}  // namespace
+
+CampaignSpec ReferenceCampaignSpec(const Json& field, CampaignSpec spec) {
+  results::CheckArchive(field, "the reference field");
+  const std::string name = field["name"].get<std::string>();
+  const Json& config = field["manifest"]["config"];
+  if (!spec.targets && config.value("targets", Json()).is_array()) {
+    // Recorded as text, each a round-trip number.
+    std::vector<double> targets;
+    for (const auto& t : config["targets"]) {
+      const auto v = t.is_string() ? objective::ParseReal(t.get<std::string>()) : std::nullopt;
+      if (!v)
+        throw InputError("reference '" + name + "' records a target " + t.dump() +
+                         ": expected a number as text");
+      targets.push_back(*v);
+    }
+    spec.targets = targets;
+  }
+  const ResolvedCampaign mine = ResolveCampaign(spec);
+  CheckSameConfiguration(name, config, mine.config_json);
+  // An optimizer the field ran must run with the field's options (it is not rerun).
+  const Json& field_options = config.value("optimizer_options", Json::object());
+  const Json& my_options = mine.config_json.value("optimizer_options", Json::object());
+  std::vector<std::string> names;
+  for (const auto& n : config["optimizers"]) names.push_back(n.get<std::string>());
+  for (const auto& optimizer : spec.optimizers) {
+    if (std::find(names.begin(), names.end(), optimizer) != names.end()) {
+      if (field_options.value(optimizer, Json()) != my_options.value(optimizer, Json())) {
+        throw InputError("optimizers", optimizer, "the field's options",
+                         "optimizers item '" + optimizer + "' is in reference '" + name +
+                             "' with options " + field_options.value(optimizer, Json()).dump() +
+                             ", this campaign gives it " +
+                             my_options.value(optimizer, Json()).dump() +
+                             ": expected the field's options (or another name)");
+      }
+      continue;
+    }
+    names.push_back(optimizer);
+  }
+  spec.optimizers = names;
+  spec.extend = true;
+  return spec;
+}
+
+CampaignOutcome RunReferenceCampaign(const std::string& reference, const CampaignSpec& spec,
+                                     CampaignObserver* observer) {
+  if (spec.fresh) {
+    throw InputError("fresh", "true", "false",
+                     "fresh does not apply to a reference campaign: its folder starts as the "
+                     "field; give a new --out");
+  }
+  const Json field = results::ReadReferenceField(reference);
+  const CampaignSpec extended = ReferenceCampaignSpec(field, spec);
+  const std::string name = field["name"].get<std::string>();
+  if (fs::exists(results::ManifestPath(spec.out))) {
+    const Json manifest = results::ReadManifest(spec.out);
+    const Json reference_block = manifest.value("reference", Json());
+    const Json recorded =
+        reference_block.is_object() ? reference_block.value("name", Json()) : Json();
+    if (recorded != name) {
+      throw InputError("out", spec.out, "a new folder or one that holds reference '" + name + "'",
+                       "out '" + spec.out +
+                           "' holds a campaign that does not start from reference '" + name +
+                           "': expected a new folder (or this field's campaign, to resume it)");
+    }
+  } else {
+    results::MaterializeArchive(field, spec.out);
+  }
+  return RunCampaign(extended, observer);
+}
+
+std::vector<ReferenceRerun> CheckReferenceRuns(const Json& field,
+                                               const std::vector<std::string>& optimizers,
+                                               int seeds, int threads, const std::string& scratch) {
+  results::CheckArchive(field, "the reference field");
+  const std::string name = field["name"].get<std::string>();
+  const Json& config = field["manifest"]["config"];
+  const int field_seeds = config.value("seeds", 0);
+  if (seeds < 1 || seeds > field_seeds) {
+    throw objective::OutOfRange("seeds", std::to_string(seeds),
+                                "1.." + std::to_string(field_seeds) + " (the field's seeds)");
+  }
+  std::map<std::pair<std::string, std::uint64_t>, const Json*> archived;
+  for (const auto& run : field["runs"])
+    archived[{run["optimizer"].get<std::string>(), run["seed"].get<std::uint64_t>()}] = &run;
+  CampaignSpec spec;
+  spec.optimizers = optimizers;
+  spec.budget = config.value("budget", 0L);
+  spec.seeds = seeds;
+  spec.first_seed = config.value("first_seed", std::uint64_t{1});
+  spec.objective = config.value("objective", "");
+  spec.dimension = config.value("dimension", 0);
+  for (const auto& [key, value] : config.value("objective_settings", Json::object()).items())
+    spec.settings.emplace_back(key, value.get<std::string>());
+  for (const auto& [optimizer, options] : config.value("optimizer_options", Json::object()).items())
+    if (std::find(optimizers.begin(), optimizers.end(), optimizer) != optimizers.end())
+      for (const auto& [key, value] : options.items())
+        spec.settings.emplace_back(key, value.get<std::string>());
+  spec.threads = threads;
+  spec.out = scratch;
+  for (const auto& optimizer : optimizers) {
+    if (!archived.count({optimizer, spec.first_seed})) {
+      throw InputError(
+          "optimizers", optimizer, "an optimizer of the field",
+          "optimizers item '" + optimizer + "' has no archived run in reference '" + name + "'");
+    }
+  }
+  const CampaignOutcome outcome = RunCampaign(spec);
+  std::vector<ReferenceRerun> reruns;
+  for (const auto& run : outcome.runs) {
+    ReferenceRerun rerun{run.optimizer, run.seed, false, ""};
+    const Json& entry = *archived.at({run.optimizer, run.seed});
+    Json changes = Json::array();
+    for (const auto& [evaluation, value] : results::BestSoFarChanges(run.best_feasible))
+      changes.push_back({evaluation, value});
+    const Json best = results::ReadRecordJson(
+        fs::path(results::RunFolder(scratch, run.optimizer, run.seed)) / "best.json");
+    if (entry["run"].value("evaluations", -1L) != run.evaluations) {
+      rerun.difference = "evaluations " + std::to_string(run.evaluations) + ", archived " +
+                         entry["run"].value("evaluations", Json()).dump();
+    } else if (entry["best_so_far"] != changes) {
+      rerun.difference = "the best-so-far trace differs from the archived one";
+    } else if (entry["best"] != best) {
+      rerun.difference =
+          "best.json (the best point, its walk and metrics) differs from the archived one";
+    } else if (entry["run"].value("termination", Json()) != Json(run.termination)) {
+      rerun.difference = "termination '" + run.termination + "', archived " +
+                         entry["run"].value("termination", Json()).dump();
+    }
+    rerun.identical = rerun.difference.empty();
+    reruns.push_back(rerun);
+  }
+  return reruns;
+}
+
+}  // namespace gaitopt::experiments

@@ -1,0 +1,48 @@
+// Comparing against a reference field (results/reference_archive): `gaitopt compare --optimizers
+// X --reference NAME --out DIR`. DIR starts as the field (its archived runs materialized as run
+// folders), then only X's runs are run, on the field's seeds, budget, objective and settings, and
+// every report places them among the field's optimizers.
+#pragma once
+
+#include <nlohmann/json.hpp>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "experiments/campaign.hpp"
+
+namespace gaitopt::experiments {
+
+// The campaign that adds spec's optimizers to the reference field `field` (an archive): the
+// field's optimizers then spec's new ones, extend on, the field's targets unless spec gives its
+// own. Throws objective::InputError naming the first difference when spec's configuration (its
+// budget, seeds, first seed, objective, dimension, settings, or the options of an optimizer the
+// field ran) is not the field's.
+CampaignSpec ReferenceCampaignSpec(const nlohmann::json& field, CampaignSpec spec);
+
+// Runs spec's optimizers against the reference field `reference` (a shipped field's name or an
+// archive's path): materializes the field into spec.out when it holds no campaign yet (a folder
+// that already holds this field's campaign is resumed), then RunCampaign with
+// ReferenceCampaignSpec. The same resume, records, threads and reports as any campaign.
+CampaignOutcome RunReferenceCampaign(const std::string& reference, const CampaignSpec& spec,
+                                     CampaignObserver* observer = nullptr);
+
+// One archived run rerun by CheckReferenceRuns, and whether it came out the same.
+struct ReferenceRerun {
+  std::string optimizer;
+  std::uint64_t seed = 0;
+  // Identical: the same evaluations, best-so-far trace (every change, bit for bit), best point
+  // (x and value) and termination.
+  bool identical = false;
+  // The first difference, in words ("" when identical).
+  std::string difference;
+};
+
+// Reruns the archived runs of `optimizers` on the field's first `seeds` seeds with the field's
+// configuration (in a campaign under `scratch`, a new folder) and compares each with its archived
+// record bit for bit. InputError when an optimizer is not in the field or seeds exceeds its.
+std::vector<ReferenceRerun> CheckReferenceRuns(const nlohmann::json& field,
+                                               const std::vector<std::string>& optimizers,
+                                               int seeds, int threads, const std::string& scratch);
+
+}  // namespace gaitopt::experiments
