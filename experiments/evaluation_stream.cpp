@@ -78,7 +78,7 @@ struct Pending {
 };
 
 // A good line waiting for a worker.
-struct Job {
+struct StreamJob {
   long sequence = 0, line = 0;
   std::vector<double> x;
 };
@@ -98,7 +98,7 @@ StreamSummary EvaluateStream(const objective::Problem& problem, std::istream& in
   std::mutex mutex;
   std::condition_variable work_ready, answer_ready, space_free;
   std::deque<Pending> pending;  // pending[i] has sequence number written + i
-  std::deque<Job> jobs;
+  std::deque<StreamJob> jobs;
   long written = 0, sequence = 0;
   bool input_done = false;
 
@@ -128,7 +128,7 @@ StreamSummary EvaluateStream(const objective::Problem& problem, std::istream& in
           p.error = error;
           p.text = ErrorLine(number, error);
         } else {
-          jobs.push_back(Job{sequence, number, std::move(x)});
+          jobs.push_back(StreamJob{sequence, number, std::move(x)});
           work_ready.notify_one();
         }
         pending.push_back(std::move(p));
@@ -148,7 +148,7 @@ StreamSummary EvaluateStream(const objective::Problem& problem, std::istream& in
   for (int t = 0; t < options.threads; ++t) {
     workers.emplace_back([&] {
       while (true) {
-        Job job;
+        StreamJob job;
         {
           std::unique_lock<std::mutex> lock(mutex);
           work_ready.wait(lock, [&] { return !jobs.empty() || input_done; });

@@ -153,11 +153,12 @@ def optimize(optimizer: str, problem: Problem, budget: int, seed: int = 1,
 
 def compare(optimizers: Sequence[str], problem: Problem, budget: int, seeds: int, out: str, *,
             first_seed: int = 1, threads: int = 1, fresh: bool = False, extend: bool = False,
-            targets: Optional[Sequence[float]] = None,
+            targets: Optional[Sequence[float]] = None, reference: Optional[str] = None,
             **options: Union[float, int, str]) -> CampaignDict:
     """A campaign as `gaitopt compare` runs it (options as NAME.KEY keywords, e.g.
     **{'ssga.population': 20}); extend=True adds optimizers to the campaign in out, keeping its
-    runs. Ctrl-C: KeyboardInterrupt, the manifest says "interrupted"."""
+    runs; reference='NAME' (or an archive's path) starts out as that reference field and runs
+    only the optimizers it lacks. Ctrl-C: KeyboardInterrupt, the manifest says "interrupted"."""
 
 def plot(dir: str, *, weighted: Optional[str] = None,
          optimizers: Sequence[str] = ...) -> None:

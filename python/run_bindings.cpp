@@ -10,6 +10,7 @@
 #include "experiments/campaign.hpp"
 #include "experiments/external_run.hpp"
 #include "experiments/optimize.hpp"
+#include "experiments/reference_campaign.hpp"
 #include "experiments/sweep.hpp"
 #include "experiments/sweep_values.hpp"
 #include "objective/registry.hpp"
@@ -133,7 +134,8 @@ void BindRuns(py::module_& m) {
       "compare",
       [](const std::vector<std::string>& optimizers, std::shared_ptr<Problem> problem, long budget,
          int seeds, const std::string& out, std::uint64_t first_seed, int threads, bool fresh,
-         bool extend, std::optional<std::vector<double>> targets, const py::kwargs& options) {
+         bool extend, std::optional<std::vector<double>> targets,
+         std::optional<std::string> reference, const py::kwargs& options) {
         experiments::CampaignSpec spec = CampaignSpecOf(
             optimizers, *problem, budget, seeds, out, first_seed, threads, fresh, targets, options);
         spec.extend = extend;
@@ -141,6 +143,9 @@ void BindRuns(py::module_& m) {
         std::atomic<bool> stop{false};
         spec.stop = &stop;
         const experiments::CampaignOutcome outcome = RunInterruptible(stop, [&] {
+          // Against a reference field: the problem is rebuilt from the spec's settings, which
+          // must be the field's.
+          if (reference) return experiments::RunReferenceCampaign(*reference, spec);
           const experiments::ResolvedCampaign campaign = experiments::ResolveCampaign(spec);
           return experiments::RunCampaign(campaign, *problem);
         });
@@ -152,7 +157,7 @@ void BindRuns(py::module_& m) {
       },
       "optimizers"_a, "problem"_a, "budget"_a, "seeds"_a, "out"_a, py::kw_only(),
       "first_seed"_a = 1, "threads"_a = 1, "fresh"_a = false, "extend"_a = false,
-      "targets"_a = py::none(),
+      "targets"_a = py::none(), "reference"_a = py::none(),
       "A head-to-head campaign as `gaitopt compare` runs it: every optimizer with seeds\n"
       "first_seed.. under the same budget on problem, written to out (created, or resumed when\n"
       "it holds the same configuration; fresh=True starts in out.1, ... otherwise; extend=True\n"
@@ -161,7 +166,9 @@ void BindRuns(py::module_& m) {
       "plus 'resumed', 'runs_executed' and 'extended_with'. Ctrl-C stops it: the finished runs "
       "stay recorded,\n"
       "manifest.json says \"interrupted\", KeyboardInterrupt is raised, and the same call\n"
-      "resumes.\n\n"
+      "resumes. reference='NAME' (a shipped reference field, gaitopt reference list) or an\n"
+      "archive's path: out starts as the field and only the optimizers it lacks run, on its\n"
+      "budget, seeds and settings (another value is refused, naming it).\n\n"
       ">>> import os, tempfile\n"
       ">>> out = os.path.join(tempfile.mkdtemp(), 'c')\n"
       ">>> sphere = gaitopt.TestProblem('sphere', dim=5)\n"

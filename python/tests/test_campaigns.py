@@ -217,3 +217,22 @@ def test_summarize_control_tests_one_optimizer_against_each_other(tmp_path):
         assert c["p_holm"] == pytest.approx(float(r["p_holm"]), rel=1e-12)
     assert "Holm over 2 pairs" in result["control_table"]
     assert "control" not in gaitopt.summarize(out)
+
+
+def test_compare_against_a_reference_field_runs_only_the_new_optimizer(tmp_path):
+    sphere = gaitopt.TestProblem('sphere', dim=3)
+    field = str(tmp_path / "field")
+    gaitopt.compare(['cmaes', 'random'], sphere, 30, 2, field, threads=2)
+    archive = str(tmp_path / "field.json")
+    cli("reference", "archive", field, "--name", "tiny", "--out", archive)
+    mine = str(tmp_path / "mine")
+    c = gaitopt.compare(['xnes'], sphere, 30, 2, mine, threads=2, reference=archive)
+    assert c['runs_executed'] == 2
+    assert sorted({r['optimizer'] for r in c['runs']}) == ['cmaes', 'random', 'xnes']
+    alone = gaitopt.compare(['xnes'], sphere, 30, 2, str(tmp_path / "alone"), threads=2)
+    mine_xnes = {r['seed']: list(r['best_feasible']) for r in c['runs'] if r['optimizer'] == 'xnes'}
+    assert mine_xnes == {r['seed']: list(r['best_feasible']) for r in alone['runs']}
+    # Another budget than the field's is refused, naming it.
+    with pytest.raises(ValueError, match="budget 40 differs from reference 'tiny'"):
+        gaitopt.compare(['xnes'], sphere, 40, 2, str(tmp_path / "other"), reference=archive)
+    assert not os.path.exists(tmp_path / "other")
