@@ -4,8 +4,8 @@
 // every report places them among the field's optimizers.
 #pragma once
 
-#include <nlohmann/json.hpp>
 #include <cstdint>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
