@@ -124,7 +124,9 @@ std::vector<std::string> ReferenceFieldNames() {
 
 Json ReadReferenceField(const std::string& name) {
   std::string path = name;
-  if (name.find('/') == std::string::npos) {
+  const bool is_path = name.find('/') != std::string::npos ||
+                       (name.size() > 5 && name.compare(name.size() - 5, 5, ".json") == 0);
+  if (!is_path) {
     path = (fs::path(ShareDir()) / "reference" / (name + ".json")).string();
     if (!fs::exists(path)) {
       std::string known;
