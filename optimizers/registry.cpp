@@ -1,6 +1,7 @@
 #include "optimizers/registry.hpp"
 
 #include <functional>
+#include <mutex>
 #include <stdexcept>
 
 #include "objective/input_error.hpp"
@@ -84,17 +85,36 @@ const std::vector<Registered>& Table() {
   return all;
 }
 
+std::vector<Registered>& UserTable();
+
 std::string KnownNames() {
   std::string known;
   for (const auto& r : Table()) known += (known.empty() ? "" : ", ") + r.entry.name;
+  for (const auto& r : UserTable()) known += (known.empty() ? "" : ", ") + r.entry.name;
   return known + " (or A>B to chain two)";
+}
+
+// The optimizers registered from outside (RegisterOptimizer), in registration order.
+std::mutex& UserMutex() {
+  static std::mutex m;
+  return m;
+}
+std::vector<Registered>& UserTable() {
+  static std::vector<Registered> user;
+  return user;
 }
 
 const Registered& Find(const std::string& name) {
   for (const auto& r : Table())
     if (r.entry.name == name) return r;
+  {
+    std::lock_guard<std::mutex> lock(UserMutex());
+    for (const auto& r : UserTable())
+      if (r.entry.name == name) return r;
+  }
   std::vector<std::string> names;
   for (const auto& r : Table()) names.push_back(r.entry.name);
+  for (const auto& r : UserTable()) names.push_back(r.entry.name);
   throw objective::InputError("unknown optimizer '" + name + "'" +
                               objective::DidYouMean(name, names) + ": expected one of " +
                               KnownNames());
@@ -103,12 +123,36 @@ const Registered& Find(const std::string& name) {
 }  // namespace
 
 const std::vector<OptimizerEntry>& Registry() {
-  static const std::vector<OptimizerEntry> entries = [] {
-    std::vector<OptimizerEntry> out;
-    for (const auto& r : Table()) out.push_back(r.entry);
-    return out;
-  }();
+  static std::vector<OptimizerEntry> entries;
+  std::lock_guard<std::mutex> lock(UserMutex());
+  if (entries.size() != Table().size() + UserTable().size()) {
+    entries.clear();
+    for (const auto& r : Table()) entries.push_back(r.entry);
+    for (const auto& r : UserTable()) entries.push_back(r.entry);
+  }
   return entries;
+}
+
+void RegisterOptimizer(OptimizerEntry entry, OptimizerFactory make) {
+  const std::string& name = entry.name;
+  if (name.empty() || name[0] == '.' ||
+      name.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_-.") !=
+          std::string::npos) {
+    throw objective::InputError("optimizer", name, "letters, digits, '_', '-' and '.'",
+                                "optimizer name '" + name +
+                                    "' is invalid: expected letters, digits, '_', '-' and '.' "
+                                    "(not first)");
+  }
+  if (!make) throw objective::InputError("optimizer '" + name + "' has no factory");
+  std::lock_guard<std::mutex> lock(UserMutex());
+  bool taken = name == "chain";
+  for (const auto& r : Table()) taken = taken || r.entry.name == name;
+  for (const auto& r : UserTable()) taken = taken || r.entry.name == name;
+  if (taken) {
+    throw objective::InputError("optimizer", name, "a new name",
+                                "optimizer name '" + name + "' is taken: expected a new name");
+  }
+  UserTable().push_back({std::move(entry), std::move(make)});
 }
 
 std::vector<OptionDoc> ChainOptionDocs() { return Docs(ChainFields()); }

@@ -1,6 +1,7 @@
 // The one explicit table of optimizers: names, summaries, options, factories.
 #pragma once
 
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -18,6 +19,20 @@ namespace gaitopt::optimizers {
 // catalogue that this NLopt was built with (21 with Debian's NLopt 2.7, which lacks GN_AGS: 48 in
 // all).
 const std::vector<OptimizerEntry>& Registry();
+// Builds an optimizer from the settings of a campaign (every "NAME.KEY" setting and any others,
+// which it ignores): what a registered optimizer is made with.
+using OptimizerFactory = std::function<std::unique_ptr<Optimizer>(const OptionValues& settings)>;
+
+// Registers an optimizer from outside gaitopt (an Optimizer subclass of another project, linked
+// against the installed package): from then on MakeOptimizer, CheckOptimizerSettings, campaigns
+// (experiments::RunCampaign, compare), chains and Registry() (gaitopt list) know it as
+// `entry.name`, exactly as a built-in. `entry.options` documents and checks its "NAME.KEY"
+// settings (a key it does not list is refused); `make` builds it from the settings (typically
+// with objective::ApplyFields over its own fields). Register before using it: Registry()'s
+// references are valid until the next registration. Throws objective::InputError when the name
+// is taken or not letters, digits, '_', '-' and '.'.
+void RegisterOptimizer(OptimizerEntry entry, OptimizerFactory make);
+
 // Options of chains ("A>B").
 std::vector<OptionDoc> ChainOptionDocs();
 

@@ -2,9 +2,11 @@
 // spec checks, resume, self-validating options, and the one run writer.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <random>
 
 #include "cli_util.hpp"
 #include "experiments/campaign.hpp"
@@ -12,9 +14,12 @@
 #include "experiments/replay.hpp"
 #include "experiments/sensitivity.hpp"
 #include "experiments/sweep.hpp"
+#include "objective/budgeted_problem.hpp"
+#include "objective/fields.hpp"
 #include "objective/input_error.hpp"
 #include "objective/objective_factory.hpp"
 #include "optimizers/cmaes.hpp"
+#include "optimizers/registry.hpp"
 #include "optimizers/ssga.hpp"
 #include "results/manifest.hpp"
 
@@ -264,6 +269,95 @@ TEST(ReplayRunner, ReplayRefusesAGenomeOfTheWrongLength) {
   spec.out = FreshDir("lib_replay");
   EXPECT_THROW(experiments::RunReplay(spec), InputError);
   EXPECT_FALSE(fs::exists(spec.out));
+}
+
+// An optimizer of another project: a (1+1) hill climber with Gaussian steps of `sigma`,
+// registered with gaitopt's registry as an outside project registers its own.
+struct HillOptions {
+  double sigma = 0.2;
+  std::optional<InputError> Validate() const;
+};
+const std::vector<gaitopt::objective::Field<HillOptions>>& HillFields() {
+  static const std::vector<gaitopt::objective::Field<HillOptions>> fields = {
+      gaitopt::objective::RealField<HillOptions>("sigma", "step size", &HillOptions::sigma, 0, 1,
+                                                 true)};
+  return fields;
+}
+std::optional<InputError> HillOptions::Validate() const {
+  return gaitopt::objective::ValidateFields("test_hill", HillFields(), *this);
+}
+
+class Hill : public gaitopt::optimizers::Optimizer {
+ public:
+  explicit Hill(HillOptions options) : options_(options) {}
+  std::string Name() const override { return "test_hill"; }
+  gaitopt::optimizers::OptionValues Options() const override {
+    return gaitopt::objective::FieldValues("test_hill", HillFields(), options_);
+  }
+
+ protected:
+  std::pair<gaitopt::optimizers::Termination, std::string> DoRun(
+      gaitopt::objective::BudgetedProblem& problem,
+      const gaitopt::optimizers::RunContext& context) const override {
+    std::mt19937_64 rng(context.seed);
+    std::normal_distribution<double> step(0.0, options_.sigma);
+    std::vector<double> x(static_cast<size_t>(problem.Dimension()), 0.5);
+    double best = problem.Cost(problem.Evaluate(x));
+    while (problem.Remaining() > 0) {
+      std::vector<double> y = x;
+      for (auto& v : y) v = std::clamp(v + step(rng), 0.0, 1.0);
+      const double cost = problem.Cost(problem.Evaluate(y));
+      if (cost <= best) best = cost, x = y;
+    }
+    return {gaitopt::optimizers::Termination::kBudgetExhausted, ""};
+  }
+
+ private:
+  HillOptions options_;
+};
+
+void RegisterHill() {
+  static const bool once = [] {
+    gaitopt::optimizers::OptimizerEntry entry{"test_hill", "a (1+1) hill climber from outside", {}};
+    gaitopt::optimizers::RegisterOptimizer(
+        entry, [](const gaitopt::optimizers::OptionValues& settings) {
+          return std::unique_ptr<gaitopt::optimizers::Optimizer>(
+              new Hill(gaitopt::objective::ApplyFields("test_hill", HillFields(), settings)));
+        });
+    return true;
+  }();
+  (void)once;
+}
+
+TEST(UserOptimizer, ARegisteredOptimizerRunsInACampaignAsABuiltInDoesAndResumes) {
+  RegisterHill();
+  const std::string dir = FreshDir("lib_user_optimizer");
+  auto spec = SmallSphereCampaign(dir);
+  spec.optimizers = {"test_hill", "random"};
+  spec.seeds = 3;
+  spec.settings = {{"test_hill.sigma", "0.1"}};
+  const auto outcome = experiments::RunCampaign(spec);
+  EXPECT_EQ(outcome.runs_executed, 6);
+  EXPECT_EQ(outcome.report.optimizers, (std::vector<std::string>{"test_hill", "random"}));
+  const auto manifest = nlohmann::json::parse(Slurp(dir + "/manifest.json"));
+  EXPECT_EQ(manifest["config"]["optimizer_options"]["test_hill"]["test_hill.sigma"], "0.1");
+  // Resumed: nothing rerun; the records are those of the first session.
+  const std::string trace = Slurp(results::RunFolder(dir, "test_hill", 2) + "/trace.csv");
+  EXPECT_EQ(experiments::RunCampaign(spec).runs_executed, 0);
+  EXPECT_EQ(Slurp(results::RunFolder(dir, "test_hill", 2) + "/trace.csv"), trace);
+  // It chains, it is listed, and its options are checked.
+  EXPECT_NO_THROW(gaitopt::optimizers::MakeOptimizer("test_hill>cmaes", {}));
+  bool listed = false;
+  for (const auto& e : gaitopt::optimizers::Registry()) listed = listed || e.name == "test_hill";
+  EXPECT_TRUE(listed);
+  spec.settings = {{"test_hill.sigma", "2"}};
+  EXPECT_THROW(experiments::RunCampaign(spec), InputError);
+  EXPECT_THROW(gaitopt::optimizers::RegisterOptimizer({"cmaes", "taken", {}},
+                                                      [](const auto&) { return nullptr; }),
+               InputError);
+  EXPECT_THROW(gaitopt::optimizers::RegisterOptimizer({"a/b", "bad", {}},
+                                                      [](const auto&) { return nullptr; }),
+               InputError);
 }
 
 }  // namespace
