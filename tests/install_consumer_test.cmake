@@ -43,6 +43,16 @@ foreach(expected "manual gait: fitness" "cmaes: 200 evaluations" "thread-local: 
     message(FATAL_ERROR "consumer output lacks '${expected}':\n${step_output}")
   endif()
 endforeach()
+# An optimizer of the consumer project in campaigns: a 3-seed campaign, interrupted and resumed
+# with identical records, and against a reference field.
+run_step("run campaign consumer" ${WORK_DIR}/build/campaign_consumer ${WORK_DIR}/campaigns)
+message(STATUS "${step_output}")
+foreach(expected "hill campaign: 6 runs" "records identical" "against the field: 3 runs, 2 optimizers reported")
+  string(FIND "${step_output}" "${expected}" at)
+  if(at EQUAL -1)
+    message(FATAL_ERROR "campaign consumer output lacks '${expected}':\n${step_output}")
+  endif()
+endforeach()
 # The robust objective through the installed package: one evaluation walks 3 robot instances.
 run_step("run consumer, robust" ${WORK_DIR}/build/gait_consumer 20 sim.step_time=0.1
   sim.settle_time=0.1 objective.robust=worst objective.instances=3)

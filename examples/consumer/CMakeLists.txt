@@ -9,3 +9,7 @@ find_package(gaitopt 0.2 REQUIRED)
 
 add_executable(gait_consumer main.cpp)
 target_link_libraries(gait_consumer PRIVATE gaitopt::optimizers gaitopt::results)
+
+# An optimizer of this project in gaitopt's campaigns (registered with gaitopt's registry).
+add_executable(campaign_consumer campaign.cpp)
+target_link_libraries(campaign_consumer PRIVATE gaitopt::experiments)
