@@ -22,42 +22,40 @@ function(add_gaitopt_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ${properties})
 endfunction()
 
-add_gaitopt_test(encoding_test objective/encoding_test.cpp LIBS gaitopt::objective nlohmann_json::nlohmann_json)
-add_gaitopt_test(fitness_test objective/fitness_test.cpp LIBS gaitopt::objective)
-add_gaitopt_test(sim_test sim/sim_test.cpp LIBS gaitopt::objective)
-add_gaitopt_test(model_test sim/model_test.cpp LIBS gaitopt::objective)
-add_gaitopt_test(sim_accuracy_test sim/sim_accuracy_test.cpp LIBS gaitopt::objective)
-add_gaitopt_test(default_robot_test sim/default_robot_test.cpp LIBS gaitopt::objective nlohmann_json::nlohmann_json)
-add_gaitopt_test(instance_test objective/instance_test.cpp LIBS gaitopt::objective)
-add_gaitopt_test(objective_registry_test objective/objective_registry_test.cpp LIBS gaitopt::objective)
-add_gaitopt_test(robust_problem_test objective/robust_problem_test.cpp LIBS gaitopt::objective LABELS parallel)
-add_gaitopt_test(determinism_test objective/determinism_test.cpp LIBS gaitopt::objective LABELS parallel)
-add_gaitopt_test(budget_test objective/budget_test.cpp LIBS gaitopt::objective LABELS parallel)
-add_gaitopt_test(hypervolume_test results/hypervolume_test.cpp LIBS gaitopt::results)
+# One executable per layer (and apart the tests labelled `parallel`, which the ThreadSanitizer
+# stage runs): every test executable is a long link under the sanitizers.
+add_gaitopt_test(sim_objective_tests sim/sim_test.cpp sim/model_test.cpp sim/sim_accuracy_test.cpp
+  sim/default_robot_test.cpp objective/encoding_test.cpp objective/fitness_test.cpp
+  objective/instance_test.cpp objective/objective_registry_test.cpp
+  LIBS gaitopt::objective nlohmann_json::nlohmann_json)
+add_gaitopt_test(objective_parallel_tests objective/robust_problem_test.cpp
+  objective/determinism_test.cpp objective/budget_test.cpp LIBS gaitopt::objective LABELS parallel)
+add_gaitopt_test(optimizers_tests optimizers/cmaes_test.cpp optimizers/nlopt_test.cpp
+  optimizers/ssga_test.cpp optimizers/nes_test.cpp optimizers/ceres_test.cpp
+  optimizers/beats_random_test.cpp LIBS gaitopt::optimizers)
+add_dependencies(optimizers_tests gaitopt)
+add_gaitopt_test(optimizers_parallel_tests optimizers/gait_optimizers_test.cpp
+  optimizers/budget_contract_test.cpp LIBS gaitopt::results LABELS parallel)
+add_gaitopt_test(results_tests results/hypervolume_test.cpp results/statistics_test.cpp
+  results/walk_page_test.cpp results/report_page_test.cpp LIBS gaitopt::experiments nlohmann_json::nlohmann_json)
+add_dependencies(results_tests gaitopt)
 add_gaitopt_test(gait2_test objective/gait2_test.cpp LIBS gaitopt::objective nlohmann_json::nlohmann_json
   LABELS parallel)
 add_dependencies(gait2_test gaitopt)
 add_gaitopt_test(cli_test cli/cli_test.cpp LIBS gaitopt::objective LABELS parallel)
 add_dependencies(cli_test gaitopt)
 
-add_gaitopt_test(cmaes_test optimizers/cmaes_test.cpp LIBS gaitopt::optimizers)
-add_gaitopt_test(nlopt_test optimizers/nlopt_test.cpp LIBS gaitopt::optimizers)
-add_dependencies(nlopt_test gaitopt)
-add_gaitopt_test(ssga_test optimizers/ssga_test.cpp LIBS gaitopt::optimizers)
-add_gaitopt_test(nes_test optimizers/nes_test.cpp LIBS gaitopt::optimizers)
-add_gaitopt_test(ceres_test optimizers/ceres_test.cpp LIBS gaitopt::optimizers)
-add_gaitopt_test(budget_contract_test optimizers/budget_contract_test.cpp LIBS gaitopt::results LABELS parallel)
-add_gaitopt_test(gait_optimizers_test optimizers/gait_optimizers_test.cpp LIBS gaitopt::optimizers LABELS parallel)
-add_gaitopt_test(statistics_test results/statistics_test.cpp LIBS gaitopt::results)
 add_gaitopt_test(campaign_test experiments/campaign_test.cpp LIBS nlohmann_json::nlohmann_json LABELS parallel)
 add_dependencies(campaign_test gaitopt)
 add_gaitopt_test(sensitivity_test experiments/sensitivity_test.cpp LIBS gaitopt::experiments LABELS parallel)
 add_gaitopt_test(evaluation_stream_test experiments/evaluation_stream_test.cpp LIBS gaitopt::experiments)
 add_dependencies(evaluation_stream_test gaitopt)
-add_gaitopt_test(runners_test experiments/runners_test.cpp LIBS gaitopt::experiments LABELS parallel)
-add_gaitopt_test(reference_test experiments/reference_test.cpp LIBS gaitopt::experiments)
-add_gaitopt_test(records_test results/records_test.cpp LIBS gaitopt::experiments LABELS parallel)
-add_gaitopt_test(plot_data_test results/plot_data_test.cpp LIBS gaitopt::experiments nlohmann_json::nlohmann_json)
+# One executable per layer where the libraries are the same (each test executable is a long link
+# under the sanitizers).
+add_gaitopt_test(runners_test experiments/runners_test.cpp experiments/reference_test.cpp
+  LIBS gaitopt::experiments LABELS parallel)
+add_gaitopt_test(records_test results/records_test.cpp results/plot_data_test.cpp
+  LIBS gaitopt::experiments nlohmann_json::nlohmann_json LABELS parallel)
 add_gaitopt_test(calibrate_test experiments/calibrate_test.cpp LIBS gaitopt::experiments)
 add_dependencies(calibrate_test gaitopt)
 add_gaitopt_test(cli_usage_test cli/cli_usage_test.cpp LIBS nlohmann_json::nlohmann_json)
@@ -189,19 +187,16 @@ add_test(NAME InstalledPackageBuildsAndRunsTheConsumerExample
     -DLAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER}
     -P ${PROJECT_SOURCE_DIR}/tests/install_consumer_test.cmake)
 set_tests_properties(InstalledPackageBuildsAndRunsTheConsumerExample PROPERTIES TIMEOUT 600)
-add_gaitopt_test(beats_random_test optimizers/beats_random_test.cpp LIBS gaitopt::optimizers)
 add_gaitopt_test(pagmo_bridge_test optimizers/pagmo_bridge_test.cpp
   LIBS gaitopt::pagmo gaitopt::optimizers nlohmann_json::nlohmann_json)
 add_dependencies(pagmo_bridge_test gaitopt)
-add_gaitopt_test(walk_page_test results/walk_page_test.cpp LIBS gaitopt::experiments nlohmann_json::nlohmann_json)
-add_dependencies(walk_page_test gaitopt)
 if(GAITOPT_TEST_PYTHON3)
   add_test(NAME PlotStylesDistinctAndRankedForManyOptimizers
     COMMAND ${GAITOPT_TEST_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/plot_styles_test.py)
 endif()
 # The viewer, report page and videos in headless Chromium (skipped, exit 77, when it cannot start).
 if(GAITOPT_TEST_PYTHON3)
-  foreach(case Viewer Report Videos)
+  foreach(case Viewer Report ReportSphere ReportGait2 Videos)
     add_test(NAME Browser${case}
       COMMAND ${GAITOPT_TEST_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/browser/browser_test.py
         ${case} $<TARGET_FILE:gaitopt> ${CMAKE_CURRENT_BINARY_DIR}/browser_scratch/${case})
