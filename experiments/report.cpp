@@ -1,11 +1,13 @@
 #include "experiments/report.hpp"
 
 #include <filesystem>
+#include <system_error>
 
 #include "experiments/replay.hpp"
 #include "objective/input_error.hpp"
-#include "results/figures.hpp"
+#include "results/campaign_report.hpp"
 #include "results/files.hpp"
+#include "results/plot_data.hpp"
 
 namespace gaitopt::experiments {
 
@@ -17,17 +19,46 @@ CampaignReportOutcome RunReport(const CampaignReportSpec& spec) {
     throw objective::InputError("'" + dir + "' is not a campaign folder (no manifest.json)");
   const std::string out = spec.out.empty() ? dir + "/report" : spec.out;
   results::CheckFreshOutput(out);
+  results::ReportPageSpec page;
+  page.campaign = dir;
+  page.controls = spec.controls;
+  if (auto problem = page.Validate()) throw objective::InputError(*problem);
+  results::CheckReportPageParts(page);
+  if (!results::HasFinishedRuns(dir))
+    throw objective::InputError("'" + dir + "' has no finished run yet: nothing to report");
+  {
+    const results::ReportSpec report = results::ReadReportSpec(dir);
+    const std::vector<results::RunRecord> runs = results::ReadRuns(dir, report);
+    for (const auto& control : spec.controls) results::AgainstControl(report, runs, control);
+  }
   CampaignReportOutcome outcome;
-  outcome.best = results::FindBestRun(dir);
-  const objective::GaitSettings settings = results::CampaignGaitSettings(dir);
-  // The figures first, so a failure leaves no report folder.
-  results::PlotSpec plot;
-  plot.dir = dir;
-  results::Plot(plot);
-  const results::ReportPageSpec page =
-      ReplayReportGaits(dir, outcome.best, settings, out, spec.manual, spec.command);
-  outcome.page = out + "/index.html";
-  outcome.bytes = results::WriteReportPage(page, outcome.page);
+  try {
+    outcome.best = results::FindBestRun(dir);
+  } catch (const objective::InputError&) {
+    // No feasible point: the page still reports the campaign, without a walk.
+  }
+  const bool existed = fs::exists(out);
+  try {
+    if (outcome.best && results::CampaignWalks(dir)) {
+      const results::ReportPageSpec replays = ReplayReportGaits(
+          dir, *outcome.best, results::CampaignGaitSettings(dir), out, spec.manual, spec.command);
+      page.viewer = replays.viewer;
+      outcome.walk = true;
+    } else {
+      fs::create_directories(out);
+    }
+    outcome.page = out + "/index.html";
+    outcome.bytes = results::WriteReportPage(page, outcome.page);
+  } catch (...) {
+    // What this call wrote goes again: a failed report leaves nothing half-written.
+    std::error_code ec;
+    if (!existed) {
+      fs::remove_all(out, ec);
+    } else {  // an empty folder given as --out: emptied again
+      for (const auto& entry : fs::directory_iterator(out, ec)) fs::remove_all(entry.path(), ec);
+    }
+    throw;
+  }
   return outcome;
 }
 

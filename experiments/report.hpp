@@ -1,8 +1,10 @@
-// gaitopt report as a library call: a campaign's page, with its figures drawn and its best gait
-// (and the manual gait) replayed beside it. Composition lives here, above what it composes: the
-// page (results/report_page) only reads records.
+// gaitopt report as a library call: a campaign's page (any campaign: the gait, gait2, the test
+// functions), with its best gait (and the manual gait) replayed beside it where the campaign
+// walks. Composition lives here, above what it composes: the page (results/report_page) only
+// reads records.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -16,24 +18,31 @@ struct CampaignReportSpec {
   std::string campaign;
   /// New folder for index.html and the replays (default: campaign + "/report").
   std::string out;
-  /// Show the manual gait as a ghost beside the best gait.
+  /// Show the manual gait as a ghost beside the best gait (a campaign that walks).
   bool manual = true;
+  /// The controls of the page's comparisons (results::ReportPageSpec::controls); empty: the
+  /// manifest's, else the best-ranked optimizer.
+  std::vector<std::string> controls;
   /// Recorded in the replays' context blocks.
   std::vector<std::string> command;
 };
 
 /// What RunReport wrote.
 struct CampaignReportOutcome {
-  results::BestRun best;
+  /// The best run; nullopt when no finished run found a feasible point.
+  std::optional<results::BestRun> best;
+  /// True when the page shows the best gait's walk (a campaign that walks, with a feasible run).
+  bool walk = false;
   /// out + "/index.html" and its size.
   std::string page;
   size_t bytes = 0;
 };
 
-/// Draws the campaign's figures (results::Plot), replays its best gait (and the manual gait)
-/// into OUT/best and OUT/manual and writes OUT/index.html. Checks first (a campaign folder, a new
-/// `out`, a finished feasible run, a walking objective), so a refusal leaves nothing written.
-/// Throws objective::InputError.
+/// Writes OUT/index.html (results::WriteReportPage) and, for a campaign that walks
+/// (results::CampaignWalks), first replays its best gait (and the manual gait) into OUT/best and
+/// OUT/manual. Checks first (a campaign folder with finished runs, a new `out`, the page's parts,
+/// controls with runs), and removes OUT again when a later step fails, so a refusal leaves
+/// nothing written. Throws objective::InputError.
 CampaignReportOutcome RunReport(const CampaignReportSpec& spec);
 
 }  // namespace gaitopt::experiments

@@ -175,9 +175,11 @@ def folder_kind(dir: str) -> str:
     """'campaign', 'sweep', 'sensitivity', 'replay' or 'calibration'."""
     ...
 
-def report(dir: str, *, out: str = '', manual: bool = True) -> Dict[str, Any]:
-    """A campaign's report page, as `gaitopt report DIR` writes it: {'page', 'bytes',
-    'best_optimizer', 'best_seed', 'best_value'}."""
+def report(dir: str, *, out: str = '', manual: bool = True,
+           controls: Sequence[str] = ...) -> Dict[str, Any]:
+    """A campaign's report page, as `gaitopt report DIR` writes it, for any campaign: {'page',
+    'bytes', 'walk', 'best_optimizer', 'best_seed', 'best_value'} (best_* None when no run found
+    a feasible point)."""
     ...
 
 def view(replays: Sequence[str], *, html: str = '', video: str = '', gif: str = '',

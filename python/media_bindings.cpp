@@ -70,11 +70,13 @@ void BindMedia(py::module_& m) {
       "naming the folder when it is none of them.");
   m.def(
       "report",
-      [](const std::string& dir, const std::string& out, bool manual) {
+      [](const std::string& dir, const std::string& out, bool manual,
+         const std::vector<std::string>& controls) {
         experiments::CampaignReportSpec spec;
         spec.campaign = dir;
         spec.out = out;
         spec.manual = manual;
+        spec.controls = controls;
         spec.command = {"python: gaitopt.report", dir};
         experiments::CampaignReportOutcome o;
         {
@@ -84,17 +86,23 @@ void BindMedia(py::module_& m) {
         py::dict d;
         d["page"] = o.page;
         d["bytes"] = o.bytes;
-        d["best_optimizer"] = o.best.optimizer;
-        d["best_seed"] = o.best.seed;
-        d["best_value"] = o.best.value;
+        d["walk"] = o.walk;
+        d["best_optimizer"] = o.best ? py::object(py::str(o.best->optimizer)) : py::none();
+        d["best_seed"] = o.best ? py::object(py::int_(o.best->seed)) : py::none();
+        d["best_value"] = o.best ? py::object(py::float_(o.best->value)) : py::none();
         return d;
       },
       "dir"_a, py::kw_only(), "out"_a = "", "manual"_a = true,
-      "A campaign's report page, as `gaitopt report DIR` writes it: draws its figures, replays\n"
-      "its best gait (and, with manual=True, the manual gait) into OUT/best and OUT/manual and\n"
-      "writes OUT/index.html (OUT defaults to DIR/report and must be new). Returns {'page',\n"
-      "'bytes', 'best_optimizer', 'best_seed', 'best_value'}. Raises ValueError before writing\n"
-      "anything when DIR is not a gait campaign with a finished feasible run or OUT exists.");
+      "controls"_a = std::vector<std::string>(),
+      "A campaign's report page, as `gaitopt report DIR` writes it, for any campaign (gait,\n"
+      "gait2, test functions): tables, interactive charts and, where the campaign walks, its\n"
+      "best gait (and, with manual=True, the manual gait) replayed into OUT/best and OUT/manual;\n"
+      "writes OUT/index.html (OUT defaults to DIR/report and must be new). controls: the\n"
+      "optimizers compared with every other one (default: the recorded controls, else the\n"
+      "best-ranked). Returns {'page', 'bytes', 'walk', 'best_optimizer', 'best_seed',\n"
+      "'best_value'} (the best_* None when no run found a feasible point). Raises ValueError\n"
+      "before writing anything when DIR is not a campaign with finished runs, a control has no\n"
+      "runs or OUT exists.");
   m.def(
       "view",
       [](const std::vector<std::string>& replays, const std::string& html, const std::string& video,

@@ -14,6 +14,7 @@
 #include "results/manifest.hpp"
 #include "results/ranked_table.hpp"
 #include "results/record_json.hpp"
+#include "results/report_plot_data.hpp"
 #include "results/run_folder.hpp"
 #include "results/summary_statistics.hpp"
 #include "results/transfer_records.hpp"
@@ -279,6 +280,7 @@ Json CampaignPlotData(const std::string& dir, const PlotDataOptions& options) {
     Damaged(dir, e);
   }
   if (Json t = TransferData(transfer); !t.is_null()) data["transfer"] = t;
+  AddReportCurves(spec, runs, data);
   return data;
 }
 

@@ -5,85 +5,118 @@
 #include <filesystem>
 #include <sstream>
 
-#include "objective/gait_encoding.hpp"
 #include "objective/input_error.hpp"
 #include "objective/objective_factory.hpp"
 #include "objective/parse.hpp"
 #include "objective/registry.hpp"
 #include "results/campaign_report.hpp"
+#include "results/plot_data.hpp"
+#include "results/report_tables.hpp"
 #include "results/run_files.hpp"
+#include "results/share.hpp"
 
 namespace gaitopt::results {
 
 namespace fs = std::filesystem;
 using objective::InputError;
+using Json = nlohmann::json;
 
 namespace {
 
-std::string Html(const std::string& text) {
+// Inlined text must not close its <script> early.
+std::string ScriptSafe(std::string text) {
+  for (size_t at = text.find("</"); at != std::string::npos; at = text.find("</", at + 3))
+    text.replace(at, 2, "<\\/");
+  return text;
+}
+
+// JSON inside <script type="application/json">: every '<' escaped (it occurs only in strings).
+std::string JsonScriptSafe(const std::string& json) {
   std::string out;
-  for (char c : text) {
-    if (c == '<')
-      out += "&lt;";
-    else if (c == '>')
-      out += "&gt;";
-    else if (c == '&')
-      out += "&amp;";
-    else if (c == '"')
-      out += "&quot;";
-    else
-      out += c;
-  }
+  out.reserve(json.size());
+  for (char c : json) out += c == '<' ? std::string("\\u003c") : std::string(1, c);
   return out;
 }
 
-std::string Base64(const std::string& bytes) {
-  static const char* kAlphabet = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-  std::string out;
-  size_t i = 0;
-  for (; i + 2 < bytes.size(); i += 3) {
-    const unsigned v = (static_cast<unsigned char>(bytes[i]) << 16) |
-                       (static_cast<unsigned char>(bytes[i + 1]) << 8) |
-                       static_cast<unsigned char>(bytes[i + 2]);
-    for (int s = 18; s >= 0; s -= 6) out += kAlphabet[(v >> s) & 63];
-  }
-  if (i < bytes.size()) {
-    unsigned v = static_cast<unsigned char>(bytes[i]) << 16;
-    if (i + 1 < bytes.size()) v |= static_cast<unsigned char>(bytes[i + 1]) << 8;
-    out += kAlphabet[(v >> 18) & 63];
-    out += kAlphabet[(v >> 12) & 63];
-    out += i + 1 < bytes.size() ? kAlphabet[(v >> 6) & 63] : '=';
-    out += '=';
-  }
-  return out;
+std::string ChartScript(const ReportPageSpec& spec) { return spec.chart_dir + "/chart.min.js"; }
+
+std::string ReportDir(const ReportPageSpec& spec) {
+  return spec.report_dir.empty() ? SharePath("data/report") : spec.report_dir;
 }
 
-std::string Fixed(double v) {
-  if (!std::isfinite(v)) return "-";
-  std::ostringstream s;
-  s.precision(4);
-  s << v;
-  return s.str();
+// The controls the page compares against, and why they are the controls.
+std::pair<std::vector<std::string>, std::string> Controls(const ReportPageSpec& page,
+                                                          const ReportSpec& spec,
+                                                          const std::vector<RunRecord>& runs) {
+  if (!page.controls.empty()) return {page.controls, "named with --control"};
+  std::vector<std::string> recorded;
+  for (const auto& c : spec.controls)
+    if (!RunsOf(runs, c).empty()) recorded.push_back(c);
+  if (!recorded.empty()) return {recorded, "recorded by gaitopt summarize --control"};
+  const std::vector<std::string> ranked = RankedOptimizers(spec, runs);
+  if (ranked.size() < 2) return {{}, ""};
+  return {{ranked.front()}, "the best-ranked optimizer: no control was named"};
 }
 
-// summary.csv as a table (every column, as written).
-std::string SummaryTable(const std::string& campaign) {
-  const fs::path path = fs::path(campaign) / "summary.csv";
-  if (!fs::exists(path)) return "<p>summary.csv is missing (run gaitopt summarize).</p>";
-  std::istringstream csv(ReadTextFile(path.string(), "the summary"));
-  std::string line, out = "<div class=\"wide\"><table class=\"summary\">";
-  bool header = true;
-  while (std::getline(csv, line)) {
-    if (line.empty()) continue;
-    out += "<tr>";
-    std::istringstream cells(line);
-    std::string cell;
-    while (std::getline(cells, cell, ','))
-      out += (header ? "<th>" : "<td>") + Html(cell) + (header ? "</th>" : "</td>");
-    out += "</tr>\n";
-    header = false;
+std::string Figure(const std::string& id, const std::string& title, const std::string& note) {
+  return "<figure class=\"gr-chart\" id=\"gr-chart-" + id + "\"><h3>" + title +
+         "</h3><span class=\"gr-controls\" data-for=\"" + id +
+         "\"></span>\n<div class=\"gr-canvas\"><canvas id=\"gr-" + id +
+         "\"></canvas></div>\n<p class=\"note\">" + note + "</p></figure>\n";
+}
+
+std::string TargetsInWords(const Json& data) {
+  const Json& values = data["chart_targets"]["values"];
+  if (values.empty()) return "no targets (no run found a feasible point)";
+  if (values.size() == 1)
+    return "one target, " + ReadableNumber(values[0].get<double>()) +
+           " (every run's first and best value)";
+  return std::to_string(values.size()) + " targets " +
+         (data["chart_targets"]["spacing"] == "log" ? "log-spaced" : "evenly spaced") + " from " +
+         ReadableNumber(values.front().get<double>()) +
+         " (the worst first feasible value of a run: every run with a feasible point reaches it) "
+         "to " +
+         ReadableNumber(values.back().get<double>()) + " (the best value found)";
+}
+
+std::string Charts(const Json& data) {
+  const std::string targets = TargetsInWords(data);
+  std::ostringstream out;
+  out << "<section id=\"charts\"><h2>Charts</h2>\n<div id=\"gr-legend\"></div>\n"
+      << "<div class=\"gr-grid\">\n"
+      << Figure("convergence", "Convergence",
+                "The median over the runs of the best feasible value found so far, with the band "
+                "from the 25th to the 75th percentile (a run without a feasible point yet counts "
+                "as the worst, so a curve starts where half of its runs have one).")
+      << Figure("ert", "Fixed target: ERT against target",
+                "The expected running time to each of " + targets +
+                    ": the evaluations spent by all runs until they reached the target or "
+                    "ended, divided by the number of runs that reached it (COCO's ERT); no point "
+                    "where no run reached it.")
+      << Figure("fixed-budget", "Fixed budget",
+                "The median best feasible value after 10%, 25%, 50% and 100% of the budget "
+                "(summary.csv's best_at columns), the bars from the 25th to the 75th "
+                "percentile; each optimizer drawn a little to the side of the budget it is at.")
+      << Figure("ecdf", "ECDF of (run, target) pairs",
+                "At each number of evaluations, the fraction of (run, target) pairs whose run's "
+                "best feasible value has reached the target by then, over " +
+                    targets +
+                    ": the runtime ECDF aggregated over targets as IOHanalyzer draws it (COCO's, "
+                    "without its simulated restarts).")
+      << Figure("final", "Final values per run",
+                "Each run's final best feasible value (one point per seed, spread sideways by "
+                "seed), the median as a black bar; runs without a feasible point are left out.");
+  if (data.contains("two_objective")) {
+    out << Figure("fronts", "Fronts",
+                  "Each run's feasible non-dominated points (every evaluation no other one of the "
+                  "run weakly dominates), the campaign's best known front (black line), the "
+                  "hypervolume's reference point (x) and the reference gaits (triangles).")
+        << Figure("hypervolume", "Hypervolume",
+                  "The median hypervolume of the feasible points so far, against the reference "
+                  "point, with its interquartile band.");
   }
-  return out + "</table></div>";
+  out << "</div></section>\n";
+  return out.str();
 }
 
 }  // namespace
@@ -93,6 +126,11 @@ std::optional<objective::InputError> ReportPageSpec::Validate() const {
     return objective::FieldError("campaign", "", "a campaign folder",
                                  " is empty: expected a campaign folder");
   }
+  for (size_t i = 0; i < controls.size(); ++i)
+    for (size_t j = 0; j < i; ++j)
+      if (controls[i] == controls[j])
+        return objective::FieldError("controls", controls[i], "each control once",
+                                     " names " + controls[i] + " twice: expected each once");
   if (!viewer.replays.empty())
     if (auto problem = viewer.Validate()) return problem;
   return std::nullopt;
@@ -113,12 +151,17 @@ BestRun FindBestRun(const std::string& campaign) {
           RunFolder(campaign, best->optimizer, best->seed)};
 }
 
+bool CampaignWalks(const std::string& campaign) {
+  const nlohmann::json manifest = ReadManifest(campaign);
+  const objective::ObjectiveEntry* entry = objective::FindObjective(
+      manifest.value("config", Json::object()).value("objective", std::string()));
+  return entry && entry->walks && entry->objectives == 1;
+}
+
 objective::GaitSettings CampaignGaitSettings(const std::string& campaign) {
   const nlohmann::json manifest = ReadManifest(campaign);
   const nlohmann::json& config = manifest["config"];
-  const objective::ObjectiveEntry* entry =
-      objective::FindObjective(config.value("objective", std::string()));
-  if (!entry || !entry->walks || entry->objectives != 1)
+  if (!CampaignWalks(campaign))
     throw InputError(campaign + " is a campaign on " + config.value("objective", "?") +
                      ", not on the gait: it has no walk to show");
   objective::Settings kv;
@@ -128,95 +171,106 @@ objective::GaitSettings CampaignGaitSettings(const std::string& campaign) {
   return objective::GaitSettingsFrom(kv, nullptr);
 }
 
+void CheckReportPageParts(const ReportPageSpec& spec) {
+  if (!fs::is_regular_file(ChartScript(spec))) {
+    throw InputError("Chart.js not found at " + ChartScript(spec) +
+                     ": install Debian's libjs-chart.js (apt-get install libjs-chart.js; "
+                     "scripts/setup.sh does)");
+  }
+  const std::string dir = ReportDir(spec);
+  for (const char* name : {"/report.js", "/report.css"})
+    if (!fs::is_regular_file(dir + name))
+      throw InputError("the report page's " + std::string(name + 1) + " is missing from " + dir);
+}
+
 std::string ReportPageHtml(const ReportPageSpec& spec) {
   if (auto problem = spec.Validate()) throw InputError(*problem);
   if (!fs::exists(fs::path(spec.campaign) / "manifest.json"))
     throw InputError("'" + spec.campaign + "' is not a campaign folder (no manifest.json)");
+  CheckReportPageParts(spec);
   const nlohmann::json manifest = ReadManifest(spec.campaign);
   const ReportSpec report = ReadReportSpec(spec.campaign);
   const std::vector<RunRecord> runs = ReadRuns(spec.campaign, report);
-  const nlohmann::json& config = manifest["config"];
-  const long seeds = config.value("seeds", 0L);
-  size_t expected = report.optimizers.size() * static_cast<size_t>(seeds), recorded = 0;
-  for (const auto& name : report.optimizers) recorded += RunsOf(runs, name).size();
-  const std::string status =
-      recorded >= expected
-          ? "complete: " + std::to_string(recorded) + " of " + std::to_string(expected) + " runs"
-          : "unfinished: " + std::to_string(recorded) + " of " + std::to_string(expected) + " runs";
-  std::string title = "gaitopt campaign " + fs::path(spec.campaign).filename().string();
-  if (fs::path(spec.campaign).filename().empty())
-    title = "gaitopt campaign " + fs::path(spec.campaign).parent_path().filename().string();
-
-  // Optimizers ranked by median final value (as the ranked table).
-  std::vector<std::pair<std::string, FinalStats>> ranked;
-  for (const auto& name : report.optimizers) {
-    if (RunsOf(runs, name).empty()) continue;
-    ranked.emplace_back(name, SummarizeFinals(report, runs, name));
-  }
-  std::stable_sort(ranked.begin(), ranked.end(), [&](const auto& a, const auto& b) {
-    return ReportCost(report, a.second.median) < ReportCost(report, b.second.median);
-  });
-
-  std::ostringstream page;
+  if (RankedOptimizers(report, runs).empty())
+    throw InputError("'" + spec.campaign + "' has no finished run yet: nothing to report");
+  const auto [controls, chosen] = Controls(spec, report, runs);
+  const std::string control_tables = ControlTablesHtml(report, runs, controls, chosen);
+  const Json data = PlotData(spec.campaign);
+  fs::path name = fs::path(spec.campaign).lexically_normal();
+  if (!name.has_filename()) name = name.parent_path();
+  const std::string title = "gaitopt campaign " + name.filename().string();
+  const long recorded = data["runs_recorded"].get<long>();
+  const long expected = data["runs_expected"].get<long>();
+  const std::string status = (recorded >= expected ? "complete: " : "unfinished: ") +
+                             std::to_string(recorded) + " of " + std::to_string(expected) + " runs";
+  const size_t external = std::count_if(data["optimizers"].begin(), data["optimizers"].end(),
+                                        [](const Json& o) { return o.value("external", false); });
   WalkViewerParts viewer;
   if (!spec.viewer.replays.empty()) viewer = WalkViewer(spec.viewer);
-  page << "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>"
-       << Html(title) << "</title>\n<style>\n"
-       << "body { font: 14px sans-serif; margin: 16px auto; max-width: 1100px; color: #222; }\n"
-       << "table { border-collapse: collapse; font-size: 12px; }\n"
-       << "td, th { border: 1px solid #ccc; padding: 2px 6px; text-align: right; }\n"
-       << "td:first-child, th:first-child { text-align: left; }\n"
-       << ".wide { overflow-x: auto; } img { max-width: 100%; }\n"
-       << "pre { background: #f6f6f6; padding: 8px; overflow-x: auto; font-size: 12px; }\n"
-       << "#gaitopt-viewer { position: relative; height: 480px; border: 1px solid #bbb; }\n"
-       << viewer.css << "</style>\n</head>\n<body>\n";
-  page << "<h1>" << Html(title) << "</h1>\n<p id=\"status\">" << Html(config.value("objective", ""))
-       << " (n = " << report.dimension << "), budget " << report.budget << ", " << seeds
-       << " seeds, " << report.optimizers.size() << " optimizers; " << Html(status) << "</p>\n";
+  const std::string dir = ReportDir(spec);
 
-  page << "<h2>Ranking</h2>\n<table id=\"ranking\"><tr><th>rank</th><th>optimizer</th><th>runs"
-          "</th><th>feasible</th><th>median</th><th>IQR</th><th>best</th><th>worst</th></tr>\n";
-  for (size_t k = 0; k < ranked.size(); ++k) {
-    const FinalStats& s = ranked[k].second;
-    page << "<tr><td>" << k + 1 << "</td><td class=\"optimizer\">" << Html(ranked[k].first)
-         << "</td><td>" << s.runs << "</td><td>" << s.feasible << "</td><td>" << Fixed(s.median)
-         << "</td><td>" << Fixed(s.iqr) << "</td><td>" << Fixed(s.best) << "</td><td>"
-         << Fixed(s.worst) << "</td></tr>\n";
-  }
-  page << "</table>\n<h3>Ranked table with significance (Holm-corrected Mann-Whitney)</h3>\n<pre>"
-       << Html(RankedTable(report, runs)) << "</pre>\n";
-  page << "<h3>Pairwise statistics</h3>\n<div class=\"wide\"><table class=\"pairs\"><tr><th>a"
-          "</th><th>b</th><th>p</th><th>Holm p</th><th>significant</th><th>A12</th></tr>\n";
-  for (const PairStats& p : Pairwise(report, runs)) {
-    page << "<tr><td>" << Html(p.a) << "</td><td>" << Html(p.b) << "</td><td>" << Fixed(p.test.p)
-         << "</td><td>" << Fixed(p.p_holm) << "</td><td>" << (p.p_holm < 0.05 ? "yes" : "no")
-         << "</td><td>" << Fixed(p.a12) << "</td></tr>\n";
-  }
-  page << "</table></div>\n<h3>summary.csv</h3>\n" << SummaryTable(spec.campaign) << "\n";
+  std::ostringstream page;
+  page << "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
+       << "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n<title>"
+       << HtmlText(title) << "</title>\n<style>\n"
+       << ReadTextFile(dir + "/report.css", "the report's style") << viewer.css
+       << "</style>\n</head>\n<body>\n<div id=\"gaitopt-report\">\n<header><h1>" << HtmlText(title)
+       << "</h1>\n<p id=\"status\">" << HtmlText(report.objective) << " (n = " << report.dimension
+       << "), " << (data["maximize"].get<bool>() ? "maximized" : "minimized") << "; budget "
+       << report.budget << " evaluations per run, " << data["seeds"].get<long>() << " seeds, "
+       << data["optimizers"].size() << " optimizers"
+       << (external ? " (" + std::to_string(external) + " recorded from outside)" : "") << "; "
+       << HtmlText(status) << "</p>\n<nav><a href=\"#ranking-section\">Ranking</a>"
+       << "<a href=\"#charts\">Charts</a><a href=\"#control-section\">Against a control</a>"
+       << "<a href=\"#ert-section\">ERT</a>"
+       << (report.objectives.size() == 2 ? "<a href=\"#hypervolume-section\">Hypervolume</a>" : "")
+       << (spec.viewer.replays.empty() ? "" : "<a href=\"#walk\">The best gait</a>")
+       << "<a href=\"#configuration-section\">Configuration</a>"
+       << "<a href=\"#identity-section\">Identity</a></nav></header>\n";
 
-  page << "<h2>Figures</h2>\n";
-  for (const char* name : {"convergence.png", "final.png", "ecdf.png"}) {
-    const fs::path path = fs::path(spec.campaign) / name;
-    if (fs::exists(path)) {
-      page << "<p><img alt=\"" << name << "\" src=\"data:image/png;base64,"
-           << Base64(ReadTextFile(path.string(), "the figure")) << "\"></p>\n";
-    } else {
-      page << "<p>" << name << " is not drawn (run gaitopt plot " << Html(spec.campaign)
-           << ").</p>\n";
-    }
+  page << "<section id=\"ranking-section\"><h2>Ranking</h2>\n<p class=\"note\">Each run's final "
+          "best feasible value (a run without a feasible point counts as the worst), ranked by "
+          "the median over the seeds; IQR is the interquartile range. The last column: two-sided "
+          "Mann-Whitney U on the final values, Holm-corrected over every pair.</p>\n";
+  if (const auto warning = SignificanceWarning(static_cast<int>(data["optimizers"].size()),
+                                               static_cast<int>(data["seeds"].get<long>())))
+    page << "<p class=\"note warning\">Note: " << HtmlText(*warning) << ".</p>\n";
+  page << "<div class=\"wide\">" << RankingTableHtml(report, runs, controls) << "</div></section>\n"
+       << Charts(data);
+  page << "<section id=\"control-section\"><h2>Against a control</h2>\n<p class=\"note\">One "
+          "optimizer against each other one (Demsar 2006): two-sided Mann-Whitney U on the final "
+          "values, Holm-corrected over these k - 1 pairs only, as gaitopt summarize --control "
+          "computes; A12 is the probability that a run of the control beats a run of the "
+          "other. Name the control with gaitopt report --control NAME, before looking at the "
+          "runs; a control chosen for ranking first describes rather than tests.</p>\n"
+       << (controls.empty() ? "<p>One optimizer only: nothing to compare.</p>\n" : control_tables)
+       << "</section>\n";
+  page << "<section id=\"ert-section\"><h2>Expected running time at the campaign's targets</h2>\n"
+          "<p class=\"note\">ERT (COCO): the evaluations spent by all runs until they reached "
+          "the target or ended, divided by the number of runs that reached it; in brackets the "
+          "runs that reached it of the runs. As summary.csv's ert columns.</p>\n<div "
+          "class=\"wide\">"
+       << ErtTableHtml(data) << "</div></section>\n";
+  if (report.objectives.size() == 2) {
+    page << "<section id=\"hypervolume-section\"><h2>Hypervolume and IGD+</h2>\n<p "
+            "class=\"note\">Final hypervolume of each run's feasible points against the "
+            "reference point (larger is better) and IGD+ to the best known front (smaller is "
+            "better), as hypervolume.csv and igd_plus.csv.</p>\n"
+         << HypervolumeTableHtml(report, runs) << "</section>\n";
   }
   if (!spec.viewer.replays.empty()) {
-    page << "<h2>The best gait</h2>\n<div id=\"gaitopt-viewer\"></div>\n" << viewer.scripts << "\n";
+    page << "<section id=\"walk\"><h2>The best gait</h2>\n<div id=\"gaitopt-viewer\"></div>\n"
+         << viewer.scripts << "\n</section>\n";
   }
-  nlohmann::json identity = manifest.value("context", nlohmann::json::object());
-  page << "<h2>Configuration</h2>\n<pre>" << Html(config.dump(2)) << "</pre>\n"
-       << "<h2>Identity</h2>\n<pre>" << Html(identity.dump(2)) << "</pre>\n<pre>"
-       << Html(nlohmann::json({{"status", manifest.value("status", "")},
-                               {"start_time", manifest.value("start_time", "")},
-                               {"end_time", manifest.value("end_time", "")},
-                               {"libraries", manifest.value("libraries", nlohmann::json())}})
-                   .dump(2))
-       << "</pre>\n</body>\n</html>\n";
+  page << "<section id=\"configuration-section\"><h2>Configuration</h2>\n"
+       << ConfigurationHtml(manifest, report) << "</section>\n"
+       << "<section id=\"identity-section\"><h2>Identity</h2>\n"
+       << IdentityHtml(manifest) << "</section>\n</div>\n";
+  page << "<script type=\"application/json\" id=\"gaitopt-report-data\">"
+       << JsonScriptSafe(data.dump()) << "</script>\n<script>"
+       << ScriptSafe(ReadTextFile(ChartScript(spec), "Chart.js")) << "</script>\n<script>"
+       << ScriptSafe(ReadTextFile(dir + "/report.js", "the report script"))
+       << "</script>\n</body>\n</html>\n";
   return page.str();
 }
 

@@ -1,6 +1,9 @@
-// The campaign report page: one self-contained index.html (images and three.js inlined) with the
-// ranked table and statistics, the figures of gaitopt plot, the configuration and identity, and
-// the best gait's walk viewer. It reads the campaign's records and never re-simulates.
+// The campaign report page: one self-contained index.html for any campaign (the gait, gait2, the
+// test functions) with the ranked table, the comparisons with a control, the ERT at the
+// campaign's targets, interactive charts drawn in the page by Chart.js (inlined) from the
+// campaign's plot data (embedded as JSON), the configuration and the identity, and, where the
+// campaign walks, the best gait's walk viewer. It reads the campaign's records and never
+// re-simulates.
 #pragma once
 
 #include <cstdint>
@@ -14,38 +17,53 @@
 
 namespace gaitopt::results {
 
-// The report's inputs.
+/// The report's inputs.
 struct ReportPageSpec {
-  // The campaign folder (compare --out).
+  /// The campaign folder (compare --out).
   std::string campaign;
-  // The viewer: replay folders of the best gait (and e.g. the manual gait as a ghost); no
-  // viewer when viewer.replays is empty.
+  /// The viewer: replay folders of the best gait (and e.g. the manual gait as a ghost); no
+  /// viewer when viewer.replays is empty.
   WalkPageSpec viewer;
+  /// The optimizers compared with every other one (AgainstControl, as summarize --control);
+  /// empty: the manifest's controls, else the best-ranked optimizer.
+  std::vector<std::string> controls;
+  /// Folder holding chart.min.js (Debian's libjs-chart.js, Chart.js 3).
+  std::string chart_dir = "/usr/share/javascript/chart.js";
+  /// Folder holding report.js and report.css; empty: the shipped data/report.
+  std::string report_dir;
 
-  // The first problem in words, or nullopt when valid.
+  /// The first problem in words, or nullopt when valid.
   std::optional<objective::InputError> Validate() const;
 };
 
-// The campaign's best finished run by final best feasible value (in the campaign's sense).
+/// The campaign's best finished run by final best feasible value (in the campaign's sense).
 struct BestRun {
   std::string optimizer;
   std::uint64_t seed = 0;
   double value = 0;
-  // Its run folder (DIR/runs/<optimizer>/<seed>).
+  /// Its run folder (DIR/runs/<optimizer>/<seed>).
   std::string folder;
 };
-// Throws objective::InputError when no finished run found a feasible point.
+/// Throws objective::InputError when no finished run found a feasible point.
 BestRun FindBestRun(const std::string& campaign);
 
-// The gait settings the campaign ran with (its manifest's objective_settings); InputError when
-// the campaign is not on the gait.
+/// True when the campaign's objective walks the robot with one objective (the gait): its best
+/// point can be replayed and shown in the walk viewer. InputError for an unreadable manifest.
+bool CampaignWalks(const std::string& campaign);
+
+/// The gait settings the campaign ran with (its manifest's objective_settings); InputError when
+/// the campaign does not walk (CampaignWalks).
 objective::GaitSettings CampaignGaitSettings(const std::string& campaign);
 
-// The page as text. Figures (convergence.png, final.png, ecdf.png) are taken from the campaign
-// folder when present (gaitopt plot draws them); a missing one is named on the page.
+/// Checks that the page's shipped parts can be read: chart.min.js in spec.chart_dir (InputError
+/// naming the path and the Debian package) and report.js and report.css.
+void CheckReportPageParts(const ReportPageSpec& spec);
+
+/// The page as text. Throws InputError for a folder that is not a campaign, a campaign without
+/// finished runs, a control without runs or a missing part.
 std::string ReportPageHtml(const ReportPageSpec& spec);
 
-// Writes ReportPageHtml to `out` atomically; an existing `out` is refused (InputError).
+/// Writes ReportPageHtml to `out` atomically; an existing `out` is refused (InputError).
 size_t WriteReportPage(const ReportPageSpec& spec, const std::string& out);
 
 }  // namespace gaitopt::results

@@ -22,10 +22,6 @@ std::vector<double> FinalCosts(const ReportSpec& spec, const std::vector<RunReco
   return costs;
 }
 
-bool Reached(const ReportSpec& spec, double value, double target) {
-  return !std::isnan(value) && ReportCost(spec, value) <= objective::ToCost(spec.sense, target);
-}
-
 std::string Num(double v) { return CsvNumber(v); }
 
 // Median of finite values with NaN (no feasible point) counted as the worst.
@@ -114,12 +110,17 @@ std::vector<PairStats> AgainstControl(const ReportSpec& spec, const std::vector<
 
 FinalStats SummarizeFinals(const ReportSpec& spec, const std::vector<RunRecord>& runs,
                            const std::string& optimizer) {
+  std::vector<double> finals;
+  for (const RunRecord* r : RunsOf(runs, optimizer)) finals.push_back(r->final_best_feasible);
+  return SummarizeValues(spec, finals);
+}
+
+FinalStats SummarizeValues(const ReportSpec& spec, const std::vector<double>& of_runs) {
   const bool maximize = spec.sense == objective::Sense::kMaximize;
   const double worst = maximize ? -INFINITY : INFINITY;
   std::vector<double> values;
   FinalStats f;
-  for (const RunRecord* r : RunsOf(runs, optimizer)) {
-    const double v = r->final_best_feasible;
+  for (const double v : of_runs) {
     values.push_back(std::isnan(v) ? worst : v);
     f.feasible += !std::isnan(v);
   }
@@ -143,11 +144,51 @@ FinalStats SummarizeFinals(const ReportSpec& spec, const std::vector<RunRecord>&
   return f;
 }
 
+long BudgetCheckpoint(long budget, double fraction) {
+  return std::max(1L, static_cast<long>(std::ceil(fraction * static_cast<double>(budget))));
+}
+
+double ValueAt(const RunRecord& run, long evaluation) {
+  if (run.best_feasible.empty() || evaluation < 1) return std::nan("");
+  const size_t at = std::min(static_cast<size_t>(evaluation), run.best_feasible.size());
+  return run.best_feasible[at - 1];
+}
+
+bool ReachesTarget(const ReportSpec& spec, double value, double target) {
+  return !std::isnan(value) && ReportCost(spec, value) <= objective::ToCost(spec.sense, target);
+}
+
+long FirstHit(const ReportSpec& spec, const RunRecord& run, double target) {
+  for (size_t i = 0; i < run.best_feasible.size(); ++i)
+    if (ReachesTarget(spec, run.best_feasible[i], target)) return static_cast<long>(i) + 1;
+  return 0;
+}
+
+TargetHits SummarizeHits(const std::vector<long>& first_hits,
+                         const std::vector<long>& evaluations) {
+  TargetHits t;
+  t.runs = first_hits.size();
+  double spent = 0;
+  std::vector<double> hits;
+  for (size_t k = 0; k < first_hits.size(); ++k) {
+    if (first_hits[k] > 0) {
+      ++t.successes;
+      hits.push_back(static_cast<double>(first_hits[k]));
+      spent += static_cast<double>(first_hits[k]);
+    } else {
+      spent += static_cast<double>(evaluations[k]);
+    }
+  }
+  t.median_evaluations = hits.empty() ? std::nan("") : Quantile(hits, 0.5);
+  // ERT (COCO): evaluations spent by all runs until success or their end, per success.
+  t.ert = t.successes ? spent / static_cast<double>(t.successes) : std::nan("");
+  return t;
+}
+
 std::string SummaryCsv(const ReportSpec& spec, const std::vector<RunRecord>& runs) {
-  const double fractions[] = {0.1, 0.25, 0.5, 1.0};
   std::ostringstream out;
   out << "optimizer,runs,feasible_runs,median,iqr,q25,q75,min,max,mean";
-  for (double f : fractions) out << ",best_at_" << static_cast<int>(f * 100) << "pct";
+  for (double f : kBudgetFractions) out << ",best_at_" << static_cast<int>(f * 100) << "pct";
   for (double t : spec.targets) {
     const std::string s = objective::FormatNumber(t);
     out << ",success_" << s << ",median_evals_" << s << ",ert_" << s;
@@ -157,46 +198,27 @@ std::string SummaryCsv(const ReportSpec& spec, const std::vector<RunRecord>& run
     const auto mine = RunsOf(runs, name);
     if (mine.empty()) continue;
     std::vector<double> walls;
-    for (const RunRecord* r : mine) walls.push_back(r->wall_time_s);
+    std::vector<long> used;
+    for (const RunRecord* r : mine) {
+      walls.push_back(r->wall_time_s);
+      used.push_back(r->evaluations);
+    }
     const FinalStats st = SummarizeFinals(spec, runs, name);
     out << name << "," << st.runs << "," << st.feasible << "," << Num(st.median) << ","
         << Num(st.iqr) << "," << Num(st.q25) << "," << Num(st.q75) << "," << Num(st.min) << ","
         << Num(st.max) << "," << Num(st.mean);
-    for (double f : fractions) {
-      const long at =
-          std::max(1L, static_cast<long>(std::ceil(f * static_cast<double>(spec.budget))));
+    for (double f : kBudgetFractions) {
+      const long at = BudgetCheckpoint(spec.budget, f);
       std::vector<double> at_checkpoint;
-      for (const RunRecord* r : mine)
-        at_checkpoint.push_back(
-            r->best_feasible.empty()
-                ? std::nan("")
-                : r->best_feasible[std::min<size_t>(at, r->best_feasible.size()) - 1]);
+      for (const RunRecord* r : mine) at_checkpoint.push_back(ValueAt(*r, at));
       out << "," << Num(MedianValue(spec, at_checkpoint));
     }
     for (double t : spec.targets) {
-      long successes = 0;
-      double spent = 0;
-      std::vector<double> hits;
-      for (const RunRecord* r : mine) {
-        long hit = 0;
-        for (size_t i = 0; i < r->best_feasible.size(); ++i) {
-          if (Reached(spec, r->best_feasible[i], t)) {
-            hit = static_cast<long>(i) + 1;
-            break;
-          }
-        }
-        if (hit) {
-          ++successes;
-          hits.push_back(static_cast<double>(hit));
-          spent += static_cast<double>(hit);
-        } else {
-          spent += static_cast<double>(r->evaluations);
-        }
-      }
-      // ERT (COCO): evaluations spent by all runs until success or their end, per success.
-      out << "," << Num(static_cast<double>(successes) / static_cast<double>(mine.size())) << ","
-          << (hits.empty() ? "" : Num(Quantile(hits, 0.5))) << ","
-          << (successes ? Num(spent / static_cast<double>(successes)) : "");
+      std::vector<long> first_hits;
+      for (const RunRecord* r : mine) first_hits.push_back(FirstHit(spec, *r, t));
+      const TargetHits hits = SummarizeHits(first_hits, used);
+      out << "," << Num(static_cast<double>(hits.successes) / static_cast<double>(hits.runs)) << ","
+          << Num(hits.median_evaluations) << "," << Num(hits.ert);
     }
     out << "," << Num(Quantile(walls, 0.5)) << "\n";
   }

@@ -23,6 +23,36 @@ struct FinalStats {
 };
 FinalStats SummarizeFinals(const ReportSpec& spec, const std::vector<RunRecord>& runs,
                            const std::string& optimizer);
+// FinalStats of any values of runs (NaN: no feasible point, counted as the worst), as
+// SummarizeFinals computes them from the final values.
+FinalStats SummarizeValues(const ReportSpec& spec, const std::vector<double>& values);
+
+// The fractions of the budget at which summary.csv gives the median best value (best_at_*pct)
+// and the report page its fixed-budget values.
+inline constexpr double kBudgetFractions[] = {0.1, 0.25, 0.5, 1.0};
+// The evaluation at which `fraction` of the budget is spent: ceil(fraction * budget), at least 1.
+long BudgetCheckpoint(long budget, double fraction);
+// A run's best feasible value after `evaluation` evaluations (counted from 1; a run that ended
+// earlier holds its last value); NaN when it has none yet.
+double ValueAt(const RunRecord& run, long evaluation);
+
+// Whether `value` reaches `target` in the spec's sense (NaN, no feasible point, never does).
+bool ReachesTarget(const ReportSpec& spec, double value, double target);
+// The first evaluation (counted from 1) at which the run's best feasible value reached
+// `target`; 0 when it never did.
+long FirstHit(const ReportSpec& spec, const RunRecord& run, double target);
+// An optimizer's runs against one target (COCO's fixed-target view).
+struct TargetHits {
+  size_t runs = 0, successes = 0;
+  // The median first hit of the runs that reached it; NaN when none did.
+  double median_evaluations = 0;
+  // Expected running time: the evaluations spent by all runs until their success or their end,
+  // per success (Hansen et al., COCO); NaN when none succeeded.
+  double ert = 0;
+};
+// TargetHits from each run's first hit (FirstHit: 0 for none) and the evaluations it used, in
+// the same order.
+TargetHits SummarizeHits(const std::vector<long>& first_hits, const std::vector<long>& evaluations);
 
 // The runs of one optimizer, in the order given.
 std::vector<const RunRecord*> RunsOf(const std::vector<RunRecord>& runs, const std::string& name);

@@ -26,6 +26,7 @@ def test_plot_report_and_view_write_what_the_commands_write(tmp_path):
     assert report['page'] == str(tmp_path / 'rep' / 'index.html')
     page = open(report['page'], encoding='utf-8').read()
     assert report['best_optimizer'] in page and len(page) == report['bytes']
+    assert report['walk'] and '<div id="gaitopt-viewer">' in page and 'gaitopt-report-data' in page
     assert os.path.isfile(tmp_path / 'rep' / 'best' / 'replay.json')
     assert os.path.isfile(tmp_path / 'rep' / 'manual' / 'replay.json')
     lines = gaitopt.view([str(tmp_path / 'rep' / 'best')], html=str(tmp_path / 'v.html'))
@@ -33,13 +34,23 @@ def test_plot_report_and_view_write_what_the_commands_write(tmp_path):
     assert 'THREE' in open(tmp_path / 'v.html', encoding='utf-8').read()
 
 
+def test_a_sphere_campaign_gets_a_report_without_a_walk(tmp_path):
+    sphere = str(tmp_path / 's')
+    gaitopt.compare(['random', 'cmaes'], gaitopt.TestProblem('sphere', dim=2), 8, 2, sphere)
+    report = gaitopt.report(sphere, controls=['random'])
+    page = open(report['page'], encoding='utf-8').read()
+    assert not report['walk'] and '<div id="gaitopt-viewer">' not in page
+    assert 'random against each other optimizer' in page
+    assert not os.path.exists(os.path.join(sphere, 'report', 'best'))
+
+
 def test_refusals_name_the_value_and_write_nothing(tmp_path):
     with pytest.raises(ValueError, match='is not a gaitopt folder'):
         gaitopt.plot(str(tmp_path))
     sphere = str(tmp_path / 's')
     gaitopt.compare(['random'], gaitopt.TestProblem('sphere', dim=2), 6, 1, sphere)
-    with pytest.raises(ValueError, match='not on the gait: it has no walk to show'):
-        gaitopt.report(sphere)
+    with pytest.raises(ValueError, match="control 'cmaes' has no runs in this campaign"):
+        gaitopt.report(sphere, controls=['cmaes'])
     assert not os.path.exists(os.path.join(sphere, 'report'))
     with pytest.raises(ValueError, match='view needs html, video or gif'):
         gaitopt.view([sphere])
