@@ -1,13 +1,17 @@
 #!/usr/bin/env python3
 """The walk viewer, the report page and the videos, checked in headless Chromium.
 
-    browser_test.py Viewer|Report|Videos GAITOPT SCRATCH
+    browser_test.py Viewer|Report|ReportSphere|ReportGait2|Videos GAITOPT SCRATCH
 
 Viewer: gaitopt replay --html loads from file:// without console errors; screenshots at two
 times (set by the URL hash #t=...&paused) differ and show the robot's orange and the floor; the
 slider and the play button change the displayed time; the poses shown are trajectory.csv's
-numbers; a two-gait page (gaitopt view --layout ghost) loads too. Report: gaitopt report on a
-small campaign loads without errors, lists every optimizer, shows its figures and the viewer.
+numbers; a two-gait page (gaitopt view --layout ghost) loads too. Report, ReportSphere,
+ReportGait2: gaitopt report on a small gait, sphere and gait2 campaign loads without errors;
+every chart's canvas is drawn and shows the first optimizer's colour; the legend's none, one
+switch and all change what every chart draws; the scale switch redraws; hovering shows a value;
+every optimizer is named; no table number has more than 6 significant digits; the gait page's
+viewer shows the robot.
 Videos: ffprobe counts the expected frames and duration of --video and --gif.
 Exit 77 (skipped, with the reason) when Chromium cannot start.
 """
@@ -15,6 +19,7 @@ import json
 import math
 import os
 import pathlib
+import re
 import shutil
 import struct
 import subprocess
@@ -164,25 +169,145 @@ def viewer(gaitopt, scratch, browser):
     check(not os.path.exists(scratch + "/x.html"), "a refused page was written")
 
 
+REPORT_READY = "document.getElementById('gaitopt-report') && document.getElementById('gaitopt-report').getAttribute('data-ready')"
+CHARTS = ["convergence", "ert", "fixed-budget", "ecdf", "final"]
+# In the page: pixels of a chart's canvas that are drawn (not transparent), and those in the
+# colour of one optimizer's series (within 10 per channel; lines are anti-aliased).
+PIXELS = """(function (id, name) {
+  var c = document.getElementById('gr-' + id), g = c.getContext('2d');
+  var d = g.getImageData(0, 0, c.width, c.height).data;
+  var rgb = gaitoptReport.style[name].color.match(/\\d+/g).map(Number), drawn = 0, series = 0;
+  for (var i = 0; i < d.length; i += 4) {
+    if (d[i + 3] === 0) continue;
+    drawn++;
+    if (Math.abs(d[i] - rgb[0]) < 10 && Math.abs(d[i + 1] - rgb[1]) < 10 &&
+        Math.abs(d[i + 2] - rgb[2]) < 10 && d[i + 3] > 200) series++;
+  }
+  return [c.width, c.height, drawn, series];
+})(%r, %r)"""
+NUMBER = re.compile(r"[-+]?(\d+\.?\d*|\.\d+)([eE][-+]?\d+)?")
+
+
+def significant_digits(number):
+    mantissa = re.split("[eE]", number)[0]
+    digits = re.sub(r"\D", "", mantissa).lstrip("0")
+    if "." not in mantissa:
+        digits = digits.rstrip("0")
+    return len(digits)
+
+
+def check_report_page(browser, page, optimizers, walk=False, two_objective=False):
+    """The report page's checks: no console error, every chart drawn, the legend's switches change
+    what is drawn, a value on hover, every optimizer named, table numbers of at most 6 digits."""
+    print("%s: %d bytes" % (page, os.path.getsize(page)))
+    browser.open(url(page, "#t=1&paused"), REPORT_READY + (" && " + READY if walk else ""))
+    check(not browser.errors, "console errors: %s" % browser.errors)
+    charts = CHARTS + (["fronts", "hypervolume"] if two_objective else [])
+    check(sorted(browser.evaluate("Object.keys(gaitoptReport.charts)")) == sorted(charts),
+          "charts: %s" % browser.evaluate("Object.keys(gaitoptReport.charts)"))
+    first = browser.evaluate("gaitoptReport.shown()")[0]
+    for chart in charts:
+        width, height, drawn, series = browser.evaluate(PIXELS % (chart, first))
+        print("  %s: %dx%d canvas, %d pixels drawn, %d in %s's colour" % (chart, width, height, drawn, series, first))
+        check(width > 200 and height > 200, "%s's canvas is %dx%d" % (chart, width, height))
+        check(drawn > 2000, "%s's canvas is blank (%d pixels drawn)" % (chart, drawn))
+        check(series > 10, "%s draws no %s (%d pixels in its colour)" % (chart, first, series))
+    # The shared legend: none hides every series in every chart, one switch brings one back.
+    picture = "document.getElementById('gr-convergence').toDataURL()"
+    before = browser.evaluate(picture)
+    browser.evaluate("document.getElementById('gr-none').click()")
+    check(browser.evaluate("gaitoptReport.shown()") == [], "'none' left optimizers shown")
+    check(browser.evaluate(picture) != before, "'none' did not change the convergence chart")
+    for chart in charts:
+        series = browser.evaluate(PIXELS % (chart, first))[3]
+        check(series <= 10, "%s still draws %s after 'none' (%d pixels)" % (chart, first, series))
+    browser.evaluate("document.querySelector('#gr-legend input[value=\"%s\"]').click()" % first)
+    check(browser.evaluate("gaitoptReport.shown()") == [first], "the switch did not show %s" % first)
+    check(browser.evaluate(PIXELS % ("ecdf", first))[3] > 10, "the switch did not draw %s" % first)
+    browser.evaluate("document.getElementById('gr-all').click()")
+    check(sorted(browser.evaluate("gaitoptReport.shown()")) == sorted(optimizers), "'all' did not show all")
+    # The log/linear switch redraws the chart; a value shows on hover.
+    before = browser.evaluate(picture)
+    browser.evaluate("document.querySelector('.gr-controls[data-for=\"convergence\"] .gr-scale').click()")
+    check(browser.evaluate(picture) != before, "the scale switch did not change the chart")
+    tip = browser.evaluate("""(function () {
+      var chart = gaitoptReport.charts.convergence, i = chart.data.datasets.findIndex(function (d) {
+        return !d.band; });
+      var meta = chart.getDatasetMeta(i), k = meta.data.length - 1, p = meta.data[k];
+      var box = chart.canvas.getBoundingClientRect();
+      chart.canvas.dispatchEvent(new MouseEvent('mousemove', {clientX: box.left + p.x,
+        clientY: box.top + p.y, bubbles: true}));
+      return new Promise(function (done) {  // Chart.js handles events at the next frame
+        requestAnimationFrame(function () { requestAnimationFrame(function () {
+          done(chart.tooltip.getActiveElements().length ? chart.tooltip.body.map(function (b) {
+            return b.lines.join(' '); }).join(' | ') : '');
+        }); });
+      });
+    })()""")
+    print("  hover: %s" % tip)
+    check(tip and "median" in tip, "no value on hover: %r" % tip)
+    # Every optimizer named; the tables' numbers rounded.
+    text = browser.evaluate("document.body.innerText")
+    ranking = browser.evaluate("document.getElementById('ranking').innerText")
+    legend = browser.evaluate("document.getElementById('gr-legend').innerText")
+    for name in optimizers:
+        check(name in ranking and name in legend and name in text, "%s is not named on the page" % name)
+    tables = browser.evaluate("Array.from(document.querySelectorAll('table')).map(function (t) { return t.innerText; })")
+    numbers = [m.group(0) for t in tables for m in NUMBER.finditer(t)]
+    long_numbers = [n for n in numbers if significant_digits(n) > 6]
+    print("  %d tables, %d numbers, the longest %d significant digits" %
+          (len(tables), len(numbers), max(significant_digits(n) for n in numbers)))
+    check(len(numbers) > 10 and not long_numbers, "numbers of more than 6 digits: %s" % long_numbers[:5])
+    if walk:
+        browser.evaluate("document.getElementById('gaitopt-viewer').scrollIntoView()")
+        browser.evaluate("new Promise(r => requestAnimationFrame(() => requestAnimationFrame(r)))")
+        robot, _ = colour_counts(browser.screenshot())
+        check(robot > 300, "the walk viewer shows no robot (%d pixels)" % robot)
+    else:
+        check(browser.evaluate("!document.getElementById('gaitopt-viewer')"), "a viewer without a walk")
+    check(not browser.errors, "console errors: %s" % browser.errors)
+    return text
+
+
 def report(gaitopt, scratch, browser):
+    """A small gait campaign: the page with its walk."""
     camp = scratch + "/camp"
     optimizers = ["ssga", "cmaes", "random"]
     run(gaitopt, "compare", "--optimizers", ",".join(optimizers), "--budget", "10", "--seeds", "2", "--threads", "2",
         "--quiet", "--out", camp, *FAST)
     run(gaitopt, "report", camp)
-    page = camp + "/report/index.html"
-    print("report: %d bytes" % os.path.getsize(page))
-    browser.open(url(page, "#t=1&paused"), READY)
-    ranking = browser.evaluate("document.getElementById('ranking').textContent")
-    for name in optimizers:
-        check(name in ranking, "%s missing from the ranking: %s" % (name, ranking))
-    check(browser.evaluate("Array.from(document.images).filter(i => i.naturalWidth > 0).length") == 3,
-          "the three figures are not all shown")
+    text = check_report_page(browser, camp + "/report/index.html", optimizers, walk=True)
     check("complete: 6 of 6 runs" in browser.evaluate("document.getElementById('status').textContent"), "status")
-    robot, _ = colour_counts(browser.screenshot())
-    check(not browser.errors, "console errors: %s" % browser.errors)
+    check("ERT to 0.25" in text, "the ERT table lacks the campaign's targets")
     r = subprocess.run([gaitopt, "report", camp], capture_output=True, text=True)
     check(r.returncode == 2 and "report" in r.stderr, "a second report must be refused: " + r.stderr)
+
+
+def report_sphere(gaitopt, scratch, browser):
+    """A small sphere campaign: the same page without a walk, a named control."""
+    camp = scratch + "/sphere"
+    optimizers = ["cmaes", "xnes", "pagmo.de", "random"]
+    run(gaitopt, "compare", "--objective", "sphere", "--dim", "4", "--optimizers", ",".join(optimizers),
+        "--budget", "300", "--seeds", "3", "--threads", "2", "--quiet", "--out", camp)
+    run(gaitopt, "report", camp, "--control", "random", "--out", scratch + "/sphere-report")
+    text = check_report_page(browser, scratch + "/sphere-report/index.html", optimizers)
+    check("random against each other optimizer" in text, "the named control's table is missing")
+    check(not os.path.exists(scratch + "/sphere-report/best"), "a sphere campaign has no walk to replay")
+    r = subprocess.run([gaitopt, "report", camp, "--control", "nosuch", "--out", scratch + "/x"],
+                       capture_output=True, text=True)
+    check(r.returncode == 2 and "nosuch" in r.stderr, r.stderr)
+    check(not os.path.exists(scratch + "/x"), "a refused report was written")
+
+
+def report_gait2(gaitopt, scratch, browser):
+    """A small two-objective (gait2) campaign: the fronts and the hypervolume too."""
+    camp = scratch + "/gait2"
+    optimizers = ["pagmo.nsga2", "pagmo.moead"]
+    run(gaitopt, "compare", "--objective", "gait2", "--optimizers", ",".join(optimizers), "--budget", "12",
+        "--seeds", "2", "--threads", "2", "--quiet", "--out", camp, *FAST)
+    run(gaitopt, "report", camp)
+    text = check_report_page(browser, camp + "/report/index.html", optimizers, two_objective=True)
+    check("median hypervolume" in text, "the hypervolume table is missing")
 
 
 def videos(gaitopt, scratch, browser):
@@ -221,7 +346,8 @@ def main():
         print("SKIP: Chromium cannot start: %s" % e)
         return 77
     try:
-        {"Viewer": viewer, "Report": report, "Videos": videos}[case](gaitopt, scratch, browser)
+        {"Viewer": viewer, "Report": report, "ReportSphere": report_sphere, "ReportGait2": report_gait2,
+         "Videos": videos}[case](gaitopt, scratch, browser)
     finally:
         browser.close()
     print("%s: ok" % case)
