@@ -82,9 +82,10 @@ foreach(git_file .git/HEAD .git/index)
   endif()
 endforeach()
 
-# The shipped files (viewer, plot and video scripts, the paper's targets, robot files, examples),
-# laid out in the build tree as in an install, share/gaitopt/: the program and the Python module
-# find them next to themselves (results/share.hpp), never through this source path.
+# The shipped files (viewer, report page, plot and video scripts, the paper's targets, robot
+# files, examples), laid out in the build tree as in an install, share/gaitopt/: the program and
+# the Python module find them next to themselves (results/share.hpp), never through this source
+# path.
 set(GAITOPT_SHARE_DIR ${CMAKE_INSTALL_DATADIR}/gaitopt)
 set(GAITOPT_SHARED_SCRIPTS scripts/plot.py scripts/plot_analysis.py scripts/plot_common.py
   scripts/video.py scripts/cdp.py)
@@ -160,7 +161,9 @@ set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
 set(CPACK_DEBIAN_PACKAGE_SECTION science)
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
-set(CPACK_DEBIAN_PACKAGE_DEPENDS "python3, python3-matplotlib, python3-numpy, libjs-three")
+# libjs-three and libjs-chart.js are inlined into the viewer and report pages as they are written.
+set(CPACK_DEBIAN_PACKAGE_DEPENDS
+  "python3, python3-matplotlib, python3-numpy, libjs-three, libjs-chart.js")
 set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "chromium, ffmpeg, openmpi-bin")
 set(CPACK_DEBIAN_PACKAGE_SUGGESTS
   "libode-dev, libeigen3-dev, libnlopt-cxx-dev, libceres-dev, libpagmo-dev, nlohmann-json3-dev, libboost-program-options-dev")

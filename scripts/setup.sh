@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # Installs what is missing (Debian packages only), then configures and builds gaitopt in build/.
 # dpkg-dev gives dpkg-shlibdeps, which `cpack -G DEB` uses for the package's dependencies.
-# libjs-three is inlined into the walk viewer pages; ffmpeg and chromium render the videos and
-# run the browser tests (which are skipped, with the reason, where Chromium cannot start).
+# libjs-three is inlined into the walk viewer pages and libjs-chart.js (Chart.js 3) into the
+# report pages; ffmpeg and chromium render the videos and run the browser tests (which are
+# skipped, with the reason, where Chromium cannot start).
 # Idempotent: packages already installed are left alone; a second run only rebuilds.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -13,7 +14,7 @@ packages=(
   nlohmann-json3-dev libgtest-dev libbenchmark-dev libopenmpi-dev openmpi-bin libpagmo-dev
   python3-dev pybind11-dev python3-pybind11 python3-scipy python3-deap python3-pytest
   clang libclang-rt-14-dev
-  libjs-three ffmpeg chromium
+  libjs-three libjs-chart.js ffmpeg chromium
   doxygen python3-sphinx python3-myst-parser python3-breathe furo
 )
 missing=()

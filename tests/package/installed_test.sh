@@ -27,11 +27,12 @@ deb="$(ls "$work"/deb/gaitopt_"$version"_*.deb 2>/dev/null | head -1)"
 info="$(dpkg-deb -f "$deb" Package Version Depends)"
 grep -q "^Package: gaitopt$" <<<"$info" || fail "package name: $info"
 grep -q "^Version: $version$" <<<"$info" || fail "package version: $info"
-for dep in python3-matplotlib libjs-three libode; do
+for dep in python3-matplotlib libjs-three libjs-chart.js libode; do
   grep -q "$dep" <<<"$info" || fail "Depends lacks $dep: $info"
 done
 dpkg-deb -x "$deb" "$work/root"
-for f in usr/bin/gaitopt usr/share/gaitopt/data/viewer/walk.html usr/share/gaitopt/scripts/plot.py \
+for f in usr/bin/gaitopt usr/share/gaitopt/data/viewer/walk.html usr/share/gaitopt/data/report/report.js \
+         usr/share/gaitopt/scripts/plot.py \
          usr/share/gaitopt/data/paper_targets.json usr/share/doc/gaitopt/commands.txt \
          usr/lib/cmake/gaitopt/gaitoptConfig.cmake usr/include/gaitopt/experiments/campaign.hpp; do
   [ -e "$work/root/$f" ] || fail "the package lacks /$f"
@@ -54,7 +55,8 @@ test -s c/convergence.png
 "$g" replay --manual --every 10 "${fast[@]}" --out r --html r.html >/dev/null
 grep -q "THREE" r.html
 "$g" report c --out rep >/dev/null
-test -s rep/index.html
+grep -q "Chart.js v3" rep/index.html
+grep -q "gaitopt-report-data" rep/index.html
 "$g" view r --html v.html >/dev/null
 test -s v.html
 if [ "$video" = 1 ]; then
