@@ -178,7 +178,7 @@ void CheckReportPageParts(const ReportPageSpec& spec) {
                      "scripts/setup.sh does)");
   }
   const std::string dir = ReportDir(spec);
-  for (const char* name : {"/report.js", "/report.css"})
+  for (const char* name : {"/report_style.js", "/report.js", "/report.css"})
     if (!fs::is_regular_file(dir + name))
       throw InputError("the report page's " + std::string(name + 1) + " is missing from " + dir);
 }
@@ -238,11 +238,11 @@ std::string ReportPageHtml(const ReportPageSpec& spec) {
   page << "<div class=\"wide\">" << RankingTableHtml(report, runs, controls) << "</div></section>\n"
        << Charts(data);
   page << "<section id=\"control-section\"><h2>Against a control</h2>\n<p class=\"note\">One "
-          "optimizer against each other one (Demsar 2006): two-sided Mann-Whitney U on the final "
-          "values, Holm-corrected over these k - 1 pairs only, as gaitopt summarize --control "
-          "computes; A12 is the probability that a run of the control beats a run of the "
-          "other. Name the control with gaitopt report --control NAME, before looking at the "
-          "runs; a control chosen for ranking first describes rather than tests.</p>\n"
+          "optimizer against each other one (Dem&scaron;ar 2006): two-sided Mann-Whitney U on the "
+          "final values, Holm-corrected over these k - 1 pairs only, as gaitopt summarize "
+          "--control computes; A12 is the probability that a run of the control beats a run of "
+          "the other. Name the control with gaitopt report --control NAME, before looking at "
+          "the runs; a control chosen for ranking first describes rather than tests.</p>\n"
        << (controls.empty() ? "<p>One optimizer only: nothing to compare.</p>\n" : control_tables)
        << "</section>\n";
   page << "<section id=\"ert-section\"><h2>Expected running time at the campaign's targets</h2>\n"
@@ -269,7 +269,8 @@ std::string ReportPageHtml(const ReportPageSpec& spec) {
   page << "<script type=\"application/json\" id=\"gaitopt-report-data\">"
        << JsonScriptSafe(data.dump()) << "</script>\n<script>"
        << ScriptSafe(ReadTextFile(ChartScript(spec), "Chart.js")) << "</script>\n<script>"
-       << ScriptSafe(ReadTextFile(dir + "/report.js", "the report script"))
+       << ScriptSafe(ReadTextFile(dir + "/report_style.js", "the report's chart styles"))
+       << "</script>\n<script>" << ScriptSafe(ReadTextFile(dir + "/report.js", "the report script"))
        << "</script>\n</body>\n</html>\n";
   return page.str();
 }

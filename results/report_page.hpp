@@ -29,7 +29,7 @@ struct ReportPageSpec {
   std::vector<std::string> controls;
   /// Folder holding chart.min.js (Debian's libjs-chart.js, Chart.js 3).
   std::string chart_dir = "/usr/share/javascript/chart.js";
-  /// Folder holding report.js and report.css; empty: the shipped data/report.
+  /// Folder holding report.js, report_style.js and report.css; empty: the shipped data/report.
   std::string report_dir;
 
   /// The first problem in words, or nullopt when valid.
@@ -56,7 +56,7 @@ bool CampaignWalks(const std::string& campaign);
 objective::GaitSettings CampaignGaitSettings(const std::string& campaign);
 
 /// Checks that the page's shipped parts can be read: chart.min.js in spec.chart_dir (InputError
-/// naming the path and the Debian package) and report.js and report.css.
+/// naming the path and the Debian package) and report.js, report_style.js and report.css.
 void CheckReportPageParts(const ReportPageSpec& spec);
 
 /// The page as text. Throws InputError for a folder that is not a campaign, a campaign without

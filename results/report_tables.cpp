@@ -124,8 +124,8 @@ std::string ControlTablesHtml(const ReportSpec& spec, const std::vector<RunRecor
   for (const auto& control : controls) {
     const std::vector<PairStats> pairs = AgainstControl(spec, runs, control);
     out << "<h3>" << HtmlText(control) << " against each other optimizer</h3>\n<p>"
-        << HtmlText(control) << " (" << HtmlText(chosen) << "; median "
-        << ReadableNumber(SummarizeFinals(spec, runs, control).median) << "): Holm over "
+        << HtmlText(control) << " is the control (" << HtmlText(chosen) << "); its median is "
+        << ReadableNumber(SummarizeFinals(spec, runs, control).median) << "; Holm over "
         << pairs.size() << " pairs.</p>\n<table class=\"control numbers\">\n"
         << Header({"optimizer", "median", "p", "Holm p", "A12 (control)", "verdict"})
         << "<tbody>\n";
