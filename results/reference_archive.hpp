@@ -32,7 +32,8 @@ void MaterializeArchive(const nlohmann::json& archive, const std::string& out);
 // The reference fields that ship (share/gaitopt/reference/*.json), by name, sorted.
 std::vector<std::string> ReferenceFieldNames();
 // Reads and checks the shipped reference field `name` (or, when `name` holds a '/' or ends in
-// ".json", the archive file at that path). InputError naming the shipped fields when there is no such field.
+// ".json", the archive file at that path). InputError naming the shipped fields when there is no
+// such field.
 nlohmann::json ReadReferenceField(const std::string& name);
 // Checks an archive's shape: InputError naming `what` and the first problem.
 void CheckArchive(const nlohmann::json& archive, const std::string& what);
