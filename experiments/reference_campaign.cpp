@@ -57,9 +57,8 @@ void CheckSameConfiguration(const std::string& name, const Json& field, const Js
         }
       }
     }
-    const std::string field_name = key == "first_seed" ? "first_seed" : key;
-    throw InputError(field_name, Shown(b, key), Shown(a, key),
-                     field_name + " " + Shown(b, key) + " differs from reference '" + name +
+    throw InputError(key, Shown(b, key), Shown(a, key),
+                     key + " " + Shown(b, key) + " differs from reference '" + name +
                          "', which was run with " + key + " " + Shown(a, key) +
                          ": expected the field's " + key);
   }

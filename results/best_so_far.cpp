@@ -1,5 +1,6 @@
 #include "results/best_so_far.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -51,7 +52,8 @@ std::vector<double> ReadBestSoFar(const std::string& path, long evaluations) {
                         "': expected EVALUATION,VALUE with EVALUATION in " +
                         std::to_string(previous + 1) + ".." + std::to_string(evaluations));
     }
-    for (long e = *evaluation; e <= evaluations; ++e) best[static_cast<size_t>(e - 1)] = *value;
+    // Each row's value holds from its evaluation on, until the next row's.
+    std::fill(best.begin() + (*evaluation - 1), best.end(), *value);
     previous = *evaluation;
   }
   return best;

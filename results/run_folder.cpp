@@ -13,22 +13,13 @@
 #include "objective/parse.hpp"
 #include "results/best_so_far.hpp"
 #include "results/record_json.hpp"
+#include "results/record_table.hpp"
 
 namespace gaitopt::results {
 
 namespace fs = std::filesystem;
 
 namespace {
-
-// Splits one CSV line (no quoting is ever written by gaitopt).
-std::vector<std::string> SplitCsv(const std::string& line) {
-  std::vector<std::string> cells;
-  std::string cell;
-  std::istringstream in(line);
-  while (std::getline(in, cell, ',')) cells.push_back(cell);
-  if (!line.empty() && line.back() == ',') cells.push_back("");
-  return cells;
-}
 
 // trace.csv into r: best_feasible, and for a two-objective run its hypervolume and fronts.
 void ReadTrace(const fs::path& dir, const fs::path& run_path, const ReportSpec& spec,
@@ -41,7 +32,7 @@ void ReadTrace(const fs::path& dir, const fs::path& run_path, const ReportSpec& 
   std::istringstream in(trace);
   std::string line;
   std::getline(in, line);
-  const auto header = SplitCsv(line);
+  const auto header = SplitCells(line);
   if (header.size() < 6 || header[0] != "evaluation")
     throw RecordError(trace_path.string() + ": the header line is not a trace's");
   const size_t column = static_cast<size_t>(
@@ -77,7 +68,7 @@ void ReadTrace(const fs::path& dir, const fs::path& run_path, const ReportSpec& 
   while (std::getline(in, line)) {
     ++row;
     const std::string where = trace_path.string() + " line " + std::to_string(row + 1);
-    const auto cells = SplitCsv(line);
+    const auto cells = SplitCells(line);
     if (cells.size() != header.size()) {
       throw RecordError(where + " has " + std::to_string(cells.size()) + " cells: expected " +
                         std::to_string(header.size()));
