@@ -85,8 +85,8 @@ CampaignSpec ReferenceCampaignSpec(const Json& field, CampaignSpec spec) {
   const ResolvedCampaign mine = ResolveCampaign(spec);
   CheckSameConfiguration(name, config, mine.config_json);
   // An optimizer the field ran must run with the field's options (it is not rerun).
-  const Json& field_options = config.value("optimizer_options", Json::object());
-  const Json& my_options = mine.config_json.value("optimizer_options", Json::object());
+  const Json field_options = config.value("optimizer_options", Json::object());
+  const Json my_options = mine.config_json.value("optimizer_options", Json::object());
   std::vector<std::string> names;
   for (const auto& n : config["optimizers"]) names.push_back(n.get<std::string>());
   for (const auto& optimizer : spec.optimizers) {
@@ -156,9 +156,12 @@ std::vector<ReferenceRerun> CheckReferenceRuns(const Json& field,
   spec.first_seed = config.value("first_seed", std::uint64_t{1});
   spec.objective = config.value("objective", "");
   spec.dimension = config.value("dimension", 0);
-  for (const auto& [key, value] : config.value("objective_settings", Json::object()).items())
+  // value() returns a copy: bind it before iterating, since items() only refers to it.
+  const Json objective_settings = config.value("objective_settings", Json::object());
+  const Json optimizer_options = config.value("optimizer_options", Json::object());
+  for (const auto& [key, value] : objective_settings.items())
     spec.settings.emplace_back(key, value.get<std::string>());
-  for (const auto& [optimizer, options] : config.value("optimizer_options", Json::object()).items())
+  for (const auto& [optimizer, options] : optimizer_options.items())
     if (std::find(optimizers.begin(), optimizers.end(), optimizer) != optimizers.end())
       for (const auto& [key, value] : options.items())
         spec.settings.emplace_back(key, value.get<std::string>());
