@@ -9,7 +9,7 @@ set(PYBIND11_FINDPYTHON ON)
 find_package(pybind11 2.10 CONFIG REQUIRED)
 
 pybind11_add_module(gaitopt_python MODULE gaitopt_module.cpp conversions.cpp problem_bindings.cpp
-  budget_bindings.cpp media_bindings.cpp run_bindings.cpp)
+  budget_bindings.cpp callable_optimizer.cpp media_bindings.cpp run_bindings.cpp)
 target_link_libraries(gaitopt_python PRIVATE gaitopt::objective gaitopt::experiments gaitopt_warnings)
 target_compile_definitions(gaitopt_python PRIVATE GAITOPT_VERSION="${PROJECT_VERSION}")
 set_target_properties(gaitopt_python PROPERTIES
@@ -25,7 +25,8 @@ install(FILES gaitopt.pyi DESTINATION ${GAITOPT_PYTHON_INSTALL_DIR} COMPONENT py
 
 if(GAITOPT_BUILD_TESTS)
   # python_test_<file>: one pytest file of python/tests against the module in build/python.
-  foreach(test_file module clients install campaigns docstrings interrupt sweep stub media)
+  foreach(test_file module clients install campaigns callables docstrings interrupt sweep stub
+    media)
     add_test(NAME python_test_${test_file}
       COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider
               ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_${test_file}.py)

@@ -12,6 +12,7 @@
 #include "objective/budgeted_problem.hpp"
 #include "objective/checks.hpp"
 #include "objective/thread_pool.hpp"
+#include "python/budget.hpp"
 #include "python/conversions.hpp"
 #include "results/ranked_table.hpp"
 #include "results/summary_statistics.hpp"
@@ -23,45 +24,6 @@ using objective::Evaluation;
 using objective::Problem;
 
 namespace {
-
-// A Budget: the C++ wrapper with its pool (or an external run's); one Python thread at a time
-// inside it.
-class Budget {
- public:
-  Budget(std::shared_ptr<const Problem> problem, long budget, int threads)
-      : problem_(std::move(problem)),
-        pool_(CheckThreads(threads) > 1 ? std::make_unique<objective::ThreadPool>(threads)
-                                        : nullptr),
-        own_(std::make_unique<objective::BudgetedProblem>(*problem_, budget, pool_.get())),
-        budgeted_(own_.get()) {}
-  virtual ~Budget() = default;
-
-  Evaluation Evaluate(const std::vector<double>& x) {
-    py::gil_scoped_release release;
-    std::lock_guard<std::mutex> lock(mutex_);
-    return budgeted_->Evaluate(x);
-  }
-  std::vector<Evaluation> EvaluateBatch(const Points& xs) {
-    py::gil_scoped_release release;
-    std::lock_guard<std::mutex> lock(mutex_);
-    return budgeted_->EvaluateBatch(xs);
-  }
-  const Problem& Inner() const { return *problem_; }
-  std::shared_ptr<const Problem> SharedProblem() const { return problem_; }
-  const objective::BudgetedProblem& Wrapper() const { return *budgeted_; }
-
- protected:
-  // For an external run: the wrapper is the run's (it traces every evaluation).
-  Budget(std::shared_ptr<const Problem> problem, objective::BudgetedProblem* budgeted)
-      : problem_(std::move(problem)), budgeted_(budgeted) {}
-  std::mutex mutex_;
-
- private:
-  std::shared_ptr<const Problem> problem_;
-  std::unique_ptr<objective::ThreadPool> pool_;
-  std::unique_ptr<objective::BudgetedProblem> own_;
-  objective::BudgetedProblem* budgeted_;
-};
 
 // record_run's object: a Budget whose evaluations experiments::ExternalRun traces and records.
 class RecordedRun : public Budget {

@@ -1,6 +1,6 @@
 """Type hints of the gaitopt module (bindings of the gaitopt C++ libraries)."""
 
-from typing import Any, Dict, List, Optional, Sequence, Tuple, Union
+from typing import Any, Callable, Dict, List, Optional, Sequence, Tuple, Union
 
 import numpy as np
 import numpy.typing as npt
@@ -12,6 +12,9 @@ Matrix = Union[Sequence[Sequence[float]], npt.NDArray[np.float64]]
 EvaluationDict = Dict[str, Union[float, bool, str]]
 # One numpy array per field, one entry per evaluated row.
 EvaluationColumns = Dict[str, npt.NDArray[Any]]
+# An optimizer of compare() or sweep(): a registry name, or (name, f) with f(budget, seed) a
+# Python function that evaluates through the Budget it is given.
+OptimizerItem = Union[str, Tuple[str, Callable[["Budget", int], Any]]]
 
 __version__: str
 ode_version: str
@@ -151,14 +154,16 @@ def optimize(optimizer: str, problem: Problem, budget: int, seed: int = 1,
     'wall_time_s', 'evaluation_time_s', 'out'}; with out, also the run's folder. Ctrl-C stops it
     (nothing written) and raises KeyboardInterrupt."""
 
-def compare(optimizers: Sequence[str], problem: Problem, budget: int, seeds: int, out: str, *,
+def compare(optimizers: Sequence[OptimizerItem], problem: Problem, budget: int, seeds: int, out: str, *,
             first_seed: int = 1, threads: int = 1, fresh: bool = False, extend: bool = False,
             targets: Optional[Sequence[float]] = None, reference: Optional[str] = None,
             **options: Union[float, int, str]) -> CampaignDict:
     """A campaign as `gaitopt compare` runs it (options as NAME.KEY keywords, e.g.
     **{'ssga.population': 20}); extend=True adds optimizers to the campaign in out, keeping its
     runs; reference='NAME' (or an archive's path) starts out as that reference field and runs
-    only the optimizers it lacks. Ctrl-C: KeyboardInterrupt, the manifest says "interrupted"."""
+    only the optimizers it lacks. An item ('mine', f) runs f(budget, seed) as an optimizer of
+    the campaign on every seed (records, resume, threads for evaluate_batch, reports).
+    Ctrl-C: KeyboardInterrupt, the manifest says "interrupted"."""
 
 def plot(dir: str, *, weighted: Optional[str] = None,
          optimizers: Sequence[str] = ...) -> None:
@@ -188,8 +193,8 @@ def view(replays: Sequence[str], *, html: str = '', video: str = '', gif: str = 
     one line per file written."""
     ...
 
-def sweep(param: str, optimizers: Sequence[str], problem: Problem, budget: int, seeds: int,
-          out: str, *, values: Union[str, Sequence[Union[float, int, str]], None] = None,
+def sweep(param: str, optimizers: Sequence[OptimizerItem], problem: Problem, budget: int,
+          seeds: int, out: str, *, values: Union[str, Sequence[Union[float, int, str]], None] = None,
           range: Optional[str] = None, log: bool = False, first_seed: int = 1,
           threads: int = 1, fresh: bool = False, targets: Optional[Sequence[float]] = None,
           **options: Union[float, int, str]) -> Dict[str, Any]:

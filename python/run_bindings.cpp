@@ -14,6 +14,7 @@
 #include "experiments/sweep.hpp"
 #include "experiments/sweep_values.hpp"
 #include "objective/registry.hpp"
+#include "python/callable_optimizer.hpp"
 #include "python/conversions.hpp"
 #include "python/interruptible.hpp"
 
@@ -132,12 +133,13 @@ void BindRuns(py::module_& m) {
 
   m.def(
       "compare",
-      [](const std::vector<std::string>& optimizers, std::shared_ptr<Problem> problem, long budget,
-         int seeds, const std::string& out, std::uint64_t first_seed, int threads, bool fresh,
-         bool extend, std::optional<std::vector<double>> targets,
-         std::optional<std::string> reference, const py::kwargs& options) {
-        experiments::CampaignSpec spec = CampaignSpecOf(
-            optimizers, *problem, budget, seeds, out, first_seed, threads, fresh, targets, options);
+      [](const py::sequence& optimizers, std::shared_ptr<Problem> problem, long budget, int seeds,
+         const std::string& out, std::uint64_t first_seed, int threads, bool fresh, bool extend,
+         std::optional<std::vector<double>> targets, std::optional<std::string> reference,
+         const py::kwargs& options) {
+        experiments::CampaignSpec spec =
+            CampaignSpecOf(OptimizerNames(optimizers), *problem, budget, seeds, out, first_seed,
+                           threads, fresh, targets, options);
         spec.extend = extend;
         spec.command = {"python: gaitopt.compare", out};
         std::atomic<bool> stop{false};
@@ -168,7 +170,12 @@ void BindRuns(py::module_& m) {
       "manifest.json says \"interrupted\", KeyboardInterrupt is raised, and the same call\n"
       "resumes. reference='NAME' (a shipped reference field, gaitopt reference list) or an\n"
       "archive's path: out starts as the field and only the optimizers it lacks run, on its\n"
-      "budget, seeds and settings (another value is refused, naming it).\n\n"
+      "budget, seeds and settings (another value is refused, naming it).\n"
+      "An item of optimizers may be a (name, f) pair: f(budget, seed), a Python function that\n"
+      "evaluates through the gaitopt.Budget it is given (evaluate, cost, evaluate_batch: the\n"
+      "batch on the campaign's threads) until it returns or the budget ends, runs as a built-in\n"
+      "does, on every seed, with the same records, resume and reports; f's module and name are\n"
+      "recorded as the option NAME.function. The same name with another f is refused on resume.\n\n"
       ">>> import os, tempfile\n"
       ">>> out = os.path.join(tempfile.mkdtemp(), 'c')\n"
       ">>> sphere = gaitopt.TestProblem('sphere', dim=5)\n"
@@ -177,20 +184,28 @@ void BindRuns(py::module_& m) {
       "(4, ['cmaes', 'cmaes', 'ssga', 'ssga'])\n"
       ">>> gaitopt.compare(['ssga', 'cmaes'], sphere, 40, 2, out,\n"
       "...                 **{'ssga.population': 10})['resumed']\n"
-      "True");
+      "True\n"
+      ">>> import numpy as np\n"
+      ">>> def mine(budget, seed):  # random search in batches of 10\n"
+      "...     rng = np.random.default_rng(seed)\n"
+      "...     while budget.remaining:\n"
+      "...         budget.evaluate_batch(rng.random((10, budget.problem.dimension)))\n"
+      ">>> out = os.path.join(tempfile.mkdtemp(), 'm')\n"
+      ">>> c = gaitopt.compare([('mine', mine), 'cmaes'], sphere, 40, 3, out, threads=2)\n"
+      ">>> [r['evaluations'] for r in c['runs'] if r['optimizer'] == 'mine']\n"
+      "[40, 40, 40]");
 
   m.def(
       "sweep",
-      [](const std::string& param, const std::vector<std::string>& optimizers,
-         std::shared_ptr<Problem> problem, long budget, int seeds, const std::string& out,
-         const py::object& values, std::optional<std::string> range, bool log,
-         std::uint64_t first_seed, int threads, bool fresh,
-         std::optional<std::vector<double>> targets, const py::kwargs& options) {
+      [](const std::string& param, const py::sequence& optimizers, std::shared_ptr<Problem> problem,
+         long budget, int seeds, const std::string& out, const py::object& values,
+         std::optional<std::string> range, bool log, std::uint64_t first_seed, int threads,
+         bool fresh, std::optional<std::vector<double>> targets, const py::kwargs& options) {
         experiments::SweepSpec spec;
         spec.param = param;
         spec.values = experiments::ParseSweepValues(SweepValuesText(values), range, log);
-        spec.campaign = CampaignSpecOf(optimizers, *problem, budget, seeds, out, first_seed,
-                                       threads, fresh, targets, options, param);
+        spec.campaign = CampaignSpecOf(OptimizerNames(optimizers), *problem, budget, seeds, out,
+                                       first_seed, threads, fresh, targets, options, param);
         spec.campaign.command = {"python: gaitopt.sweep", param, out};
         std::atomic<bool> stop{false};
         spec.campaign.stop = &stop;
