@@ -24,8 +24,9 @@ Evaluation Gait2Problem::Evaluate(const std::vector<double>& x) const {
     return e;
   }
   e.objectives = {distance, sway};
-  // The one penalty rule, per metre of violation, on both objectives.
-  const double penalty = f.penalty_weight * std::max(e.constraints.front(), 0.0);
+  // The one penalty rule, per metre of violation (of each constraint), on both objectives.
+  double penalty = 0;
+  for (const double c : e.constraints) penalty += f.penalty_weight * std::max(c, 0.0);
   e.penalized_objectives = {distance - penalty, sway + penalty};
   return e;
 }

@@ -9,6 +9,7 @@
 #include "objective/gait_encoding.hpp"
 #include "objective/gait_json.hpp"
 #include "objective/input_error.hpp"
+#include "objective/parse.hpp"
 #include "sim/instance.hpp"
 
 namespace gaitopt::objective {
@@ -80,6 +81,11 @@ void GaitProblem::Build(const sim::WalkResult* nominal_manual) {
   }
 }
 
+std::vector<std::string> GaitProblem::ConstraintNames() const {
+  if (settings_.fitness.DistanceFloor()) return {"violation_m", "distance_shortfall_m"};
+  return {"violation_m"};
+}
+
 std::vector<std::string> GaitProblem::MetricNames() const {
   return {"f_d", "f_s", "distance_m", "sway_m", "min_height_m", "ks", "kd"};
 }
@@ -95,6 +101,7 @@ GaitEvaluation GaitProblem::EvaluateGait(const sim::Gait& gait) const {
   if (e.walk.failure != sim::Failure::kNone) {
     e.f_d = e.f_s = e.fitness = std::numeric_limits<double>::quiet_NaN();
     e.violation = 1.0;
+    if (f.DistanceFloor()) e.shortfall = 1.0;
     e.feasible = false;
     e.penalized = f.failure_value;
     return e;
@@ -104,9 +111,11 @@ GaitEvaluation GaitProblem::EvaluateGait(const sim::Gait& gait) const {
   e.fitness = Fitness(e.f_d, e.f_s, f);
   e.violation = f.min_height - e.walk.min_height_m;
   if (e.walk.flipped) e.violation = std::max(e.violation, 0.0) + 1.0;
-  e.feasible = e.violation <= 0;
-  // The one penalty rule: subtract penalty_weight per metre of violation.
+  if (f.DistanceFloor()) e.shortfall = f.min_distance - e.walk.distance_m;
+  e.feasible = e.violation <= 0 && e.shortfall <= 0;
+  // The one penalty rule: subtract penalty_weight per metre of violation (of each constraint).
   e.penalized = e.fitness - f.penalty_weight * std::max(e.violation, 0.0);
+  if (f.DistanceFloor()) e.penalized -= f.penalty_weight * std::max(e.shortfall, 0.0);
   return e;
 }
 
@@ -117,6 +126,7 @@ Evaluation GaitProblem::Evaluate(const std::vector<double>& x) const {
   e.value = g.fitness;
   e.penalized = g.penalized;
   e.constraints = {g.violation};
+  if (settings_.fitness.DistanceFloor()) e.constraints.push_back(g.shortfall);
   e.feasible = g.feasible;
   if (g.walk.failure != sim::Failure::kNone) {
     e.failure = std::string(sim::FailureName(g.walk.failure)) + ": " + g.walk.failure_reason;
@@ -124,8 +134,17 @@ Evaluation GaitProblem::Evaluate(const std::vector<double>& x) const {
   } else if (g.walk.flipped) {
     e.infeasible_reason = "flipped (body tilt " + std::to_string(g.walk.max_tilt_rad) + " rad)";
   } else if (!g.feasible) {
-    e.infeasible_reason = "body fell to " + std::to_string(g.walk.min_height_m) + " m, below the " +
-                          std::to_string(settings_.fitness.min_height) + " m allowed";
+    if (g.violation > 0) {
+      e.infeasible_reason = "body fell to " + std::to_string(g.walk.min_height_m) +
+                            " m, below the " + std::to_string(settings_.fitness.min_height) +
+                            " m allowed";
+    }
+    if (g.shortfall > 0) {
+      e.infeasible_reason += std::string(e.infeasible_reason.empty() ? "" : "; ") + "walked " +
+                             FormatNumber(g.walk.distance_m) + " m, short of the " +
+                             FormatNumber(settings_.fitness.min_distance) +
+                             " m distance floor (objective.min_distance)";
+    }
   }
   e.metrics = {g.f_d,   g.f_s,  g.walk.distance_m, g.walk.sway_m, g.walk.min_height_m,
                gait.ks, gait.kd};

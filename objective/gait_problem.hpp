@@ -17,6 +17,9 @@ struct GaitEvaluation {
   // Constraint value, m: min_height - lowest body height (+1 when flipped, 1 when failed);
   // feasible when <= 0.
   double violation = 0;
+  // The distance floor's constraint value, m: min_distance - distance walked (1 when failed);
+  // 0 when the floor is off.
+  double shortfall = 0;
   bool feasible = true;
   // Fitness after the penalty rule (finite).
   double penalized = 0;
@@ -45,10 +48,12 @@ class GaitProblem : public Problem {
   std::string Name() const override { return "gait"; }
   int Dimension() const override { return kGaitDimension; }
   Sense GetSense() const override { return Sense::kMaximize; }
-  int NumConstraints() const override { return 1; }
+  // 1 (the height), 2 with the distance floor (objective.min_distance > 0).
+  int NumConstraints() const override { return settings_.fitness.DistanceFloor() ? 2 : 1; }
   std::vector<std::string> MetricNames() const override;
-  // The height constraint, m: "violation_m".
-  std::vector<std::string> ConstraintNames() const override { return {"violation_m"}; }
+  // The height constraint, m: "violation_m"; with the distance floor also
+  // "distance_shortfall_m".
+  std::vector<std::string> ConstraintNames() const override;
   std::string VariableName(int i) const override { return GeneName(i); }
   // The manual gait's genome under these settings' encoding (ManualGenome).
   std::vector<double> Centre() const override { return ManualGenome(settings_.encoding); }

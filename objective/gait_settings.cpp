@@ -187,6 +187,9 @@ std::vector<SettingKey> BuildKeys() {
   GAITOPT_REAL(fitness, k_su, "", "eq. (4) upper scale", -kInf, kInf, true, true);
   GAITOPT_REAL(fitness, k_sl, "", "eq. (4) lower scale", -kInf, kInf, true, true);
   GAITOPT_REAL(fitness, min_height, "m", "lowest allowed body height", 0, 1, false, false);
+  GAITOPT_REAL(fitness, min_distance, "m",
+               "distance floor: shortest allowed distance walked (0: off)", 0, 10, false, false);
+  keys.back().recorded = [](const GaitSettings& s) { return s.fitness.DistanceFloor(); };
   GAITOPT_REAL(fitness, penalty_weight, "1/m", "penalty per metre of violation", 0, kInf, false,
                true);
   GAITOPT_REAL(fitness, failure_value, "", "penalized value of a failed simulation", -kInf, kInf,

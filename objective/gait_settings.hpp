@@ -25,6 +25,12 @@ struct FitnessSettings {
   double k_su = 2.0, k_sl = 0.5;
   // Lowest allowed body-centre height during the walk, m (the paper's 15 cm), [0, 1].
   double min_height = 0.15;
+  // Shortest allowed distance walked, m (the distance floor), [0, 10]; 0: off (the default, the
+  // paper's problem). Standing still scores exactly 1/6 under eqs. (2)-(4) (f_d = -1/3,
+  // f_s = 4/3) and is feasible on every robot, so a robust objective can reward it; a floor
+  // above 0 makes a gait that walks less than min_distance infeasible (a second constraint).
+  double min_distance = 0.0;
+  bool DistanceFloor() const { return min_distance > 0; }
   // Penalty rule for optimizers without constraint handling: penalized = f - penalty_weight *
   // violation, violation in m (flip adds 1 m). Per metre, >= 0.
   double penalty_weight = 100.0;

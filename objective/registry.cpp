@@ -4,6 +4,7 @@
 
 #include "objective/gait2_problem.hpp"
 #include "objective/input_error.hpp"
+#include "objective/robust_gait2_problem.hpp"
 #include "objective/robust_problem.hpp"
 #include "objective/test_functions.hpp"
 
@@ -18,6 +19,9 @@ const std::vector<double> kTestTargets{1, 1e-2, 1e-4, 1e-8};
 
 std::unique_ptr<Problem> MakeGait2(const ObjectiveSpec& spec) {
   try {
+    // With objective.robust: the objectives folded over the instances.
+    if (spec.gait.suite.robust != RobustMode::kNone)
+      return std::make_unique<RobustGait2Problem>(spec.gait);
     return std::make_unique<Gait2Problem>(spec.gait);
   } catch (const InputError&) {
     throw;
@@ -59,9 +63,10 @@ std::vector<ObjectiveEntry> MakeTable() {
   table.push_back(gait);
   ObjectiveEntry gait2 = gait;
   gait2.name = "gait2";
-  gait2.summary = "distance (maximized) against sway (minimized), the height constraint";
+  gait2.summary =
+      "distance (maximized) against sway (minimized), the height constraint (robust: each folded "
+      "over the instances)";
   gait2.objectives = 2;
-  gait2.robust = false;
   gait2.make = MakeGait2;
   table.push_back(gait2);
   table.push_back(TestEntry(TestFunction::kSphere, "sum of squares, optimum at x = 0.75"));

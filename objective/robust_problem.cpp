@@ -64,7 +64,8 @@ Evaluation RobustProblem::CombineParts(const std::vector<double>& x,
   const SuiteSettings& suite = Settings().suite;
   const FitnessSettings& f = Settings().fitness;
   const double nan = std::numeric_limits<double>::quiet_NaN();
-  std::vector<double> values, violations;
+  const bool floor = f.DistanceFloor();
+  std::vector<double> values, violations, shortfalls;
   int feasible = 0;
   Evaluation e;
   for (std::size_t k = 0; k < parts.size(); ++k) {
@@ -73,10 +74,14 @@ Evaluation RobustProblem::CombineParts(const std::vector<double>& x,
       e.failure = "instance " + std::to_string(k + 1) + ": " + p.failure;
     values.push_back(p.value);
     violations.push_back(p.constraints.at(0));
+    if (floor) shortfalls.push_back(p.constraints.at(1));
     feasible += p.feasible ? 1 : 0;
   }
+  // Each constraint folded on its own, in the same mode as the fitness.
   const double violation = RobustFold(suite, violations, true);
+  const double shortfall = floor ? RobustFold(suite, shortfalls, true) : 0.0;
   e.constraints = {violation};
+  if (floor) e.constraints.push_back(shortfall);
   e.metrics.assign(GaitProblem::MetricNames().size(), 0.0);
   for (const auto& p : parts)
     for (std::size_t i = 0; i < e.metrics.size(); ++i)
@@ -91,13 +96,21 @@ Evaluation RobustProblem::CombineParts(const std::vector<double>& x,
     return e;
   }
   e.value = RobustFold(suite, values, false);
-  e.feasible = violation <= 0;
-  // The one penalty rule, on the folded value and constraint.
-  e.penalized = e.value - f.penalty_weight * std::max(violation, 0.0);
+  e.feasible = violation <= 0 && shortfall <= 0;
+  // The one penalty rule, on the folded value and constraints.
+  e.penalized = e.value - f.penalty_weight * (std::max(violation, 0.0) + std::max(shortfall, 0.0));
   if (!e.feasible) {
-    e.infeasible_reason = "robust height violation " + FormatNumber(violation) + " m (" +
-                          RobustModeText(suite) + " over " + std::to_string(parts.size()) +
-                          " instances; feasible on " + share + ")";
+    const std::string over = " (" + RobustModeText(suite) + " over " +
+                             std::to_string(parts.size()) + " instances; feasible on " + share +
+                             ")";
+    if (violation > 0)
+      e.infeasible_reason = "robust height violation " + FormatNumber(violation) + " m";
+    if (shortfall > 0) {
+      e.infeasible_reason += std::string(e.infeasible_reason.empty() ? "" : "; ") +
+                             "robust distance shortfall " + FormatNumber(shortfall) +
+                             " m below the " + FormatNumber(f.min_distance) + " m floor";
+    }
+    e.infeasible_reason += over;
   }
   return e;
 }

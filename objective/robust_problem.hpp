@@ -18,7 +18,8 @@ double RobustFold(const SuiteSettings& suite, std::vector<double> values, bool l
 // The gait on robot instances 1..K (settings.suite.instances) with common random numbers: the
 // same K robots for every point, so the value is deterministic. Every instance's fitness is
 // normalized by the nominal robot's manual gait. Value: the fold of the instances' fitness;
-// constraint: the fold of their height violations (in the same mode); a simulation failure on
+// constraints: the fold of their height violations (and, with the distance floor, of their
+// distance shortfalls), each in the same mode; a simulation failure on
 // any instance fails the evaluation (named). Metrics: the gait's, averaged over the instances,
 // and feasible_share (share of instances feasible on their own). One evaluation is K parts,
 // which a thread pool runs in parallel (Problem::Parts); Decode, Settings and the manual walk

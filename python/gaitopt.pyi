@@ -83,6 +83,12 @@ class Gait2Problem(GaitProblem):
 
     def __init__(self, **settings: Union[float, int, str]) -> None: ...
 
+class RobustGait2Problem(GaitProblem):
+    """gait2 on robot instances 1..K (robust and instances required): robust_distance_m and
+    robust_sway_m, each folded over the instances (mean, cvar:ALPHA or worst)."""
+
+    def __init__(self, **settings: Union[float, int, str]) -> None: ...
+
 class TestProblem(Problem):
     """sphere | ellipsoid | rosenbrock | rastrigin on [0,1]^dim, minimized, f* = 0 at 0.75."""
 

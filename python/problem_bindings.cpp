@@ -14,6 +14,7 @@
 #include "objective/gait_settings.hpp"
 #include "objective/input_error.hpp"
 #include "objective/objective_factory.hpp"
+#include "objective/robust_gait2_problem.hpp"
 #include "objective/test_functions.hpp"
 #include "objective/thread_pool.hpp"
 #include "python/conversions.hpp"
@@ -40,10 +41,28 @@ objective::GaitSettings GaitSettingsOf(const py::kwargs& kwargs);
 std::shared_ptr<objective::Gait2Problem> MakeGait2Problem(const py::kwargs& kwargs) {
   const objective::GaitSettings settings = GaitSettingsOf(kwargs);
   if (settings.suite.robust != objective::RobustMode::kNone)
-    throw py::value_error("Gait2Problem walks one robot: robust applies to GaitProblem only");
+    throw py::value_error(
+        "Gait2Problem walks one robot: robust = '" + objective::RobustModeText(settings.suite) +
+        "' folds its objectives over instances in RobustGait2Problem(robust=..., instances=K)");
   py::gil_scoped_release release;
   try {
     return std::make_shared<objective::Gait2Problem>(settings);
+  } catch (const std::invalid_argument& e) {
+    throw py::value_error(e.what());
+  }
+}
+
+// RobustGait2Problem(**settings): robust = mean | cvar:ALPHA | worst required.
+std::shared_ptr<objective::RobustGait2Problem> MakeRobustGait2Problem(const py::kwargs& kwargs) {
+  const objective::GaitSettings settings = GaitSettingsOf(kwargs);
+  if (settings.suite.robust == objective::RobustMode::kNone) {
+    throw py::value_error(
+        "RobustGait2Problem needs robust = 'mean', 'cvar:ALPHA' or 'worst' (Gait2Problem walks "
+        "one robot)");
+  }
+  py::gil_scoped_release release;
+  try {
+    return std::make_shared<objective::RobustGait2Problem>(settings);
   } catch (const std::invalid_argument& e) {
     throw py::value_error(e.what());
   }
@@ -213,6 +232,20 @@ void BindProblems(py::module_& m) {
       ">>> two.objective_names, len(two.evaluate(two.manual_genome)['objectives'])\n"
       "(['distance_m', 'sway_m'], 2)")
       .def(py::init(&MakeGait2Problem));
+
+  py::class_<objective::RobustGait2Problem, objective::GaitProblem,
+             std::shared_ptr<objective::RobustGait2Problem>>(
+      m, "RobustGait2Problem",
+      "gait2 on robot instances 1..K: objectives robust_distance_m (maximized) and\n"
+      "robust_sway_m (minimized), each folded over the instances by robust = 'mean' |\n"
+      "'cvar:ALPHA' | 'worst' (the worst distance the shortest, the worst sway the largest);\n"
+      "fitness, constraints and metrics as GaitProblem(robust=...). Same settings as\n"
+      "GaitProblem, robust and instances required.\n\n"
+      ">>> two = gaitopt.RobustGait2Problem(robust='worst', instances=2, sim_step_time=0.1,\n"
+      "...                                  sim_settle_time=0.1)\n"
+      ">>> two.objective_names\n"
+      "['robust_distance_m', 'robust_sway_m']")
+      .def(py::init(&MakeRobustGait2Problem));
 
   py::class_<objective::TestProblem, Problem, std::shared_ptr<objective::TestProblem>>(
       m, "TestProblem",

@@ -281,5 +281,21 @@ def test_gait2_problem_evaluates_the_objective_vector_distance_and_sway():
     assert e["penalized_objectives"].tolist() == e["objectives"].tolist()  # feasible
     assert "objectives" not in f
     assert two.reference_point.tolist() == [0.0, 2.0 * e["sway_m"]]  # (0 m, k_su s_m)
-    with pytest.raises(ValueError):
+    with pytest.raises(ValueError, match=r"RobustGait2Problem\(robust=\.\.\., instances=K\)"):
         gaitopt.Gait2Problem(robust="mean", instances=2)
+
+
+def test_robust_gait2_folds_each_objective_over_the_instances():
+    fast = {"sim.step_time": 0.1, "sim.settle_time": 0.1}
+    worst = gaitopt.RobustGait2Problem(robust="worst", instances=3, **fast)
+    assert (worst.name, worst.objective_names) == ("gait2", ["robust_distance_m", "robust_sway_m"])
+    x = worst.manual_genome
+    e = worst.evaluate(x)
+    walks = [gaitopt.GaitProblem(instance=k, **fast).evaluate(x) for k in (1, 2, 3)]
+    assert e["objectives"].tolist() == [min(w["distance_m"] for w in walks),
+                                        max(w["sway_m"] for w in walks)]
+    mean = gaitopt.RobustGait2Problem(robust="mean", instances=3, **fast).evaluate(x)
+    assert mean["objectives"][0] == pytest.approx(np.mean([w["distance_m"] for w in walks]),
+                                                  rel=1e-12)
+    with pytest.raises(ValueError, match="needs robust = 'mean', 'cvar:ALPHA' or 'worst'"):
+        gaitopt.RobustGait2Problem(**fast)

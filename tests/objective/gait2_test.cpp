@@ -215,9 +215,71 @@ TEST(Gait2, EvaluateGivesTheObjectiveVector) {
   EXPECT_EQ(bad.exit_code, 2);
   EXPECT_NE(bad.err.find("--objective 'sphere' is not a gait objective"), std::string::npos)
       << bad.err;
-  const auto robust = RunGaitopt("evaluate --objective gait2 --manual --set objective.robust=mean");
-  EXPECT_EQ(robust.exit_code, 2);
-  EXPECT_NE(robust.err.find("objective gait2 walks one robot"), std::string::npos) << robust.err;
+  // Robust: the objectives are the folds over the instances (worst: the shortest distance).
+  const auto robust = RunGaitopt(
+      "evaluate --objective gait2 --manual --json --set objective.robust=worst "
+      "--set objective.instances=3" +
+      std::string(kFastGait));
+  ASSERT_EQ(robust.exit_code, 0) << robust.err;
+  const auto r = nlohmann::json::parse(robust.out);
+  ASSERT_EQ(r["objectives"].size(), 2u);
+  EXPECT_LE(r["objectives"][0].get<double>(), r["distance_m"].get<double>());  // worst <= mean
+  EXPECT_GE(r["objectives"][1].get<double>(), r["sway_m"].get<double>());
+}
+
+// A front of robust gaits: NSGA-II on gait2 with objective.robust = worst over 2 instances
+// spends the exact budget, records the folded objectives beside the instances' mean distance
+// and sway, and each row's hypervolume is that of the trace's own feasible folded points.
+TEST(Gait2, RobustFrontCampaignSpendsTheExactBudgetAndItsHypervolumeIsTheTracesOwn) {
+  const std::string dir = FreshDir("gait2_robust");
+  const auto o = RunGaitopt(
+      "compare --objective gait2 --optimizers pagmo.nsga2 --budget 32 --seeds 1 --threads 2 "
+      "--set objective.robust=worst --set objective.instances=2 --out " +
+      dir + kFastGait);
+  ASSERT_EQ(o.exit_code, 0) << o.err;
+  const auto manifest = nlohmann::json::parse(Slurp(dir + "/manifest.json"));
+  EXPECT_EQ(manifest["objectives"], nlohmann::json({"robust_distance_m", "robust_sway_m"}));
+  EXPECT_TRUE(manifest["reference_gaits"]["manual"].contains("robust_distance_m"));
+  const double reference_sway = manifest["reference_point"][1].get<double>();
+  std::istringstream trace(Slurp(dir + "/runs/pagmo.nsga2/1/trace.csv"));
+  std::string line;
+  std::getline(trace, line);
+  EXPECT_EQ(line,
+            "evaluation,value,penalized,best,best_feasible,feasible,distance_m,sway_m,"
+            "min_height_m,robust_distance_m,robust_sway_m,hypervolume");
+  std::vector<std::pair<double, double>> front;  // feasible costs (-distance, sway) in the box
+  long rows = 0;
+  double last = 0;
+  while (std::getline(trace, line)) {
+    ++rows;
+    std::vector<std::string> cells;
+    std::stringstream cell(line);
+    for (std::string c; std::getline(cell, c, ',');) cells.push_back(c);
+    ASSERT_EQ(cells.size(), 12u) << line;
+    if (cells[5] == "1") {
+      const double mean_distance = std::stod(cells[6]), mean_sway = std::stod(cells[7]);
+      const double distance = std::stod(cells[9]), sway = std::stod(cells[10]);
+      EXPECT_LE(distance, mean_distance + 1e-15);
+      EXPECT_GE(sway, mean_sway - 1e-15);
+      if (distance > 0 && sway < reference_sway) front.emplace_back(-distance, sway);
+    }
+    // The hypervolume of the points so far: slices between the sorted non-dominated costs.
+    std::vector<std::pair<double, double>> points = front, nd;
+    std::sort(points.begin(), points.end());
+    for (const auto& p : points)
+      if (nd.empty() || p.second < nd.back().second) nd.push_back(p);
+    double hv = 0;
+    for (size_t i = 0; i < nd.size(); ++i) {
+      const double next = i + 1 < nd.size() ? nd[i + 1].first : 0.0;
+      hv += (next - nd[i].first) * (reference_sway - nd[i].second);
+    }
+    const double recorded = std::stod(cells[11]);
+    EXPECT_NEAR(recorded, hv, 1e-12 * std::max(1.0, hv)) << "row " << rows;
+    EXPECT_GE(recorded, last);
+    last = recorded;
+  }
+  EXPECT_EQ(rows, 32);
+  EXPECT_GT(last, 0.0);
 }
 
 TEST(Gait2, WrongKindOfOptimizerIsRefusedWithExit2NamingOptimizerAndObjective) {

@@ -51,18 +51,18 @@ TEST(ObjectiveRegistry, AnUnknownNameIsRefusedWithTheListedNames) {
 }
 
 TEST(ObjectiveRegistry, CapabilitiesDecideWhatASettingMayAskFor) {
-  // gait takes a robust mode, gait2 does not (its entry says so, and the message names it).
+  // gait and gait2 take a robust mode (gait2 folds each objective over the instances).
   EXPECT_TRUE(ObjectiveNamed("gait").robust);
-  EXPECT_FALSE(ObjectiveNamed("gait2").robust);
+  EXPECT_TRUE(ObjectiveNamed("gait2").robust);
   Settings robust = kShortWalk;
   robust.emplace_back("objective.robust", "mean");
+  robust.emplace_back("objective.instances", "2");
   EXPECT_NO_THROW(ResolveObjective("gait", std::nullopt, robust, nullptr));
-  try {
-    ResolveObjective("gait2", std::nullopt, robust, nullptr);
-    FAIL() << "expected InputError";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("objective gait2 walks one robot"), std::string::npos);
-  }
+  const auto two =
+      ObjectiveNamed("gait2").make(ResolveObjective("gait2", std::nullopt, robust, nullptr));
+  EXPECT_EQ(two->Name(), "gait2");
+  EXPECT_EQ(two->ObjectiveNames(),
+            (std::vector<std::string>{"robust_distance_m", "robust_sway_m"}));
   // A test function's dimension is the caller's, at least its entry's minimum.
   EXPECT_EQ(ObjectiveNamed("rosenbrock").min_dimension, 2);
   EXPECT_THROW(ResolveObjective("rosenbrock", 1, {}, nullptr), InputError);
