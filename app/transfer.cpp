@@ -24,8 +24,11 @@ int RunTransfer(int argc, char** argv) {
           argc, argv, options,
           "Usage: gaitopt transfer DIR [--instances N] [--threads T]\n"
           "Walks every finished run's best gait on the campaign's robot and on N held-out robot\n"
-          "instances; writes DIR/transfer.csv (run x instance; a rerun skips its rows),\n"
-          "transfer_summary.csv and transfer_stats.csv, and prints the table. gaitopt plot DIR\n"
+          "instances; writes DIR/transfer.csv (run x instance; a rerun skips its rows), the\n"
+          "reference gaits' walks on the same robots (transfer_references.csv: the manual gait\n"
+          "and Table 2), transfer_summary.csv (per optimizer and reference gait: fitness,\n"
+          "feasible share, held-out distance and sway), transfer_runs.csv (per run) and\n"
+          "transfer_stats.csv, and prints the table. gaitopt plot DIR\n"
           "then draws transfer.png.",
           &vm, &positional)) {
     return 0;
@@ -40,8 +43,10 @@ int RunTransfer(int argc, char** argv) {
     spec.evaluator = session->ProcessEvaluator(spec.threads);
   const experiments::TransferOutcome outcome = experiments::RunTransfer(spec);
   std::cout << outcome.table << "simulated " << outcome.simulated << " walks (" << outcome.skipped
-            << " already in transfer.csv); wrote " << spec.campaign
-            << "/{transfer.csv,transfer_summary.csv,transfer_stats.csv}\n";
+            << " already in transfer.csv) and " << outcome.reference_simulated
+            << " walks of the reference gaits (manual, paper_table2); wrote " << spec.campaign
+            << "/{transfer.csv,transfer_references.csv,transfer_summary.csv,transfer_runs.csv,"
+               "transfer_stats.csv}\n";
   return 0;
 }
 

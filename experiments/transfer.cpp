@@ -13,6 +13,7 @@
 #include "experiments/campaign.hpp"
 #include "objective/checks.hpp"
 #include "objective/evaluator.hpp"
+#include "objective/gait_encoding.hpp"
 #include "objective/gait_problem.hpp"
 #include "objective/input_error.hpp"
 #include "objective/objective_factory.hpp"
@@ -26,42 +27,72 @@
 
 namespace gaitopt::experiments {
 
-using results::CsvNumber;
 using results::ManifestPath;
-using results::Pairwise;
-using results::Quantile;
 using results::ReadManifest;
 using results::ReadReportSpec;
 using results::ReadRunBest;
 using results::ReadRuns;
 using results::RecordError;
-using results::ReportCost;
 using results::ReportSpec;
 using results::RunFolder;
 using results::RunRecord;
-using results::SignificantWins;
 using results::StatsCsv;
 using results::WriteFileAtomically;
 
 namespace {
 
 using objective::InputError;
+using Walk = std::tuple<std::string, std::uint64_t, int>;
 
-// Median of a run's values with NaN (a failed walk) the worst; NaN when not finite.
-double MedianOrNan(std::vector<double> values) {
-  for (double& v : values)
-    if (std::isnan(v)) v = -INFINITY;
-  const double m = Quantile(values, 0.5);
-  return std::isfinite(m) ? m : std::nan("");
+// A walk's row from its evaluation.
+void Fill(TransferRow& r, const objective::Evaluation& e) {
+  r.value = e.value;
+  r.penalized = e.penalized;
+  r.feasible = e.feasible;
+  r.violation_m = e.constraints.at(0);
+  r.distance_m = e.metrics.at(2);
+  r.sway_m = e.metrics.at(3);
+  r.min_height_m = e.metrics.at(4);
+  r.failure = e.failure;
 }
 
-double WorstOrNan(const std::vector<double>& values) {
-  double worst = INFINITY;
-  for (double v : values) worst = std::isnan(v) ? -INFINITY : std::min(worst, v);
-  return std::isfinite(worst) ? worst : std::nan("");
+// The reference gaits' missing walks on the robots, appended to `rows` (by gait, instance);
+// returns how many were walked.
+long WalkReferences(const objective::GaitSettings& settings,
+                    const std::vector<std::unique_ptr<objective::GaitProblem>>& robots,
+                    objective::Evaluator& evaluator, std::vector<TransferRow>& rows) {
+  std::map<Walk, bool> have;
+  for (const auto& r : rows) have[{r.optimizer, r.seed, r.instance}] = true;
+  std::vector<const objective::Problem*> problems;
+  std::vector<std::vector<double>> xs;
+  std::vector<TransferRow> fresh;
+  for (const auto& [label, gait] :
+       {std::pair<const char*, const sim::Gait*>{"manual", &objective::ManualGait()},
+        {"paper_table2", &objective::PaperOptimizedGait()}}) {
+    const std::vector<double> x = objective::Encode(*gait, settings.encoding);
+    for (std::size_t j = 0; j < robots.size(); ++j) {
+      if (have.count({label, 0, static_cast<int>(j)})) continue;
+      problems.push_back(robots[j].get());
+      xs.push_back(x);
+      TransferRow r;
+      r.optimizer = label;
+      r.instance = static_cast<int>(j);
+      r.robot = robots[j]->Settings().suite.instance;
+      fresh.push_back(r);
+    }
+  }
+  if (problems.empty()) return 0;
+  const std::vector<objective::Evaluation> walks = evaluator.EvaluateEach(problems, xs);
+  for (std::size_t i = 0; i < fresh.size(); ++i) {
+    Fill(fresh[i], walks[i]);
+    rows.push_back(std::move(fresh[i]));
+  }
+  std::stable_sort(rows.begin(), rows.end(), [](const TransferRow& a, const TransferRow& b) {
+    const bool ma = a.optimizer == "manual", mb = b.optimizer == "manual";
+    return std::tie(mb, a.instance) < std::tie(ma, b.instance);
+  });
+  return static_cast<long>(fresh.size());
 }
-
-using RunKey = std::pair<std::string, std::uint64_t>;
 
 }  // namespace
 
@@ -75,89 +106,6 @@ std::optional<objective::InputError> TransferSpec::Validate() const {
                                  "1..10000 held-out robots");
   if (auto problem = objective::ThreadsError(threads)) return problem;
   return std::nullopt;
-}
-
-std::vector<TransferStats> SummarizeTransfer(const std::vector<std::string>& optimizers,
-                                             const std::vector<TransferRow>& rows, int instances) {
-  std::vector<TransferStats> out;
-  for (const auto& name : optimizers) {
-    std::map<std::uint64_t, std::vector<double>> held_out;
-    std::map<std::uint64_t, double> nominal;
-    std::size_t walks = 0, feasible = 0;
-    for (const auto& r : rows) {
-      if (r.optimizer != name) continue;
-      if (r.instance == 0) {
-        nominal[r.seed] = r.value;
-      } else if (r.instance <= instances) {
-        held_out[r.seed].push_back(r.value);
-        ++walks;
-        feasible += r.feasible ? 1 : 0;
-      }
-    }
-    if (held_out.empty()) continue;
-    TransferStats s;
-    s.optimizer = name;
-    s.runs = held_out.size();
-    std::vector<double> nominals, medians, worsts;
-    for (const auto& [seed, values] : held_out) {
-      nominals.push_back(nominal.count(seed) ? nominal[seed] : std::nan(""));
-      medians.push_back(MedianOrNan(values));
-      worsts.push_back(WorstOrNan(values));
-    }
-    s.nominal = MedianOrNan(nominals);
-    s.median = MedianOrNan(medians);
-    s.worst = MedianOrNan(worsts);
-    s.feasible_share = static_cast<double>(feasible) / static_cast<double>(walks);
-    out.push_back(s);
-  }
-  return out;
-}
-
-std::vector<RunRecord> TransferRecords(const std::vector<TransferRow>& rows, int instances) {
-  std::map<RunKey, std::vector<double>> held_out;
-  std::vector<RunKey> order;
-  for (const auto& r : rows) {
-    if (r.instance < 1 || r.instance > instances) continue;
-    const RunKey key{r.optimizer, r.seed};
-    if (!held_out.count(key)) order.push_back(key);
-    held_out[key].push_back(r.value);
-  }
-  std::vector<RunRecord> records;
-  for (const auto& key : order) {
-    RunRecord record;
-    record.optimizer = key.first;
-    record.seed = key.second;
-    record.final_best_feasible = MedianOrNan(held_out[key]);
-    records.push_back(record);
-  }
-  return records;
-}
-
-std::string TransferTable(const ReportSpec& spec, const std::vector<TransferStats>& stats,
-                          const std::vector<RunRecord>& records) {
-  std::vector<TransferStats> rows = stats;
-  std::stable_sort(rows.begin(), rows.end(), [&](const TransferStats& l, const TransferStats& r) {
-    return ReportCost(spec, l.median) < ReportCost(spec, r.median);
-  });
-  const auto pairs = Pairwise(spec, records);
-  std::ostringstream out;
-  char buf[512];
-  std::snprintf(buf, sizeof buf, "%-4s %-14s %4s %10s %10s %10s %9s %9s  %s\n", "rank", "optimizer",
-                "runs", "nominal", "median", "worst", "drop", "feasible",
-                "better on held-out robots than (Holm p < 0.05)");
-  out << buf;
-  for (size_t i = 0; i < rows.size(); ++i) {
-    const std::string wins = SignificantWins(pairs, rows[i].optimizer);
-    // The name and the wins are appended whole: a large field outgrows any fixed buffer.
-    const std::string& name = rows[i].optimizer;
-    std::snprintf(buf, sizeof buf, "%-4zu ", i + 1);
-    out << buf << name << std::string(name.size() < 14 ? 14 - name.size() : 0, ' ');
-    std::snprintf(buf, sizeof buf, " %4zu %10.4g %10.4g %10.4g %9.4g %8.0f%%  ", rows[i].runs,
-                  rows[i].nominal, rows[i].median, rows[i].worst, rows[i].nominal - rows[i].median,
-                  100 * rows[i].feasible_share);
-    out << buf << (wins.empty() ? "" : "* ") << wins << "\n";
-  }
-  return out.str();
 }
 
 TransferOutcome RunTransfer(const TransferSpec& spec) {
@@ -220,7 +168,7 @@ TransferOutcome RunTransfer(const TransferSpec& spec) {
 
   TransferOutcome outcome;
   std::vector<TransferRow> rows = ReadTransferCsv(dir);
-  std::map<std::tuple<std::string, std::uint64_t, int>, bool> have;
+  std::map<Walk, bool> have;
   for (const auto& r : rows) have[{r.optimizer, r.seed, r.instance}] = true;
   std::map<std::string, std::size_t> rank;
   for (std::size_t i = 0; i < report.optimizers.size(); ++i) rank[report.optimizers[i]] = i;
@@ -266,14 +214,7 @@ TransferOutcome RunTransfer(const TransferSpec& spec) {
     for (std::size_t i = 0; i < fresh.size(); ++i) {
       const objective::Evaluation& e = walks[i];
       TransferRow& r = fresh[i];
-      r.value = e.value;
-      r.penalized = e.penalized;
-      r.feasible = e.feasible;
-      r.violation_m = e.constraints.at(0);
-      r.distance_m = e.metrics.at(2);
-      r.sway_m = e.metrics.at(3);
-      r.min_height_m = e.metrics.at(4);
-      r.failure = e.failure;
+      Fill(r, e);
       have[{r.optimizer, r.seed, r.instance}] = true;
       rows.push_back(std::move(r));
     }
@@ -288,18 +229,26 @@ TransferOutcome RunTransfer(const TransferSpec& spec) {
     WriteFileAtomically(results::TransferPath(dir), results::TransferCsv(rows));
   }
   outcome.rows = rows;
+  // The reference gaits on the same robots (a held-out robot that even the manual gait cannot
+  // walk says as much about the robot as about the optimizers).
+  outcome.reference_rows = results::ReadTransferRows(results::TransferReferencesPath(dir));
+  outcome.reference_simulated = WalkReferences(own, robots, *evaluator, outcome.reference_rows);
+  if (outcome.reference_simulated > 0) {
+    WriteFileAtomically(results::TransferReferencesPath(dir),
+                        results::TransferCsv(outcome.reference_rows));
+  }
   outcome.stats = SummarizeTransfer(report.optimizers, rows, spec.instances);
+  for (auto& s :
+       SummarizeTransfer({"manual", "paper_table2"}, outcome.reference_rows, spec.instances))
+    outcome.stats.push_back(std::move(s));
+  outcome.runs = TransferRuns(rows, spec.instances);
+  for (auto& r : TransferRuns(outcome.reference_rows, spec.instances))
+    outcome.runs.push_back(std::move(r));
   const std::vector<RunRecord> records = TransferRecords(rows, spec.instances);
   outcome.table = TransferTable(report, outcome.stats, records);
-  std::ostringstream summary;
-  summary << "optimizer,runs,instances,nominal_median,heldout_median,heldout_worst_median,"
-             "feasible_share\n";
-  for (const auto& s : outcome.stats) {
-    summary << s.optimizer << "," << s.runs << "," << spec.instances << "," << CsvNumber(s.nominal)
-            << "," << CsvNumber(s.median) << "," << CsvNumber(s.worst) << ","
-            << CsvNumber(s.feasible_share) << "\n";
-  }
-  WriteFileAtomically(dir + "/transfer_summary.csv", summary.str());
+  WriteFileAtomically(dir + "/transfer_summary.csv",
+                      TransferSummaryCsv(outcome.stats, spec.instances));
+  WriteFileAtomically(dir + "/transfer_runs.csv", TransferRunsCsv(outcome.runs));
   WriteFileAtomically(dir + "/transfer_stats.csv", StatsCsv(report, records));
   return outcome;
 }

@@ -16,6 +16,7 @@
 #include "results/record_json.hpp"
 #include "results/report_plot_data.hpp"
 #include "results/run_folder.hpp"
+#include "results/statistics.hpp"
 #include "results/summary_statistics.hpp"
 #include "results/transfer_records.hpp"
 
@@ -133,8 +134,11 @@ Json WeightedData(const std::string& weighted, const ReportSpec& two_objective) 
 }
 
 // transfer.csv per optimizer (in the file's order) and run (by seed): the best gait's value on
-// the campaign's robot and on each held-out robot; null when there are no held-out walks.
-Json TransferData(const std::vector<TransferRow>& rows) {
+// the campaign's robot and on each held-out robot; and the reference gaits of
+// transfer_references.csv: their value on the campaign's robot and median held-out value (a
+// failed walk the worst). Null when there are no held-out walks.
+Json TransferData(const std::vector<TransferRow>& rows,
+                  const std::vector<TransferRow>& references) {
   using Key = std::pair<std::string, std::uint64_t>;
   std::vector<std::string> names;
   std::map<Key, double> nominal;
@@ -173,7 +177,29 @@ Json TransferData(const std::vector<TransferRow>& rows) {
          {"runs", runs}});
   }
   if (optimizers.empty()) return Json();
-  return {{"instances", instances}, {"optimizers", optimizers}};
+  Json gaits = Json::array();
+  for (const char* name : {"manual", "paper_table2"}) {
+    Json nominal;
+    std::vector<double> held_out;
+    size_t feasible = 0;
+    for (const TransferRow& r : references) {
+      if (r.optimizer != name) continue;
+      if (r.instance == 0) {
+        nominal = JsonNumber(r.value);
+      } else if (r.instance <= static_cast<int>(instances)) {
+        held_out.push_back(std::isnan(r.value) ? -INFINITY : r.value);
+        feasible += r.feasible ? 1 : 0;
+      }
+    }
+    if (held_out.empty()) continue;
+    const double median = Quantile(held_out, 0.5);
+    gaits.push_back(
+        {{"name", name},
+         {"nominal", nominal},
+         {"held_out_median", std::isfinite(median) ? JsonNumber(median) : Json()},
+         {"feasible_share", static_cast<double>(feasible) / static_cast<double>(held_out.size())}});
+  }
+  return {{"instances", instances}, {"optimizers", optimizers}, {"references", gaits}};
 }
 
 }  // namespace
@@ -207,7 +233,7 @@ Json CampaignPlotData(const std::string& dir, const PlotDataOptions& options) {
   Json manifest;
   std::vector<std::string> configured;
   long long seeds = 0;
-  std::vector<TransferRow> transfer;
+  std::vector<TransferRow> transfer, transfer_references;
   try {
     spec = ReadReportSpec(dir);
     manifest = ReadRecordJson(path);
@@ -217,6 +243,7 @@ Json CampaignPlotData(const std::string& dir, const PlotDataOptions& options) {
       configured.push_back(name.get<std::string>());
     runs = ReadRuns(dir, spec);
     transfer = ReadTransferCsv(dir);
+    transfer_references = ReadTransferRows(TransferReferencesPath(dir));
   } catch (const RecordError& e) {
     Damaged(dir, e);
   }
@@ -279,7 +306,7 @@ Json CampaignPlotData(const std::string& dir, const PlotDataOptions& options) {
   } catch (const RecordError& e) {
     Damaged(dir, e);
   }
-  if (Json t = TransferData(transfer); !t.is_null()) data["transfer"] = t;
+  if (Json t = TransferData(transfer, transfer_references); !t.is_null()) data["transfer"] = t;
   AddReportCurves(spec, runs, data);
   return data;
 }

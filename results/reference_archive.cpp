@@ -115,7 +115,7 @@ void MaterializeArchive(const Json& archive, const std::string& out) {
 std::vector<std::string> ReferenceFieldNames() {
   std::vector<std::string> names;
   std::error_code ec;
-  const fs::path dir = fs::path(ShareDir()) / "reference";
+  const fs::path dir = fs::path(ShareDir()) / "data" / "reference";
   for (const auto& entry : fs::directory_iterator(dir, ec))
     if (entry.path().extension() == ".json") names.push_back(entry.path().stem().string());
   std::sort(names.begin(), names.end());
@@ -127,7 +127,7 @@ Json ReadReferenceField(const std::string& name) {
   const bool is_path = name.find('/') != std::string::npos ||
                        (name.size() > 5 && name.compare(name.size() - 5, 5, ".json") == 0);
   if (!is_path) {
-    path = (fs::path(ShareDir()) / "reference" / (name + ".json")).string();
+    path = (fs::path(ShareDir()) / "data" / "reference" / (name + ".json")).string();
     if (!fs::exists(path)) {
       std::string known;
       for (const auto& n : ReferenceFieldNames()) known += (known.empty() ? "" : ", ") + n;

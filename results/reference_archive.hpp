@@ -1,5 +1,5 @@
 // Reference fields: a campaign archived into one compact JSON file that ships with gaitopt
-// (share/gaitopt/reference/NAME.json), so that a new optimizer can be placed among the field's
+// (share/gaitopt/data/reference/NAME.json), so that a new optimizer can be placed among the field's
 // optimizers without rerunning them (`gaitopt compare --reference NAME`). An archive holds the
 // campaign's manifest (its configuration and identity: objective, settings, optimizer options,
 // budget, seeds, targets, version and commit) and, for every run, its run.json (without the
@@ -29,7 +29,7 @@ nlohmann::json ArchiveCampaign(const std::string& dir, const std::string& name,
 // holds files, or when `archive` is not a reference archive.
 void MaterializeArchive(const nlohmann::json& archive, const std::string& out);
 
-// The reference fields that ship (share/gaitopt/reference/*.json), by name, sorted.
+// The reference fields that ship (share/gaitopt/data/reference/*.json), by name, sorted.
 std::vector<std::string> ReferenceFieldNames();
 // Reads and checks the shipped reference field `name` (or, when `name` holds a '/' or ends in
 // ".json", the archive file at that path). InputError naming the shipped fields when there is no

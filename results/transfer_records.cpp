@@ -35,6 +35,10 @@ double Number(const std::string& text, bool* ok) {
 
 std::string TransferPath(const std::string& campaign) { return campaign + "/transfer.csv"; }
 
+std::string TransferReferencesPath(const std::string& campaign) {
+  return campaign + "/transfer_references.csv";
+}
+
 std::string TransferCsv(const std::vector<TransferRow>& rows) {
   std::ostringstream out;
   out << kHeader << "\n";
@@ -48,7 +52,10 @@ std::string TransferCsv(const std::vector<TransferRow>& rows) {
 }
 
 std::vector<TransferRow> ReadTransferCsv(const std::string& campaign) {
-  const std::string path = TransferPath(campaign);
+  return ReadTransferRows(TransferPath(campaign));
+}
+
+std::vector<TransferRow> ReadTransferRows(const std::string& path) {
   std::vector<TransferRow> rows;
   std::ifstream in(path);
   if (!in) return rows;

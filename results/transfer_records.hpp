@@ -26,11 +26,17 @@ struct TransferRow {
 
 // DIR/transfer.csv.
 std::string TransferPath(const std::string& campaign);
+// DIR/transfer_references.csv: the reference gaits' walks on the same robots, in transfer.csv's
+// format, each gait a row group with `optimizer` its label ("manual": Table 1; "paper_table2":
+// the paper's GA-optimized gait of Table 2) and seed 0.
+std::string TransferReferencesPath(const std::string& campaign);
 // The text of transfer.csv: the header, then one row per walk in the order given (numbers in
 // round-trip precision, the failure reason without separators).
 std::string TransferCsv(const std::vector<TransferRow>& rows);
 // Reads DIR/transfer.csv (empty when absent); RecordError naming the file and the line for a
 // damaged row.
 std::vector<TransferRow> ReadTransferCsv(const std::string& campaign);
+// The same for the file at `path` (e.g. TransferReferencesPath(DIR)).
+std::vector<TransferRow> ReadTransferRows(const std::string& path);
 
 }  // namespace gaitopt::results

@@ -227,7 +227,19 @@ def plot_transfer(data):
         shares.append(optimizer["feasible_share"])
     ax.set_xticks(range(len(names)))
     ax.set_xticklabels(names)
-    ax.axhline(0.2, color="black", linestyle="--", linewidth=1, label="manual gait, f = 0.2")
+    # The reference gaits' median on the same held-out robots (gaitopt transfer walks them too;
+    # a folder transferred before it did has none: then the manual gait's 0.2 at home).
+    references = {g["name"]: g for g in transfer.get("references", [])}
+    manual = references.get("manual")
+    if manual and manual["held_out_median"] is not None:
+        ax.axhline(manual["held_out_median"], color="black", linestyle="--", linewidth=1,
+                   label="manual gait, held-out median %.3f" % manual["held_out_median"])
+    else:
+        ax.axhline(0.2, color="black", linestyle="--", linewidth=1, label="manual gait, f = 0.2")
+    paper = references.get("paper_table2")
+    if paper and paper["held_out_median"] is not None:
+        ax.axhline(paper["held_out_median"], color="0.5", linestyle=":", linewidth=1.2,
+                   label="Table 2 gait, held-out median %.3f" % paper["held_out_median"])
     ax.set_ylabel("fitness: campaign's robot (dots) -> held-out median (boxes)")
     ax.set_title("Best gaits on %d held-out robots" % instances)
     ax.grid(alpha=0.3)

@@ -1,6 +1,7 @@
 // gaitopt transfer on small campaigns: held-out rows, resuming, damaged files, robust records.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -46,14 +47,55 @@ TEST(Transfer, WritesARowPerRunAndInstanceAndATableAndResumesWithoutRepeating) {
   EXPECT_EQ(lines[1].rfind("random,1,0,0,", 0), 0u) << lines[1];
   EXPECT_EQ(lines[2].rfind("random,1,1,1000000001,", 0), 0u) << lines[2];
   EXPECT_EQ(lines[4].rfind("random,1,3,1000000003,", 0), 0u) << lines[4];
-  EXPECT_TRUE(fs::exists(dir + "/transfer_summary.csv"));
   EXPECT_TRUE(fs::exists(dir + "/transfer_stats.csv"));
+  // The reference gaits on the same 4 robots: the manual gait scores 0.2 on its own robot (eqs.
+  // 2-4 normalize by it), and both are rows of the summary, marked, and of the table.
+  const auto references = Lines(Slurp(dir + "/transfer_references.csv"));
+  ASSERT_EQ(references.size(), 1u + 2 * 4);
+  EXPECT_EQ(references[1].rfind("manual,0,0,0,0.2", 0), 0u) << references[1];
+  EXPECT_EQ(references[5].rfind("paper_table2,0,0,0,", 0), 0u) << references[5];
+  EXPECT_NE(first.out.find("and 8 walks of the reference gaits"), std::string::npos) << first.out;
+  EXPECT_NE(first.out.find("dist cm"), std::string::npos) << first.out;
+  EXPECT_NE(first.out.find("\nref  manual"), std::string::npos) << first.out;
+  EXPECT_NE(first.out.find("\nref  paper_table2"), std::string::npos) << first.out;
+  const auto summary = Lines(Slurp(dir + "/transfer_summary.csv"));
+  ASSERT_EQ(summary.size(), 1u + 2 + 2);
+  EXPECT_EQ(summary[0],
+            "optimizer,runs,instances,nominal_median,heldout_median,heldout_worst_median,"
+            "feasible_share,heldout_distance_median_m,heldout_distance_iqr_m,"
+            "heldout_sway_median_m,heldout_sway_iqr_m,reference");
+  EXPECT_EQ(summary[1].rfind("random,2,3,", 0), 0u) << summary[1];
+  EXPECT_EQ(summary[3].rfind("manual,1,3,", 0), 0u) << summary[3];
+  EXPECT_EQ(summary[3].back(), '1');
+  EXPECT_EQ(summary[1].back(), '0');
+  // Per run: each run's median held-out distance is the median of its 3 walks' distances.
+  const auto runs = Lines(Slurp(dir + "/transfer_runs.csv"));
+  ASSERT_EQ(runs.size(), 1u + 4 + 2);
+  std::vector<double> distances;
+  for (int i = 2; i <= 4; ++i) {
+    std::vector<std::string> cells;
+    std::stringstream row(lines[i]);
+    for (std::string c; std::getline(row, c, ',');) cells.push_back(c);
+    distances.push_back(std::stod(cells[8]));
+  }
+  std::sort(distances.begin(), distances.end());
+  std::vector<std::string> run_cells;
+  std::stringstream run_row(runs[1]);
+  for (std::string c; std::getline(run_row, c, ',');) run_cells.push_back(c);
+  ASSERT_EQ(run_cells.size(), 8u);
+  EXPECT_EQ(run_cells[0] + "," + run_cells[1], "random,1");
+  EXPECT_DOUBLE_EQ(std::stod(run_cells[6]), distances[1]);  // short walks: none fails
+
+  const auto kept_references = Slurp(dir + "/transfer_references.csv");
 
   // The same command again simulates nothing and leaves the rows as they were.
   const Outcome again = RunGaitopt("transfer " + dir + " --instances 3");
   ASSERT_EQ(again.exit_code, 0) << again.err;
-  EXPECT_NE(again.out.find("simulated 0 walks (16 already"), std::string::npos) << again.out;
+  EXPECT_NE(again.out.find("simulated 0 walks (16 already in transfer.csv) and 0 walks"),
+            std::string::npos)
+      << again.out;
   EXPECT_EQ(Slurp(dir + "/transfer.csv"), csv);
+  EXPECT_EQ(Slurp(dir + "/transfer_references.csv"), kept_references);
 
   // A run's rows lost (a transfer stopped before it was written): only they are simulated, and
   // the walks are the same to the last bit on one thread.

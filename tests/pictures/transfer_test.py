@@ -11,7 +11,8 @@ transfer.csv alone, optimizers in the file's order, coloured tab10[0], tab10[1]:
     quartiles of the runs' median fitness on the held-out robots, with a black median line;
   - right: one bar per optimizer in its colour, as high as the feasible share of its held-out
     walks (the axis runs 0 to 1);
-  - the manual gait's line at f = 0.2;
+  - the reference gaits' lines (transfer_references.csv): the manual gait's dashed black line at
+    its median fitness on the held-out robots, the Table 2 gait's dotted grey one at its own;
   - when transfer.csv changes (one held-out walk's fitness and feasibility), both panels change
     and show the new file, and the old picture no longer passes for it;
   - the same records render to the same pixels.
@@ -47,6 +48,10 @@ def expected(campaign):
             medians.append(np.median([v if np.isfinite(v) else -np.inf for v in values]))
             walks += [r["feasible"] == "1" for r in held]
         out["own"][n], out["medians"][n], out["share"][n] = np.array(own), np.array(medians), np.mean(walks)
+    references = read_rows(os.path.join(campaign, "transfer_references.csv"))
+    for gait in ("manual", "paper_table2"):
+        values = [num(r["value"]) for r in references if r["optimizer"] == gait and r["instance"] != "0"]
+        out[gait] = float(np.median([v if np.isfinite(v) else -np.inf for v in values]))
     return out
 
 
@@ -66,7 +71,8 @@ def problems(image, want):
     if len(frames) != 2:
         return ["expected two panels, found frames %s" % (frames,)]
     names = want["names"]
-    values = np.concatenate([want["own"][n] for n in names] + [want["medians"][n] for n in names] + [[0.2]])
+    values = np.concatenate([want["own"][n] for n in names] + [want["medians"][n] for n in names] +
+                            [[want["manual"], want["paper_table2"]]])
     ax = Axes(frames[0], x_from_ticks(image, frames[0], len(names)), autoscale(values))
     out += tick_problems(image, ax, "transfer, left", sides="y")
     for k, n in enumerate(names):
@@ -109,10 +115,15 @@ def problems(image, want):
         r = ax.row(q2)
         if not dark[int(r) - 2:int(r) + 3, c - 3:c + 4].any(axis=0).all():
             out.append("%s: no black median line at the held-out median %.4f (row %.0f)" % (n, q2, r))
-    r = int(round(ax.row(0.2)))
+    r = int(round(ax.row(want["manual"])))
     left, _, right, _ = (int(v) for v in ax.frame)
     if dark[r - 1:r + 2, left + 3:right - 2].any(axis=0).mean() < 0.4:
-        out.append("no dashed line at the manual gait's f = 0.2 (row %d)" % r)
+        out.append("no dashed line at the manual gait's held-out median %.4f (row %d)" % (want["manual"], r))
+    grey = (np.abs(image[:, :, :3] - 0.55).max(axis=2) < 0.12)  # (anti-aliased dots)
+    r = int(round(ax.row(want["paper_table2"])))
+    if grey[r - 3:r + 3, left + 3:right - 2].any(axis=0).mean() < 0.15:
+        out.append("no dotted grey line at the Table 2 gait's held-out median %.4f (row %d)"
+                   % (want["paper_table2"], r))
     # Right: bars as high as the feasible share of the held-out walks, on a 0..1 axis.
     bx = Axes(frames[1], x_from_ticks(image, frames[1], len(names)), (0, 1))
     out += tick_problems(image, bx, "transfer, right", sides="y")
@@ -171,7 +182,7 @@ def main(argv):
     for folder in (campaign, changed, again):
         gaitopt(binary, "plot", folder)
     picture = {f: load_png(os.path.join(f, "transfer.png")) for f in (campaign, changed, again)}
-    check("transfer.png draws transfer.csv (dots, held-out boxes, feasible shares, f = 0.2)",
+    check("transfer.png draws transfer.csv (dots, held-out boxes, feasible shares, reference gaits)",
           problems(picture[campaign], want))
     check("transfer.png of a changed transfer.csv draws the new file", problems(picture[changed], want_changed))
     check("transfer.png of the old file does not pass for the changed one",
