@@ -306,8 +306,10 @@ def plot_fronts(data, names, style):
                 label="eq. (2) iso-fitness line through it")
         ax.set_xlim(xlim)
         ax.set_ylim(ylim)
-    ax.set_xlabel("distance walked (m, maximized)")
-    ax.set_ylabel("accumulated side sway (m, minimized)")
+    # A robust gait2 campaign's objectives are the folds over its instances (robust_distance_m, ...).
+    robust = " folded over the robots" if two["objectives"][0]["name"].startswith("robust_") else ""
+    ax.set_xlabel("distance walked%s (m, maximized)" % robust)
+    ax.set_ylabel("accumulated side sway%s (m, minimized)" % robust)
     ax.set_title("Feasible non-dominated fronts, one per run (%s, %d evaluations)"
                  % (data["objective"], data["budget"]))
     ax.grid(alpha=0.3)
