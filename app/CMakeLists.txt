@@ -1,6 +1,6 @@
 add_library(gaitopt_cli STATIC
   calibrate.cpp cli.cpp compare.cpp evaluate.cpp interrupt.cpp optimize.cpp plot.cpp replay.cpp
-  reference.cpp report.cpp run_setup.cpp sensitivity.cpp summarize.cpp sweep.cpp transfer.cpp
+  landscape.cpp reference.cpp report.cpp run_setup.cpp sensitivity.cpp summarize.cpp sweep.cpp transfer.cpp
   view.cpp walk_outputs.cpp)
 add_library(gaitopt::cli ALIAS gaitopt_cli)
 target_include_directories(gaitopt_cli PUBLIC ${PROJECT_SOURCE_DIR})

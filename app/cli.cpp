@@ -127,10 +127,11 @@ std::string ForCommandLine(const objective::InputError& error) {
   // The fields of the library's specs that are also flags (an underscore is a dash); the
   // others (a setting key, an optimizer option, a positional folder) keep their names.
   static const std::set<std::string> kFlags = {
-      "budget", "threads", "out",   "seeds",    "optimizers", "points",     "trajectories",
-      "levels", "radius",  "every", "targets",  "fit",        "param",      "params",
-      "range",  "values",  "run",   "dim",      "objective",  "instances",  "fps",
-      "html",   "video",   "gif",   "weighted", "layout",     "first_seed", "reference"};
+      "budget",       "threads",   "out",        "seeds",     "optimizers", "points",
+      "trajectories", "levels",    "radius",     "every",     "targets",    "fit",
+      "param",        "params",    "range",      "values",    "run",        "dim",
+      "objective",    "instances", "fps",        "html",      "video",      "gif",
+      "weighted",     "layout",    "first_seed", "reference", "design"};
   if (!kFlags.count(error.field())) return error.what();
   std::string flag = error.field();
   std::replace(flag.begin(), flag.end(), '_', '-');

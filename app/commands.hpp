@@ -17,5 +17,6 @@ int RunView(int argc, char** argv);
 int RunReport(int argc, char** argv);
 int RunTransfer(int argc, char** argv);
 int RunReference(int argc, char** argv);
+int RunLandscape(int argc, char** argv);
 
 }  // namespace gaitopt::app

@@ -31,6 +31,7 @@ Commands:
   summarize  rewrite a campaign's summaries from its runs (external runs included)
   transfer   walk a gait campaign's best gaits on held-out robot instances (overfitting)
   reference  the shipped reference fields: list, archive a campaign as one, check it reruns
+  landscape  exploratory landscape features (ELA) of the gait and the test functions
   plot       render the PNG figures of a campaign, sweep, sensitivity or replay folder
   view       the 3-D walk viewer page (and MP4/GIF videos) of one or more replay folders
   report     a campaign's report page: table, statistics, figures, the best gait's viewer
@@ -91,10 +92,12 @@ int RunCommand(int argc, char** argv) {
     if (command == "report") return RunReport(argc - 1, argv + 1);
     if (command == "transfer") return RunTransfer(argc - 1, argv + 1);
     if (command == "reference") return RunReference(argc - 1, argv + 1);
+    if (command == "landscape") return RunLandscape(argc - 1, argv + 1);
     std::cerr
         << "gaitopt: error: unknown command '" << command
         << "': expected evaluate, optimize, list, compare, sweep, sensitivity, calibrate, "
-           "replay, summarize, transfer, reference, plot, view or report (see gaitopt --help)\n";
+           "replay, summarize, transfer, reference, landscape, plot, view or report (see gaitopt "
+           "--help)\n";
     return 2;
   } catch (const gaitopt::experiments::Interrupted& e) {
     std::cerr << "gaitopt: " << e.what() << "\n";

@@ -6,7 +6,7 @@ if(NOT rc EQUAL 0)
   message(FATAL_ERROR "gaitopt --help failed (${rc})")
 endif()
 foreach(command evaluate optimize compare list sweep sensitivity replay calibrate summarize
-                transfer reference plot view report)
+                transfer reference landscape plot view report)
   execute_process(COMMAND ${GAITOPT} ${command} --help OUTPUT_VARIABLE help RESULT_VARIABLE rc)
   if(NOT rc EQUAL 0)
     message(FATAL_ERROR "gaitopt ${command} --help failed (${rc})")

@@ -1,11 +1,11 @@
 # results/: what a run leaves and how it is read. Records (files, run_files, run_folder,
 # record_json, record_table, manifest, folder_identity, transfer_records), metrics (statistics,
-# summary_statistics, hypervolume), reports (ranked_table, ioh_export, reporter), the plot data (plot_data,
+# summary_statistics, hypervolume, landscape_features), reports (ranked_table, ioh_export, reporter), the plot data (plot_data,
 # campaign_plot_data, report_plot_data, analysis_plot_data) and pages (walk_page, report_page,
 # report_tables). It links no runner.
 add_library(gaitopt_results STATIC
   analysis_plot_data.cpp campaign_plot_data.cpp figures.cpp files.cpp folder_identity.cpp hypervolume.cpp
-  ioh_export.cpp manifest.cpp plot_data.cpp ranked_table.cpp record_json.cpp record_table.cpp report_page.cpp report_plot_data.cpp report_tables.cpp reference_archive.cpp reporter.cpp best_so_far.cpp
+  ioh_export.cpp landscape_features.cpp manifest.cpp plot_data.cpp ranked_table.cpp record_json.cpp record_table.cpp report_page.cpp report_plot_data.cpp report_tables.cpp reference_archive.cpp reporter.cpp best_so_far.cpp
   run_files.cpp run_folder.cpp share.cpp statistics.cpp tools.cpp transfer_records.cpp walk_media.cpp
   summary_statistics.cpp
   walk_page.cpp)
@@ -14,13 +14,13 @@ target_include_directories(gaitopt_results PUBLIC $<BUILD_INTERFACE:${PROJECT_SO
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/gaitopt>)
 target_link_libraries(gaitopt_results
   PUBLIC gaitopt::optimizers nlohmann_json::nlohmann_json
-  PRIVATE Boost::headers ${CMAKE_DL_LIBS} $<BUILD_INTERFACE:gaitopt_warnings>)
+  PRIVATE Boost::headers Eigen3::Eigen ${CMAKE_DL_LIBS} $<BUILD_INTERFACE:gaitopt_warnings>)
 target_compile_definitions(gaitopt_results PRIVATE
   GAITOPT_VERSION="${PROJECT_VERSION}" GAITOPT_GIT_REVISION="${GAITOPT_GIT_REVISION}"
   GAITOPT_BUILD_TYPE="${CMAKE_BUILD_TYPE}"
   GAITOPT_COMPILER="${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION}")
 install(FILES analysis_plot_data.hpp campaign_plot_data.hpp campaign_report.hpp figures.hpp files.hpp
-  folder_identity.hpp hypervolume.hpp ioh_export.hpp manifest.hpp plot_data.hpp ranked_table.hpp record_json.hpp
+  folder_identity.hpp hypervolume.hpp ioh_export.hpp landscape_features.hpp manifest.hpp plot_data.hpp ranked_table.hpp record_json.hpp
   record_table.hpp report_page.hpp report_plot_data.hpp report_tables.hpp reference_archive.hpp reporter.hpp best_so_far.hpp run_files.hpp run_folder.hpp share.hpp statistics.hpp tools.hpp
   transfer_records.hpp walk_media.hpp summary_statistics.hpp walk_page.hpp
   DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/gaitopt/results)

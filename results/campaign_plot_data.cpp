@@ -179,13 +179,13 @@ Json TransferData(const std::vector<TransferRow>& rows,
   if (optimizers.empty()) return Json();
   Json gaits = Json::array();
   for (const char* name : {"manual", "paper_table2"}) {
-    Json nominal;
+    Json home;
     std::vector<double> held_out;
     size_t feasible = 0;
     for (const TransferRow& r : references) {
       if (r.optimizer != name) continue;
       if (r.instance == 0) {
-        nominal = JsonNumber(r.value);
+        home = JsonNumber(r.value);
       } else if (r.instance <= static_cast<int>(instances)) {
         held_out.push_back(std::isnan(r.value) ? -INFINITY : r.value);
         feasible += r.feasible ? 1 : 0;

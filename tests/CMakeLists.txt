@@ -37,7 +37,8 @@ add_dependencies(optimizers_tests gaitopt)
 add_gaitopt_test(optimizers_parallel_tests optimizers/gait_optimizers_test.cpp
   optimizers/budget_contract_test.cpp LIBS gaitopt::results LABELS parallel)
 add_gaitopt_test(results_tests results/hypervolume_test.cpp results/statistics_test.cpp
-  results/walk_page_test.cpp results/report_page_test.cpp LIBS gaitopt::experiments nlohmann_json::nlohmann_json)
+  results/walk_page_test.cpp results/report_page_test.cpp results/landscape_test.cpp
+  LIBS gaitopt::experiments nlohmann_json::nlohmann_json)
 add_dependencies(results_tests gaitopt)
 add_gaitopt_test(gait2_test objective/gait2_test.cpp LIBS gaitopt::objective nlohmann_json::nlohmann_json
   LABELS parallel)
