@@ -9,6 +9,7 @@
 #include "optimizers/ceres_refine.hpp"
 #include "optimizers/chain.hpp"
 #include "optimizers/cmaes.hpp"
+#include "optimizers/corners.hpp"
 #include "optimizers/nlopt_catalogue.hpp"
 #include "optimizers/pagmo/algorithms.hpp"
 #include "optimizers/random_search.hpp"
@@ -77,6 +78,11 @@ const std::vector<Registered>& Table() {
     out.push_back(Register<RandomSearch>(
         "random", "uniform random search: the floor every optimizer must beat",
         RandomSearchFields()));
+    out.push_back(Register<Corners>(
+        "corners",
+        "(1+lambda) EA on the box's corners (bit flips), then clamped Gaussian refinement: the "
+        "landscape's baseline",
+        CornersFields()));
     // The two families of foreign algorithms, each one adapter with one table.
     Append(out, PagmoEntries(), MakePagmoOptimizer);
     Append(out, NloptEntries(), MakeNloptOptimizer);

@@ -13,10 +13,10 @@
 
 namespace gaitopt::optimizers {
 
-// Every optimizer, in a stable order: the eight built-ins (ssga, cmaes, xnes, snes, crs2, isres,
-// ceres, random), the 19 pagmo.* in the pagmo table's order (the last
+// Every optimizer, in a stable order: the nine built-ins (ssga, cmaes, xnes, snes, crs2, isres,
+// ceres, random, corners), the 19 pagmo.* in the pagmo table's order (the last
 // four, nsga2, moead, nspso and maco, multi-objective), then the nlopt.* of the NLopt
-// catalogue that this NLopt was built with (21 with Debian's NLopt 2.7, which lacks GN_AGS: 48 in
+// catalogue that this NLopt was built with (21 with Debian's NLopt 2.7, which lacks GN_AGS: 49 in
 // all).
 const std::vector<OptimizerEntry>& Registry();
 // Builds an optimizer from the settings of a campaign (every "NAME.KEY" setting and any others,

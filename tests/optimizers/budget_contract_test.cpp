@@ -182,20 +182,20 @@ TEST_P(NativeConstraint, BudgetEndingMidRunIsExactAndTheBestFeasibleIsTheTraces)
 
 INSTANTIATE_TEST_SUITE_P(Registry, NativeConstraint, ::testing::ValuesIn(NativeNames()), TestName);
 
-// The order registry.hpp states: eight built-ins, 19 pagmo.*, then the NLopt catalogue as built.
-TEST(Registry, ListsTheEightBuiltInsThenNineteenPagmoThenTheBuiltNloptCatalogue) {
+// The order registry.hpp states: nine built-ins, 19 pagmo.*, then the NLopt catalogue as built.
+TEST(Registry, ListsTheNineBuiltInsThenNineteenPagmoThenTheBuiltNloptCatalogue) {
   const auto& registry = Registry();
-  ASSERT_EQ(registry.size(), 8 + 19 + NloptEntries().size());
-  const std::vector<std::string> built_in = {"ssga", "cmaes", "xnes",  "snes",
-                                             "crs2", "isres", "ceres", "random"};
+  ASSERT_EQ(registry.size(), 9 + 19 + NloptEntries().size());
+  const std::vector<std::string> built_in = {"ssga",  "cmaes", "xnes",   "snes",   "crs2",
+                                             "isres", "ceres", "random", "corners"};
   for (size_t i = 0; i < registry.size(); ++i) {
     const std::string& name = registry[i].name;
-    if (i < 8) {
+    if (i < 9) {
       EXPECT_EQ(name, built_in[i]);
-    } else if (i < 27) {
+    } else if (i < 28) {
       EXPECT_EQ(name.rfind("pagmo.", 0), 0u) << name;
     } else {
-      EXPECT_EQ(name, NloptEntries()[i - 27].name);
+      EXPECT_EQ(name, NloptEntries()[i - 28].name);
     }
   }
 }
