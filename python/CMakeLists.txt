@@ -9,7 +9,8 @@ set(PYBIND11_FINDPYTHON ON)
 find_package(pybind11 2.10 CONFIG REQUIRED)
 
 pybind11_add_module(gaitopt_python MODULE gaitopt_module.cpp conversions.cpp problem_bindings.cpp
-  budget_bindings.cpp callable_optimizer.cpp media_bindings.cpp run_bindings.cpp)
+  budget_bindings.cpp callable_optimizer.cpp landscape_bindings.cpp media_bindings.cpp
+  run_bindings.cpp)
 target_link_libraries(gaitopt_python PRIVATE gaitopt::objective gaitopt::experiments gaitopt_warnings)
 target_compile_definitions(gaitopt_python PRIVATE GAITOPT_VERSION="${PROJECT_VERSION}")
 set_target_properties(gaitopt_python PROPERTIES

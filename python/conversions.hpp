@@ -58,5 +58,6 @@ void BindProblems(py::module_& m);
 void BindBudgets(py::module_& m);
 void BindRuns(py::module_& m);
 void BindMedia(py::module_& m);
+void BindLandscape(py::module_& m);
 
 }  // namespace gaitopt::python

@@ -171,6 +171,14 @@ def compare(optimizers: Sequence[OptimizerItem], problem: Problem, budget: int, 
     the campaign on every seed (records, resume, threads for evaluate_batch, reports).
     Ctrl-C: KeyboardInterrupt, the manifest says "interrupted"."""
 
+def landscape(problems: Sequence[Problem], out: str, *, points: int = 500, seeds: int = 1,
+              first_seed: int = 1, design: str = "lhs", threads: int = 1) -> Dict[str, Any]:
+    """The landscape features of each problem's samples, as `gaitopt landscape` computes them:
+    {'out', 'runs': [{objective, dimension, seed, evaluations, features}], 'table'}."""
+
+def landscape_features(X: Matrix, y: ArrayLike, *, seed: int = 1) -> Dict[str, float]:
+    """The exploratory landscape features of a sample (X (N, n), y (N,) minimized)."""
+
 def plot(dir: str, *, weighted: Optional[str] = None,
          optimizers: Sequence[str] = ...) -> None:
     """Draws a gaitopt folder's figures into it, as `gaitopt plot DIR` does."""

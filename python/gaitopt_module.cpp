@@ -34,4 +34,5 @@ PYBIND11_MODULE(gaitopt, m) {
   gaitopt::python::BindBudgets(m);
   gaitopt::python::BindRuns(m);
   gaitopt::python::BindMedia(m);
+  gaitopt::python::BindLandscape(m);
 }
