@@ -201,4 +201,45 @@ Json CalibrationPlotData(const std::string& dir) {
   });
 }
 
+Json LandscapePlotData(const std::string& dir) {
+  return Reading(dir, "landscape", [&]() -> Json {
+    const fs::path path = fs::path(dir) / "landscape.json";
+    const Json meta = ReadRecordJson(path);
+    Json objectives = Json::array();
+    std::vector<std::string> names;
+    for (const auto& o : RecordField(meta, "objectives", V::array, path)) {
+      names.push_back(RecordField(o, "name", V::string, path).get<std::string>());
+      objectives.push_back({{"name", names.back()},
+                            {"dimension", RecordField(o, "dimension", V::number_integer, path)}});
+    }
+    // The features in the order of the first run, each objective's spread over seeds.
+    const Json& summary = RecordField(meta, "summary", V::object, path);
+    Json features = Json::array();
+    const Json& runs = RecordField(meta, "runs", V::array, path);
+    if (!runs.empty()) {
+      for (const auto& [feature, value] :
+           RecordField(runs[0], "features", V::object, path).items()) {
+        (void)value;
+        Json per = Json::object();
+        for (const auto& name : names) {
+          if (!summary.contains(name) || !summary[name].contains(feature)) continue;
+          const Json& s = summary[name][feature];
+          per[name] = {{"median", s.value("median", Json())},
+                       {"q25", s.value("q25", Json())},
+                       {"q75", s.value("q75", Json())}};
+        }
+        features.push_back({{"name", feature}, {"objectives", per}});
+      }
+    }
+    return {{"kind", "landscape"},
+            {"version", 1},
+            {"dir", dir},
+            {"design", RecordField(meta, "design", V::string, path)},
+            {"points", RecordField(meta, "points", V::number_integer, path)},
+            {"seeds", RecordField(meta, "seeds", V::number_integer, path)},
+            {"objectives", objectives},
+            {"features", features}};
+  });
+}
+
 }  // namespace gaitopt::results

@@ -1,6 +1,7 @@
-// The plot data of a sensitivity, replay or calibration folder: what their figures draw, read
-// from the folder's records (sensitivity.json with sensitivity.csv or morris.csv; replay.json,
-// trajectory.csv and steps.csv; fit.csv and trace.csv). Fields: docs/records.md ("Plot data").
+// The plot data of a sensitivity, replay, calibration or landscape folder: what their figures
+// draw, read from the folder's records (sensitivity.json with sensitivity.csv or morris.csv;
+// replay.json, trajectory.csv and steps.csv; fit.csv and trace.csv; landscape.json). Fields:
+// docs/records.md ("Plot data").
 #pragma once
 
 #include <nlohmann/json.hpp>
@@ -22,5 +23,10 @@ nlohmann::json ReplayPlotData(const std::string& dir);
 /// and simulated value, and the best-so-far loss. Throws objective::InputError naming the
 /// damaged file.
 nlohmann::json CalibrationPlotData(const std::string& dir);
+
+/// Kind "landscape": the design, points and seeds, the objectives (name, dimension), and per
+/// feature (landscape.json's order) each objective's median, q25 and q75 over seeds (null where
+/// the feature is not finite). Throws objective::InputError naming the damaged file.
+nlohmann::json LandscapePlotData(const std::string& dir);
 
 }  // namespace gaitopt::results

@@ -27,7 +27,7 @@ namespace {
 constexpr std::pair<RecordKind, const char*> kMarkers[] = {
     {RecordKind::kCampaign, "manifest.json"},       {RecordKind::kSweep, "sweep.json"},
     {RecordKind::kSensitivity, "sensitivity.json"}, {RecordKind::kReplay, "replay.json"},
-    {RecordKind::kCalibration, "calibration.json"},
+    {RecordKind::kCalibration, "calibration.json"}, {RecordKind::kLandscape, "landscape.json"},
 };
 
 std::string ExpectedKinds() {
@@ -133,6 +133,8 @@ std::string RecordKindName(RecordKind kind) {
       return "replay";
     case RecordKind::kCalibration:
       return "calibration";
+    case RecordKind::kLandscape:
+      return "landscape";
   }
   return "unknown";
 }
@@ -169,6 +171,8 @@ Json PlotData(const std::string& dir, const PlotDataOptions& options) {
       return ReplayPlotData(dir);
     case RecordKind::kCalibration:
       return CalibrationPlotData(dir);
+    case RecordKind::kLandscape:
+      return LandscapePlotData(dir);
   }
   throw InputError("'" + dir + "': unknown folder kind");
 }

@@ -19,19 +19,21 @@ enum class RecordKind {
   kSensitivity,  ///< sensitivity.json (gaitopt sensitivity)
   kReplay,       ///< replay.json (gaitopt replay)
   kCalibration,  ///< calibration.json (gaitopt calibrate)
+  kLandscape,    ///< landscape.json (gaitopt landscape)
 };
 
-/// "campaign", "sweep", "sensitivity", "replay" or "calibration".
+/// "campaign", "sweep", "sensitivity", "replay", "calibration" or "landscape".
 std::string RecordKindName(RecordKind kind);
 
 /// The kind of the folder `dir`, by the first of manifest.json, sweep.json, sensitivity.json,
-/// replay.json and calibration.json it holds. Throws objective::InputError naming the folder and
-/// the kinds expected when it does not exist, is not a folder or holds none of them.
+/// replay.json, calibration.json and landscape.json it holds. Throws objective::InputError naming
+/// the folder and the kinds expected when it does not exist, is not a folder or holds none of them.
 RecordKind DetectFolderKind(const std::string& dir);
 
 /// What the figures of `dir` draw, by its kind: "kind" and "version" (1) first, then a
 /// campaign's CampaignPlotData, a sweep's values, per optimizer its median and IQR at each value
-/// and each of its campaigns' data, or SensitivityPlotData, ReplayPlotData, CalibrationPlotData.
+/// and each of its campaigns' data, or SensitivityPlotData, ReplayPlotData, CalibrationPlotData,
+/// LandscapePlotData.
 /// options.only applies to a campaign only (InputError otherwise); options.weighted must be a
 /// campaign folder. Throws objective::InputError naming the damaged file or the bad option.
 nlohmann::json PlotData(const std::string& dir, const PlotDataOptions& options = {});

@@ -31,6 +31,8 @@ A replay:        gait.png (the robot at the end of each of the 16 steps, as the
 A calibration:   calibration_fit.png (each measured quantity's target,
                  with its tolerance band or bound, against the simulated value of the fit) and
                  calibration_loss.png (best-so-far loss against evaluations, log scale)
+A landscape:     landscape.png (per feature of the profile, each objective's median over seeds with
+                 IQR bars)
 """
 import json
 import os
@@ -38,7 +40,7 @@ import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))  # its siblings, however loaded
 from plot_common import np, plt, expand, number, save, series_styles  # noqa: E402
-from plot_analysis import (plot_calibration, plot_fronts, plot_replay,  # noqa: E402
+from plot_analysis import (plot_calibration, plot_fronts, plot_landscape, plot_replay,  # noqa: E402
                            plot_sensitivity, plot_transfer)
 
 
@@ -215,7 +217,7 @@ def plot_sweep(data):
 
 
 PLOTS = {"campaign": plot_campaign, "sweep": plot_sweep, "sensitivity": plot_sensitivity,
-         "replay": plot_replay, "calibration": plot_calibration}
+         "replay": plot_replay, "calibration": plot_calibration, "landscape": plot_landscape}
 
 
 def main(path):

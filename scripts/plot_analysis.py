@@ -316,3 +316,51 @@ def plot_fronts(data, names, style):
     ax.legend(loc="center left", bbox_to_anchor=(1.01, 0.5), fontsize=8)
     save(fig, campaign, "fronts.png", 110)
     print("wrote %s/fronts.png" % campaign)
+
+
+# The features of landscape.png: the ones the findings page reads, each in one panel.
+LANDSCAPE_PANELS = ["ela_distr.skewness", "ela_distr.kurtosis", "ela_meta.lin_simple.adj_r2",
+                    "ela_meta.quad_simple.adj_r2", "disp.ratio_mean_02", "disp.ratio_mean_10",
+                    "ic.h_max", "ic.eps_s", "ic.m0", "nbc.nn_nb.sd_ratio", "nbc.nb_fitness.cor",
+                    "fdc.cor_best"]
+
+
+def plot_landscape(data):
+    """landscape.png: the feature profile of each objective, one panel per feature of
+    LANDSCAPE_PANELS, a bar per objective at its median over seeds with IQR bars."""
+    folder = data["dir"]
+    names = [o["name"] for o in data["objectives"]]
+    features = {f["name"]: f["objectives"] for f in data["features"]}
+    panels = [p for p in LANDSCAPE_PANELS if p in features]
+    cols = 4
+    rows = max(1, (len(panels) + cols - 1) // cols)
+    fig, axes = plt.subplots(rows, cols, figsize=(3.2 * cols, 2.4 * rows + 0.6), squeeze=False)
+    colors = plt.rcParams["axes.prop_cycle"].by_key()["color"]
+    for k, ax in enumerate(axes.flat):
+        if k >= len(panels):
+            ax.axis("off")
+            continue
+        per = features[panels[k]]
+        for i, name in enumerate(names):
+            s = per.get(name, {})
+            m = number(s.get("median"))
+            if not np.isfinite(m):
+                continue
+            lo, hi = number(s.get("q25")), number(s.get("q75"))
+            ax.bar(i, m, color=colors[i % len(colors)], width=0.7)
+            if np.isfinite(lo) and np.isfinite(hi):
+                ax.errorbar(i, m, yerr=[[m - lo], [hi - m]], color="black", capsize=3, linewidth=1)
+        ax.set_title(panels[k], fontsize=9)
+        ax.set_xticks(range(len(names)))
+        ax.set_xticklabels(names, rotation=30, fontsize=8)
+        ax.axhline(0, color="grey", linewidth=0.6)
+        ax.grid(alpha=0.3, axis="y")
+    dims = sorted({o["dimension"] for o in data["objectives"]})
+    fig.suptitle("Landscape features (%d %s points, median and IQR over %d seed%s, n = %s)"
+                 % (data["points"], data["design"], data["seeds"], "" if data["seeds"] == 1 else "s",
+                    ", ".join(str(d) for d in dims)))
+    fig.tight_layout()
+    save(fig, folder, "landscape.png", 110)
+    print("wrote %s/landscape.png" % folder)
+    return 0
+

@@ -154,6 +154,10 @@ TEST(LandscapeCommand, TheSameRecordsOnAnyThreadCountAndBadInputRefused) {
   EXPECT_EQ(Slurp(one + "/landscape_summary.csv"), Slurp(two + "/landscape_summary.csv"));
   EXPECT_NE(a.out.find("ela_meta.quad_simple.adj_r2"), std::string::npos) << a.out;
   EXPECT_NE(Slurp(one + "/landscape.csv").find("rastrigin,4,2,ic.h_max,"), std::string::npos);
+  // The plot data reads the folder as a landscape, and plot draws its profile.
+  const auto plot = RunGaitopt("plot " + one);
+  ASSERT_EQ(plot.exit_code, 0) << plot.err;
+  EXPECT_EQ(Slurp(one + "/landscape.png").substr(1, 3), "PNG");
   const auto bad = RunGaitopt("landscape --design grid --out " + FreshDir("landscape3"));
   EXPECT_EQ(bad.exit_code, 2);
   EXPECT_NE(bad.err.find("--design 'grid' is unknown: expected lhs, sobol or uniform"),
