@@ -23,7 +23,7 @@ Rewriting (only numbers and sizes; the commands, options, paths and order are th
     when absent) -> the highest seed that a README path DIR/runs/OPTIMIZER/SEED reads, so those
     runs exist;
   * sweep --range a:b:n -> a:b:2; sensitivity --points N -> 3, --trajectories N -> 2;
-    transfer --instances N -> 3;
+    transfer --instances N -> 3; landscape --points N -> 20, --seeds K -> 1;
   * on the gait: short simulations through --set sim.step_time=0.1 --set sim.settle_time=0.1
     (except a key the command sweeps; not for calibrate, which fits them);
   * `< genomes.txt`: the test writes genomes.txt, two lines of 65 numbers, as the comment says.
@@ -59,7 +59,8 @@ FAST_GAIT = ['sim.step_time=0.1', 'sim.settle_time=0.1']
 DOCS_ORDER = ['getting-started.md', 'commands.md', 'objective.md', 'findings-optimizer-field.md',
               'analysis.md', 'viewer.md', 'calibration.md', 'findings-calibration.md',
               'instances.md', 'two-objectives.md', 'records.md', 'optimizers.md', 'library.md',
-              'findings-speed.md', 'python.md', 'cluster.md', 'hardening.md', 'api.md',
+              'findings-speed.md', 'findings-landscape.md', 'python.md', 'cluster.md',
+              'hardening.md', 'api.md',
               'architecture.md', 'references.md', 'license.md', 'index.md']
 
 
@@ -122,8 +123,12 @@ def rewrite_gaitopt(command, seeds):
         text = re.sub(r'--trajectories \d+', '--trajectories 2', text)
     if sub == 'transfer':
         text = re.sub(r'--instances \d+', '--instances 3', text)
+    if sub == 'landscape':
+        text = re.sub(r'--points \d+', '--points 20', text)
+        text = re.sub(r'--seeds \d+', '--seeds 1', text)
     gait = '--objective' not in text or '--objective gait' in text
-    if sub in ('evaluate', 'optimize', 'compare', 'sweep', 'sensitivity', 'replay') and gait:
+    if sub in ('evaluate', 'optimize', 'compare', 'sweep', 'sensitivity', 'replay',
+               'landscape') and gait:
         swept = re.search(r'--param (\S+)', text)
         for setting in FAST_GAIT:
             if swept and setting.startswith(swept.group(1) + '='):
