@@ -118,8 +118,8 @@ std::optional<objective::InputError> LandscapeSpec::Validate() const {
     return objective::FieldError("design", design, "lhs, sobol or uniform",
                                  " '" + design + "' is unknown: expected lhs, sobol or uniform");
   }
-  if (points < 10 || points > 100000)
-    return objective::OutOfRange("points", std::to_string(points), "10..100000");
+  if (points < 10 || points > 10000)
+    return objective::OutOfRange("points", std::to_string(points), "10..10000");
   if (seeds < 1 || seeds > 1000)
     return objective::OutOfRange("seeds", std::to_string(seeds), "1..1000");
   if (design == "sobol") {

@@ -30,7 +30,9 @@ struct LandscapeSpec {
   std::vector<objective::ObjectiveSpec> objectives;
   // "lhs", "sobol" or "uniform".
   std::string design = "lhs";
-  // Points per sample N, [10, 100000]: the exact budget of each (objective, seed).
+  // Points per sample N, [10, 10000]: the exact budget of each (objective, seed). (The
+  // dispersion, nearest-better and information-content features take O(N^2) time, the
+  // dispersion O(N^2) memory: 0.4 GB at 10,000.)
   int points = 500;
   // Seeds first_seed .. first_seed + seeds - 1, each a sample of its own; seeds in [1, 1000].
   int seeds = 1;

@@ -239,7 +239,7 @@ TransferOutcome RunTransfer(const TransferSpec& spec) {
   }
   outcome.stats = SummarizeTransfer(report.optimizers, rows, spec.instances);
   for (auto& s :
-       SummarizeTransfer({"manual", "paper_table2"}, outcome.reference_rows, spec.instances))
+       SummarizeTransfer({"manual", "paper_table2"}, outcome.reference_rows, spec.instances, true))
     outcome.stats.push_back(std::move(s));
   outcome.runs = TransferRuns(rows, spec.instances);
   for (auto& r : TransferRuns(outcome.reference_rows, spec.instances))

@@ -44,8 +44,6 @@ double WorstOrNan(const std::vector<double>& values) {
 
 using RunKey = std::pair<std::string, std::uint64_t>;
 
-bool IsReference(const std::string& name) { return name == "manual" || name == "paper_table2"; }
-
 }  // namespace
 
 std::vector<TransferRunStats> TransferRuns(const std::vector<TransferRow>& rows, int instances) {
@@ -87,7 +85,8 @@ std::vector<TransferRunStats> TransferRuns(const std::vector<TransferRow>& rows,
 }
 
 std::vector<TransferStats> SummarizeTransfer(const std::vector<std::string>& optimizers,
-                                             const std::vector<TransferRow>& rows, int instances) {
+                                             const std::vector<TransferRow>& rows, int instances,
+                                             bool reference) {
   const std::vector<TransferRunStats> runs = TransferRuns(rows, instances);
   std::vector<TransferStats> out;
   for (const auto& name : optimizers) {
@@ -118,7 +117,7 @@ std::vector<TransferStats> SummarizeTransfer(const std::vector<std::string>& opt
     s.distance_iqr_m = IqrOrNan(distances, true);
     s.sway_m = MedianOrNan(sways, false);
     s.sway_iqr_m = IqrOrNan(sways, false);
-    s.reference = IsReference(name);
+    s.reference = reference;
     out.push_back(s);
   }
   return out;

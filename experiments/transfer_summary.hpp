@@ -40,9 +40,11 @@ struct TransferStats {
 // Every run's statistics on held-out robots 1..instances, in the rows' order of runs.
 std::vector<TransferRunStats> TransferRuns(const std::vector<TransferRow>& rows, int instances);
 // The statistics of rows restricted to held-out robots 1..instances, in `optimizers` order
-// (those without held-out rows left out).
+// (those without held-out rows left out); `reference`: rows of the reference gaits
+// (transfer_references.csv), marked so.
 std::vector<TransferStats> SummarizeTransfer(const std::vector<std::string>& optimizers,
-                                             const std::vector<TransferRow>& rows, int instances);
+                                             const std::vector<TransferRow>& rows, int instances,
+                                             bool reference = false);
 // The per-run transferred fitness (median held-out fitness, a failed walk the worst) as run
 // records, for the pairwise statistics (results::Pairwise, results::StatsCsv) of
 // summary_statistics.hpp.

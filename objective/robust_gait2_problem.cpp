@@ -62,10 +62,14 @@ nlohmann::json RobustGait2Problem::ObjectiveSpaceReferences() const {
       distances.push_back(g.walk.distance_m);
       sways.push_back(g.walk.sway_m);
     }
-    const auto [distance, sway] = Folded(Settings().suite, distances, sways);
     nlohmann::json& entry = references["reference_gaits"][label];
-    entry["robust_distance_m"] = walked ? nlohmann::json(distance) : nlohmann::json();
-    entry["robust_sway_m"] = walked ? nlohmann::json(sway) : nlohmann::json();
+    entry["robust_distance_m"] = nullptr;
+    entry["robust_sway_m"] = nullptr;
+    if (walked) {  // (a failed walk has no distance: nothing to fold)
+      const auto [distance, sway] = Folded(Settings().suite, distances, sways);
+      entry["robust_distance_m"] = distance;
+      entry["robust_sway_m"] = sway;
+    }
   }
   return references;
 }

@@ -35,8 +35,10 @@ std::pair<Termination, std::string> Corners::DoRun(objective::BudgetedProblem& p
   std::bernoulli_distribution coin(0.5), flips(flip);
   std::uniform_int_distribution<int> coordinate(0, n - 1);
   std::normal_distribution<double> step(0.0, options_.sigma);
+  // The share of what is left at the start (a chain's second stage starts with part spent).
   const long refine_at =
-      static_cast<long>(std::ceil(options_.refine_after * static_cast<double>(problem.Budget())));
+      problem.Used() + static_cast<long>(std::ceil(options_.refine_after *
+                                                   static_cast<double>(problem.Remaining())));
 
   // The first parent: the best of the starting corners (a chain's start, rounded, among them).
   std::vector<std::vector<double>> starts(options_.starts, std::vector<double>(n));

@@ -1,5 +1,6 @@
 #include "optimizers/registry.hpp"
 
+#include <deque>
 #include <functional>
 #include <mutex>
 #include <stdexcept>
@@ -91,7 +92,7 @@ const std::vector<Registered>& Table() {
   return all;
 }
 
-std::vector<Registered>& UserTable();
+std::deque<Registered>& UserTable();
 
 std::string KnownNames() {
   std::string known;
@@ -105,8 +106,9 @@ std::mutex& UserMutex() {
   static std::mutex m;
   return m;
 }
-std::vector<Registered>& UserTable() {
-  static std::vector<Registered> user;
+// A deque: a registration never moves the entries that Find has handed out.
+std::deque<Registered>& UserTable() {
+  static std::deque<Registered> user;
   return user;
 }
 

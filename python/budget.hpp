@@ -11,6 +11,7 @@
 #include <utility>
 #include <vector>
 
+#include "experiments/interrupted.hpp"
 #include "objective/budgeted_problem.hpp"
 #include "objective/thread_pool.hpp"
 #include "python/conversions.hpp"
@@ -64,9 +65,10 @@ class Budget {
     }
     return *budgeted_;
   }
-  // The first error other than the budget's end that the wrapper threw (a campaign's
-  // interruption, a failed evaluation): what a borrowed Budget's owner rethrows once Python has
-  // passed it on as a RuntimeError. Null when there was none.
+  // The campaign's interruption (experiments::Interrupted) if the wrapper threw it: what a
+  // borrowed Budget's owner rethrows once Python has passed it on as a RuntimeError (or f has
+  // caught it). Other errors (a bad point, the budget's end) are Python's to handle. Null when
+  // there was none.
   std::exception_ptr Failure() const { return failure_; }
   // Ends a borrowed Budget (see Borrowing); waits for an evaluation in progress.
   void Close() {
@@ -85,9 +87,7 @@ class Budget {
   auto Noting(Call&& call) -> decltype(call()) {
     try {
       return call();
-    } catch (const objective::BudgetExhausted&) {
-      throw;
-    } catch (...) {
+    } catch (const experiments::Interrupted&) {
       if (!failure_) failure_ = std::current_exception();
       throw;
     }

@@ -12,6 +12,8 @@
 #include <utility>
 
 #include "objective/input_error.hpp"
+#include "objective/objective_factory.hpp"
+#include "objective/registry.hpp"
 #include "optimizers/registry.hpp"
 #include "python/budget.hpp"
 
@@ -26,6 +28,21 @@ namespace {
 std::map<std::string, py::object>& Functions() {
   static auto* functions = new std::map<std::string, py::object>;
   return *functions;
+}
+
+// A problem equal to `problem`, rebuilt from its recorded settings (as every MPI rank rebuilds
+// the campaign's), owned by the caller.
+std::shared_ptr<const objective::Problem> OwnCopy(const objective::Problem& problem) {
+  const objective::ObjectiveEntry* entry = objective::FindObjective(problem.Name());
+  if (!entry) {
+    throw std::runtime_error("optimizer over problem '" + problem.Name() +
+                             "': not a gaitopt objective, which a Python optimizer needs");
+  }
+  const objective::ObjectiveSpec spec = objective::ResolveObjective(
+      problem.Name(),
+      entry->dimension == 0 ? std::optional<int>(problem.Dimension()) : std::nullopt,
+      problem.RecordedSettings(), nullptr);
+  return objective::MakeProblem(spec);
 }
 
 // "module.qualname" of a callable (its type's for an object with __call__).
@@ -54,10 +71,9 @@ class PythonOptimizer : public optimizers::Optimizer {
   std::pair<optimizers::Termination, std::string> DoRun(
       objective::BudgetedProblem& problem, const optimizers::RunContext& context) const override {
     py::gil_scoped_acquire gil;
-    // The problem outlives the run; the Budget refuses every use once the run has ended.
-    const std::shared_ptr<const objective::Problem> inner(&problem.Inner(),
-                                                          [](const objective::Problem*) {});
-    auto owned = Budget::Borrowing(inner, &problem,
+    // budget.problem: a copy of the run's problem that Python may keep (the run's own may end
+    // with the campaign); the Budget itself refuses every use once the run has ended.
+    auto owned = Budget::Borrowing(OwnCopy(problem.Inner()), &problem,
                                    "the run of " + name_ + " seed " + std::to_string(context.seed));
     Budget* budget = owned.get();
     const py::object handle = py::cast(std::move(owned));
@@ -68,13 +84,16 @@ class PythonOptimizer : public optimizers::Optimizer {
     try {
       function_(handle, context.seed);
     } catch (py::error_already_set& e) {
-      // What the run's own wrapper threw (the campaign's interruption, a failed evaluation)
-      // goes on as it was; the budget's end is the normal end of the run.
+      // The campaign's interruption goes on as it was; this run's budget's end is the normal end
+      // of the run (a BudgetExhausted of another Budget, with this one's left, is not).
       if (budget->Failure()) std::rethrow_exception(budget->Failure());
-      if (e.matches(py::module_::import("gaitopt").attr("BudgetExhausted")))
+      if (e.matches(py::module_::import("gaitopt").attr("BudgetExhausted")) &&
+          problem.Remaining() == 0)
         throw objective::BudgetExhausted();
       throw std::runtime_error("optimizer '" + name_ + "' (" + qualname_ + ") raised " + e.what());
     }
+    // An interruption that f caught and passed over still interrupts the campaign.
+    if (budget->Failure()) std::rethrow_exception(budget->Failure());
     if (problem.Remaining() == 0) return {optimizers::Termination::kBudgetExhausted, ""};
     return {optimizers::Termination::kStalled, qualname_ + " returned with " +
                                                    std::to_string(problem.Remaining()) +

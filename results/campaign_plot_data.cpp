@@ -195,7 +195,7 @@ Json TransferData(const std::vector<TransferRow>& rows,
     const double median = Quantile(held_out, 0.5);
     gaits.push_back(
         {{"name", name},
-         {"nominal", nominal},
+         {"nominal", home},
          {"held_out_median", std::isfinite(median) ? JsonNumber(median) : Json()},
          {"feasible_share", static_cast<double>(feasible) / static_cast<double>(held_out.size())}});
   }

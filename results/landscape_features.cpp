@@ -279,7 +279,7 @@ std::vector<LandscapeFeature> InformationContentFeatures(const LandscapeSample& 
   for (size_t e = 0; e < epsilons.size(); ++e) {
     std::vector<int> psi(slopes.size());
     for (size_t i = 0; i < slopes.size(); ++i)
-      psi[i] = std::abs(slopes[i]) < epsilons[e] ? 0 : (slopes[i] > 0 ? 1 : -1);
+      psi[i] = std::abs(slopes[i]) <= epsilons[e] ? 0 : (slopes[i] > 0 ? 1 : -1);
     h[e] = Entropy(psi);
     m[e] = PartialInformation(psi);
   }

@@ -47,8 +47,8 @@ std::vector<LandscapeFeature> DispersionFeatures(const LandscapeSample& sample);
 
 // Information content (flacco's ic; Munoz et al., IEEE TEVC 2015) of a walk through the sample
 // in nearest-neighbour order from the point `seed` picks: the slopes (y_{i+1} - y_i) /
-// |x_{i+1} - x_i| as symbols (-1, 0, 1 with threshold eps), over eps in {0} and 1000 values
-// log-spaced over [1e-5, 1e15] (flacco's grid). `ic.h_max`: the largest entropy H(eps) of
+// |x_{i+1} - x_i| as symbols (0 where |slope| <= eps, else its sign), over eps in {0} and 1000
+// values log-spaced over [1e-5, 1e15] (flacco's grid). `ic.h_max`: the largest entropy H(eps) of
 // consecutive unequal symbol pairs (base 6); `ic.eps_s`: log10 of the smallest eps with
 // H < 0.05 (settling sensitivity); `ic.eps_max`: log10 of the median eps where H is largest;
 // `ic.m0`: the partial information content at eps = 0; `ic.eps_ratio`: log10 of the largest eps

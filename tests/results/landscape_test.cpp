@@ -165,7 +165,7 @@ TEST(LandscapeCommand, TheSameRecordsOnAnyThreadCountAndBadInputRefused) {
       << bad.err;
   const auto few = RunGaitopt("landscape --objective sphere --points 5 --out " + FreshDir("l4"));
   EXPECT_EQ(few.exit_code, 2);
-  EXPECT_NE(few.err.find("--points 5 is out of range: expected 10..100000"), std::string::npos)
+  EXPECT_NE(few.err.find("--points 5 is out of range: expected 10..10000"), std::string::npos)
       << few.err;
 }
 

@@ -19,6 +19,7 @@
 #include "experiments/campaign.hpp"
 #include "experiments/external_run.hpp"
 #include "experiments/sweep.hpp"
+#include "experiments/transfer.hpp"
 #include "objective/input_error.hpp"
 #include "objective/objective_factory.hpp"
 #include "results/manifest.hpp"
@@ -222,6 +223,38 @@ TEST(PlotData, SweepSeriesAreSweepCsvsAndEachCampaignIsIncluded) {
     const Json& run = campaign["optimizers"][0]["runs"][0];
     EXPECT_EQ(points[i]["index"], i);
     EXPECT_EQ(points[i]["median"], run["best"]) << campaign["dir"];
+  }
+}
+
+// A gait campaign's transfer: the runs by optimizer and the reference gaits, each with its home
+// fitness (the manual gait's 0.2: eqs. 2-4 normalize by it) and held-out median.
+TEST(PlotData, TransferHoldsTheRunsAndTheReferenceGaits) {
+  const std::string dir = FreshDir("plot_data_transfer");
+  experiments::CampaignSpec spec;
+  spec.optimizers = {"random"};
+  spec.budget = 4;
+  spec.seeds = 2;
+  spec.settings = {{"sim.step_time", "0.1"}, {"sim.settle_time", "0.1"}};
+  spec.out = dir;
+  spec.command = {"plot_data_test"};
+  experiments::RunCampaign(spec);
+  experiments::TransferSpec transfer;
+  transfer.campaign = dir;
+  transfer.instances = 3;
+  const auto outcome = experiments::RunTransfer(transfer);
+  const Json data = results::PlotData(dir)["transfer"];
+  ASSERT_EQ(data["optimizers"].size(), 1u);
+  EXPECT_EQ(data["optimizers"][0]["runs"].size(), 2u);
+  ASSERT_EQ(data["references"].size(), 2u);
+  EXPECT_EQ(data["references"][0]["name"], "manual");
+  EXPECT_NEAR(data["references"][0]["nominal"].get<double>(), 0.2, 1e-12);
+  EXPECT_EQ(data["references"][1]["name"], "paper_table2");
+  // The held-out median is the reference gait's own, as the summary has it.
+  for (const auto& s : outcome.stats) {
+    if (s.optimizer == "manual") {
+      EXPECT_TRUE(s.reference);
+      EXPECT_DOUBLE_EQ(data["references"][0]["held_out_median"].get<double>(), s.median);
+    }
   }
 }
 
