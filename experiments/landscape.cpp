@@ -33,23 +33,34 @@ using results::LandscapeFeature;
 double Unit(std::mt19937_64& rng) { return static_cast<double>(rng() >> 11) * 0x1.0p-53; }
 
 // The problem's cost of an evaluation: the penalized value, negated when maximized.
-double Cost(const objective::Problem& problem, const objective::Evaluation& e) {
-  return problem.GetSense() == objective::Sense::kMaximize ? -e.penalized : e.penalized;
+// `objective` -1: the value; k >= 0: objective k of a multi-objective problem (its penalized
+// value and its sense).
+double Cost(const objective::Problem& problem, const objective::Evaluation& e, int objective) {
+  if (objective < 0)
+    return problem.GetSense() == objective::Sense::kMaximize ? -e.penalized : e.penalized;
+  const double v = e.penalized_objectives.at(static_cast<size_t>(objective));
+  return problem.ObjectiveSenses().at(static_cast<size_t>(objective)) == objective::Sense::kMaximize
+             ? -v
+             : v;
 }
 
 // gaitopt's own features of a sample (see LandscapeRun).
 std::vector<LandscapeFeature> OwnFeatures(const objective::Problem& problem,
                                           const std::vector<std::vector<double>>& xs,
                                           const std::vector<objective::Evaluation>& es,
-                                          const std::vector<double>& costs) {
+                                          const std::vector<double>& costs, int objective) {
   const size_t n = xs.size();
   size_t infeasible = 0;
   std::optional<double> best;
-  const bool maximize = problem.GetSense() == objective::Sense::kMaximize;
+  const bool maximize =
+      (objective < 0 ? problem.GetSense()
+                     : problem.ObjectiveSenses().at(static_cast<size_t>(objective))) ==
+      objective::Sense::kMaximize;
   for (const auto& e : es) {
     infeasible += e.feasible ? 0 : 1;
-    if (e.feasible && std::isfinite(e.value))
-      best = !best ? e.value : (maximize ? std::max(*best, e.value) : std::min(*best, e.value));
+    const double v = objective < 0 ? e.value : e.objectives.at(static_cast<size_t>(objective));
+    if (e.feasible && std::isfinite(v))
+      best = !best ? v : (maximize ? std::max(*best, v) : std::min(*best, v));
   }
   std::vector<size_t> order(n);
   for (size_t i = 0; i < n; ++i) order[i] = i;
@@ -67,7 +78,8 @@ std::vector<LandscapeFeature> OwnFeatures(const objective::Problem& problem,
       {"gaitopt.infeasible_share", static_cast<double>(infeasible) / static_cast<double>(n)},
       {"gaitopt.bound_share_top10", near / coordinates},
       {"gaitopt.best_value", best ? *best : std::nan("")}};
-  if (const auto* gait = dynamic_cast<const objective::GaitProblem*>(&problem)) {
+  const auto* gait = dynamic_cast<const objective::GaitProblem*>(&problem);
+  if (gait && objective < 0) {
     const double manual = gait->Evaluate(gait->Centre()).value;
     out.push_back({"gaitopt.best_minus_manual", best ? *best - manual : std::nan("")});
   }
@@ -147,7 +159,15 @@ LandscapeOutcome RunLandscape(const LandscapeSpec& spec) {
   for (const auto& objective_spec : spec.objectives) {
     const auto problem = objective::MakeProblem(objective_spec);
     objective::DeclaredProblem declared(pool, *problem, objective_spec);
-    names.push_back(objective_spec.name);
+    // A multi-objective problem: one profile per objective, labelled NAME.OBJECTIVE.
+    std::vector<std::pair<std::string, int>> parts = {{objective_spec.name, -1}};
+    if (problem->NumObjectives() > 1) {
+      parts.clear();
+      for (int o = 0; o < problem->NumObjectives(); ++o)
+        parts.push_back(
+            {objective_spec.name + "." + problem->ObjectiveNames().at(static_cast<size_t>(o)), o});
+    }
+    for (const auto& part : parts) names.push_back(part.first);
     for (int k = 0; k < spec.seeds; ++k) {
       const std::uint64_t seed = spec.first_seed + static_cast<std::uint64_t>(k);
       const auto xs = SampleDesign(spec.design, spec.points, problem->Dimension(), seed);
@@ -162,12 +182,15 @@ LandscapeOutcome RunLandscape(const LandscapeSpec& spec) {
                                                      xs.begin() + std::min(xs.size(), i + kBatch));
         for (auto& e : budgeted.EvaluateBatch(batch)) es.push_back(std::move(e));
       }
-      results::LandscapeSample sample{xs, {}};
-      for (const auto& e : es) sample.y.push_back(Cost(*problem, e));
-      LandscapeRun run{objective_spec.name, problem->Dimension(), seed, budgeted.Used(),
-                       results::LandscapeFeatures(sample, seed)};
-      for (auto& f : OwnFeatures(*problem, xs, es, sample.y)) run.features.push_back(f);
-      outcome.runs.push_back(std::move(run));
+      for (const auto& [label, objective] : parts) {
+        results::LandscapeSample sample{xs, {}};
+        for (const auto& e : es) sample.y.push_back(Cost(*problem, e, objective));
+        LandscapeRun run{label, problem->Dimension(), seed, budgeted.Used(),
+                         results::LandscapeFeatures(sample, seed)};
+        for (auto& f : OwnFeatures(*problem, xs, es, sample.y, objective))
+          run.features.push_back(f);
+        outcome.runs.push_back(std::move(run));
+      }
     }
   }
   // The files: every value, then per objective and feature the spread over seeds.

@@ -58,6 +58,9 @@ struct LandscapeSpec {
 // share of coordinates within 0.05 of a bound: 0.1 for uniform points), `gaitopt.best_value`
 // (the best feasible value in the problem's own sense, NaN when none) and, for the gait,
 // `gaitopt.best_minus_manual` (that minus the manual gait's value, evaluated outside the budget).
+// A two-objective problem (gait2) gives one run per objective, `objective` NAME.OBJECTIVE (e.g.
+// gait2.distance_m), its costs that objective's penalized values with its sense folded in, from
+// one sample of `points` evaluations.
 struct LandscapeRun {
   std::string objective;
   int dimension = 0;
