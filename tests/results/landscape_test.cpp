@@ -155,13 +155,13 @@ TEST(LandscapeCommand, TheSameRecordsOnAnyThreadCountAndBadInputRefused) {
   EXPECT_NE(a.out.find("ela_meta.quad_simple.adj_r2"), std::string::npos) << a.out;
   EXPECT_NE(Slurp(one + "/landscape.csv").find("rastrigin,4,2,ic.h_max,"), std::string::npos);
   // gait2: one profile per objective from one sample (each its own costs).
-  const std::string two = FreshDir("landscape_gait2");
+  const std::string gait2 = FreshDir("landscape_gait2");
   const auto g = RunGaitopt(
       "landscape --objective gait2 --points 30 --threads 2 --set sim.step_time=0.1 --set "
       "sim.settle_time=0.1 --out " +
-      two);
+      gait2);
   ASSERT_EQ(g.exit_code, 0) << g.err;
-  const std::string rows = Slurp(two + "/landscape.csv");
+  const std::string rows = Slurp(gait2 + "/landscape.csv");
   EXPECT_NE(rows.find("gait2.distance_m,65,1,fdc.cor_best,"), std::string::npos) << rows;
   EXPECT_NE(rows.find("gait2.sway_m,65,1,fdc.cor_best,"), std::string::npos) << rows;
   // The plot data reads the folder as a landscape, and plot draws its profile.
