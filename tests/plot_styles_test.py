@@ -11,7 +11,8 @@ sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."
 from plot_common import expand, np, series_styles  # noqa: E402
 import plot  # noqa: E402  (the script imports without a display)
 
-assert sorted(plot.PLOTS) == ["calibration", "campaign", "replay", "sensitivity", "sweep"]
+assert sorted(plot.PLOTS) == ["calibration", "campaign", "landscape", "replay", "sensitivity",
+                              "sweep"]
 for n in range(1, 31):
     styles = series_styles(n)
     colours = {tuple(np.round(c, 4)) for c, _ in styles}

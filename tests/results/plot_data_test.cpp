@@ -264,7 +264,8 @@ TEST(DetectFolderKind, NamesEachKindByItsFile) {
       {"sweep.json", results::RecordKind::kSweep},
       {"sensitivity.json", results::RecordKind::kSensitivity},
       {"replay.json", results::RecordKind::kReplay},
-      {"calibration.json", results::RecordKind::kCalibration}};
+      {"calibration.json", results::RecordKind::kCalibration},
+      {"landscape.json", results::RecordKind::kLandscape}};
   for (const auto& [file, kind] : kinds) {
     const std::string dir = FreshDir(std::string("kind_") + file);
     fs::create_directories(dir);
@@ -282,7 +283,8 @@ TEST(DetectFolderKind, RefusesAFolderOfNoKindNamingItAndTheKindsExpected) {
   std::ofstream(dir + "/notes.txt") << "not a record\n";
   const std::string expected =
       "expected a gaitopt campaign (manifest.json), sweep (sweep.json), sensitivity "
-      "(sensitivity.json), replay (replay.json) or calibration (calibration.json) folder";
+      "(sensitivity.json), replay (replay.json), calibration (calibration.json) or landscape "
+      "(landscape.json) folder";
   std::string refused = Refusal([&] { results::DetectFolderKind(dir); });
   EXPECT_NE(refused.find("'" + dir + "' is not a gaitopt folder"), std::string::npos) << refused;
   EXPECT_NE(refused.find(expected), std::string::npos) << refused;
