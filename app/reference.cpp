@@ -69,7 +69,7 @@ int RunReference(int argc, char** argv) {
     if (std::filesystem::exists(out))
       throw UsageError("--out '" + out + "' exists: expected a new file (nothing overwritten)");
     const nlohmann::json archive =
-        results::ArchiveCampaign(campaign, name, "gaitopt compare ... --out " + campaign);
+        results::ArchiveCampaign(campaign, name, results::SessionCommands(campaign));
     results::WriteFileAtomically(out, archive.dump() + "\n");
     std::cout << "wrote " << out << ": " << archive["runs"].size() << " runs of " << name << "\n";
     return 0;

@@ -112,6 +112,22 @@ void MaterializeArchive(const Json& archive, const std::string& out) {
   WriteFileAtomically(ManifestPath(out), manifest.dump(2) + "\n");
 }
 
+std::string SessionCommands(const std::string& campaign) {
+  const Json manifest = ReadManifest(campaign);
+  std::string text;
+  for (const auto& session : manifest.value("sessions", Json::array())) {
+    std::string line;
+    for (const auto& word : session.value("command", Json::array()))
+      if (word.is_string()) line += (line.empty() ? "" : " ") + word.get<std::string>();
+    if (!line.empty()) text += (text.empty() ? "" : " && ") + line;
+  }
+  std::string external;
+  for (const auto& name : manifest.value("external", Json::array()))
+    if (name.is_string()) external += (external.empty() ? "" : ", ") + name.get<std::string>();
+  if (!external.empty()) text += "; " + external + " recorded with record_run";
+  return text;
+}
+
 std::vector<std::string> ReferenceFieldNames() {
   std::vector<std::string> names;
   std::error_code ec;

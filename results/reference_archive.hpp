@@ -29,6 +29,11 @@ nlohmann::json ArchiveCampaign(const std::string& dir, const std::string& name,
 // holds files, or when `archive` is not a reference archive.
 void MaterializeArchive(const nlohmann::json& archive, const std::string& out);
 
+// The commands that made the campaign in `campaign`, as its manifest's sessions recorded them
+// (joined with " && "), and the optimizers recorded from outside ("; deap_ga recorded with
+// record_run"): what an archive names as the way to regenerate it.
+std::string SessionCommands(const std::string& campaign);
+
 // The reference fields that ship (share/gaitopt/data/reference/*.json), by name, sorted.
 std::vector<std::string> ReferenceFieldNames();
 // Reads and checks the shipped reference field `name` (or, when `name` holds a '/' or ends in

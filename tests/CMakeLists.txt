@@ -57,7 +57,9 @@ add_gaitopt_test(runners_test experiments/runners_test.cpp experiments/reference
   LIBS gaitopt::experiments LABELS parallel)
 add_gaitopt_test(records_test results/records_test.cpp results/plot_data_test.cpp
   LIBS gaitopt::experiments nlohmann_json::nlohmann_json LABELS parallel)
-add_gaitopt_test(calibrate_test experiments/calibrate_test.cpp LIBS gaitopt::experiments)
+# Outside the `parallel` label (full-length gait runs): the calibration and the shipped field.
+add_gaitopt_test(calibrate_test experiments/calibrate_test.cpp experiments/shipped_field_test.cpp
+  LIBS gaitopt::experiments)
 add_dependencies(calibrate_test gaitopt)
 add_gaitopt_test(cli_usage_test cli/cli_usage_test.cpp LIBS nlohmann_json::nlohmann_json)
 add_dependencies(cli_usage_test gaitopt)

@@ -1,0 +1,33 @@
+// The reference field that ships (data/reference/field.json: the 15-seed field at budget 1,000
+// on the default gait) is still what the code computes. Outside the `parallel` label: three
+// full gait runs are seconds in a Release build but minutes under ThreadSanitizer.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include "cli_util.hpp"
+#include "experiments/reference_campaign.hpp"
+#include "results/reference_archive.hpp"
+
+namespace {
+
+namespace experiments = gaitopt::experiments;
+namespace results = gaitopt::results;
+using gaitopt::testing_util::FreshDir;
+
+// The leader's, the paper GA's and CMA-ES's runs of the first seed, rerun from scratch, equal
+// their archived records bit for bit (evaluations, best-so-far trace, best.json, termination).
+// A change to the model or to one of these optimizers that moves a number fails here until the
+// archive is regenerated (docs/analysis.md, "The shipped field", says how).
+TEST(ShippedField, ASampleOfItsArchivedRunsRerunsBitForBit) {
+  const nlohmann::json field = results::ReadReferenceField("field");
+  EXPECT_EQ(field["manifest"]["config"]["budget"], 1000);
+  EXPECT_EQ(field["manifest"]["config"]["seeds"], 15);
+  EXPECT_EQ(field["manifest"]["config"]["objective"], "gait");
+  const auto reruns = experiments::CheckReferenceRuns(field, {"xnes", "ssga", "cmaes"}, 1, 2,
+                                                      FreshDir("shipped_field_check"));
+  ASSERT_EQ(reruns.size(), 3u);
+  for (const auto& r : reruns) EXPECT_TRUE(r.identical) << r.optimizer << ": " << r.difference;
+}
+
+}  // namespace
