@@ -342,9 +342,9 @@ std::vector<LandscapeFeature> FitnessDistanceFeatures(const LandscapeSample& sam
 
 std::vector<LandscapeFeature> LandscapeFeatures(const LandscapeSample& sample, std::uint64_t seed) {
   std::vector<LandscapeFeature> out = DistributionFeatures(sample.y);
-  for (auto part : {MetaModelFeatures(sample), DispersionFeatures(sample),
-                    InformationContentFeatures(sample, seed), NearestBetterFeatures(sample),
-                    FitnessDistanceFeatures(sample)})
+  for (auto part : {MetaModelFeatures(sample), LevelSetFeatures(sample, seed),
+                    DispersionFeatures(sample), InformationContentFeatures(sample, seed),
+                    NearestBetterFeatures(sample), FitnessDistanceFeatures(sample)})
     out.insert(out.end(), part.begin(), part.end());
   return out;
 }

@@ -39,6 +39,15 @@ std::vector<LandscapeFeature> DistributionFeatures(const std::vector<double>& y)
 // 1 - (1 - R^2)(N - 1)/(N - p - 1) with p terms besides the intercept; NaN when N <= p + 1.
 std::vector<LandscapeFeature> MetaModelFeatures(const LandscapeSample& sample);
 
+// Level sets (flacco's ela_level; Mersmann et al., GECCO 2011): the points whose y is at most
+// y's q-quantile (q = 10, 25, 50 %) against the rest, classified by a linear (LDA, pooled
+// covariance) and a quadratic (QDA, one covariance per class) discriminant with the classes'
+// shares as priors; `ela_level.mmce_lda_QQ` and `ela_level.mmce_qda_QQ` are their
+// misclassification errors by 10-fold cross-validation (folds drawn from `seed`), and
+// `ela_level.lda_qda_QQ` their ratio. QDA needs more than n points per class in every fold (NaN
+// otherwise); flacco's third classifier, MDA, is not computed.
+std::vector<LandscapeFeature> LevelSetFeatures(const LandscapeSample& sample, std::uint64_t seed);
+
 // Dispersion (flacco's disp; Lunacek & Whitley, GECCO 2006): for q in 2, 5, 10, 25 %, the
 // points whose y is at most y's q-quantile (R's type 7), and the Euclidean distances between
 // them against those of the whole sample: `disp.ratio_mean_QQ`, `disp.ratio_median_QQ` (ratio

@@ -105,7 +105,8 @@ TEST(LandscapeFeatures, ShiftingAndScalingYChangeOnlyWhatTheirDefinitionsSay) {
   for (const char* name :
        {"ela_distr.skewness", "ela_distr.kurtosis", "ela_distr.number_of_peaks",
         "ela_meta.lin_simple.adj_r2", "ela_meta.quad_simple.adj_r2", "disp.ratio_mean_10",
-        "disp.diff_median_25", "nbc.nn_nb.mean_ratio", "nbc.nb_fitness.cor", "fdc.cor_best"}) {
+        "disp.diff_median_25", "nbc.nn_nb.mean_ratio", "nbc.nb_fitness.cor", "fdc.cor_best",
+        "ela_level.mmce_lda_25", "ela_level.mmce_qda_50"}) {
     EXPECT_NEAR(a.at(name), b.at(name), 1e-6 * (1 + std::abs(a.at(name)))) << name << " (shift)";
     EXPECT_NEAR(a.at(name), c.at(name), 1e-6 * (1 + std::abs(a.at(name)))) << name << " (scale)";
   }
@@ -121,6 +122,22 @@ TEST(LandscapeFeatures, ShiftingAndScalingYChangeOnlyWhatTheirDefinitionsSay) {
   const auto f = ByName(results::InformationContentFeatures(flat, 1));
   EXPECT_EQ(f["ic.h_max"], 0.0);
   EXPECT_EQ(f["ic.m0"], 0.0);
+}
+
+TEST(LandscapeFeatures, LevelSetsAHyperplaneIsLinearABallQuadratic) {
+  // y = x0: the best 25 % lie beyond a hyperplane, which LDA finds up to its equal-covariance
+  // bias (its boundary sits at x0 = 0.294 for these classes, not 0.25: 4.4 % of the points).
+  const auto linear = ByName(results::LevelSetFeatures(
+      Sample(400, 3, 9, [](const std::vector<double>& x) { return x[0]; }), 1));
+  EXPECT_LT(linear["ela_level.mmce_lda_25"], 0.08);
+  // The sphere: the best 10 % fill a ball around the optimum, which only QDA can bound.
+  const auto ball = ByName(results::LevelSetFeatures(Sample(800, 3, 10, Sphere), 1));
+  EXPECT_LT(ball["ela_level.mmce_qda_10"], 0.05);
+  EXPECT_GT(ball["ela_level.mmce_lda_10"], ball["ela_level.mmce_qda_10"]);
+  EXPECT_GT(ball["ela_level.lda_qda_10"], 1.0);
+  // Too few points of the best class for QDA's covariance in 65 dimensions: NaN.
+  const auto wide = ByName(results::LevelSetFeatures(Sample(200, 65, 11, Sphere), 1));
+  EXPECT_TRUE(std::isnan(wide["ela_level.mmce_qda_10"]));
 }
 
 TEST(LandscapeDesign, EachDesignIsItsSeedsAndStratifiesAsDefined) {
