@@ -10,11 +10,10 @@
 set -uo pipefail
 gaitopt=$1 work=$2 mode=${3:-default}
 here=$(cd "$(dirname "$0")" && pwd)
-args=(compare --optimizers cmaes,ssga --budget 60 --seeds 3 --set sim.step_time=0.1 --out c --quiet --threads 1)
+args=(compare --optimizers cmaes,ssga --budget 120 --seeds 3 --set sim.step_time=0.1 --out c --quiet --threads 1)
 mpi=(mpirun --allow-run-as-root --oversubscribe -n 2)
 victim_rank=1
 if [ "$mode" = recover ]; then
-  args[4]=200  # --budget: long enough to kill rank 2 while runs remain
   mpi=(mpirun --allow-run-as-root --oversubscribe --mca orte_enable_recovery 1 -n 3)
   victim_rank=2
 fi
@@ -23,11 +22,14 @@ rm -rf "$work" && mkdir -p "$work/ref" "$work/killed"
 cd "$work/killed"
 "${mpi[@]}" "$gaitopt" "${args[@]}" > mpirun.txt 2>&1 &
 launcher=$!
-# Waits for the first finished run, then kills the process of the victim rank.
+# Waits for the campaign to start (its manifest) and half a second of work, then kills the
+# process of the victim rank. (Not "the first finished run": the pool keeps every run in flight
+# at once, so on an idle machine all six finish within milliseconds of each other.)
 for _ in $(seq 600); do
-  compgen -G "c/runs/*/*/run.json" > /dev/null && break
+  [ -e c/manifest.json ] && break
   sleep 0.05
 done
+sleep 0.5
 victim=""
 for pid in $(pgrep -P "$launcher"); do
   if tr '\0' '\n' < "/proc/$pid/environ" 2>/dev/null | grep -qx "OMPI_COMM_WORLD_RANK=$victim_rank"; then victim=$pid; fi
