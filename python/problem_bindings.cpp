@@ -37,6 +37,17 @@ std::vector<Evaluation> EvaluateAll(const Problem& problem, const Points& points
 
 objective::GaitSettings GaitSettingsOf(const py::kwargs& kwargs);
 
+// Builds a P from the settings with the GIL released; ValueError for invalid settings.
+template <typename P>
+std::shared_ptr<P> BuildGait(const objective::GaitSettings& settings) {
+  py::gil_scoped_release release;
+  try {
+    return std::make_shared<P>(settings);
+  } catch (const std::invalid_argument& e) {
+    throw py::value_error(e.what());
+  }
+}
+
 // Gait2Problem(**settings): the same settings, one robot.
 std::shared_ptr<objective::Gait2Problem> MakeGait2Problem(const py::kwargs& kwargs) {
   const objective::GaitSettings settings = GaitSettingsOf(kwargs);
@@ -44,12 +55,7 @@ std::shared_ptr<objective::Gait2Problem> MakeGait2Problem(const py::kwargs& kwar
     throw py::value_error(
         "Gait2Problem walks one robot: robust = '" + objective::RobustModeText(settings.suite) +
         "' folds its objectives over instances in RobustGait2Problem(robust=..., instances=K)");
-  py::gil_scoped_release release;
-  try {
-    return std::make_shared<objective::Gait2Problem>(settings);
-  } catch (const std::invalid_argument& e) {
-    throw py::value_error(e.what());
-  }
+  return BuildGait<objective::Gait2Problem>(settings);
 }
 
 // RobustGait2Problem(**settings): robust = mean | cvar:ALPHA | worst required.
@@ -60,12 +66,7 @@ std::shared_ptr<objective::RobustGait2Problem> MakeRobustGait2Problem(const py::
         "RobustGait2Problem needs robust = 'mean', 'cvar:ALPHA' or 'worst' (Gait2Problem walks "
         "one robot)");
   }
-  py::gil_scoped_release release;
-  try {
-    return std::make_shared<objective::RobustGait2Problem>(settings);
-  } catch (const std::invalid_argument& e) {
-    throw py::value_error(e.what());
-  }
+  return BuildGait<objective::RobustGait2Problem>(settings);
 }
 
 // GaitProblem(**settings): every key a setting (ValueError naming a bad one); instance, robust
