@@ -20,7 +20,7 @@ inline void CheckSettings(const std::vector<std::pair<std::string, std::string>>
   objective::GaitSettings again;
   for (const auto& k : objective::SettingKeys()) {
     if (auto problem = objective::ApplySetting(again, k.key, k.get(settings)))
-      Fail("recorded value of " + k.key + " is refused: " + *problem);
+      Fail("recorded value of " + k.key + " is refused: " + std::string(problem->what()));
   }
   for (const auto& k : objective::SettingKeys())
     Expect(k.get(again) == k.get(settings), "value of " + k.key + " does not round-trip");
