@@ -10,6 +10,7 @@
 
 #include "objective/checks.hpp"
 #include "objective/parse.hpp"
+#include "results/config_file.hpp"
 
 namespace gaitopt::app {
 
@@ -17,28 +18,8 @@ void AddSettingOptions(po::options_description& options) {
   options.add_options()("set", po::value<std::vector<std::string>>()->composing(),
                         "KEY=VALUE: override one setting (repeatable); keys listed below")(
       "config", po::value<std::string>(),
-      "FILE: JSON object of settings {\"KEY\": value, ...}, applied before --set");
-}
-
-std::vector<std::pair<std::string, std::string>> ParseConfigText(const std::string& text,
-                                                                 const std::string& path) {
-  const nlohmann::json j = ParseJson(text, "config file " + path);
-  if (!j.is_object())
-    throw UsageError("config file " + path + " must hold a JSON object of KEY: value");
-  std::vector<std::pair<std::string, std::string>> out;
-  for (const auto& [key, value] : j.items()) {
-    if (value.is_string()) {
-      out.emplace_back(key, value.get<std::string>());
-    } else if (value.is_number()) {
-      out.emplace_back(key, objective::FormatNumber(value.get<double>()));
-    } else if (value.is_boolean()) {
-      out.emplace_back(key, value.get<bool>() ? "true" : "false");
-    } else {
-      throw UsageError("config file " + path + ": value of '" + key +
-                       "' must be a number, string or boolean, got " + value.dump());
-    }
-  }
-  return out;
+      "FILE|PRESET: JSON object of settings {\"KEY\": value, ...}, or a shipped preset's name "
+      "(gaitopt list), applied before --set");
 }
 
 std::pair<std::string, std::string> ParseSetItem(const std::string& item) {
@@ -52,8 +33,7 @@ std::pair<std::string, std::string> ParseSetItem(const std::string& item) {
 std::vector<std::pair<std::string, std::string>> CollectSettings(const po::variables_map& vm) {
   std::vector<std::pair<std::string, std::string>> out;
   if (vm.count("config")) {
-    const std::string path = vm["config"].as<std::string>();
-    out = ParseConfigText(ReadFile(path), path);
+    out = results::ReadConfig(vm["config"].as<std::string>());
   }
   if (vm.count("set")) {
     for (const auto& item : vm["set"].as<std::vector<std::string>>())
@@ -64,7 +44,7 @@ std::vector<std::pair<std::string, std::string>> CollectSettings(const po::varia
 
 std::string SettingsHelp() {
   std::ostringstream out;
-  out << "Settings (--set KEY=VALUE or --config FILE):\n";
+  out << "Settings (--set KEY=VALUE or --config FILE|PRESET):\n";
   const objective::GaitSettings defaults;
   for (const auto& k : objective::SettingKeys()) {
     std::string head = "  " + k.key + " = " + k.get(defaults);
@@ -131,7 +111,7 @@ std::string ForCommandLine(const objective::InputError& error) {
       "trajectories", "levels",    "radius",     "every",     "targets",    "fit",
       "param",        "params",    "range",      "values",    "run",        "dim",
       "objective",    "instances", "fps",        "html",      "video",      "gif",
-      "weighted",     "layout",    "first_seed", "reference", "design"};
+      "weighted",     "layout",    "first_seed", "reference", "design",     "config"};
   if (!kFlags.count(error.field())) return error.what();
   std::string flag = error.field();
   std::replace(flag.begin(), flag.end(), '_', '-');

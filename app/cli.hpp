@@ -11,6 +11,7 @@
 #include "objective/gait_settings.hpp"
 #include "objective/input_error.hpp"
 #include "objective/objective_factory.hpp"
+#include "results/config_file.hpp"
 
 namespace gaitopt::app {
 
@@ -22,13 +23,11 @@ using UsageError = objective::InputError;
 
 // Adds --set and --config to a sub-command's options.
 void AddSettingOptions(po::options_description& options);
-// The KEY: value pairs of a --config file's text (a JSON object of numbers, strings, booleans);
-// UsageError naming `path` otherwise.
-std::vector<std::pair<std::string, std::string>> ParseConfigText(const std::string& text,
-                                                                 const std::string& path);
+// The KEY: value pairs of a --config file's text (results/config_file.hpp).
+using results::ParseConfigText;
 // One --set item KEY=VALUE split at the first '='; UsageError when malformed.
 std::pair<std::string, std::string> ParseSetItem(const std::string& item);
-// The "KEY=VALUE" pairs of --config FILE (JSON object) then --set, in that order.
+// The "KEY=VALUE" pairs of --config FILE|PRESET (results::ReadConfig) then --set, in that order.
 std::vector<std::pair<std::string, std::string>> CollectSettings(const po::variables_map& vm);
 // Gait settings from defaults + collected pairs whose key starts with "sim." or "objective.";
 // other keys are returned in `rest` (or rejected when rest is null). Validated.

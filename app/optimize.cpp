@@ -9,6 +9,7 @@
 #include "app/run_setup.hpp"
 #include "mpi/mpi_session.hpp"
 #include "optimizers/registry.hpp"
+#include "results/config_file.hpp"
 
 namespace gaitopt::app {
 
@@ -76,6 +77,14 @@ int RunList(int argc, char** argv) {
   for (const auto& o : optimizers::ChainOptionDocs()) {
     std::cout << "    --set chain." << o.key << "=" << o.default_value << "   " << o.description
               << "; " << o.range << "\n";
+  }
+  const auto presets = results::PresetNames();
+  if (!presets.empty()) std::cout << "Presets (--config NAME; docs: the recipe page):\n";
+  for (const auto& name : presets) {
+    std::cout << "  " << name << " ";
+    for (const auto& [key, value] : results::ReadConfig(name))
+      std::cout << " " << key << "=" << value;
+    std::cout << "\n";
   }
   return 0;
 }

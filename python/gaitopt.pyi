@@ -190,6 +190,14 @@ def plot_data(dir: str, *, weighted: Optional[str] = None,
     "Plot data"): {'kind', 'version', 'dir', ...}; a campaign's optimizers in rank order."""
     ...
 
+def presets() -> List[str]:
+    """The shipped presets' names (share/gaitopt/data/presets), sorted."""
+    ...
+
+def preset(name: str) -> Dict[str, str]:
+    """A preset's (or a config file's) settings, for GaitProblem(**gaitopt.preset(name))."""
+    ...
+
 def folder_kind(dir: str) -> str:
     """'campaign', 'sweep', 'sensitivity', 'replay' or 'calibration'."""
     ...

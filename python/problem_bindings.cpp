@@ -18,6 +18,7 @@
 #include "objective/test_functions.hpp"
 #include "objective/thread_pool.hpp"
 #include "python/conversions.hpp"
+#include "results/config_file.hpp"
 
 namespace gaitopt::python {
 
@@ -260,6 +261,22 @@ void BindProblems(py::module_& m) {
                  objective::MakeTestProblem(function, dim));
            }),
            "function"_a, "dim"_a = 10);
+
+  m.def(
+      "presets", [] { return results::PresetNames(); },
+      "The presets that ship (share/gaitopt/data/presets/NAME.json), sorted: named settings, as\n"
+      "`gaitopt --config NAME` takes them.");
+  m.def(
+      "preset",
+      [](const std::string& name) {
+        py::dict d;
+        for (const auto& [key, value] : results::ReadConfig(name)) d[py::str(key)] = value;
+        return d;
+      },
+      "name"_a,
+      "The settings of a shipped preset (or of a config file's path) as {KEY: text}, e.g.\n"
+      "GaitProblem(**gaitopt.preset('robust-gait')). Raises ValueError naming the presets when\n"
+      "there is no such preset.");
 }
 
 }  // namespace gaitopt::python

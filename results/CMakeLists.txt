@@ -4,7 +4,7 @@
 # campaign_plot_data, report_plot_data, analysis_plot_data) and pages (walk_page, report_page,
 # report_tables). It links no runner.
 add_library(gaitopt_results STATIC
-  analysis_plot_data.cpp campaign_plot_data.cpp figures.cpp files.cpp folder_identity.cpp hypervolume.cpp
+  analysis_plot_data.cpp campaign_plot_data.cpp config_file.cpp figures.cpp files.cpp folder_identity.cpp hypervolume.cpp
   ioh_export.cpp landscape_features.cpp landscape_levelset.cpp manifest.cpp plot_data.cpp ranked_table.cpp record_json.cpp record_table.cpp report_page.cpp report_plot_data.cpp report_tables.cpp reference_archive.cpp reporter.cpp best_so_far.cpp
   run_files.cpp run_folder.cpp share.cpp statistics.cpp tools.cpp transfer_records.cpp walk_media.cpp
   summary_statistics.cpp

@@ -43,7 +43,7 @@ add_dependencies(results_tests gaitopt)
 add_gaitopt_test(gait2_test objective/gait2_test.cpp LIBS gaitopt::objective nlohmann_json::nlohmann_json
   LABELS parallel)
 add_dependencies(gait2_test gaitopt)
-add_gaitopt_test(cli_test cli/cli_test.cpp LIBS gaitopt::objective LABELS parallel)
+add_gaitopt_test(cli_test cli/cli_test.cpp LIBS gaitopt::results LABELS parallel)
 add_dependencies(cli_test gaitopt)
 
 add_gaitopt_test(campaign_test experiments/campaign_test.cpp LIBS nlohmann_json::nlohmann_json LABELS parallel)

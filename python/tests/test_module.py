@@ -299,3 +299,16 @@ def test_robust_gait2_folds_each_objective_over_the_instances():
                                                   rel=1e-12)
     with pytest.raises(ValueError, match="needs robust = 'mean', 'cvar:ALPHA' or 'worst'"):
         gaitopt.RobustGait2Problem(**fast)
+
+
+def test_a_shipped_preset_builds_the_problem_the_cli_config_builds():
+    assert "robust-gait" in gaitopt.presets()
+    settings = gaitopt.preset("robust-gait")
+    assert settings["objective.robust"] != "off"
+    robust = gaitopt.GaitProblem(**settings)
+    x = gaitopt.GaitProblem().manual_genome
+    answer = robust.evaluate(x)
+    assert_matches_cli(answer, cli_evaluate(x, extra=["--config", "robust-gait"]))
+    assert answer["fitness"] != gaitopt.GaitProblem().evaluate(x)["fitness"]
+    with pytest.raises(ValueError, match="one of the presets robust-gait"):
+        gaitopt.preset("robust-gai")

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "cli_util.hpp"
+#include "results/config_file.hpp"
 
 namespace {
 
@@ -118,6 +119,25 @@ TEST(Cli, ConfigFileSettingsApply) {
   const Outcome o = RunGaitopt("evaluate --manual --json --config " + config);
   ASSERT_EQ(o.exit_code, 0) << o.err;
   EXPECT_NE(o.out.find("\"feasible\":false"), std::string::npos) << o.out;
+}
+
+TEST(Cli, APresetIsAConfigByNameAndAnUnknownOneNamesThePresets) {
+  // The shipped preset robust-gait is its settings: the same evaluation as each set by hand.
+  const Outcome preset = RunGaitopt("evaluate --manual --json --config robust-gait");
+  ASSERT_EQ(preset.exit_code, 0) << preset.err;
+  std::string by_hand = "evaluate --manual --json";
+  for (const auto& [key, value] : gaitopt::results::ReadConfig("robust-gait"))
+    by_hand += " --set " + key + "=" + value;
+  const Outcome hand = RunGaitopt(by_hand);
+  ASSERT_EQ(hand.exit_code, 0) << hand.err;
+  EXPECT_EQ(preset.out, hand.out);
+  EXPECT_NE(preset.out, RunGaitopt("evaluate --manual --json").out);  // the preset is robust
+  EXPECT_NE(preset.out.find("\"feasible_share\""), std::string::npos) << preset.out;
+  ExpectUsageError(RunGaitopt("evaluate --manual --config robust-gai"),
+                   "--config 'robust-gai' is neither a file nor a shipped preset: expected a JSON "
+                   "file or one of the presets robust-gait");
+  const Outcome list = RunGaitopt("list");
+  EXPECT_NE(list.out.find("  robust-gait  objective.instances="), std::string::npos) << list.out;
 }
 
 TEST(Cli, HelpListsSettingsWithDefaultsAndUnits) {

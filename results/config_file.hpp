@@ -1,0 +1,29 @@
+// Config files (`--config FILE`: a JSON object of settings and optimizer options) and the presets
+// that ship (share/gaitopt/data/presets/NAME.json): configurations named by what they are for, such
+// as `robust-gait`, the robust-gait recipe of the docs.
+#pragma once
+
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace gaitopt::results {
+
+/// The settings a config file's text holds: a JSON object of KEY: value, each value a number
+/// (written back as its shortest round-trip text), a string or a boolean ("true"/"false"), in key
+/// order. objective::InputError naming `path` for text that is not such an object.
+std::vector<std::pair<std::string, std::string>> ParseConfigText(const std::string& text,
+                                                                 const std::string& path);
+
+/// The presets that ship, sorted by name.
+std::vector<std::string> PresetNames();
+
+/// The file a `--config` argument names: `config` itself when it is an existing file, holds a
+/// '/' or ends in ".json"; otherwise the shipped preset of that name. InputError (field "config")
+/// naming the presets when there is no such preset.
+std::string ConfigFilePath(const std::string& config);
+
+/// The settings of ConfigFilePath(config): what `--config` applies (before any `--set`).
+std::vector<std::pair<std::string, std::string>> ReadConfig(const std::string& config);
+
+}  // namespace gaitopt::results
