@@ -4,7 +4,7 @@
 # hides the source and build folders (a private mount namespace with an empty tmpfs over each)
 # and runs there, from the installed files alone: --version, a small compare, plot, replay
 # --manual --html, report, view, a video, calibrate on the shipped paper targets and the Python
-# module. Checks the package's metadata (name, version, dependencies) and contents.
+# module, and a shipped preset (--config robust-gait, gaitopt.presets()). Checks the package's metadata (name, version, dependencies) and contents.
 #
 #   tests/package/installed_test.sh SOURCE_DIR BUILD_DIR [--no-video]
 set -euo pipefail
@@ -66,9 +66,11 @@ fi
 "$g" calibrate --quiet --targets "$root/share/gaitopt/data/paper_targets.json" \
   --fit sim.friction:0.4:0.6 --budget 3 --out cal
 test -s cal/fit.csv
+"$g" evaluate --manual --json --config robust-gait | grep -q '"feasible_share"'
 PYTHONPATH="$root/lib/python3/dist-packages" /usr/bin/python3 -c "
 import gaitopt
 assert gaitopt.__version__ == '$version', gaitopt.__version__
+assert 'robust-gait' in gaitopt.presets(), gaitopt.presets()
 p = gaitopt.GaitProblem()
 print(round(p.evaluate(p.manual_genome)['fitness'], 6))" | grep -q '^0.2$'
 echo "ok $root"
