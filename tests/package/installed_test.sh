@@ -4,7 +4,8 @@
 # hides the source and build folders (a private mount namespace with an empty tmpfs over each)
 # and runs there, from the installed files alone: --version, a small compare, plot, replay
 # --manual --html, report, view, a video, calibrate on the shipped paper targets and the Python
-# module, and a shipped preset (--config robust-gait, gaitopt.presets()). Checks the package's metadata (name, version, dependencies) and contents.
+# module, and a shipped preset (--config robust-gait, gaitopt.presets()). Checks the package's
+# metadata (name, version, dependencies) and contents.
 #
 #   tests/package/installed_test.sh SOURCE_DIR BUILD_DIR [--no-video]
 set -euo pipefail
