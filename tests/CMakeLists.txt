@@ -84,7 +84,7 @@ if(GAITOPT_TEST_PYTHON3)
       ${PROJECT_SOURCE_DIR}/README.md ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/readme_scratch)
   # The longest test (about 3.5 min: every page's command blocks): started first, so that a clean
   # clone's ctest -j2 (no cost data yet) runs the rest beside it instead of after it.
-  set_tests_properties(ReadmeCommandsRunAsWritten PROPERTIES COST 10000)
+  set_tests_properties(ReadmeCommandsRunAsWritten PROPERTIES COST 10000 RESOURCE_LOCK build_tree)
 endif()
 
 # The project's own code follows .clang-format.
@@ -95,8 +95,11 @@ add_test(NAME LayersHaveNoCycleNoUpwardArrowNoLongFile
 # The install and the Debian package work with the source and build trees hidden (about 30 s).
 add_test(NAME InstalledTreeAndDebianPackageWorkWithoutTheSourceTree
   COMMAND ${PROJECT_SOURCE_DIR}/tests/package/installed_test.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
+# It, the consumer example and the README's commands each read the whole build tree while they
+# run (cmake --install, cpack, the shipped files); once it failed beside the README's commands and
+# passed alone, so the three never run at the same time.
 set_tests_properties(InstalledTreeAndDebianPackageWorkWithoutTheSourceTree PROPERTIES TIMEOUT 600
-  COST 1000)
+  COST 1000 RESOURCE_LOCK build_tree)
 # The documentation site builds from the sources with warnings as errors (about 20 s).
 add_test(NAME DocsBuildWithZeroWarnings
   COMMAND ${PROJECT_SOURCE_DIR}/scripts/docs.sh ${PROJECT_BINARY_DIR}/docs)
@@ -189,7 +192,8 @@ add_test(NAME InstalledPackageBuildsAndRunsTheConsumerExample
     -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/installed_consumer -DCXX_COMPILER=${CMAKE_CXX_COMPILER}
     -DLAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER}
     -P ${PROJECT_SOURCE_DIR}/tests/install_consumer_test.cmake)
-set_tests_properties(InstalledPackageBuildsAndRunsTheConsumerExample PROPERTIES TIMEOUT 600)
+set_tests_properties(InstalledPackageBuildsAndRunsTheConsumerExample PROPERTIES TIMEOUT 600
+  RESOURCE_LOCK build_tree)
 add_gaitopt_test(pagmo_bridge_test optimizers/pagmo_bridge_test.cpp
   LIBS gaitopt::pagmo gaitopt::optimizers nlohmann_json::nlohmann_json)
 add_dependencies(pagmo_bridge_test gaitopt)
