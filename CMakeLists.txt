@@ -15,6 +15,7 @@ option(GAITOPT_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(GAITOPT_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(GAITOPT_BUILD_PYTHON "Build the Python module gaitopt (needs pybind11-dev)" ON)
 option(GAITOPT_BUILD_FUZZERS "Build the libFuzzer targets of tests/fuzz (clang++ only)" OFF)
+option(GAITOPT_FUZZ_REPLAY "Build the fuzz targets without libFuzzer and test their seed corpora" ON)
 # Sanitizer builds (CMakePresets.json: asan, tsan): every target, first report fatal.
 set(GAITOPT_SANITIZE "" CACHE STRING "-fsanitize= list for every target: address,undefined | thread")
 
@@ -141,7 +142,7 @@ endif()
 if(GAITOPT_BUILD_BENCHMARKS)
   add_subdirectory(tests/bench)
 endif()
-if(GAITOPT_BUILD_FUZZERS)
+if(GAITOPT_BUILD_FUZZERS OR (GAITOPT_BUILD_TESTS AND GAITOPT_FUZZ_REPLAY))
   add_subdirectory(tests/fuzz)
 endif()
 

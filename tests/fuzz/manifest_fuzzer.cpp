@@ -11,7 +11,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   using namespace gaitopt;
   fuzz::ReadCampaignWith(fuzz::Record::kManifest, data, size);
   // The folder now holds the fuzzed manifest; resume it with the template's configuration.
-  static const nlohmann::json config = nlohmann::json::parse(fuzz::kManifest)["config"];
+  static const nlohmann::json config = nlohmann::json::parse(fuzz::kManifestText)["config"];
   std::string out = fuzz::ScratchFolder().string();
   fuzz::Expecting<objective::InputError>([&] {
     const nlohmann::json manifest = experiments::PrepareCampaignFolder(&out, config, false);

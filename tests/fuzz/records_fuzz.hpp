@@ -16,19 +16,19 @@
 
 namespace gaitopt::fuzz {
 
-inline const char* kManifest = R"({"config": {"optimizers": ["random"], "budget": 3, "seeds": 1,
+inline const char* kManifestText = R"({"config": {"optimizers": ["random"], "budget": 3, "seeds": 1,
  "first_seed": 1, "objective": "sphere", "dimension": 2, "objective_settings": {},
  "optimizer_options": {"random": {"random.batch": "16"}}, "targets": ["1", "0.01"]},
  "sense": "minimize", "status": "complete",
  "sessions": []})";
-inline const char* kRun = R"({"optimizer": "random", "options": {}, "objective": "sphere",
+inline const char* kRunText = R"({"optimizer": "random", "options": {}, "objective": "sphere",
  "dimension": 2, "objective_settings": {}, "seed": 1, "budget": 3, "threads": 1,
  "evaluations": 3, "termination": "budget", "message": "", "best_value": 0.5,
  "best_feasible_value": 0.5, "wall_time_s": 0.001, "evaluation_time_s": 0.0005, "context": {}})";
-inline const char* kTrace =
+inline const char* kTraceText =
     "evaluation,value,penalized,best,best_feasible,feasible\n"
     "1,0.75,0.75,0.75,0.75,1\n2,0.5,0.5,0.5,0.5,1\n3,1.25,1.25,0.5,0.5,1\n";
-inline const char* kBest = R"({"objective": "sphere", "x": [0.5, 0.5], "value": 0.5,
+inline const char* kBestText = R"({"objective": "sphere", "x": [0.5, 0.5], "value": 0.5,
  "feasible": true})";
 
 // Which file of the campaign the input replaces.
@@ -58,10 +58,10 @@ inline void ReadCampaignWith(Record record, const uint8_t* data, size_t size) {
   const fs::path run_dir = root / "runs" / "random" / "1";
   fs::create_directories(run_dir);
   const std::string input(reinterpret_cast<const char*>(data), size);
-  WriteText(root / "manifest.json", record == Record::kManifest ? input : kManifest);
-  WriteText(run_dir / "run.json", record == Record::kRun ? input : kRun);
-  WriteText(run_dir / "trace.csv", record == Record::kTrace ? input : kTrace);
-  WriteText(run_dir / "best.json", record == Record::kBest ? input : kBest);
+  WriteText(root / "manifest.json", record == Record::kManifest ? input : kManifestText);
+  WriteText(run_dir / "run.json", record == Record::kRun ? input : kRunText);
+  WriteText(run_dir / "trace.csv", record == Record::kTrace ? input : kTraceText);
+  WriteText(run_dir / "best.json", record == Record::kBest ? input : kBestText);
   const char* names[] = {"manifest.json", "run.json", "trace.csv", "best.json"};
   try {
     const results::ReportSpec spec = results::ReadReportSpec(root.string());
