@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
-# The robust-gait recipe study of docs/recipe.md: which training configuration (optimizer, budget,
+# The robust-gait recipe study of docs/findings-robust-gait.md: which training configuration (optimizer, budget,
 # number of training robots, fold, distance floor) gives gaits that walk on robots they never saw.
 # Every campaign is then walked on the same 50 held-out robots (`gaitopt transfer`), and
 # examples/recipe_table.py gathers one table. Resumable: rerun the same command and finished runs
-# and transferred walks are skipped. About 40 minutes of both cores (300,000 walks).
+# and transferred walks are skipped. About 70 minutes of both cores (544,000 training walks).
 #
 #   examples/recipe_study.sh [OUT]          (default campaigns/recipe; GAITOPT=path/to/gaitopt)
 set -euo pipefail
@@ -45,12 +45,37 @@ for k in 1 2 4 8 16; do
   campaign "robots-$k" --optimizers "$PAIR" --budget $((1600 / k)) $(robust mean "$k" 0.05)
 done
 
-# 3. The fold over 8 robots (200 evaluations, 1,600 walks): the mean is robots-8 above.
-sweep folds --param objective.robust --values cvar:0.5,cvar:0.25,worst --optimizers "$PAIR" \
-  --budget 200 --set objective.instances=8 --set objective.min_distance=0.05
+# 3. The fold over 8 robots (pagmo.xnes, the leader at 1,000 evaluations; 500 evaluations =
+#    4,000 walks per run).
+sweep folds --param objective.robust --values mean,cvar:0.5,cvar:0.25,worst \
+  --optimizers pagmo.xnes --budget 500 --set objective.instances=8 --set objective.min_distance=0.05
 
-# 4. The distance floor (4 robots, 200 evaluations): 5 cm is the optimizers campaign.
-sweep floors --param objective.min_distance --values 0,0.08,0.1,0.13 --optimizers "$PAIR" \
-  --budget 200 --set objective.robust=mean --set objective.instances=4
+# 4. The distance floor (pagmo.xnes, the mean over 4 robots, 500 evaluations = 2,000 walks).
+sweep floors --param objective.min_distance --values 0,0.05,0.08,0.12 --optimizers pagmo.xnes \
+  --budget 500 --set objective.robust=mean --set objective.instances=4
+
+# 5. The budget (pagmo.xnes, the mean over 4 robots, 5 cm floor): 200 and 1,000 evaluations are
+#    stage 1; 2,000 evaluations = 8,000 walks per run.
+campaign budget-2000 --optimizers pagmo.xnes --budget 2000 $(robust mean 4 0.05)
+
+# 6. The factors that met the moonshot alone, combined: the 8 cm floor (stage 4) with the CVaR of
+#    the worst quarter over 8 robots (stage 3), at 500 and 1,000 evaluations (4,000 and 8,000
+#    walks per run).
+campaign combined-500 --optimizers pagmo.xnes --budget 500 $(robust cvar:0.25 8 0.08)
+campaign combined-1000 --optimizers pagmo.xnes --budget 1000 $(robust cvar:0.25 8 0.08)
+
+# 7. Confirmation, away from the choice: the configurations that met the moonshot on robots
+#    1-50 with seeds 1-5, rerun on 10 fresh seeds (6-15) and walked on 100 held-out robots, of
+#    which robots 51-100 decided nothing above (recipe_table.py --robots 51:100).
+confirm() {  # NAME compare-options...
+  local name="$1"; shift
+  "$G" compare --first-seed 6 --seeds 10 --threads "$THREADS" --quiet --out "$OUT/confirm/$name" "$@"
+  "$G" transfer "$OUT/confirm/$name" --instances 100 --threads "$THREADS" >/dev/null
+}
+confirm floor8-mean4 --optimizers pagmo.xnes --budget 500 $(robust mean 4 0.08)
+confirm cvar25-8 --optimizers pagmo.xnes --budget 500 $(robust cvar:0.25 8 0.05)
+confirm worst-8 --optimizers pagmo.xnes --budget 500 $(robust worst 8 0.05)
+confirm combined-1000 --optimizers pagmo.xnes --budget 1000 $(robust cvar:0.25 8 0.08)
 
 /usr/bin/python3 examples/recipe_table.py "$OUT" --csv "$OUT/recipe.csv"
+/usr/bin/python3 examples/recipe_table.py "$OUT/confirm" --robots 51:100 --csv "$OUT/confirm.csv"

@@ -12,11 +12,14 @@ cost (walks and the runs' summed evaluation time), and the best gaits on the hel
 - `heldout`: median over runs of each run's median held-out fitness (transfer_runs.csv);
 - `upright`: share of the held-out walks that keep the body above the height limit and do not
   fail (the height rule alone, as for the manual gait's 84 %: `violation_m` 0 and no failure);
+- `upright_runs`: the lowest and highest run's upright share (how much the seeds differ);
 - `feasible`: share that are feasible under the campaign's own constraints (height and floor);
 - `dist_cm`, `sway_cm`: median over runs of each run's median held-out distance and sway
   (transfer_summary.csv), and `pooled_dist_cm`, `pooled_sway_cm` over all held-out walks;
-- `moonshot`: upright >= 90 %, pooled distance >= 13 cm and pooled sway <= the manual gait's on
-  the same robots (transfer_references.csv).
+- `moonshot`: upright >= 90 %, distance >= 13 cm and sway <= the manual gait's on the same robots
+  (transfer_references.csv), each median read both ways (over all walks, and over runs).
+- `--robots A:B` keeps only held-out robots A..B (robot j is instance 1,000,000,000 + j): a
+  configuration chosen on robots 1-50 is confirmed on robots it was not chosen on.
 """
 import argparse
 import csv
@@ -32,16 +35,33 @@ def read_csv(path):
 
 
 def campaigns(roots):
+    """(root, folder) of every transferred campaign under each root, in name order."""
     for root in roots:
         for folder, dirs, files in os.walk(root):
             dirs.sort()
             if "manifest.json" in files and "transfer.csv" in files:
-                yield folder
+                yield root, folder
                 dirs[:] = []
 
 
 def fnum(text):
     return float(text) if text not in ("", None) else float("nan")
+
+
+def run_medians(rows):
+    """The median over runs of each run's median held-out fitness, distance and sway, as
+    transfer_summary.csv computes them (a failed walk: the worst value, no distance, infinite
+    sway), here over the robots chosen."""
+    by_seed = {}
+    for r in rows:
+        by_seed.setdefault(r["seed"], []).append(r)
+    out = {}
+    for key, failed in (("value", -float("inf")), ("distance", 0.0), ("sway", float("inf"))):
+        column = {"value": "value", "distance": "distance_m", "sway": "sway_m"}[key]
+        medians = [statistics.median([failed if r["failure"] else fnum(r[column]) for r in runs])
+                   for runs in by_seed.values()]
+        out[key] = statistics.median(medians) if medians else float("nan")
+    return out
 
 
 def walk_stats(rows):
@@ -61,7 +81,10 @@ def walk_stats(rows):
     }
 
 
-def rows_of(folder):
+HELDOUT_BASE = 1000000000
+
+
+def rows_of(root, folder, robots=None):
     manifest = json.load(open(os.path.join(folder, "manifest.json")))
     config = manifest["config"]
     settings = config.get("objective_settings", {})
@@ -71,7 +94,10 @@ def rows_of(folder):
     summary = {r["optimizer"]: r for r in read_csv(os.path.join(folder, "transfer_summary.csv"))}
     transfer = read_csv(os.path.join(folder, "transfer.csv"))
     references = read_csv(os.path.join(folder, "transfer_references.csv"))
-    heldout = lambda rows: [r for r in rows if int(r["robot"]) >= 1000000001]
+    def heldout(rows):  # held-out robot j is instance HELDOUT_BASE + j
+        first, last = robots if robots else (1, float("inf"))
+        return [r for r in rows if first <= int(r["robot"]) - HELDOUT_BASE <= last]
+
     manual = walk_stats(heldout([r for r in references if r["optimizer"] == "manual"]))
     times = {}
     for name in sorted(os.listdir(os.path.join(folder, "runs"))):
@@ -87,12 +113,19 @@ def rows_of(folder):
     for name, s in summary.items():
         if s.get("reference", "0") == "1":
             continue
-        walks = walk_stats(heldout([r for r in transfer if r["optimizer"] == name]))
+        mine = heldout([r for r in transfer if r["optimizer"] == name])
+        walks = walk_stats(mine)
+        seeds = sorted({r["seed"] for r in mine})
+        shares = [walk_stats([r for r in mine if r["seed"] == seed])["upright"] for seed in seeds]
+        per_run = run_medians(mine)
         runs, seconds, simulations = times.get(name, [0, 0.0, 0])
-        moon = (walks["upright"] >= 0.9 and walks["pooled_dist_cm"] >= 13.0
-                and walks["pooled_sway_cm"] <= manual["pooled_sway_cm"])
+        # Both readings of "median" must pass: over all walks, and over runs of run medians.
+        dist = min(walks["pooled_dist_cm"], 100 * per_run["distance"])
+        sway = max(walks["pooled_sway_cm"], 100 * per_run["sway"])
+        moon = walks["upright"] >= 0.9 and dist >= 13.0 and sway <= manual["pooled_sway_cm"]
         out.append({
-            "campaign": os.path.relpath(folder),
+            "campaign": os.path.relpath(folder, root) if folder != root else os.path.basename(
+                os.path.normpath(folder)),
             "optimizer": name,
             "K": k,
             "fold": robust,
@@ -103,11 +136,12 @@ def rows_of(folder):
             "walks_total": simulations,
             "eval_seconds": seconds,
             "nominal": fnum(s["nominal_median"]),
-            "heldout": fnum(s["heldout_median"]),
+            "heldout": per_run["value"],
             "upright": walks["upright"],
+            "upright_runs": f"{100 * min(shares):.0f}-{100 * max(shares):.0f}%" if shares else "",
             "feasible": walks["feasible"],
-            "dist_cm": 100 * fnum(s["heldout_distance_median_m"]),
-            "sway_cm": 100 * fnum(s["heldout_sway_median_m"]),
+            "dist_cm": 100 * per_run["distance"],
+            "sway_cm": 100 * per_run["sway"],
             "pooled_dist_cm": walks["pooled_dist_cm"],
             "pooled_sway_cm": walks["pooled_sway_cm"],
             "manual_upright": manual["upright"],
@@ -119,7 +153,7 @@ def rows_of(folder):
 
 
 COLUMNS = ["campaign", "optimizer", "K", "fold", "floor_cm", "evaluations", "walks_per_run",
-           "runs", "heldout", "upright", "feasible", "dist_cm", "sway_cm", "pooled_dist_cm",
+           "runs", "heldout", "upright", "upright_runs", "feasible", "dist_cm", "sway_cm", "pooled_dist_cm",
            "pooled_sway_cm", "moonshot"]
 
 
@@ -137,8 +171,19 @@ def main():
     parser.add_argument("roots", nargs="+", help="study folders (searched for campaigns)")
     parser.add_argument("--csv", help="also write every column to this CSV")
     parser.add_argument("--markdown", action="store_true", help="print a Markdown table")
+    parser.add_argument("--robots", help="A:B: only held-out robots A..B (default: all)")
     args = parser.parse_args()
-    rows = [r for folder in campaigns(args.roots) for r in rows_of(folder)]
+    robots = None
+    if args.robots:
+        try:
+            first, last = (int(v) for v in args.robots.split(":"))
+        except ValueError:
+            sys.exit(f"recipe_table: --robots '{args.robots}' is malformed: expected A:B, "
+                     "two whole numbers")
+        if not 1 <= first <= last:
+            sys.exit(f"recipe_table: --robots '{args.robots}': expected 1 <= A <= B")
+        robots = (first, last)
+    rows = [r for root, folder in campaigns(args.roots) for r in rows_of(root, folder, robots)]
     if not rows:
         sys.exit(f"recipe_table: no transferred campaign under {', '.join(args.roots)} "
                  "(expected folders with manifest.json and transfer.csv)")

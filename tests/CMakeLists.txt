@@ -201,6 +201,12 @@ if(GAITOPT_TEST_PYTHON3)
   add_test(NAME PlotStylesDistinctAndRankedForManyOptimizers
     COMMAND ${GAITOPT_TEST_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/plot_styles_test.py)
 endif()
+# The robust-gait recipe's table (examples/recipe_table.py) against the records it reads.
+if(GAITOPT_TEST_PYTHON3)
+  add_test(NAME RecipeTableMatchesTheTransferRecords
+    COMMAND ${GAITOPT_TEST_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/recipe_table_test.py
+      $<TARGET_FILE:gaitopt> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/recipe_table_work)
+endif()
 # The viewer, report page and videos in headless Chromium (skipped, exit 77, when it cannot start).
 if(GAITOPT_TEST_PYTHON3)
   foreach(case Viewer Report ReportSphere ReportGait2 Videos)

@@ -58,7 +58,8 @@ FAST_GAIT = ['sim.step_time=0.1', 'sim.settle_time=0.1']
 # sweeps; viewer: replay, viewer, videos and report), then the pages it never held.
 DOCS_ORDER = ['getting-started.md', 'commands.md', 'objective.md', 'findings-optimizer-field.md',
               'analysis.md', 'viewer.md', 'calibration.md', 'findings-calibration.md',
-              'instances.md', 'two-objectives.md', 'records.md', 'optimizers.md', 'library.md',
+              'instances.md', 'findings-robust-gait.md', 'two-objectives.md', 'records.md',
+              'optimizers.md', 'library.md',
               'findings-speed.md', 'findings-landscape.md', 'python.md', 'cluster.md',
               'hardening.md', 'api.md',
               'architecture.md', 'references.md', 'license.md', 'index.md']
