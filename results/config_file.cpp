@@ -1,15 +1,13 @@
 #include "results/config_file.hpp"
 
-#include <algorithm>
 #include <filesystem>
-#include <fstream>
 #include <nlohmann/json.hpp>
-#include <sstream>
 #include <system_error>
 
 #include "objective/input_error.hpp"
 #include "objective/parse.hpp"
 #include "results/share.hpp"
+#include "results/walk_page.hpp"
 
 namespace gaitopt::results {
 
@@ -42,20 +40,11 @@ std::vector<std::pair<std::string, std::string>> ParseConfigText(const std::stri
   return out;
 }
 
-std::vector<std::string> PresetNames() {
-  std::vector<std::string> names;
-  std::error_code ec;
-  for (const auto& entry : fs::directory_iterator(fs::path(ShareDir()) / "data" / "presets", ec))
-    if (entry.path().extension() == ".json") names.push_back(entry.path().stem().string());
-  std::sort(names.begin(), names.end());
-  return names;
-}
+std::vector<std::string> PresetNames() { return ShippedJsonNames("presets"); }
 
 std::string ConfigFilePath(const std::string& config) {
-  const bool is_path = config.find('/') != std::string::npos ||
-                       (config.size() > 5 && config.compare(config.size() - 5, 5, ".json") == 0);
   std::error_code ec;
-  if (is_path || fs::is_regular_file(config, ec)) return config;
+  if (NamesAPath(config) || fs::is_regular_file(config, ec)) return config;
   const fs::path preset = fs::path(ShareDir()) / "data" / "presets" / (config + ".json");
   if (fs::is_regular_file(preset, ec)) return preset.string();
   std::string known;
@@ -69,11 +58,7 @@ std::string ConfigFilePath(const std::string& config) {
 
 std::vector<std::pair<std::string, std::string>> ReadConfig(const std::string& config) {
   const std::string path = ConfigFilePath(config);
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError("cannot read '" + path + "': no such file or not readable");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return ParseConfigText(text.str(), path);
+  return ParseConfigText(ReadTextFile(path, "config file"), path);
 }
 
 }  // namespace gaitopt::results

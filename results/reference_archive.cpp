@@ -1,6 +1,5 @@
 #include "results/reference_archive.hpp"
 
-#include <algorithm>
 #include <filesystem>
 
 #include "objective/input_error.hpp"
@@ -128,21 +127,11 @@ std::string SessionCommands(const std::string& campaign) {
   return text;
 }
 
-std::vector<std::string> ReferenceFieldNames() {
-  std::vector<std::string> names;
-  std::error_code ec;
-  const fs::path dir = fs::path(ShareDir()) / "data" / "reference";
-  for (const auto& entry : fs::directory_iterator(dir, ec))
-    if (entry.path().extension() == ".json") names.push_back(entry.path().stem().string());
-  std::sort(names.begin(), names.end());
-  return names;
-}
+std::vector<std::string> ReferenceFieldNames() { return ShippedJsonNames("reference"); }
 
 Json ReadReferenceField(const std::string& name) {
   std::string path = name;
-  const bool is_path = name.find('/') != std::string::npos ||
-                       (name.size() > 5 && name.compare(name.size() - 5, 5, ".json") == 0);
-  if (!is_path) {
+  if (!NamesAPath(name)) {
     path = (fs::path(ShareDir()) / "data" / "reference" / (name + ".json")).string();
     if (!fs::exists(path)) {
       std::string known;

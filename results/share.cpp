@@ -2,6 +2,7 @@
 
 #include <dlfcn.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <system_error>
@@ -72,6 +73,20 @@ std::string SharePath(const std::string& relative) {
   if (!fs::exists(path, ec))
     throw objective::InputError("'" + path.string() + "' is missing from gaitopt's shipped files");
   return path.string();
+}
+
+std::vector<std::string> ShippedJsonNames(const std::string& folder) {
+  std::vector<std::string> names;
+  std::error_code ec;
+  for (const auto& entry : fs::directory_iterator(fs::path(ShareDir()) / "data" / folder, ec))
+    if (entry.path().extension() == ".json") names.push_back(entry.path().stem().string());
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+bool NamesAPath(const std::string& argument) {
+  return argument.find('/') != std::string::npos ||
+         (argument.size() > 5 && argument.compare(argument.size() - 5, 5, ".json") == 0);
 }
 
 }  // namespace gaitopt::results
