@@ -10,6 +10,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 G="${GAITOPT:-build/gaitopt}"
 OUT="${1:-campaigns/recipe}"
+FIRST_SEED=1
 SEEDS=5
 HELDOUT=50
 THREADS="${THREADS:-2}"
@@ -21,7 +22,8 @@ robust() { echo --set "objective.robust=${1}" --set "objective.instances=${2}" -
 
 campaign() {  # NAME compare-options...
   local name="$1"; shift
-  "$G" compare --seeds "$SEEDS" --threads "$THREADS" --quiet --out "$OUT/$name" "$@"
+  "$G" compare --first-seed "$FIRST_SEED" --seeds "$SEEDS" --threads "$THREADS" --quiet \
+    --out "$OUT/$name" "$@"
   "$G" transfer "$OUT/$name" --instances "$HELDOUT" --threads "$THREADS" >/dev/null
 }
 
@@ -69,8 +71,7 @@ campaign combined-1000 --optimizers pagmo.xnes --budget 1000 $(robust cvar:0.25 
 #    which robots 51-100 decided nothing above (recipe_table.py --robots 51:100).
 confirm() {  # NAME compare-options...
   local name="$1"; shift
-  "$G" compare --first-seed 6 --seeds 10 --threads "$THREADS" --quiet --out "$OUT/confirm/$name" "$@"
-  "$G" transfer "$OUT/confirm/$name" --instances 100 --threads "$THREADS" >/dev/null
+  FIRST_SEED=6 SEEDS=10 HELDOUT=100 campaign "confirm/$name" "$@"
 }
 confirm floor8-mean4 --optimizers pagmo.xnes --budget 500 $(robust mean 4 0.08)
 confirm cvar25-8 --optimizers pagmo.xnes --budget 500 $(robust cvar:0.25 8 0.05)
