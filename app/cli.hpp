@@ -47,8 +47,8 @@ std::string ReadFile(const std::string& path);
 nlohmann::json ParseJson(const std::string& text, const std::string& what);
 // What --optimizer accepts, for the help of optimize and calibrate.
 inline constexpr const char* kOptimizerNameHelp =
-    "NAME: a built-in (ssga, cmaes, crs2, isres, ceres, random), pagmo.NAME (pagmo2's "
-    "algorithms), nlopt.NAME (NLopt's), every one listed by gaitopt list; or a chain A>B";
+    "NAME: an optimizer of gaitopt list (gaitopt's own, pagmo.NAME for pagmo2's algorithms, "
+    "nlopt.NAME for NLopt's), or a chain A>B";
 // A library error as the command line says it: when the error's field() is a spec field that is
 // also a flag ("budget", "out"), its name at the start of the message becomes the flag
 // ("--budget 0 is invalid ..."); other errors are said as they are.

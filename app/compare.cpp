@@ -129,7 +129,9 @@ void AddCampaignOptions(po::options_description& options) {
   for (const auto& name : experiments::kDefaultOptimizers)
     optimizers += (optimizers.empty() ? "" : ",") + name;
   options.add_options()("optimizers", po::value<std::string>()->default_value(optimizers),
-                        "A,B,...: optimizers (names from gaitopt list, or X>Y chains)")(
+                        "A,B,...: optimizers (names from gaitopt list, X>Y chains, or named "
+                        "variants NAME=BASE: BASE under the name NAME with its own options "
+                        "--set NAME.KEY=VALUE, beside BASE itself)")(
       "budget", po::value<long>()->default_value(experiments::kDefaultBudget),
       "N: evaluations per run (>= 1)")("seeds",
                                        po::value<int>()->default_value(experiments::kDefaultSeeds),
@@ -224,10 +226,18 @@ int RunCompare(int argc, char** argv) {
   if (quiet && !outcome.previous_failure.empty())
     std::cerr << PreviousFailure(outcome.previous_failure) << "\n";
   for (const auto& line : outcome.redone) std::cerr << "gaitopt: redone: " << line << "\n";
+  std::string in_field;
+  for (const auto& name : outcome.in_reference) {
+    std::cerr << "gaitopt: " << name << " is in " << outcome.reference
+              << " already: 0 runs to do; name a variant (--optimizers NAME=" << name
+              << " --set NAME.KEY=VALUE) to place another configuration\n";
+    in_field += (in_field.empty() ? "" : ", ") + name;
+  }
   if (!quiet) {
     std::cout << results::RankedTable(outcome.report, outcome.runs) << "wrote " << outcome.out
               << "/{manifest.json,summary.csv,stats.csv,runs/}"
               << (spec.export_ioh ? " and ioh/" : "") << " in " << Duration(outcome.wall_time_s)
+              << (in_field.empty() ? "" : "; in " + outcome.reference + " already: " + in_field)
               << "\n";
   }
   return 0;

@@ -14,34 +14,6 @@
 
 namespace {
 
-constexpr const char* kUsage =
-    R"(gaitopt - compare optimizers on the simulated three-legged robot's gait
-
-Usage: gaitopt <command> [options]     (gaitopt <command> --help for its options)
-
-Commands:
-  evaluate   evaluate gait genomes (manual, paper-optimized, a file, or stdin) as a black box
-  optimize   run one optimizer on the gait or a test function under an exact budget
-  compare    head-to-head campaign: optimizers x seeds under one budget, with statistics
-  list       list the optimizers with their options, defaults and ranges
-  sweep      one campaign per value of a setting or optimizer option
-  sensitivity  one-at-a-time profiles or Morris elementary effects of the parameters
-  replay     record one gait's walk in full (trajectory, steps) for pictures
-  calibrate  fit sim.* settings to measured walks (system identification)
-  summarize  rewrite a campaign's summaries from its runs (external runs included)
-  transfer   walk a gait campaign's best gaits on held-out robot instances (overfitting)
-  reference  the shipped reference fields: list, archive a campaign as one, check it reruns
-  landscape  exploratory landscape features (ELA) of the gait and the test functions
-  plot       render the PNG figures of a campaign, sweep, sensitivity or replay folder
-  view       the 3-D walk viewer page (and MP4/GIF videos) of one or more replay folders
-  report     a campaign's report page: table, statistics, figures, the best gait's viewer
-
-Under mpirun/srun every rank runs the same command: rank 0 owns it, every rank contributes
-its --threads workers to one evaluation pool (see README "Cluster use").
-
-Exit codes: 0 success, 2 bad input (nothing written), 1 internal error.
-)";
-
 int RunCommand(int argc, char** argv);
 
 }  // namespace
@@ -63,6 +35,10 @@ namespace {
 
 int RunCommand(int argc, char** argv) {
   using namespace gaitopt::app;
+  if (argc >= 2 && !std::strcmp(argv[1], "--commands")) {  // for the build's command reference
+    for (const auto& command : Commands()) std::cout << command.name << "\n";
+    return 0;
+  }
   if (argc >= 2 && !std::strcmp(argv[1], "--version")) {
     const auto context = gaitopt::results::ContextBlock({});
     const std::string mpi = gaitopt::mpi::LibraryVersion();
@@ -73,31 +49,14 @@ int RunCommand(int argc, char** argv) {
   }
   if (argc < 2 || !std::strcmp(argv[1], "--help") || !std::strcmp(argv[1], "-h") ||
       !std::strcmp(argv[1], "help")) {
-    std::cout << kUsage;
+    std::cout << UsageText();
     return argc < 2 ? 2 : 0;
   }
   const std::string command = argv[1];
   try {
-    if (command == "evaluate") return RunEvaluate(argc - 1, argv + 1);
-    if (command == "optimize") return RunOptimize(argc - 1, argv + 1);
-    if (command == "list") return RunList(argc - 1, argv + 1);
-    if (command == "compare") return RunCompare(argc - 1, argv + 1);
-    if (command == "plot") return RunPlot(argc - 1, argv + 1);
-    if (command == "replay") return RunReplay(argc - 1, argv + 1);
-    if (command == "sweep") return RunSweep(argc - 1, argv + 1);
-    if (command == "sensitivity") return RunSensitivity(argc - 1, argv + 1);
-    if (command == "calibrate") return RunCalibrate(argc - 1, argv + 1);
-    if (command == "summarize") return RunSummarize(argc - 1, argv + 1);
-    if (command == "view") return RunView(argc - 1, argv + 1);
-    if (command == "report") return RunReport(argc - 1, argv + 1);
-    if (command == "transfer") return RunTransfer(argc - 1, argv + 1);
-    if (command == "reference") return RunReference(argc - 1, argv + 1);
-    if (command == "landscape") return RunLandscape(argc - 1, argv + 1);
-    std::cerr
-        << "gaitopt: error: unknown command '" << command
-        << "': expected evaluate, optimize, list, compare, sweep, sensitivity, calibrate, "
-           "replay, summarize, transfer, reference, landscape, plot, view or report (see gaitopt "
-           "--help)\n";
+    if (const Command* found = FindCommand(command)) return found->run(argc - 1, argv + 1);
+    std::cerr << "gaitopt: error: unknown command '" << command << "': expected " << CommandNames()
+              << " (see gaitopt --help)\n";
     return 2;
   } catch (const gaitopt::experiments::Interrupted& e) {
     std::cerr << "gaitopt: " << e.what() << "\n";

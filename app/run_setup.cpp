@@ -1,13 +1,18 @@
 #include "app/run_setup.hpp"
 
 #include "objective/gait_encoding.hpp"
+#include "objective/registry.hpp"
 
 namespace gaitopt::app {
 
 void AddObjectiveOptions(po::options_description& options) {
-  options.add_options()(
-      "objective", po::value<std::string>()->default_value("gait"),
-      "gait | gait2 | sphere | ellipsoid | rosenbrock | rastrigin | sleep (20 ms)")(
+  // The objectives of the registry, each with its summary.
+  std::string help = "NAME: the objective, one of";
+  for (const auto& entry : objective::Objectives())
+    if (entry.listed) help += "\n  " + entry.name + ": " + entry.summary;
+  options.add_options()("objective",
+                        po::value<std::string>()->default_value(objective::ObjectiveSpec().name),
+                        help.c_str())(
       "dim", po::value<int>(), "N: dimension of a test function (default 10; the gait is 65)");
 }
 

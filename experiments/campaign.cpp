@@ -44,8 +44,10 @@ namespace fs = std::filesystem;
 nlohmann::json CampaignConfig::ToJson() const {
   nlohmann::json resolved = nlohmann::json::object();
   for (const auto& name : optimizers) {
+    const optimizers::OptimizerSpec spec = Spec(name);
     nlohmann::json options = nlohmann::json::object();
-    for (const auto& [k, v] : optimizers::MakeOptimizer(name, optimizer_settings)->Options())
+    for (const auto& [k, v] : optimizers::RecordedOptions(
+             spec, optimizers::MakeOptimizer(spec, optimizer_settings)->Options()))
       options[k] = v;
     resolved[name] = options;
   }
@@ -53,15 +55,22 @@ nlohmann::json CampaignConfig::ToJson() const {
   for (const auto& [k, v] : objective_settings) settings[k] = v;
   std::vector<std::string> target_text;
   for (double t : targets) target_text.push_back(objective::FormatNumber(t));
-  return {{"optimizers", optimizers},
-          {"budget", budget},
-          {"seeds", seeds},
-          {"first_seed", first_seed},
-          {"objective", objective},
-          {"dimension", dimension},
-          {"objective_settings", settings},
-          {"optimizer_options", resolved},
-          {"targets", target_text}};
+  nlohmann::json j = {{"optimizers", optimizers},
+                      {"budget", budget},
+                      {"seeds", seeds},
+                      {"first_seed", first_seed},
+                      {"objective", objective},
+                      {"dimension", dimension},
+                      {"objective_settings", settings},
+                      {"optimizer_options", resolved},
+                      {"targets", target_text}};
+  if (!variants.empty()) j["variants"] = variants;
+  return j;
+}
+
+optimizers::OptimizerSpec CampaignConfig::Spec(const std::string& name) const {
+  const auto it = variants.find(name);
+  return {name, it == variants.end() ? "" : it->second};
 }
 
 ReportSpec ReportSpecOf(const CampaignConfig& config, objective::Sense sense) {
@@ -78,7 +87,7 @@ ReportSpec ReportSpecOf(const CampaignConfig& config, objective::Sense sense) {
 std::vector<std::string> CampaignWarnings(const CampaignConfig& config) {
   std::vector<std::string> warnings;
   for (const auto& name : config.optimizers) {
-    const auto optimizer = optimizers::MakeOptimizer(name, config.optimizer_settings);
+    const auto optimizer = optimizers::MakeOptimizer(config.Spec(name), config.optimizer_settings);
     if (auto w = optimizers::TinyBudgetWarning(*optimizer, config.dimension, config.budget))
       warnings.push_back(*w);
   }
@@ -145,8 +154,11 @@ std::optional<std::vector<std::string>> ExtendedOptimizers(const nlohmann::json&
   for (auto* rest : {&old_rest, &new_rest}) {
     rest->erase("optimizers");
     rest->erase("optimizer_options");
+    rest->erase("variants");
   }
   if (old_rest != new_rest) return std::nullopt;
+  const nlohmann::json old_variants = recorded.value("variants", nlohmann::json::object());
+  const nlohmann::json new_variants = extended.value("variants", nlohmann::json::object());
   const nlohmann::json& old_names = recorded["optimizers"];
   const nlohmann::json& new_names = extended["optimizers"];
   const nlohmann::json& old_options = recorded["optimizer_options"];
@@ -159,6 +171,9 @@ std::optional<std::vector<std::string>> ExtendedOptimizers(const nlohmann::json&
     if (std::find(new_names.begin(), new_names.end(), name) == new_names.end()) return std::nullopt;
     const std::string key = name.get<std::string>();
     if (old_options.value(key, nlohmann::json()) != new_options.value(key, nlohmann::json()))
+      return std::nullopt;
+    // A recorded variant keeps its base (and an optimizer stays no variant).
+    if (old_variants.value(key, nlohmann::json()) != new_variants.value(key, nlohmann::json()))
       return std::nullopt;
   }
   std::vector<std::string> added;
@@ -212,7 +227,12 @@ ResolvedCampaign ResolveCampaign(const CampaignSpec& spec) {
   using objective::FieldError;
   if (spec.optimizers.empty())
     throw FieldError("optimizers", "", "a,b,c", " is empty: expected a,b,c");
-  config.optimizers = spec.optimizers;
+  config.optimizers.clear();
+  for (const auto& item : spec.optimizers) {
+    const optimizers::OptimizerSpec parsed = optimizers::ParseOptimizerSpec(item);
+    config.optimizers.push_back(parsed.name);
+    if (parsed.IsVariant()) config.variants[parsed.name] = parsed.base;
+  }
   const std::string budget = std::to_string(spec.budget), seeds = std::to_string(spec.seeds);
   if (spec.budget < 1)
     throw FieldError("budget", budget, ">= 1", " " + budget + " is invalid: expected >= 1");
@@ -245,11 +265,15 @@ ResolvedCampaign ResolveCampaign(const CampaignSpec& spec) {
     config.targets = objective::ObjectiveNamed(config.objective).default_targets;
   }
   CheckNoRepeats(config.optimizers, "optimizers");
+  std::vector<std::string> items;
+  for (const auto& name : config.optimizers) items.push_back(config.Spec(name).Text());
   try {
     optimizers::CheckOptimizerSettings(
-        config.optimizers, config.optimizer_settings, config.dimension,
+        items, config.optimizer_settings, config.dimension,
         std::make_pair(resolved.objective.name, resolved.objective.objectives));
     resolved.config_json = config.ToJson();
+  } catch (const InputError&) {
+    throw;  // with its field
   } catch (const std::invalid_argument& e) {
     throw InputError(e.what());
   }

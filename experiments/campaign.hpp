@@ -18,6 +18,7 @@
 #include "objective/objective_factory.hpp"
 #include "objective/problem.hpp"
 #include "optimizers/optimizer.hpp"
+#include "optimizers/registry.hpp"
 #include "results/folder_identity.hpp"
 #include "results/reporter.hpp"
 #include "results/run_folder.hpp"
@@ -34,7 +35,10 @@ inline constexpr std::uint64_t kDefaultFirstSeed = 1;
 
 // Everything that determines a campaign's records (its identity for resuming).
 struct CampaignConfig {
+  // The optimizers' names (a variant's NAME, not NAME=BASE).
   std::vector<std::string> optimizers = kDefaultOptimizers;
+  // The named variants among them: NAME -> BASE (optimizers::OptimizerSpec).
+  std::map<std::string, std::string> variants;
   long budget = kDefaultBudget;
   // Repetitions; repetition i (0-based) runs every optimizer with seed first_seed + i.
   int seeds = kDefaultSeeds;
@@ -47,8 +51,12 @@ struct CampaignConfig {
   // Fitness targets for success rates / ECDFs (in the problem's sense).
   std::vector<double> targets;
 
-  // The canonical JSON of the configuration, with every optimizer's options resolved.
+  // The canonical JSON of the configuration, with every optimizer's options resolved (a
+  // variant's under its own keys, optimizers::RecordedOptions), and "variants" (NAME -> BASE)
+  // when it has any.
   nlohmann::json ToJson() const;
+  // The optimizer list item of one of its optimizers (a variant with its base).
+  optimizers::OptimizerSpec Spec(const std::string& name) const;
 };
 
 // The report spec of a configuration (what results::ReadReportSpec gives for its manifest).
@@ -109,7 +117,8 @@ class CampaignObserver {
 
 // A campaign to run: what the compare command's options say, as values.
 struct CampaignSpec {
-  // Registry names or A>B chains, each listed once.
+  // Registry names, A>B chains or named variants NAME=BASE (optimizers::OptimizerSpec), each
+  // name listed once.
   std::vector<std::string> optimizers = kDefaultOptimizers;
   // Evaluations per run, >= 1.
   long budget = kDefaultBudget;
@@ -204,6 +213,10 @@ struct CampaignOutcome {
   std::string previous_failure;
   // The optimizers this call added to the campaign it resumed (CampaignSpec::extend).
   std::vector<std::string> extended_with;
+  // Against a reference field (RunReferenceCampaign): its name, and the optimizers asked for that
+  // it already held with the same options (they ran nothing); "" and empty otherwise.
+  std::string reference;
+  std::vector<std::string> in_reference;
 };
 
 // The compare command as a library call: resolves the spec, builds the objective, decides the

@@ -132,9 +132,15 @@ optimizers::RunResult ExternalRun::Record(const optimizers::OptionValues& option
   result.wall_time_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
   result.evaluation_time_s = wrapper.EvaluationSeconds();
-  const RunDescription run{
-      name_, options, problem_.Name(), problem_.Dimension(), ObjectiveSettingsText(problem_),
-      seed_, budget_, threads_};
+  const RunDescription run{name_,
+                           options,
+                           problem_.Name(),
+                           problem_.Dimension(),
+                           ObjectiveSettingsText(problem_),
+                           seed_,
+                           budget_,
+                           threads_,
+                           ""};
   RecordRun(folder_, problem_, run, trace_, result, ContextBlock(command));
   recorded_ = true;
 

@@ -79,7 +79,8 @@ OptimizeOutcome Run(const OptimizeSpec& spec, const objective::Problem& problem,
                              spec.recorded_settings.value_or(settings_text),
                              spec.seed,
                              spec.budget,
-                             spec.threads};
+                             spec.threads,
+                             ""};
     RecordRun(spec.out, problem, run, trace, outcome.result, ContextBlock(spec.command));
   }
   return outcome;

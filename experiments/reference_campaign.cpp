@@ -33,6 +33,7 @@ void CheckSameConfiguration(const std::string& name, const Json& field, const Js
   for (Json* j : {&a, &b}) {
     j->erase("optimizers");
     j->erase("optimizer_options");
+    j->erase("variants");
   }
   std::vector<std::string> keys;
   for (const Json* j : {&a, &b})
@@ -66,7 +67,8 @@ void CheckSameConfiguration(const std::string& name, const Json& field, const Js
 
 }  // namespace
 
-CampaignSpec ReferenceCampaignSpec(const Json& field, CampaignSpec spec) {
+CampaignSpec ReferenceCampaignSpec(const Json& field, CampaignSpec spec,
+                                   std::vector<std::string>* in_field) {
   results::CheckArchive(field, "the reference field");
   const std::string name = field["name"].get<std::string>();
   const Json& config = field["manifest"]["config"];
@@ -84,26 +86,47 @@ CampaignSpec ReferenceCampaignSpec(const Json& field, CampaignSpec spec) {
   }
   const ResolvedCampaign mine = ResolveCampaign(spec);
   CheckSameConfiguration(name, config, mine.config_json);
-  // An optimizer the field ran must run with the field's options (it is not rerun).
+  // An optimizer the field ran must run with the field's options (it is not rerun); another
+  // configuration of it joins as a named variant.
   const Json field_options = config.value("optimizer_options", Json::object());
   const Json my_options = mine.config_json.value("optimizer_options", Json::object());
-  std::vector<std::string> names;
-  for (const auto& n : config["optimizers"]) names.push_back(n.get<std::string>());
-  for (const auto& optimizer : spec.optimizers) {
-    if (std::find(names.begin(), names.end(), optimizer) != names.end()) {
-      if (field_options.value(optimizer, Json()) != my_options.value(optimizer, Json())) {
-        throw InputError("optimizers", optimizer, "the field's options",
-                         "optimizers item '" + optimizer + "' is in reference '" + name +
-                             "' with options " + field_options.value(optimizer, Json()).dump() +
-                             ", this campaign gives it " +
-                             my_options.value(optimizer, Json()).dump() +
-                             ": expected the field's options (or another name)");
-      }
+  const Json field_variants = config.value("variants", Json::object());
+  const Json my_variants = mine.config_json.value("variants", Json::object());
+  std::vector<std::string> names, items;
+  for (const auto& n : config["optimizers"]) {
+    names.push_back(n.get<std::string>());
+    const Json base = field_variants.value(names.back(), Json());
+    items.push_back(base.is_string() ? names.back() + "=" + base.get<std::string>() : names.back());
+  }
+  if (in_field) in_field->clear();
+  for (const auto& item : spec.optimizers) {
+    const optimizers::OptimizerSpec parsed = optimizers::ParseOptimizerSpec(item);
+    const std::string& optimizer = parsed.name;
+    if (std::find(names.begin(), names.end(), optimizer) == names.end()) {
+      names.push_back(optimizer);
+      items.push_back(item);
       continue;
     }
-    names.push_back(optimizer);
+    const Json theirs = field_options.value(optimizer, Json());
+    const Json ours = my_options.value(optimizer, Json());
+    const Json their_base = field_variants.value(optimizer, Json());
+    const Json our_base = my_variants.value(optimizer, Json());
+    if (theirs != ours || their_base != our_base) {
+      const std::string runs = parsed.Runs();
+      throw InputError(
+          "optimizers", optimizer, "the field's options, or a variant with a new name",
+          "optimizers item '" + item + "' is in reference '" + name + "'" +
+              (their_base != our_base
+                   ? " as another optimizer (" +
+                         (their_base.is_string() ? their_base.get<std::string>() : optimizer) + ")"
+                   : " with options " + theirs.dump() + ", this campaign gives it " + ours.dump()) +
+              ": expected the field's options, or a variant with a new name to place another "
+              "configuration (NAME=" +
+              runs + " with the settings NAME.KEY)");
+    }
+    if (in_field) in_field->push_back(optimizer);
   }
-  spec.optimizers = names;
+  spec.optimizers = items;
   spec.extend = true;
   return spec;
 }
@@ -116,7 +139,8 @@ CampaignOutcome RunReferenceCampaign(const std::string& reference, const Campaig
                      "field; give a new --out");
   }
   const Json field = results::ReadReferenceField(reference);
-  const CampaignSpec extended = ReferenceCampaignSpec(field, spec);
+  std::vector<std::string> in_field;
+  const CampaignSpec extended = ReferenceCampaignSpec(field, spec, &in_field);
   const std::string name = field["name"].get<std::string>();
   if (fs::exists(results::ManifestPath(spec.out))) {
     const Json manifest = results::ReadManifest(spec.out);
@@ -132,7 +156,10 @@ CampaignOutcome RunReferenceCampaign(const std::string& reference, const Campaig
   } else {
     results::MaterializeArchive(field, spec.out);
   }
-  return RunCampaign(extended, observer);
+  CampaignOutcome outcome = RunCampaign(extended, observer);
+  outcome.reference = name;
+  outcome.in_reference = in_field;
+  return outcome;
 }
 
 std::vector<ReferenceRerun> CheckReferenceRuns(const Json& field,

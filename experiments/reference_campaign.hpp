@@ -15,15 +15,20 @@ namespace gaitopt::experiments {
 
 // The campaign that adds spec's optimizers to the reference field `field` (an archive): the
 // field's optimizers then spec's new ones, extend on, the field's targets unless spec gives its
-// own. Throws objective::InputError naming the first difference when spec's configuration (its
-// budget, seeds, first seed, objective, dimension, settings, or the options of an optimizer the
-// field ran) is not the field's.
-CampaignSpec ReferenceCampaignSpec(const nlohmann::json& field, CampaignSpec spec);
+// own. An optimizer of spec that the field holds with the same options (and the same base, for a
+// variant) runs nothing: its name goes to *in_field (when not null). Throws
+// objective::InputError naming the first difference when spec's configuration (its budget,
+// seeds, first seed, objective, dimension, settings) is not the field's, or when spec gives an
+// optimizer of the field other options or another base (a variant with a new name places another
+// configuration).
+CampaignSpec ReferenceCampaignSpec(const nlohmann::json& field, CampaignSpec spec,
+                                   std::vector<std::string>* in_field = nullptr);
 
 // Runs spec's optimizers against the reference field `reference` (a shipped field's name or an
 // archive's path): materializes the field into spec.out when it holds no campaign yet (a folder
 // that already holds this field's campaign is resumed), then RunCampaign with
-// ReferenceCampaignSpec. The same resume, records, threads and reports as any campaign.
+// ReferenceCampaignSpec. The same resume, records, threads and reports as any campaign; the
+// outcome names the field (reference) and spec's optimizers it already held (in_reference).
 CampaignOutcome RunReferenceCampaign(const std::string& reference, const CampaignSpec& spec,
                                      CampaignObserver* observer = nullptr);
 

@@ -130,14 +130,13 @@ const Registered& Find(const std::string& name) {
 
 }  // namespace
 
-const std::vector<OptimizerEntry>& Registry() {
-  static std::vector<OptimizerEntry> entries;
+std::vector<OptimizerEntry> Registry() {
+  // A copy taken under the lock: a registration on another thread never changes what a caller
+  // holds.
+  std::vector<OptimizerEntry> entries;
+  for (const auto& r : Table()) entries.push_back(r.entry);
   std::lock_guard<std::mutex> lock(UserMutex());
-  if (entries.size() != Table().size() + UserTable().size()) {
-    entries.clear();
-    for (const auto& r : Table()) entries.push_back(r.entry);
-    for (const auto& r : UserTable()) entries.push_back(r.entry);
-  }
+  for (const auto& r : UserTable()) entries.push_back(r.entry);
   return entries;
 }
 
@@ -176,6 +175,97 @@ std::unique_ptr<Optimizer> MakeOptimizer(const std::string& spec, const OptionVa
                                  ApplyFields("chain", ChainFields(), settings));
 }
 
+namespace {
+
+bool IsChain(const std::string& runs) { return runs.find('>') != std::string::npos; }
+
+// The prefix of a variant's settings that its base takes in their place: "small." -> "cmaes." for
+// a plain base, "v." -> "" for a chain (its keys already name the chain's parts).
+std::pair<std::string, std::string> VariantPrefixes(const OptimizerSpec& spec) {
+  return {spec.name + ".", IsChain(spec.base) ? "" : spec.base + "."};
+}
+
+}  // namespace
+
+OptimizerSpec ParseOptimizerSpec(const std::string& item) {
+  const auto eq = item.find('=');
+  if (eq == std::string::npos) return {item, ""};
+  OptimizerSpec spec{item.substr(0, eq), item.substr(eq + 1)};
+  auto refuse = [&](const std::string& expected, const std::string& why) {
+    return objective::InputError(
+        "optimizers", item, expected,
+        "optimizers item '" + item + "' " + why + ": expected " + expected);
+  };
+  const std::string kNameExpected =
+      "NAME=BASE with NAME of letters, digits, '_', '-' and '.' (not first) that no optimizer has";
+  const std::string& name = spec.name;
+  if (name.empty() || name[0] == '.' ||
+      name.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_-.") !=
+          std::string::npos) {
+    throw refuse(kNameExpected, "names a variant '" + name + "' that is not a valid name");
+  }
+  if (spec.base.empty()) throw refuse("NAME=BASE with BASE an optimizer or A>B", "has no base");
+  if (spec.base.find('=') != std::string::npos)
+    throw refuse("NAME=BASE with BASE an optimizer or A>B", "has a variant as its base");
+  bool taken = name == "chain";
+  std::lock_guard<std::mutex> lock(UserMutex());
+  auto clashes = [&](const std::string& other) {
+    return other == name || other.rfind(name + ".", 0) == 0;
+  };
+  for (const auto& r : Table()) taken = taken || clashes(r.entry.name);
+  for (const auto& r : UserTable()) taken = taken || clashes(r.entry.name);
+  if (taken) {
+    throw refuse(kNameExpected, "gives its variant the name '" + name +
+                                    "', which is an optimizer's (or starts their names)");
+  }
+  return spec;
+}
+
+std::vector<std::string> OptimizerNames(const std::vector<std::string>& items) {
+  std::vector<std::string> names;
+  for (const auto& item : items) names.push_back(ParseOptimizerSpec(item).name);
+  return names;
+}
+
+OptionValues SettingsFor(const OptimizerSpec& spec, const OptionValues& settings) {
+  if (!spec.IsVariant()) return settings;
+  const auto [mine, theirs] = VariantPrefixes(spec);
+  OptionValues out;
+  for (const auto& [key, value] : settings)
+    if (key.rfind(mine, 0) == 0) out.emplace_back(theirs + key.substr(mine.size()), value);
+  return out;
+}
+
+OptionValues RecordedOptions(const OptimizerSpec& spec, const OptionValues& options) {
+  if (!spec.IsVariant()) return options;
+  const auto [mine, theirs] = VariantPrefixes(spec);
+  OptionValues out;
+  for (const auto& [key, value] : options) {
+    const bool ours = key.rfind(theirs, 0) == 0;
+    out.emplace_back(mine + (ours ? key.substr(theirs.size()) : key), value);
+  }
+  return out;
+}
+
+std::unique_ptr<Optimizer> MakeOptimizer(const OptimizerSpec& spec, const OptionValues& settings) {
+  if (!spec.IsVariant()) return MakeOptimizer(spec.name, settings);
+  try {
+    return MakeOptimizer(spec.base, SettingsFor(spec, settings));
+  } catch (const objective::InputError& e) {
+    // An error of one of the variant's options: said with the variant's key.
+    const auto [mine, theirs] = VariantPrefixes(spec);
+    const std::string field = e.field();
+    if (field.empty() || field.rfind(theirs, 0) != 0 || field.find('.') == std::string::npos) throw;
+    const std::string renamed = mine + field.substr(theirs.size());
+    const std::string message = e.what();
+    std::string text = message;
+    for (size_t at = text.find(field); at != std::string::npos;
+         at = text.find(field, at + renamed.size()))
+      text.replace(at, field.size(), renamed);
+    throw objective::InputError(renamed, e.value(), e.expected(), text);
+  }
+}
+
 void CheckOptimizerSettings(const std::vector<std::string>& specs, const OptionValues& settings,
                             std::optional<int> dimension,
                             std::optional<std::pair<std::string, int>> objective) {
@@ -185,7 +275,13 @@ void CheckOptimizerSettings(const std::vector<std::string>& specs, const OptionV
   };
   for (const auto& [key, value] : settings) {
     bool used = false;
-    for (const auto& spec : specs) {
+    for (const auto& item : specs) {
+      const OptimizerSpec parsed = ParseOptimizerSpec(item);
+      if (parsed.IsVariant()) {
+        used = used || owns(parsed.name, key);
+        continue;
+      }
+      const std::string& spec = parsed.name;
       const auto gt = spec.find('>');
       if (gt == std::string::npos ? owns(spec, key)
                                   : owns("chain", key) || owns(spec.substr(0, gt), key) ||
@@ -200,8 +296,9 @@ void CheckOptimizerSettings(const std::vector<std::string>& specs, const OptionV
                                   "); keys start with sim., objective., or an optimizer's name");
     }
   }
-  for (const auto& spec : specs) {
-    const auto optimizer = MakeOptimizer(spec, settings);  // validates keys and values
+  for (const auto& item : specs) {
+    // validates keys and values
+    const auto optimizer = MakeOptimizer(ParseOptimizerSpec(item), settings);
     if (objective) {
       if (auto problem = ObjectivesError(*optimizer, objective->first, objective->second))
         throw objective::InputError(*problem);

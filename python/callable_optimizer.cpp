@@ -16,6 +16,7 @@
 #include "objective/registry.hpp"
 #include "optimizers/registry.hpp"
 #include "python/budget.hpp"
+#include "python/conversions.hpp"
 
 namespace gaitopt::python {
 
@@ -108,11 +109,21 @@ class PythonOptimizer : public optimizers::Optimizer {
 
 }  // namespace
 
-std::vector<std::string> OptimizerNames(const py::sequence& optimizers) {
+std::vector<std::string> OptimizerNames(
+    const py::sequence& optimizers, std::vector<std::pair<std::string, std::string>>* settings) {
   std::vector<std::string> names;
   for (const py::handle item : optimizers) {
     if (py::isinstance<py::str>(item)) {
       names.push_back(item.cast<std::string>());
+    } else if (settings && py::isinstance<py::tuple>(item) && py::len(item) == 3 &&
+               py::isinstance<py::str>(item[py::int_(0)]) &&
+               py::isinstance<py::str>(item[py::int_(1)]) &&
+               py::isinstance<py::dict>(item[py::int_(2)])) {
+      const py::tuple triple = py::reinterpret_borrow<py::tuple>(item);
+      const std::string name = triple[0].cast<std::string>();
+      names.push_back(name + "=" + triple[1].cast<std::string>());
+      for (const auto& [key, value] : triple[2].cast<py::dict>())
+        settings->emplace_back(name + "." + std::string(py::str(key)), SettingText(value));
     } else if (py::isinstance<py::tuple>(item) && py::len(item) == 2 &&
                py::isinstance<py::str>(item[py::int_(0)])) {
       const py::tuple pair = py::reinterpret_borrow<py::tuple>(item);
@@ -120,7 +131,8 @@ std::vector<std::string> OptimizerNames(const py::sequence& optimizers) {
       UsePythonOptimizer(names.back(), pair[1]);
     } else {
       throw py::type_error("optimizers item " + std::string(py::repr(item)) +
-                           ": expected a name (str) or a (name, f) pair with f(budget, seed)");
+                           ": expected a name (str), a (name, f) pair with f(budget, seed) or a "
+                           "(name, base, options) variant");
     }
   }
   return names;

@@ -8,10 +8,14 @@
 
 namespace gaitopt::python {
 
-// The optimizer names of compare's or sweep's `optimizers`: each item a name of the registry
-// (str) or a (name, f) pair, which makes `name` an optimizer that runs f(budget, seed) (see
-// UsePythonOptimizer). Raises TypeError for another item.
-std::vector<std::string> OptimizerNames(const pybind11::sequence& optimizers);
+// The optimizer list items of compare's or sweep's `optimizers`: each item a name of the registry
+// or an A>B chain or "NAME=BASE" (str); a (name, f) pair, which makes `name` an optimizer that
+// runs f(budget, seed) (see UsePythonOptimizer); or a (name, base, options) triple, the named
+// variant "name=base" whose options (a dict KEY: value) are appended to `settings` as
+// "name.KEY". Raises TypeError for another item.
+std::vector<std::string> OptimizerNames(
+    const pybind11::sequence& optimizers,
+    std::vector<std::pair<std::string, std::string>>* settings = nullptr);
 
 // Makes `name` an optimizer of the registry (optimizers::RegisterOptimizer, once per name) whose
 // run calls f(budget, seed): budget a gaitopt.Budget over the run's BudgetedProblem (the

@@ -14,7 +14,10 @@ EvaluationDict = Dict[str, Union[float, bool, str]]
 EvaluationColumns = Dict[str, npt.NDArray[Any]]
 # An optimizer of compare() or sweep(): a registry name, or (name, f) with f(budget, seed) a
 # Python function that evaluates through the Budget it is given.
-OptimizerItem = Union[str, Tuple[str, Callable[["Budget", int], Any]]]
+# A name, an A>B chain or a variant 'NAME=BASE' (str); a (name, f) Python optimizer; or a named
+# variant (name, base, options): base run under name with these options.
+OptimizerItem = Union[str, Tuple[str, Callable[["Budget", int], Any]],
+                      Tuple[str, str, Dict[str, Union[float, int, str]]]]
 
 __version__: str
 ode_version: str
@@ -168,7 +171,9 @@ def compare(optimizers: Sequence[OptimizerItem], problem: Problem, budget: int, 
     **{'ssga.population': 20}); extend=True adds optimizers to the campaign in out, keeping its
     runs; reference='NAME' (or an archive's path) starts out as that reference field and runs
     only the optimizers it lacks. An item ('mine', f) runs f(budget, seed) as an optimizer of
-    the campaign on every seed (records, resume, threads for evaluate_batch, reports).
+    the campaign on every seed (records, resume, threads for evaluate_batch, reports); an item
+    ('small', 'cmaes', {'sigma0': 0.1}) (or 'small=cmaes' with **{'small.sigma0': 0.1}) runs
+    cmaes under the name small with its own options, beside cmaes.
     Ctrl-C: KeyboardInterrupt, the manifest says "interrupted"."""
 
 def landscape(problems: Sequence[Problem], out: str, *, points: int = 500, seeds: int = 1,

@@ -137,9 +137,11 @@ void BindRuns(py::module_& m) {
          const std::string& out, std::uint64_t first_seed, int threads, bool fresh, bool extend,
          std::optional<std::vector<double>> targets, std::optional<std::string> reference,
          const py::kwargs& options) {
+        std::vector<std::pair<std::string, std::string>> variant_settings;
         experiments::CampaignSpec spec =
-            CampaignSpecOf(OptimizerNames(optimizers), *problem, budget, seeds, out, first_seed,
-                           threads, fresh, targets, options);
+            CampaignSpecOf(OptimizerNames(optimizers, &variant_settings), *problem, budget, seeds,
+                           out, first_seed, threads, fresh, targets, options);
+        for (auto& setting : variant_settings) spec.settings.push_back(setting);
         spec.extend = extend;
         spec.command = {"python: gaitopt.compare", out};
         std::atomic<bool> stop{false};
@@ -175,7 +177,10 @@ void BindRuns(py::module_& m) {
       "evaluates through the gaitopt.Budget it is given (evaluate, cost, evaluate_batch: the\n"
       "batch on the campaign's threads) until it returns or the budget ends, runs as a built-in\n"
       "does, on every seed, with the same records, resume and reports; f's module and name are\n"
-      "recorded as the option NAME.function. The same name with another f is refused on resume.\n\n"
+      "recorded as the option NAME.function. The same name with another f is refused on resume.\n"
+      "An item may also be a named variant: 'NAME=BASE' (options as **{'NAME.KEY': v}) or a\n"
+      "(name, base, options) triple, ('small', 'cmaes', {'sigma0': 0.1}): base runs under name\n"
+      "with these options from its defaults, beside base itself.\n\n"
       ">>> import os, tempfile\n"
       ">>> out = os.path.join(tempfile.mkdtemp(), 'c')\n"
       ">>> sphere = gaitopt.TestProblem('sphere', dim=5)\n"
@@ -204,8 +209,11 @@ void BindRuns(py::module_& m) {
         experiments::SweepSpec spec;
         spec.param = param;
         spec.values = experiments::ParseSweepValues(SweepValuesText(values), range, log);
-        spec.campaign = CampaignSpecOf(OptimizerNames(optimizers), *problem, budget, seeds, out,
-                                       first_seed, threads, fresh, targets, options, param);
+        std::vector<std::pair<std::string, std::string>> variant_settings;
+        spec.campaign =
+            CampaignSpecOf(OptimizerNames(optimizers, &variant_settings), *problem, budget, seeds,
+                           out, first_seed, threads, fresh, targets, options, param);
+        for (auto& setting : variant_settings) spec.campaign.settings.push_back(setting);
         spec.campaign.command = {"python: gaitopt.sweep", param, out};
         std::atomic<bool> stop{false};
         spec.campaign.stop = &stop;

@@ -38,7 +38,9 @@ void ExportIoh(const std::string& out, const ReportSpec& spec, const std::vector
     info << "suite = \"gaitopt\", funcId = 1, funcName = \"" << spec.objective
          << "\", DIM = " << spec.dimension << ", maximization = \"" << (maximize ? 'T' : 'F')
          << "\", algId = \"" << name << "\", algInfo = \"gaitopt " << version
-         << ", best feasible value\"\n%\n"
+         << ", best feasible value"
+         << (spec.variants.count(name) ? ", a variant of " + spec.variants.at(name) : "")
+         << "\"\n%\n"
          << data_dir << "/" << dat_name;
     for (const RunRecord* r : mine) {
       dat << "\"function evaluation\" \"current f(x)\" \"best-so-far f(x)\" \"current af(x)+b\" "

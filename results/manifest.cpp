@@ -169,6 +169,21 @@ ReportSpec ReadReportSpec(const std::string& out) {
                         "in length");
     }
   }
+  if (c.contains("variants")) {
+    for (const auto& [name, base] : RecordField(c, "variants", V::object, path).items()) {
+      if (!base.is_string() || base.get<std::string>().empty())
+        throw RecordError(path.string() + ": config.variants." + name + " is " + base.dump());
+      spec.variants[name] = base.get<std::string>();
+    }
+  }
+  if (manifest.contains("reference")) {
+    const nlohmann::json& reference = RecordField(manifest, "reference", V::object, path);
+    spec.reference = RecordField(reference, "name", V::string, path).get<std::string>();
+    // The field's optimizers (a folder materialized by gaitopt 0.2 records none).
+    for (const auto& name : reference.value("optimizers", nlohmann::json::array()))
+      if (name.is_string()) spec.reference_optimizers.push_back(name.get<std::string>());
+    spec.reference_runs = reference.value("runs", 0L);
+  }
   if (manifest.contains("controls")) {
     for (const auto& name : RecordField(manifest, "controls", V::array, path)) {
       if (!name.is_string() || name.get<std::string>().empty())

@@ -107,7 +107,10 @@ void MaterializeArchive(const Json& archive, const std::string& out) {
   Json manifest = archive["manifest"];
   manifest["status"] = "complete";
   manifest["sessions"] = Json::array();
-  manifest["reference"] = {{"name", name}, {"command", archive.value("command", "")}};
+  manifest["reference"] = {{"name", name},
+                           {"command", archive.value("command", "")},
+                           {"optimizers", manifest["config"].value("optimizers", Json::array())},
+                           {"runs", archive["runs"].size()}};
   WriteFileAtomically(ManifestPath(out), manifest.dump(2) + "\n");
 }
 

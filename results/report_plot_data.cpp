@@ -122,8 +122,19 @@ void AddReportCurves(const ReportSpec& spec, const std::vector<RunRecord>& runs,
   ReportSpec hypervolume_spec;
   if (spec.objectives.size() == 2)
     std::tie(hypervolume_spec, hypervolume_runs) = HypervolumeView(spec, runs);
+  // The reference field's archived runs (its header) and which optimizers are this campaign's.
+  if (!spec.reference.empty()) {
+    data["reference"] = {{"name", spec.reference},
+                         {"optimizers", spec.reference_optimizers.size()},
+                         {"runs", spec.reference_runs}};
+  }
   for (size_t k = 0; k < names.size(); ++k) {
     Json& o = data["optimizers"][k];
+    if (!spec.reference.empty()) {
+      const auto& field = spec.reference_optimizers;
+      o["mine"] = std::find(field.begin(), field.end(), names[k]) == field.end();
+    }
+    if (spec.variants.count(names[k])) o["base"] = spec.variants.at(names[k]);
     const std::vector<const RunRecord*> mine = RunsOf(runs, names[k]);
     std::vector<long> used;
     for (const RunRecord* r : mine) used.push_back(r->evaluations);

@@ -203,8 +203,11 @@ std::string ConfigurationHtml(const Json& manifest, const ReportSpec& spec) {
       << "</dl>\n";
   std::string options;
   const Json optimizer_options = config.value("optimizer_options", Json::object());
+  const Json variants = config.value("variants", Json::object());
   for (const auto& [name, of_optimizer] : optimizer_options.items()) {
-    options += name + "\n";
+    const Json base = variants.value(name, Json());
+    options +=
+        name + (base.is_string() ? " (a variant of " + base.get<std::string>() + ")" : "") + "\n";
     for (const auto& [key, value] : of_optimizer.items())
       options += "  " + key + " = " + Recorded(value) + "\n";
   }

@@ -132,23 +132,26 @@ nlohmann::json RunJson(const RunDescription& run, const optimizers::RunResult& r
   for (const auto& [k, v] : run.options) options[k] = v;
   nlohmann::json settings = nlohmann::json::object();
   for (const auto& [k, v] : run.objective_settings) settings[k] = v;
-  return {{"optimizer", run.optimizer},
-          {"options", options},
-          {"objective", run.objective},
-          {"dimension", run.dimension},
-          {"objective_settings", settings},
-          {"seed", run.seed},
-          {"budget", run.budget},
-          {"threads", run.threads},
-          {"evaluations", result.evaluations},
-          {"termination", optimizers::TerminationName(result.termination)},
-          {"message", result.message},
-          {"best_value", JsonNumber(result.best.value)},
-          {"best_feasible_value",
-           result.best_feasible ? JsonNumber(result.best_feasible->value) : nlohmann::json()},
-          {"wall_time_s", result.wall_time_s},
-          {"evaluation_time_s", result.evaluation_time_s},
-          {"context", context}};
+  nlohmann::json j = {
+      {"optimizer", run.optimizer},
+      {"options", options},
+      {"objective", run.objective},
+      {"dimension", run.dimension},
+      {"objective_settings", settings},
+      {"seed", run.seed},
+      {"budget", run.budget},
+      {"threads", run.threads},
+      {"evaluations", result.evaluations},
+      {"termination", optimizers::TerminationName(result.termination)},
+      {"message", result.message},
+      {"best_value", JsonNumber(result.best.value)},
+      {"best_feasible_value",
+       result.best_feasible ? JsonNumber(result.best_feasible->value) : nlohmann::json()},
+      {"wall_time_s", result.wall_time_s},
+      {"evaluation_time_s", result.evaluation_time_s},
+      {"context", context}};
+  if (!run.base.empty()) j["base"] = run.base;
+  return j;
 }
 
 std::vector<double> ReadRunBest(const std::string& run_folder) {

@@ -61,6 +61,8 @@ struct RunDescription {
   std::uint64_t seed = 0;
   long budget = 0;
   int threads = 1;
+  // The optimizer a named variant runs (optimizers::OptimizerSpec); "" for no variant.
+  std::string base;
 };
 
 // best.json: the best point (by penalized value) and the best feasible point, with metrics;

@@ -67,6 +67,14 @@ struct ReportSpec {
   // The controls of `summarize --control` (manifest "controls"): every summary rewrites their
   // stats_vs_<control>.csv, so that an extended campaign's stay current.
   std::vector<std::string> controls;
+  // The named variants among the optimizers: NAME -> the optimizer it runs (manifest config
+  // "variants"; optimizers::OptimizerSpec).
+  std::map<std::string, std::string> variants;
+  // The reference field the campaign started as (manifest "reference": its name, the field's
+  // optimizers and its number of archived runs); "", empty and 0 for another campaign.
+  std::string reference;
+  std::vector<std::string> reference_optimizers;
+  long reference_runs = 0;
 };
 
 // An optimizer's name as a file or folder name: a chain's '>' as '+' (names are otherwise

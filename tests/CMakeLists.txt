@@ -54,6 +54,7 @@ add_dependencies(evaluation_stream_test gaitopt)
 # One executable per layer where the libraries are the same (each test executable is a long link
 # under the sanitizers).
 add_gaitopt_test(runners_test experiments/runners_test.cpp experiments/reference_test.cpp
+  experiments/variant_test.cpp
   LIBS gaitopt::experiments LABELS parallel)
 add_gaitopt_test(records_test results/records_test.cpp results/plot_data_test.cpp
   LIBS gaitopt::experiments nlohmann_json::nlohmann_json LABELS parallel)
@@ -66,7 +67,7 @@ add_dependencies(cli_usage_test gaitopt)
 add_gaitopt_test(analysis_cli_test cli/analysis_cli_test.cpp LIBS nlohmann_json::nlohmann_json)
 add_dependencies(analysis_cli_test gaitopt)
 add_gaitopt_test(damaged_records_test results/damaged_records_test.cpp LIBS nlohmann_json::nlohmann_json LABELS parallel)
-add_gaitopt_test(parser_regression_test cli/parser_regression_test.cpp LIBS gaitopt::cli)
+add_gaitopt_test(parser_regression_test cli/parser_regression_test.cpp cli/command_table_test.cpp LIBS gaitopt::cli)
 add_dependencies(damaged_records_test gaitopt)
 add_gaitopt_test(transfer_test experiments/transfer_test.cpp LIBS nlohmann_json::nlohmann_json LABELS parallel)
 add_dependencies(transfer_test gaitopt)

@@ -14,9 +14,16 @@
   var allPositive = kit.allPositive;
   var SHOWN_AT_FIRST = 12;  // more optimizers than this: the best-ranked 10 are shown at first
 
+  // Against a reference field, the optimizers this campaign ran ("mine") are shown at first
+  // whatever their rank, and marked with a star wherever a name is written.
+  var mine = {};
+  optimizers.forEach(function (o) { if (o.mine) mine[o.name] = true; });
   var shown = {};
   names.forEach(function (name, k) {
-    shown[name] = names.length <= SHOWN_AT_FIRST || k < 10;
+    shown[name] = names.length <= SHOWN_AT_FIRST || k < 10 || !!mine[name];
+  });
+  document.querySelectorAll('td.optimizer, th.optimizer').forEach(function (cell) {
+    if (mine[cell.textContent.trim()]) cell.classList.add('gr-mine');
   });
   var charts = {};
 
@@ -25,7 +32,8 @@
       animation: false,
       responsive: true,
       maintainAspectRatio: false,
-      interaction: {mode: 'nearest', intersect: false},
+      // Every shown optimizer at the hovered x (a band's datasets are left out of the list).
+      interaction: {mode: 'index', intersect: false},
       plugins: {
         legend: {display: false},
         tooltip: {

@@ -1,0 +1,55 @@
+// The command table (app/commands.hpp): dispatch, the help index and docs/commands.md's list all
+// come from its rows.
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <regex>
+#include <set>
+#include <sstream>
+#include <string>
+
+#include "app/commands.hpp"
+
+namespace {
+
+using gaitopt::app::Commands;
+
+TEST(CommandTable, NamesAreUniqueAndEachIsFoundAndInTheHelpIndex) {
+  std::set<std::string> names;
+  const std::string usage = gaitopt::app::UsageText();
+  for (const auto& command : Commands()) {
+    EXPECT_TRUE(names.insert(command.name).second) << command.name;
+    ASSERT_NE(command.run, nullptr) << command.name;
+    EXPECT_EQ(gaitopt::app::FindCommand(command.name), &command);
+    EXPECT_NE(usage.find("  " + std::string(command.name) + " "), std::string::npos)
+        << command.name;
+    EXPECT_NE(usage.find(command.summary), std::string::npos) << command.name;
+  }
+  EXPECT_EQ(names.size(), 15u);
+  EXPECT_EQ(gaitopt::app::FindCommand("nosuch"), nullptr);
+  const std::string all = gaitopt::app::CommandNames();
+  EXPECT_EQ(all.rfind("evaluate, optimize, ", 0), 0u) << all;
+  EXPECT_NE(all.find(" or report"), std::string::npos) << all;
+}
+
+TEST(CommandTable, DocsCommandsListsEveryRowAndNoOther) {
+  std::ifstream in(std::string(GAITOPT_SOURCE_DIR) + "/docs/commands.md");
+  std::stringstream text;
+  text << in.rdbuf();
+  const std::string doc = text.str();
+  // Rows "| `NAME` | summary |" of the list.
+  const std::regex row(R"(\| `([a-z]+)` \| (.*) \|)");
+  std::set<std::string> listed;
+  for (auto it = std::sregex_iterator(doc.begin(), doc.end(), row); it != std::sregex_iterator();
+       ++it) {
+    const std::string name = (*it)[1];
+    listed.insert(name);
+    const auto* command = gaitopt::app::FindCommand(name);
+    ASSERT_NE(command, nullptr) << "docs/commands.md lists '" << name << "', not a command";
+    EXPECT_EQ((*it)[2].str(), command->summary) << name;
+  }
+  for (const auto& command : Commands())
+    EXPECT_TRUE(listed.count(command.name)) << "docs/commands.md lacks " << command.name;
+}
+
+}  // namespace
