@@ -1,5 +1,5 @@
 add_library(gaitopt_cli STATIC
-  calibrate.cpp cli.cpp commands.cpp compare.cpp evaluate.cpp interrupt.cpp optimize.cpp plot.cpp replay.cpp
+  calibrate.cpp cli.cpp commands.cpp compare.cpp suite.cpp evaluate.cpp interrupt.cpp optimize.cpp plot.cpp replay.cpp
   landscape.cpp reference.cpp report.cpp run_setup.cpp sensitivity.cpp summarize.cpp sweep.cpp transfer.cpp
   view.cpp walk_outputs.cpp)
 add_library(gaitopt::cli ALIAS gaitopt_cli)

@@ -56,12 +56,24 @@ std::string SettingsHelp() {
   return out.str();
 }
 
+namespace {
+
+// The long names of the options of the command being run (one per process: ParseCommandLine
+// fills it), from which ForCommandLine finds the flag that fills a field.
+std::set<std::string>& CommandFlags() {
+  static std::set<std::string> flags;
+  return flags;
+}
+
+}  // namespace
+
 bool ParseCommandLine(int argc, char** argv, const po::options_description& options,
                       const std::string& usage, po::variables_map* vm,
                       const po::positional_options_description* positional,
                       const std::string& extra_help) {
   po::options_description all(options);
   all.add_options()("help,h", "print this help");
+  for (const auto& option : all.options()) CommandFlags().insert(option->long_name());
   try {
     po::command_line_parser parser(argc, argv);
     // No prefix guessing: "--seed" is not silently "--seeds".
@@ -104,17 +116,12 @@ nlohmann::json ParseJson(const std::string& text, const std::string& what) {
 }
 
 std::string ForCommandLine(const objective::InputError& error) {
-  // The fields of the library's specs that are also flags (an underscore is a dash); the
-  // others (a setting key, an optimizer option, a positional folder) keep their names.
-  static const std::set<std::string> kFlags = {
-      "budget",       "threads",   "out",        "seeds",     "optimizers", "points",
-      "trajectories", "levels",    "radius",     "every",     "targets",    "fit",
-      "param",        "params",    "range",      "values",    "run",        "dim",
-      "objective",    "instances", "fps",        "html",      "video",      "gif",
-      "weighted",     "layout",    "first_seed", "reference", "design",     "config"};
-  if (!kFlags.count(error.field())) return error.what();
+  // A spec field is filled by the option of the same name (an underscore is a dash:
+  // first_seed <- --first-seed); a field that no option of this command fills (a setting key,
+  // an optimizer option, a positional folder) keeps its name.
   std::string flag = error.field();
   std::replace(flag.begin(), flag.end(), '_', '-');
+  if (flag.empty() || !CommandFlags().count(flag)) return error.what();
   return error.Renamed("--" + flag);
 }
 

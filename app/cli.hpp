@@ -49,8 +49,9 @@ nlohmann::json ParseJson(const std::string& text, const std::string& what);
 inline constexpr const char* kOptimizerNameHelp =
     "NAME: an optimizer of gaitopt list (gaitopt's own, pagmo.NAME for pagmo2's algorithms, "
     "nlopt.NAME for NLopt's), or a chain A>B";
-// A library error as the command line says it: when the error's field() is a spec field that is
-// also a flag ("budget", "out"), its name at the start of the message becomes the flag
+// A library error as the command line says it: when the error's field() is filled by an option
+// of the command being run (the option table ParseCommandLine read: "budget" by --budget,
+// "first_seed" by --first-seed), its name at the start of the message becomes the flag
 // ("--budget 0 is invalid ..."); other errors are said as they are.
 std::string ForCommandLine(const objective::InputError& error);
 // Checks a genome: `dim` finite values in [0,1]; UsageError naming the bad value otherwise.

@@ -21,6 +21,7 @@ int RunReport(int argc, char** argv);
 int RunTransfer(int argc, char** argv);
 int RunReference(int argc, char** argv);
 int RunLandscape(int argc, char** argv);
+int RunSuite(int argc, char** argv);
 
 const std::vector<Command>& Commands() {
   static const std::vector<Command> table = {
@@ -46,6 +47,8 @@ const std::vector<Command>& Commands() {
       {"reference",
        "the shipped reference fields: list, archive a campaign as one, check it reruns",
        RunReference, false},
+      {"suite", "place optimizers on every problem of the benchmark suite against its fields",
+       RunSuite, true},
       {"landscape", "exploratory landscape features (ELA) of the gait and the test functions",
        RunLandscape, true},
       {"plot", "render the PNG figures of a campaign, sweep, sensitivity or replay folder", RunPlot,

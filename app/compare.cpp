@@ -1,6 +1,7 @@
 // gaitopt compare: the main job. Optimizers x seeds under one budget, records, statistics.
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <condition_variable>
@@ -207,11 +208,15 @@ int RunCompare(int argc, char** argv) {
   const std::string reference = vm.count("reference") ? vm["reference"].as<std::string>() : "";
   if (!reference.empty()) {
     // The field's run shape where the command line gives none.
-    const nlohmann::json field = results::ReadReferenceField(reference);
-    const nlohmann::json& config = field["manifest"]["config"];
-    if (vm["budget"].defaulted()) spec.budget = config.value("budget", spec.budget);
-    if (vm["seeds"].defaulted()) spec.seeds = config.value("seeds", spec.seeds);
-    if (vm["first-seed"].defaulted()) spec.first_seed = config.value("first_seed", spec.first_seed);
+    // The objective and its settings stay the command line's: another one than the field's is
+    // refused, naming it.
+    std::vector<std::string> given = {"objective", "settings"};
+    for (const char* key : {"budget", "seeds", "first-seed"}) {
+      std::string field = key;
+      std::replace(field.begin(), field.end(), '-', '_');
+      if (!vm[key].defaulted()) given.push_back(field);
+    }
+    spec = experiments::WithFieldShape(results::ReadReferenceField(reference), spec, given);
   }
   spec.stop = InterruptFlag();
   // Under mpirun/srun: the pool over every rank (alone: nullptr, a pool of its own).

@@ -7,7 +7,10 @@
 #include "app/cli.hpp"
 #include "app/commands.hpp"
 #include "experiments/external_run.hpp"
+#include "objective/parse.hpp"
 #include "results/campaign_report.hpp"
+#include "results/manifest.hpp"
+#include "results/ranked_table.hpp"
 
 namespace gaitopt::app {
 
@@ -16,13 +19,16 @@ int RunSummarize(int argc, char** argv) {
   options.add_options()("dir", po::value<std::string>()->required(), "DIR: a campaign folder")(
       "control", po::value<std::string>(),
       "NAME: also test NAME against each other optimizer, Holm over those pairs only "
-      "(DIR/stats_vs_NAME.csv)");
+      "(DIR/stats_vs_NAME.csv)")(
+      "targets", po::value<std::string>(),
+      "a,b,...: print the fixed-target view at these targets instead (CSV: optimizer, target, "
+      "runs, successes, median_evaluations, ert) and write nothing");
   po::positional_options_description positional;
   positional.add("dir", 1);
   po::variables_map vm;
   if (argc < 2) throw UsageError("summarize needs a folder: gaitopt summarize DIR (see --help)");
   if (!ParseCommandLine(argc, argv, options,
-                        "Usage: gaitopt summarize DIR [--control NAME]\n"
+                        "Usage: gaitopt summarize DIR [--control NAME | --targets a,b,...]\n"
                         "Rewrites DIR's summary.csv and stats.csv (and ioh/ when present) from "
                         "its finished runs,\nthe external ones recorded with gaitopt.record_run "
                         "included, and prints the ranked table.\nThe runs and the campaign's "
@@ -33,6 +39,17 @@ int RunSummarize(int argc, char** argv) {
   const std::string dir = vm["dir"].as<std::string>();
   if (!std::filesystem::is_directory(dir))
     throw UsageError("'" + dir + "' is not a folder: expected a campaign folder");
+  if (vm.count("targets")) {
+    std::vector<double> targets;
+    for (const auto& item : objective::SplitList(vm["targets"].as<std::string>(), "targets")) {
+      const auto v = objective::ParseReal(item);
+      if (!v) throw UsageError("--targets item '" + item + "' is not a number");
+      targets.push_back(*v);
+    }
+    const results::ReportSpec report = results::ReadReportSpec(dir);
+    std::cout << results::TargetTableCsv(report, results::ReadRuns(dir, report), targets);
+    return 0;
+  }
   std::optional<std::string> control;
   if (vm.count("control")) control = vm["control"].as<std::string>();
   const experiments::RefreshOutcome outcome = experiments::RefreshCampaign(dir, control);

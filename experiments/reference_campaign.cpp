@@ -131,12 +131,37 @@ CampaignSpec ReferenceCampaignSpec(const Json& field, CampaignSpec spec,
   return spec;
 }
 
+CampaignSpec WithFieldShape(const Json& field, CampaignSpec spec,
+                            const std::vector<std::string>& keep) {
+  results::CheckArchive(field, "the reference field");
+  const Json& config = field["manifest"]["config"];
+  const auto kept = [&](const char* key) {
+    return std::find(keep.begin(), keep.end(), key) != keep.end();
+  };
+  if (!kept("budget")) spec.budget = config.value("budget", spec.budget);
+  if (!kept("seeds")) spec.seeds = config.value("seeds", spec.seeds);
+  if (!kept("first_seed")) spec.first_seed = config.value("first_seed", spec.first_seed);
+  if (!kept("objective")) {
+    spec.objective = config.value("objective", spec.objective);
+    spec.dimension = config.value("dimension", 0);
+  }
+  if (kept("settings")) return spec;
+  objective::Settings settings;
+  // value() returns a copy: bind it before iterating, since items() only refers to it.
+  const Json objective_settings = config.value("objective_settings", Json::object());
+  for (const auto& [key, value] : objective_settings.items())
+    if (value.is_string()) settings.emplace_back(key, value.get<std::string>());
+  for (const auto& setting : spec.settings) settings.push_back(setting);
+  spec.settings = settings;
+  return spec;
+}
+
 CampaignOutcome RunReferenceCampaign(const std::string& reference, const CampaignSpec& spec,
                                      CampaignObserver* observer) {
   if (spec.fresh) {
     throw InputError("fresh", "true", "false",
                      "fresh does not apply to a reference campaign: its folder starts as the "
-                     "field; give a new --out");
+                     "field; expected a new out");
   }
   const Json field = results::ReadReferenceField(reference);
   std::vector<std::string> in_field;
@@ -178,20 +203,18 @@ std::vector<ReferenceRerun> CheckReferenceRuns(const Json& field,
     archived[{run["optimizer"].get<std::string>(), run["seed"].get<std::uint64_t>()}] = &run;
   CampaignSpec spec;
   spec.optimizers = optimizers;
-  spec.budget = config.value("budget", 0L);
-  spec.seeds = seeds;
-  spec.first_seed = config.value("first_seed", std::uint64_t{1});
-  spec.objective = config.value("objective", "");
-  spec.dimension = config.value("dimension", 0);
-  // value() returns a copy: bind it before iterating, since items() only refers to it.
-  const Json objective_settings = config.value("objective_settings", Json::object());
   const Json optimizer_options = config.value("optimizer_options", Json::object());
-  for (const auto& [key, value] : objective_settings.items())
-    spec.settings.emplace_back(key, value.get<std::string>());
+  const Json variants = config.value("variants", Json::object());
+  for (auto& item : spec.optimizers) {
+    const Json base = variants.value(item, Json());
+    if (base.is_string()) item += "=" + base.get<std::string>();
+  }
   for (const auto& [optimizer, options] : optimizer_options.items())
     if (std::find(optimizers.begin(), optimizers.end(), optimizer) != optimizers.end())
       for (const auto& [key, value] : options.items())
         spec.settings.emplace_back(key, value.get<std::string>());
+  spec = WithFieldShape(field, spec);
+  spec.seeds = seeds;
   spec.threads = threads;
   spec.out = scratch;
   for (const auto& optimizer : optimizers) {

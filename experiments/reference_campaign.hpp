@@ -24,6 +24,14 @@ namespace gaitopt::experiments {
 CampaignSpec ReferenceCampaignSpec(const nlohmann::json& field, CampaignSpec spec,
                                    std::vector<std::string>* in_field = nullptr);
 
+// The reference defaults: spec with the field's run shape: its budget, seeds, first seed,
+// objective (with its dimension) and objective settings (every one the field records, before
+// spec's own), each but those `keep` names ("budget", "seeds", "first_seed", "objective",
+// "settings"), which stay spec's (and must then be the field's: ReferenceCampaignSpec checks).
+// What compare --reference, suite and a rerun of archived runs start from.
+CampaignSpec WithFieldShape(const nlohmann::json& field, CampaignSpec spec,
+                            const std::vector<std::string>& keep = {});
+
 // Runs spec's optimizers against the reference field `reference` (a shipped field's name or an
 // archive's path): materializes the field into spec.out when it holds no campaign yet (a folder
 // that already holds this field's campaign is resumed), then RunCampaign with

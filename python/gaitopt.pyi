@@ -176,6 +176,21 @@ def compare(optimizers: Sequence[OptimizerItem], problem: Problem, budget: int, 
     cmaes under the name small with its own options, beside cmaes.
     Ctrl-C: KeyboardInterrupt, the manifest says "interrupted"."""
 
+def suite_problems(suite: str = "gait") -> List[Dict[str, str]]:
+    """The problems of a benchmark suite, in order: [{'name', 'reference', 'reason'}].
+
+    >>> [p['name'] for p in gaitopt.suite_problems()][0]
+    'gait'
+    """
+
+def suite(optimizers: Sequence[OptimizerItem], out: str, *,
+          problems: Optional[Sequence[str]] = None, suite: str = "gait", threads: int = 1,
+          **options: Union[float, int, str]) -> Dict[str, Any]:
+    """Places optimizers on every problem of a benchmark suite (`gaitopt suite`): only their
+    runs run, each problem against its shipped field, into out/<problem>; then out/suite.csv,
+    suite_ecdf.csv and suite_score.csv. Returns {'out', 'runs_executed', 'problems',
+    'campaigns', 'table'}."""
+
 def landscape(problems: Sequence[Problem], out: str, *, points: int = 500, seeds: int = 1,
               first_seed: int = 1, design: str = "lhs", threads: int = 1) -> Dict[str, Any]:
     """The landscape features of each problem's samples, as `gaitopt landscape` computes them:

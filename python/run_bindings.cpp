@@ -11,12 +11,14 @@
 #include "experiments/external_run.hpp"
 #include "experiments/optimize.hpp"
 #include "experiments/reference_campaign.hpp"
+#include "experiments/suite.hpp"
 #include "experiments/sweep.hpp"
 #include "experiments/sweep_values.hpp"
 #include "objective/registry.hpp"
 #include "python/callable_optimizer.hpp"
 #include "python/conversions.hpp"
 #include "python/interruptible.hpp"
+#include "results/suite_report.hpp"
 
 namespace gaitopt::python {
 
@@ -244,6 +246,73 @@ void BindRuns(py::module_& m) {
       "(['6', '10'], ['1_6', '2_10', 'sweep.csv', 'sweep.json'])\n"
       ">>> s['csv'].splitlines()[0]\n"
       "'value,optimizer,runs,median,iqr,q25,q75,min,max'");
+
+  m.def(
+      "suite_problems",
+      [](const std::string& suite) {
+        py::list problems;
+        for (const auto& p : experiments::ReadSuite(suite).problems) {
+          py::dict d;
+          d["name"] = p.name;
+          d["reference"] = p.reference;
+          d["reason"] = p.reason;
+          problems.append(d);
+        }
+        return problems;
+      },
+      "suite"_a = experiments::SuiteSpec().suite,
+      "The problems of a benchmark suite (the shipped 'gait', or a suite file's path), in order:\n"
+      "[{'name', 'reference' (the field that defines and holds it), 'reason'}].\n\n"
+      ">>> [p['name'] for p in gaitopt.suite_problems()][0]\n"
+      "'gait'");
+
+  m.def(
+      "suite",
+      [](const py::sequence& optimizers, const std::string& out,
+         std::optional<std::vector<std::string>> problems, const std::string& suite, int threads,
+         const py::kwargs& options) {
+        experiments::SuiteSpec spec;
+        spec.suite = suite;
+        std::vector<std::pair<std::string, std::string>> variant_settings;
+        spec.optimizers = OptimizerNames(optimizers, &variant_settings);
+        for (const auto& [key, value] : options) {
+          const std::string k = py::str(key);
+          if (k.find('.') == std::string::npos)
+            throw py::value_error("option '" + k + "' names no optimizer: expected NAME.KEY");
+          spec.settings.emplace_back(k, SettingText(value));
+        }
+        for (auto& setting : variant_settings) spec.settings.push_back(setting);
+        spec.problems = problems.value_or(std::vector<std::string>{});
+        spec.out = out;
+        spec.threads = threads;
+        spec.command = {"python: gaitopt.suite", out};
+        std::atomic<bool> stop{false};
+        spec.stop = &stop;
+        const experiments::SuiteOutcome outcome =
+            RunInterruptible(stop, [&] { return experiments::RunSuite(spec); });
+        py::dict d;
+        d["out"] = outcome.out;
+        d["runs_executed"] = outcome.runs_executed;
+        py::list names, campaigns;
+        for (size_t i = 0; i < outcome.problems.size(); ++i) {
+          names.append(outcome.problems[i].name);
+          campaigns.append(outcome.campaigns[i].out);
+        }
+        d["problems"] = names;
+        d["campaigns"] = campaigns;
+        d["table"] = results::SuiteTableText(outcome.records, outcome.optimizers);
+        return d;
+      },
+      "optimizers"_a, "out"_a, py::kw_only(), "problems"_a = py::none(),
+      "suite"_a = experiments::SuiteSpec().suite, "threads"_a = 1,
+      "Places optimizers on every problem of a benchmark suite as `gaitopt suite` does: only\n"
+      "their runs run, each problem against its shipped field (its objective, settings,\n"
+      "budget and seeds), into out/<problem> (what compare(reference=...) writes), then the\n"
+      "suite's suite.csv, suite_ecdf.csv and suite_score.csv in out. Items of optimizers as in\n"
+      "compare() (names, variants, (name, f) Python functions); options as NAME.KEY keywords;\n"
+      "problems: a subset by name (suite_problems()). The same call resumes. Returns {'out',\n"
+      "'runs_executed', 'problems', 'campaigns' (their folders), 'table' (the ranks, medians and\n"
+      "Friedman test as text)}. ValueError for an unknown problem or optimizer (nothing runs).");
 }
 
 }  // namespace gaitopt::python

@@ -76,15 +76,15 @@ nlohmann::json PrepareResultFolder(std::string* out, const nlohmann::json& ident
                          "out '" + *out + "' holds a " + kind.what +
                              " with a different configuration in " + path.string() + " (" +
                              ConfigDifference(old_identity, identity) +
-                             "): use the same options to resume it, another --out, or --fresh to "
-                             "start afresh in a new folder next to it");
+                             "): expected the same configuration to resume it, another out, or "
+                             "fresh on to start afresh in a new folder next to it");
       }
       *out = FreshSibling(*out);
     } else if (!fs::is_empty(*out, ec)) {
       if (!fresh) {
         throw InputError("out", "", "",
                          "out '" + *out + "' is not empty and holds no " + kind.what +
-                             ": choose a new folder (or --fresh)");
+                             ": expected a new folder (or fresh on)");
       }
       *out = FreshSibling(*out);
     }
@@ -92,7 +92,8 @@ nlohmann::json PrepareResultFolder(std::string* out, const nlohmann::json& ident
   fs::create_directories(*out, ec);
   const std::string probe = *out + "/.write_test";
   if (ec || !std::ofstream(probe)) {
-    throw InputError("cannot write to --out '" + *out + "'" + (ec ? ": " + ec.message() : ""));
+    throw InputError("out", *out, "a writable folder",
+                     "out '" + *out + "' cannot be written" + (ec ? ": " + ec.message() : ""));
   }
   fs::remove(probe, ec);
   return nlohmann::json();

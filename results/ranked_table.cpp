@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <sstream>
 
+#include "results/files.hpp"
 #include "results/summary_statistics.hpp"
 
 namespace gaitopt::results {
@@ -96,6 +97,25 @@ std::string ControlTable(const ReportSpec& spec, const std::vector<RunRecord>& r
     out << s.b << std::string(s.b.size() < 26 ? 26 - s.b.size() : 0, ' ') << buf;
   }
   return out.str();
+}
+
+std::string TargetTableCsv(const ReportSpec& spec, const std::vector<RunRecord>& runs,
+                           const std::vector<double>& targets) {
+  std::string csv = "optimizer,target,runs,successes,median_evaluations,ert\n";
+  for (const auto& name : RankedOptimizers(spec, runs)) {
+    const std::vector<const RunRecord*> mine = RunsOf(runs, name);
+    std::vector<long> used;
+    for (const RunRecord* r : mine) used.push_back(r->evaluations);
+    for (const double t : targets) {
+      std::vector<long> first;
+      for (const RunRecord* r : mine) first.push_back(FirstHit(spec, *r, t));
+      const TargetHits hits = SummarizeHits(first, used);
+      csv += name + "," + CsvNumber(t) + "," + std::to_string(hits.runs) + "," +
+             std::to_string(hits.successes) + "," + CsvNumber(hits.median_evaluations) + "," +
+             CsvNumber(hits.ert) + "\n";
+    }
+  }
+  return csv;
 }
 
 }  // namespace gaitopt::results

@@ -29,4 +29,9 @@ std::string ControlTable(const ReportSpec& spec, const std::vector<RunRecord>& r
 // print them: "other (p=..., A12=...), ..."; empty when none.
 std::string SignificantWins(const std::vector<PairStats>& pairs, const std::string& name);
 
+// The fixed-target view at any targets (not the campaign's): CSV rows optimizer, target, runs,
+// successes, median_evaluations, ert (SummarizeHits: COCO's ERT), in RankedOptimizers' order.
+std::string TargetTableCsv(const ReportSpec& spec, const std::vector<RunRecord>& runs,
+                           const std::vector<double>& targets);
+
 }  // namespace gaitopt::results

@@ -79,6 +79,18 @@ std::string TargetsInWords(const Json& data) {
          ReadableNumber(values.back().get<double>()) + " (the best value found)";
 }
 
+// "; against the reference field NAME (K optimizers, R archived runs): the marked optimizers
+// (*) are this campaign's" for a campaign that started as a field; "" otherwise.
+std::string ReferenceInWords(const ReportSpec& report, const Json& data) {
+  if (report.reference.empty()) return "";
+  size_t mine = 0;
+  for (const auto& o : data["optimizers"]) mine += o.value("mine", false) ? 1 : 0;
+  return "; against the reference field " + HtmlText(report.reference) + " (" +
+         std::to_string(report.reference_optimizers.size()) + " optimizers, " +
+         std::to_string(report.reference_runs) + " archived runs): the " + std::to_string(mine) +
+         " marked &#9733; are this campaign's";
+}
+
 std::string Charts(const Json& data) {
   const std::string targets = TargetsInWords(data);
   std::ostringstream out;
@@ -178,7 +190,7 @@ void CheckReportPageParts(const ReportPageSpec& spec) {
                      "scripts/setup.sh does)");
   }
   const std::string dir = ReportDir(spec);
-  for (const char* name : {"/report_style.js", "/report.js", "/report.css"})
+  for (const char* name : {"/report_style.js", "/report.js", "/report_views.js", "/report.css"})
     if (!fs::is_regular_file(dir + name))
       throw InputError("the report page's " + std::string(name + 1) + " is missing from " + dir);
 }
@@ -205,6 +217,8 @@ std::string ReportPageHtml(const ReportPageSpec& spec) {
                              std::to_string(recorded) + " of " + std::to_string(expected) + " runs";
   const size_t external = std::count_if(data["optimizers"].begin(), data["optimizers"].end(),
                                         [](const Json& o) { return o.value("external", false); });
+  size_t drawn = 0;
+  for (const auto& o : data["optimizers"]) drawn += o.value("run_traces", Json::array()).size();
   WalkViewerParts viewer;
   if (!spec.viewer.replays.empty()) viewer = WalkViewer(spec.viewer);
   const std::string dir = ReportDir(spec);
@@ -220,7 +234,8 @@ std::string ReportPageHtml(const ReportPageSpec& spec) {
        << report.budget << " evaluations per run, " << data["seeds"].get<long>() << " seeds, "
        << data["optimizers"].size() << " optimizers"
        << (external ? " (" + std::to_string(external) + " recorded from outside)" : "") << "; "
-       << HtmlText(status) << "</p>\n<nav><a href=\"#ranking-section\">Ranking</a>"
+       << HtmlText(status) << "; " << drawn << " runs drawn" << ReferenceInWords(report, data)
+       << "</p>\n<nav><a href=\"#ranking-section\">Ranking</a>"
        << "<a href=\"#charts\">Charts</a><a href=\"#control-section\">Against a control</a>"
        << "<a href=\"#ert-section\">ERT</a>"
        << (report.objectives.size() == 2 ? "<a href=\"#hypervolume-section\">Hypervolume</a>" : "")
@@ -271,6 +286,8 @@ std::string ReportPageHtml(const ReportPageSpec& spec) {
        << ScriptSafe(ReadTextFile(ChartScript(spec), "Chart.js")) << "</script>\n<script>"
        << ScriptSafe(ReadTextFile(dir + "/report_style.js", "the report's chart styles"))
        << "</script>\n<script>" << ScriptSafe(ReadTextFile(dir + "/report.js", "the report script"))
+       << "</script>\n<script>"
+       << ScriptSafe(ReadTextFile(dir + "/report_views.js", "the report's chosen views"))
        << "</script>\n</body>\n</html>\n";
   return page.str();
 }

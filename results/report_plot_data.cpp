@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "objective/problem.hpp"
+#include "results/best_so_far.hpp"
 #include "results/files.hpp"
 #include "results/summary_statistics.hpp"
 
@@ -172,10 +173,35 @@ void AddReportCurves(const ReportSpec& spec, const std::vector<RunRecord>& runs,
       ecdf.push_back(pairs > 0 ? JsonNumber(static_cast<double>(reached) / pairs) : Json());
     }
     o["ecdf"] = ecdf;
+    // Each run's best-so-far at each change ([evaluation, value]), its seed and the evaluations
+    // it used: the page's views at any target or budget and its per-run curves read these.
+    Json per_run = Json::array();
+    for (const RunRecord* r : mine) {
+      Json changes = Json::array();
+      for (const auto& [evaluation, value] : BestSoFarChanges(r->best_feasible))
+        changes.push_back({evaluation, JsonNumber(value)});
+      per_run.push_back({{"seed", r->seed}, {"evaluations", r->evaluations}, {"best", changes}});
+    }
+    o["run_traces"] = per_run;
     if (!hypervolume_runs.empty())
       o["hypervolume_convergence"] =
           Quartiles(hypervolume_spec, RunsOf(hypervolume_runs, names[k]), checkpoints);
   }
+  // Every pair's test on the final values (stats.csv's; for two objectives on the hypervolumes),
+  // for the page's p-value matrix and its control chosen in the page (Holm recomputed there over
+  // the k - 1 pairs of that control from the raw p-values).
+  const bool by_hypervolume = !hypervolume_runs.empty();
+  Json pairs = Json::array();
+  for (const auto& pair : Pairwise(by_hypervolume ? hypervolume_spec : spec,
+                                   by_hypervolume ? hypervolume_runs : runs)) {
+    pairs.push_back({{"a", pair.a},
+                     {"b", pair.b},
+                     {"p", JsonNumber(pair.test.p)},
+                     {"holm_p", JsonNumber(pair.p_holm)},
+                     {"a12", JsonNumber(pair.a12)}});
+  }
+  data["pairwise"] = pairs;
+  data["pairwise_value"] = by_hypervolume ? "hypervolume" : "final value";
 }
 
 }  // namespace gaitopt::results

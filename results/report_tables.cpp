@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <map>
 #include <sstream>
 
@@ -33,6 +34,27 @@ std::string Header(const std::vector<std::string>& names) {
 
 // A JSON value as recorded: strings without quotes, anything else as JSON.
 std::string Recorded(const Json& v) { return v.is_string() ? v.get<std::string>() : v.dump(); }
+
+// A recorded setting as the page shows it: a number with more than 6 significant digits rounded
+// to 6 (sim.flip_tilt 1.5707963267948966 is 1.5708), anything else as recorded.
+std::string Shown(const Json& v) {
+  const std::string text = Recorded(v);
+  char* end = nullptr;
+  const double x = std::strtod(text.c_str(), &end);
+  if (text.empty() || end != text.c_str() + text.size() || !std::isfinite(x)) return text;
+  size_t digits = 0;
+  bool leading = true;
+  for (const char c : text.substr(0, text.find_first_of("eE"))) {
+    if (c < '0' || c > '9') continue;
+    if (leading && c == '0') continue;
+    leading = false;
+    ++digits;
+  }
+  if (digits <= 6) return text;
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.6g", x);
+  return buf;
+}
 
 std::string Item(const std::string& term, const std::string& html) {
   return "<dt>" + term + "</dt><dd>" + html + "</dd>\n";
@@ -209,12 +231,12 @@ std::string ConfigurationHtml(const Json& manifest, const ReportSpec& spec) {
     options +=
         name + (base.is_string() ? " (a variant of " + base.get<std::string>() + ")" : "") + "\n";
     for (const auto& [key, value] : of_optimizer.items())
-      options += "  " + key + " = " + Recorded(value) + "\n";
+      options += "  " + key + " = " + Shown(value) + "\n";
   }
   std::string settings;
   const Json objective_settings = config.value("objective_settings", Json::object());
   for (const auto& [key, value] : objective_settings.items())
-    settings += key + " = " + Recorded(value) + "\n";
+    settings += key + " = " + Shown(value) + "\n";
   if (!options.empty())
     out << "<details><summary>Optimizer options, as recorded</summary><pre>" << HtmlText(options)
         << "</pre></details>\n";
@@ -226,9 +248,19 @@ std::string ConfigurationHtml(const Json& manifest, const ReportSpec& spec) {
 
 std::string IdentityHtml(const Json& manifest) {
   const Json context = manifest.value("context", Json::object());
+  // The commands of this campaign's sessions (a campaign that started as a reference field has
+  // the field's in its context, shown apart).
+  const auto line = [](const Json& words) {
+    std::string text;
+    for (const auto& word : words) text += (text.empty() ? "" : " ") + Recorded(word);
+    return text;
+  };
   std::string command;
-  const Json words = context.value("command", Json::array());
-  for (const auto& word : words) command += (command.empty() ? "" : " ") + Recorded(word);
+  for (const auto& session : manifest.value("sessions", Json::array()))
+    if (session.is_object() && session.contains("command"))
+      command += (command.empty() ? "" : "; ") + line(session["command"]);
+  if (command.empty()) command = line(context.value("command", Json::array()));
+  const Json reference = manifest.value("reference", Json());
   std::string libraries;
   const Json versions = manifest.value("libraries", Json::object());
   for (const auto& [name, version] : versions.items())
@@ -242,6 +274,12 @@ std::string IdentityHtml(const Json& manifest) {
       << Item("commit", text(context, "git_revision"))
       << Item("build", text(context, "build_type") + ", " + text(context, "compiler"))
       << Item("command", "<code>" + HtmlText(command) + "</code>")
+      << (reference.is_object()
+              ? Item("reference field", HtmlText(reference.value("name", "?")) + ": " +
+                                            std::to_string(reference.value("runs", 0L)) +
+                                            " archived runs, made by <code>" +
+                                            HtmlText(reference.value("command", "")) + "</code>")
+              : "")
       << Item("host", text(context, "host")) << Item("started", text(manifest, "start_time"))
       << Item("ended", text(manifest, "end_time")) << Item("status", text(manifest, "status"))
       << Item("sessions", std::to_string(manifest.value("sessions", Json::array()).size()))

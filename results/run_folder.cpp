@@ -142,7 +142,9 @@ void RecordRun(const std::string& folder, const objective::Problem& problem,
                const optimizers::RunResult& result, const nlohmann::json& context) {
   std::error_code ec;
   std::filesystem::create_directories(folder, ec);
-  if (ec) throw objective::InputError("cannot create --out '" + folder + "': " + ec.message());
+  if (ec)
+    throw objective::InputError("out", folder, "a folder that can be created",
+                                "out '" + folder + "' cannot be created: " + ec.message());
   WriteFileAtomically(folder + "/trace.csv", trace.Csv());
   WriteFileAtomically(folder + "/best.json", BestJson(problem, result).dump(2) + "\n");
   nlohmann::json run_json = RunJson(run, result, context);

@@ -54,6 +54,7 @@ add_dependencies(evaluation_stream_test gaitopt)
 # One executable per layer where the libraries are the same (each test executable is a long link
 # under the sanitizers).
 add_gaitopt_test(runners_test experiments/runners_test.cpp experiments/reference_test.cpp
+  experiments/suite_test.cpp
   experiments/variant_test.cpp
   LIBS gaitopt::experiments LABELS parallel)
 add_gaitopt_test(records_test results/records_test.cpp results/plot_data_test.cpp
@@ -210,7 +211,7 @@ if(GAITOPT_TEST_PYTHON3)
 endif()
 # The viewer, report page and videos in headless Chromium (skipped, exit 77, when it cannot start).
 if(GAITOPT_TEST_PYTHON3)
-  foreach(case Viewer Report ReportSphere ReportGait2 Videos)
+  foreach(case Viewer Report ReportSphere ReportGait2 ReportViews Videos)
     add_test(NAME Browser${case}
       COMMAND ${GAITOPT_TEST_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/browser/browser_test.py
         ${case} $<TARGET_FILE:gaitopt> ${CMAKE_CURRENT_BINARY_DIR}/browser_scratch/${case})

@@ -32,8 +32,7 @@
       animation: false,
       responsive: true,
       maintainAspectRatio: false,
-      // Every shown optimizer at the hovered x (a band's datasets are left out of the list).
-      interaction: {mode: 'index', intersect: false},
+      interaction: {mode: 'nearest', intersect: false},
       plugins: {
         legend: {display: false},
         tooltip: {
@@ -123,12 +122,15 @@
              ' to ' + fmt(q.q75[i]) + ') after ' + item.parsed.x + ' evaluations';
     };
   }
-  var valueName = data.maximize ? 'best feasible value so far (maximized)'
-                                : 'best value so far (minimized)';
+  // Axis titles short enough to fit the chart's height.
+  var valueName = data.maximize ? 'best feasible so far (max.)' : 'best so far (min.)';
   var logEvaluations = data.budget >= 50;
 
-  make('convergence', bandDatasets('convergence', 'after'),
-       baseOptions('evaluations', 'median ' + valueName, bandLabel('median')));
+  // The convergence chart's tooltip lists every shown optimizer at the hovered evaluation (all
+  // share the checkpoints; a band's datasets are left out of the list).
+  var convergenceOptions = baseOptions('evaluations', 'median ' + valueName, bandLabel('median'));
+  convergenceOptions.interaction = {mode: 'index', intersect: false};
+  make('convergence', bandDatasets('convergence', 'after'), convergenceOptions);
   var medians = optimizers.map(function (o) { return o.convergence.median; });
   bandSwitch('convergence');
   scaleSwitch('convergence', 'x', 'log evaluations', logEvaluations);
@@ -386,7 +388,8 @@
     label.insertAdjacentHTML('beforeend', svg);
     var text = document.createElement('span');
     text.textContent = (k + 1) + '. ' + name;
-    label.title = name + ' (rank ' + (k + 1) + ')';
+    label.title = name + ' (rank ' + (k + 1) + ')' + (mine[name] ? ', run in this campaign' : '');
+    if (mine[name]) label.classList.add('gr-mine');
     label.appendChild(text);
     items.appendChild(label);
   });

@@ -8,6 +8,10 @@ times (set by the URL hash #t=...&paused) differ and show the robot's orange and
 slider and the play button change the displayed time; the poses shown are trajectory.csv's
 numbers; a two-gait page (gaitopt view --layout ghost) loads too. Report, ReportSphere,
 ReportGait2: gaitopt report on a small gait, sphere and gait2 campaign loads without errors;
+ReportViews: the views chosen in the page against the library's numbers (a chosen target's ERT
+table is summarize --targets', a chosen budget's values are the traces' best-so-far there, the
+convergence tooltip with bands on names every shown optimizer, a downloaded CSV is its table,
+the p-value matrix is stats.csv's) and a reference campaign's own optimizer shown and marked;
 every chart's canvas is drawn and shows the first optimizer's colour; the legend's none, one
 switch and all change what every chart draws; the scale switch redraws; hovering shows a value;
 every optimizer is named; no table number has more than 6 significant digits; the gait page's
@@ -170,7 +174,7 @@ def viewer(gaitopt, scratch, browser):
 
 
 REPORT_READY = "document.getElementById('gaitopt-report') && document.getElementById('gaitopt-report').getAttribute('data-ready')"
-CHARTS = ["convergence", "ert", "fixed-budget", "ecdf", "final"]
+CHARTS = ["convergence", "ert", "fixed-budget", "ecdf", "final", "target-ecdf"]
 # In the page: pixels of a chart's canvas that are drawn (not transparent), and those in the
 # colour of one optimizer's series (within 10 per channel; lines are anti-aliased).
 PIXELS = """(function (id, name) {
@@ -310,6 +314,149 @@ def report_gait2(gaitopt, scratch, browser):
     check("median hypervolume" in text, "the hypervolume table is missing")
 
 
+VIEWS_READY = "document.getElementById('gaitopt-report') && document.getElementById('gaitopt-report').getAttribute('data-views') === 'ready'"
+
+
+def table_rows(browser, table_id):
+    return browser.evaluate("Array.from(document.getElementById('%s').tBodies[0].rows).map(function (r) {"
+                            " return Array.from(r.cells).map(function (c) { return c.innerText.trim(); }); })"
+                            % table_id)
+
+
+def fmt(browser, value):
+    """The page's own number format (4 significant digits), for comparing with the records."""
+    return browser.evaluate("gaitoptReportStyle.fmt(%s)" % ("null" if value is None else repr(float(value))))
+
+
+def report_views(gaitopt, scratch, browser):
+    """The views chosen in the page, each against the library's numbers or the records."""
+    camp = scratch + "/views"
+    optimizers = ["cmaes", "xnes", "small", "random"]
+    run(gaitopt, "compare", "--objective", "sphere", "--dim", "4", "--optimizers", "cmaes,xnes,small=cmaes,random",
+        "--set", "small.sigma0=0.05", "--budget", "300", "--seeds", "4", "--threads", "2", "--quiet", "--out", camp)
+    run(gaitopt, "report", camp, "--out", scratch + "/views-report")
+    page = scratch + "/views-report/index.html"
+    browser.open(url(page), VIEWS_READY)
+    check(not browser.errors, "console errors: %s" % browser.errors)
+
+    # A chosen target: the table is summarize --targets' at that target.
+    target = 0.003
+    browser.evaluate("(function (b) { b.value = '%s'; b.dispatchEvent(new Event('change')); })"
+                     "(document.querySelector('#target-section .gr-value'))" % target)
+    rows = {r[0]: r for r in table_rows(browser, "gr-target-table")}
+    expected = run(gaitopt, "summarize", camp, "--targets", str(target)).splitlines()[1:]
+    check(len(expected) == len(optimizers), "summarize --targets: %s" % expected)
+    for line in expected:
+        name, _, runs, successes, median, ert = line.split(",")
+        row = rows[name]
+        print("  target %s: %s ERT %s (page %s), %s of %s" % (target, name, ert, row[4], successes, runs))
+        check(row[1] == runs and row[2] == successes, "%s: runs/successes %s, summarize %s/%s" % (name, row[1:3], runs, successes))
+        check(row[4] == fmt(browser, float(ert) if ert else None), "%s: ERT %s, summarize %s" % (name, row[4], ert))
+        check(row[7] == fmt(browser, float(median) if median else None), "%s: median runtime %s, summarize %s" % (name, row[7], median))
+
+    # A chosen budget: each optimizer's median there is the traces' best-so-far at that budget.
+    budget = 77
+    browser.evaluate("(function (b) { b.value = '%d'; b.dispatchEvent(new Event('change')); })"
+                     "(document.querySelector('#budget-section .gr-value'))" % budget)
+    rows = {r[1]: r for r in table_rows(browser, "gr-budget-table")}
+    for name in optimizers:
+        values = []
+        for seed in sorted(os.listdir(os.path.join(camp, "runs", name))):
+            with open(os.path.join(camp, "runs", name, seed, "trace.csv")) as f:
+                lines = f.read().splitlines()
+            column = lines[0].split(",").index("best_feasible")
+            values.append(float(lines[budget].split(",")[column]))
+        values.sort()
+        median = (values[1] + values[2]) / 2
+        print("  budget %d: %s median %s (page %s)" % (budget, name, median, rows[name][3]))
+        check(rows[name][3] == fmt(browser, median), "%s at %d: page %s, traces %s" % (name, budget, rows[name][3], median))
+        check(rows[name][6] == fmt(browser, values[0]), "%s at %d: best %s, traces %s" % (name, budget, rows[name][6], values[0]))
+
+    # The convergence tooltip with the bands on names every shown optimizer.
+    check(browser.evaluate("document.querySelector('.gr-controls[data-for=\"convergence\"] .gr-bands').checked"),
+          "the bands are not on")
+    tip = browser.evaluate("""(function () {
+      var chart = gaitoptReport.charts.convergence, i = chart.data.datasets.findIndex(function (d) {
+        return !d.band; });
+      var meta = chart.getDatasetMeta(i), p = meta.data[Math.floor(meta.data.length / 2)];
+      var box = chart.canvas.getBoundingClientRect();
+      chart.canvas.dispatchEvent(new MouseEvent('mousemove', {clientX: box.left + p.x,
+        clientY: box.top + p.y, bubbles: true}));
+      return new Promise(function (done) {
+        requestAnimationFrame(function () { requestAnimationFrame(function () {
+          done(chart.tooltip.body ? chart.tooltip.body.map(function (b) { return b.lines.join(' '); }) : []);
+        }); });
+      });
+    })()""")
+    print("  tooltip: %s" % tip)
+    check(len(tip) == len(optimizers), "the tooltip lists %d lines, %d optimizers shown: %s" % (len(tip), len(optimizers), tip))
+    for name in optimizers:
+        check(any(line.startswith(name + ":") for line in tip), "the tooltip lacks %s: %s" % (name, tip))
+
+    # A downloaded CSV is its table's data.
+    downloads = scratch + "/downloads"
+    os.makedirs(downloads, exist_ok=True)
+    browser.call("Browser.setDownloadBehavior", {"behavior": "allow", "downloadPath": downloads})
+    browser.evaluate("document.querySelector('#gr-budget-table + .gr-csv').click()")
+    path = os.path.join(downloads, "views-gr-budget-table.csv")  # named after the campaign
+    deadline = time.time() + 20
+    while not os.path.exists(path) and time.time() < deadline:
+        time.sleep(0.1)
+    check(os.path.exists(path), "no download in %s: %s" % (downloads, os.listdir(downloads)))
+    time.sleep(0.2)
+    with open(path) as f:
+        csv_rows = [line.split(",") for line in f.read().splitlines()]
+    head = browser.evaluate("Array.from(document.getElementById('gr-budget-table').tHead.rows[0].cells).map(function (c) { return c.innerText.trim(); })")
+    check(csv_rows[0] == head, "the CSV's header %s, the table's %s" % (csv_rows[0], head))
+    check(csv_rows[1:] == table_rows(browser, "gr-budget-table"), "the CSV differs from the table: %s" % csv_rows)
+    svg = browser.evaluate("gaitoptReport.views.svgOf(gaitoptReport.charts.convergence)")
+    check(svg.startswith("<svg") and svg.count("<polyline") >= len(optimizers), "the SVG lacks the series")
+
+    # The p-value matrix is stats.csv's p_holm.
+    with open(camp + "/stats.csv") as f:
+        lines = f.read().splitlines()
+    head = lines[0].split(",")
+    cells = browser.evaluate("""(function () {
+      var t = document.getElementById('gr-pmatrix'), names = Array.from(t.tHead.rows[0].cells).slice(1)
+        .map(function (c) { return c.innerText.trim(); }), out = {};
+      Array.from(t.tBodies[0].rows).forEach(function (r) {
+        Array.from(r.cells).slice(1).forEach(function (c, j) {
+          if (c.getAttribute('data-holm') !== null) out[r.cells[0].innerText.trim() + ' ' + names[j]] = +c.getAttribute('data-holm');
+        });
+      });
+      return out;
+    })()""")
+    for line in lines[1:]:
+        v = dict(zip(head, line.split(",")))
+        for key in (v["optimizer_a"] + " " + v["optimizer_b"], v["optimizer_b"] + " " + v["optimizer_a"]):
+            check(abs(cells[key] - float(v["p_holm"])) <= 1e-12 * max(1, float(v["p_holm"])),
+                  "%s: matrix %s, stats.csv %s" % (key, cells.get(key), v["p_holm"]))
+    print("  p-value matrix: %d cells = stats.csv" % len(cells))
+    check(len(cells) == 2 * (len(lines) - 1), "the matrix has %d cells for %d pairs" % (len(cells), len(lines) - 1))
+
+    # Against a reference field of 13 optimizers, the campaign's own (ranked low) is shown and marked.
+    field = scratch + "/field"
+    many = ["cmaes", "xnes", "snes", "corners", "pagmo.de", "pagmo.pso", "pagmo.sea", "pagmo.sga", "nlopt.LN_BOBYQA",
+            "nlopt.LN_SBPLX", "crs2", "isres", "random"]
+    run(gaitopt, "compare", "--objective", "sphere", "--dim", "3", "--optimizers", ",".join(many), "--budget", "100",
+        "--seeds", "2", "--threads", "2", "--quiet", "--out", field)
+    run(gaitopt, "reference", "archive", field, "--name", "small", "--out", field + ".json")
+    against = scratch + "/against"
+    run(gaitopt, "compare", "--objective", "sphere", "--dim", "3", "--optimizers", "late=random", "--reference",
+        field + ".json", "--threads", "2", "--quiet", "--out", against)
+    run(gaitopt, "report", against, "--out", scratch + "/against-report")
+    browser.open(url(scratch + "/against-report/index.html"), VIEWS_READY)
+    check(not browser.errors, "console errors: %s" % browser.errors)
+    shown = browser.evaluate("gaitoptReport.shown()")
+    ranked = [r[1] for r in table_rows(browser, "ranking")]
+    print("  reference campaign: late ranked %d of %d, shown %s" % (ranked.index("late") + 1, len(ranked), shown))
+    check(ranked.index("late") >= 10 and "late" in shown and len(shown) == 11, "late is not shown at first: %s" % shown)
+    check(browser.evaluate("Array.from(document.querySelectorAll('#ranking td.gr-mine')).map(function (c) { return c.innerText.trim(); })") == ["late"],
+          "late is not the one marked optimizer of the ranking")
+    status = browser.evaluate("document.getElementById('status').textContent")
+    check("against the reference field small (13 optimizers, 26 archived runs)" in status, status)
+
+
 def videos(gaitopt, scratch, browser):
     browser.close()
     for tool in ("ffmpeg", "ffprobe"):
@@ -347,7 +494,7 @@ def main():
         return 77
     try:
         {"Viewer": viewer, "Report": report, "ReportSphere": report_sphere, "ReportGait2": report_gait2,
-         "Videos": videos}[case](gaitopt, scratch, browser)
+         "ReportViews": report_views, "Videos": videos}[case](gaitopt, scratch, browser)
     finally:
         browser.close()
     print("%s: ok" % case)

@@ -25,7 +25,7 @@ TEST(CommandTable, NamesAreUniqueAndEachIsFoundAndInTheHelpIndex) {
         << command.name;
     EXPECT_NE(usage.find(command.summary), std::string::npos) << command.name;
   }
-  EXPECT_EQ(names.size(), 15u);
+  EXPECT_EQ(names.size(), 16u);
   EXPECT_EQ(gaitopt::app::FindCommand("nosuch"), nullptr);
   const std::string all = gaitopt::app::CommandNames();
   EXPECT_EQ(all.rfind("evaluate, optimize, ", 0), 0u) << all;
