@@ -17,7 +17,7 @@ int RunCalibrate(int argc, char** argv) {
                         "FILE: measured walks and robot constraints (JSON; see README)")(
       "fit", po::value<std::vector<std::string>>()->required(),
       "KEY:lo:hi[:log]: a real sim.* setting to fit over [lo, hi] (repeatable)")(
-      "optimizer", po::value<std::string>()->default_value("cmaes"), kOptimizerNameHelp)(
+      "optimizer", po::value<std::string>()->default_value("cmaes"), OptimizerNameHelp().c_str())(
       "budget", po::value<long>()->required(), "N: evaluations of the loss (>= 1)")(
       "seed", po::value<unsigned long long>()->default_value(1), "S: seed of every random draw")(
       "threads", po::value<int>()->default_value(1), "T: threads for batch evaluation")(

@@ -10,6 +10,7 @@
 
 #include "objective/checks.hpp"
 #include "objective/parse.hpp"
+#include "optimizers/registry.hpp"
 #include "results/config_file.hpp"
 
 namespace gaitopt::app {
@@ -119,10 +120,35 @@ std::string ForCommandLine(const objective::InputError& error) {
   // A spec field is filled by the option of the same name (an underscore is a dash:
   // first_seed <- --first-seed); a field that no option of this command fills (a setting key,
   // an optimizer option, a positional folder) keeps its name.
-  std::string flag = error.field();
-  std::replace(flag.begin(), flag.end(), '_', '-');
-  if (flag.empty() || !CommandFlags().count(flag)) return error.what();
-  return error.Renamed("--" + flag);
+  const auto as_flag = [](std::string field) {
+    std::replace(field.begin(), field.end(), '_', '-');
+    return CommandFlags().count(field) ? "--" + field : std::string();
+  };
+  const std::string flag = as_flag(error.field());
+  std::string message = flag.empty() ? std::string(error.what()) : error.Renamed(flag);
+  // Other fields named in backquotes (`extend`): the flag that sets each, or the bare name.
+  std::string out;
+  for (size_t at = 0; at < message.size();) {
+    const size_t open = message.find('`', at);
+    const size_t close = open == std::string::npos ? open : message.find('`', open + 1);
+    if (close == std::string::npos) {
+      out += message.substr(at);
+      break;
+    }
+    const std::string field = message.substr(open + 1, close - open - 1);
+    const std::string named = as_flag(field);
+    out += message.substr(at, open - at) + (named.empty() ? field : named);
+    at = close + 1;
+  }
+  return out;
+}
+
+std::string OptimizerNameHelp() {
+  std::string own;
+  for (const auto& entry : optimizers::Registry())
+    if (entry.name.find('.') == std::string::npos) own += (own.empty() ? "" : ", ") + entry.name;
+  return "NAME: an optimizer of gaitopt list: gaitopt's own (" + own +
+         "), pagmo.NAME (pagmo2's algorithms), nlopt.NAME (NLopt's); or a chain A>B";
 }
 
 void CheckGenome(const std::vector<double>& x, int dim, const std::string& where) {

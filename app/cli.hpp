@@ -45,14 +45,15 @@ bool ParseCommandLine(int argc, char** argv, const po::options_description& opti
 std::string ReadFile(const std::string& path);
 // Parses JSON text; UsageError naming `what` on malformed JSON.
 nlohmann::json ParseJson(const std::string& text, const std::string& what);
-// What --optimizer accepts, for the help of optimize and calibrate.
-inline constexpr const char* kOptimizerNameHelp =
-    "NAME: an optimizer of gaitopt list (gaitopt's own, pagmo.NAME for pagmo2's algorithms, "
-    "nlopt.NAME for NLopt's), or a chain A>B";
+// What --optimizer accepts, for the help of optimize and calibrate: gaitopt's own optimizers by
+// name (from the registry), pagmo.NAME, nlopt.NAME, or a chain A>B.
+std::string OptimizerNameHelp();
 // A library error as the command line says it: when the error's field() is filled by an option
 // of the command being run (the option table ParseCommandLine read: "budget" by --budget,
 // "first_seed" by --first-seed), its name at the start of the message becomes the flag
-// ("--budget 0 is invalid ..."); other errors are said as they are.
+// ("--budget 0 is invalid ..."), and every other field the message names in backquotes becomes
+// its flag too (or its bare name when no option of the command sets it); other errors are said
+// as they are.
 std::string ForCommandLine(const objective::InputError& error);
 // Checks a genome: `dim` finite values in [0,1]; UsageError naming the bad value otherwise.
 void CheckGenome(const std::vector<double>& x, int dim, const std::string& where);

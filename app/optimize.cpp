@@ -15,8 +15,9 @@ namespace gaitopt::app {
 
 int RunOptimize(int argc, char** argv) {
   po::options_description options("gaitopt optimize options");
-  options.add_options()("optimizer", po::value<std::string>()->required(), kOptimizerNameHelp)(
-      "budget", po::value<long>()->required(), "N: evaluations (>= 1)")(
+  options.add_options()("optimizer", po::value<std::string>()->required(),
+                        OptimizerNameHelp().c_str())("budget", po::value<long>()->required(),
+                                                     "N: evaluations (>= 1)")(
       "seed", po::value<unsigned long long>()->default_value(1), "S: seed of every random draw")(
       "threads", po::value<int>()->default_value(1), "T: threads for batch evaluation")(
       "out", po::value<std::string>()->required(),

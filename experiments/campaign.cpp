@@ -208,8 +208,8 @@ nlohmann::json PrepareCampaignFolder(std::string* out, const nlohmann::json& con
               "out", "", "",
               "out '" + *out + "' holds a campaign of the same configuration without " + names +
                   " (" + path +
-                  "): expected extend on to add their runs to it (keeping the runs it has), "
-                  "fresh on to start afresh next to it, or another out");
+                  "): set `extend` to add their runs to it (keeping the runs it has), `fresh` "
+                  "to start afresh next to it, or give another `out`");
         }
         if (!extend) return recorded;  // fresh: a new folder next to it
         if (added) *added = *extension;
@@ -246,7 +246,7 @@ ResolvedCampaign ResolveCampaign(const CampaignSpec& spec) {
     throw FieldError("out", "", "a campaign folder", " is empty: expected a campaign folder");
   if (spec.fresh && spec.extend)
     throw InputError(
-        "fresh and extend exclude each other: fresh starts a new folder, extend "
+        "`fresh` and `extend` exclude each other: `fresh` starts a new folder, `extend` "
         "adds to the campaign in '" +
         spec.out + "'");
   resolved.objective = objective::ResolveObjective(spec.objective, spec.dimension, spec.settings,

@@ -161,7 +161,7 @@ CampaignOutcome RunReferenceCampaign(const std::string& reference, const Campaig
   if (spec.fresh) {
     throw InputError("fresh", "true", "false",
                      "fresh does not apply to a reference campaign: its folder starts as the "
-                     "field; expected a new out");
+                     "field; expected a new `out`");
   }
   const Json field = results::ReadReferenceField(reference);
   std::vector<std::string> in_field;

@@ -16,7 +16,9 @@ namespace gaitopt::objective {
 // gives the value as text and expected() what was expected, and the message starts with the
 // field's name. A front end that has its own name for a field (the command line's flag) finds it
 // from field() alone and replaces the name at the start of the message with it (Renamed); it never
-// reads the message's words.
+// reads the message's words. A message that names other fields the caller may set (a way out:
+// "set `extend` to add their runs") writes each in backquotes, which a front end turns into its
+// own name for it (the command line's --extend) or leaves as they are.
 class InputError : public std::invalid_argument {
  public:
   // An error that names no single field (a file that cannot be read, a folder of another kind).

@@ -131,7 +131,7 @@ std::vector<std::string> OptimizerNames(
       UsePythonOptimizer(names.back(), pair[1]);
     } else {
       throw py::type_error("optimizers item " + std::string(py::repr(item)) +
-                           ": expected a name (str), a (name, f) pair with f(budget, seed) or a "
+                           ": expected a name (str) or a (name, f) pair with f(budget, seed), or a "
                            "(name, base, options) variant");
     }
   }

@@ -76,15 +76,15 @@ nlohmann::json PrepareResultFolder(std::string* out, const nlohmann::json& ident
                          "out '" + *out + "' holds a " + kind.what +
                              " with a different configuration in " + path.string() + " (" +
                              ConfigDifference(old_identity, identity) +
-                             "): expected the same configuration to resume it, another out, or "
-                             "fresh on to start afresh in a new folder next to it");
+                             "): give the same configuration to resume it, another `out`, or "
+                             "set `fresh` to start afresh in a new folder next to it");
       }
       *out = FreshSibling(*out);
     } else if (!fs::is_empty(*out, ec)) {
       if (!fresh) {
         throw InputError("out", "", "",
                          "out '" + *out + "' is not empty and holds no " + kind.what +
-                             ": expected a new folder (or fresh on)");
+                             ": expected a new folder (or set `fresh`)");
       }
       *out = FreshSibling(*out);
     }

@@ -8,7 +8,9 @@
 #include <sstream>
 #include <string>
 
+#include "app/cli.hpp"
 #include "app/commands.hpp"
+#include "objective/input_error.hpp"
 
 namespace {
 
@@ -50,6 +52,29 @@ TEST(CommandTable, DocsCommandsListsEveryRowAndNoOther) {
   }
   for (const auto& command : Commands())
     EXPECT_TRUE(listed.count(command.name)) << "docs/commands.md lacks " << command.name;
+}
+
+// The flag of a field comes from the option table the command parsed, not from a list.
+TEST(FlagsFromStructure, AFieldIsNamedByTheOptionThatFillsItAndOthersKeepTheirNames) {
+  namespace po = boost::program_options;
+  po::options_description options("test");
+  options.add_options()("first-seed", po::value<int>(), "S")("extend", "e")(
+      "out", po::value<std::string>(), "D");
+  po::variables_map vm;
+  const char* argv[] = {"flags_test", "--first-seed", "3"};
+  ASSERT_TRUE(gaitopt::app::ParseCommandLine(3, const_cast<char**>(argv), options, "usage", &vm));
+  using gaitopt::objective::InputError;
+  EXPECT_EQ(gaitopt::app::ForCommandLine(InputError("first_seed", "0", ">= 1", "first_seed 0 bad")),
+            "--first-seed 0 bad");
+  EXPECT_EQ(
+      gaitopt::app::ForCommandLine(InputError("sim.friction", "-1", "> 0", "sim.friction -1")),
+      "sim.friction -1");
+  // A field that no option of this command fills keeps its name (`fresh` is not an option here).
+  EXPECT_EQ(gaitopt::app::ForCommandLine(InputError("nosuch_field", "", "", "nosuch_field x")),
+            "nosuch_field x");
+  EXPECT_EQ(gaitopt::app::ForCommandLine(
+                InputError("set `extend` to add them, `fresh` to start afresh, or another `out`")),
+            "set --extend to add them, fresh to start afresh, or another --out");
 }
 
 }  // namespace

@@ -283,7 +283,7 @@ TEST(Campaign, ExtendAddsOptimizersKeepingTheRunsAsIfRunWhole) {
     ExpectRefused(other + dir + " --extend", "different configuration");
   }
   ExpectRefused("compare --optimizers random,cmaes --fresh --extend" + base + dir,
-                "fresh and extend exclude each other");
+                "--fresh and --extend exclude each other");
   EXPECT_EQ(Slurp(dir + "/manifest.json"), manifest);
   EXPECT_FALSE(fs::exists(dir + ".1"));
 
