@@ -7,9 +7,7 @@ target_include_directories(gaitopt_optimizers PUBLIC $<BUILD_INTERFACE:${PROJECT
 target_link_libraries(gaitopt_optimizers
   PUBLIC gaitopt::objective
   PRIVATE gaitopt::pagmo Eigen3::Eigen NLopt::nlopt Ceres::ceres $<BUILD_INTERFACE:gaitopt_warnings>)
-# Public headers (nlopt_runner.hpp and pagmo/table.hpp are private: they need NLopt's and pagmo's
-# headers).
-install(FILES ceres_refine.hpp chain.hpp cmaes.hpp entry.hpp evolution_strategy.hpp nlopt_catalogue.hpp
-  corners.hpp optimizer.hpp options.hpp random_search.hpp registry.hpp snes.hpp ssga.hpp xnes.hpp
-  DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/gaitopt/optimizers)
-install(FILES pagmo/algorithms.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/gaitopt/optimizers/pagmo)
+# Public headers: every .hpp of the folder but nlopt_runner.hpp and pagmo/table.hpp (private: they
+# need NLopt's and pagmo's headers).
+install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/gaitopt/optimizers
+  FILES_MATCHING PATTERN "*.hpp" PATTERN "nlopt_runner.hpp" EXCLUDE PATTERN "table.hpp" EXCLUDE)

@@ -19,8 +19,6 @@ target_compile_definitions(gaitopt_results PRIVATE
   GAITOPT_VERSION="${PROJECT_VERSION}" GAITOPT_GIT_REVISION="${GAITOPT_GIT_REVISION}"
   GAITOPT_BUILD_TYPE="${CMAKE_BUILD_TYPE}"
   GAITOPT_COMPILER="${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION}")
-install(FILES analysis_plot_data.hpp campaign_plot_data.hpp campaign_report.hpp figures.hpp files.hpp
-  folder_identity.hpp hypervolume.hpp ioh_export.hpp landscape_features.hpp manifest.hpp plot_data.hpp ranked_table.hpp record_json.hpp
-  record_table.hpp report_page.hpp report_plot_data.hpp report_tables.hpp reference_archive.hpp reporter.hpp best_so_far.hpp run_files.hpp run_folder.hpp share.hpp statistics.hpp tools.hpp
-  transfer_records.hpp walk_media.hpp summary_statistics.hpp walk_page.hpp
-  DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/gaitopt/results)
+# Public headers: every .hpp of the folder.
+install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/gaitopt/results
+  FILES_MATCHING PATTERN "*.hpp")
