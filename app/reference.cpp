@@ -1,6 +1,7 @@
 // gaitopt reference list | archive CAMPAIGN --name NAME --out FILE | check NAME: the reference
 // fields that ship, archiving a finished campaign as one, and rerunning a sample of a field's
 // archived runs to show they are still what the code computes.
+#include <cstdio>
 #include <filesystem>
 #include <iostream>
 
@@ -51,14 +52,21 @@ int RunReference(int argc, char** argv) {
   };
   if (action == "list") {
     for (const auto& name : results::ReferenceFieldNames()) {
-      const nlohmann::json field = results::ReadReferenceField(name);
-      const nlohmann::json& config = field["manifest"]["config"];
-      std::cout << name << ": " << config.value("objective", "") << ", " << field["runs"].size()
-                << " runs of " << config["optimizers"].size() << " optimizers (and "
-                << field["manifest"].value("external", nlohmann::json::array()).size()
-                << " recorded from outside), budget " << config.value("budget", 0L) << ", "
-                << config.value("seeds", 0)
-                << " seeds; regenerate with: " << field.value("command", "") << "\n";
+      const experiments::FieldSummary f = experiments::SummarizeField(name);
+      std::string optimizers;
+      for (const auto& o : f.optimizers) optimizers += (optimizers.empty() ? "" : ",") + o;
+      std::string settings;
+      for (const auto& [key, value] : f.settings)
+        settings += (settings.empty() ? " (" : ", ") + key + " = " + value;
+      char size[32];
+      std::snprintf(size, sizeof size, "%.1f MB", static_cast<double>(f.bytes) / 1e6);
+      std::cout << name << ": " << f.objective << (settings.empty() ? "" : settings + ")")
+                << ", budget " << f.budget << ", " << f.seeds << " seeds from " << f.first_seed
+                << ", " << f.runs << " runs of " << f.optimizers.size() << " optimizers ("
+                << optimizers << ")"
+                << (f.external ? " and " + std::to_string(f.external) + " recorded from outside"
+                               : "")
+                << ", " << size << "; regenerate with: " << f.command << "\n";
     }
     return 0;
   }

@@ -5,12 +5,15 @@
 #include <map>
 
 #include "objective/input_error.hpp"
+#include "objective/objective_factory.hpp"
 #include "objective/parse.hpp"
+#include "objective/registry.hpp"
 #include "results/best_so_far.hpp"
 #include "results/manifest.hpp"
 #include "results/record_json.hpp"
 #include "results/reference_archive.hpp"
 #include "results/run_folder.hpp"
+#include "results/share.hpp"
 
 namespace gaitopt::experiments {
 
@@ -154,6 +157,43 @@ CampaignSpec WithFieldShape(const Json& field, CampaignSpec spec,
   for (const auto& setting : spec.settings) settings.push_back(setting);
   spec.settings = settings;
   return spec;
+}
+
+FieldSummary SummarizeField(const std::string& reference) {
+  const Json field = results::ReadReferenceField(reference);
+  const Json& manifest = field["manifest"];
+  const Json& config = manifest["config"];
+  FieldSummary f;
+  f.name = field["name"].get<std::string>();
+  f.objective = config.value("objective", "");
+  f.command = field.value("command", "");
+  f.budget = config.value("budget", 0L);
+  f.seeds = config.value("seeds", 0);
+  f.first_seed = config.value("first_seed", std::uint64_t{1});
+  for (const auto& o : config.value("optimizers", Json::array()))
+    if (o.is_string()) f.optimizers.push_back(o.get<std::string>());
+  f.external = manifest.value("external", Json::array()).size();
+  f.runs = field["runs"].size();
+  // The settings that differ from the objective's defaults (objective.instance = 1001).
+  const objective::ObjectiveEntry* entry = objective::FindObjective(f.objective);
+  const std::optional<int> dimension = entry && entry->dimension == 0
+                                           ? std::optional<int>(config.value("dimension", 0))
+                                           : std::nullopt;
+  const objective::ObjectiveSpec defaults =
+      objective::ResolveObjective(f.objective, dimension, {}, nullptr);
+  std::map<std::string, std::string> standard(defaults.settings_text.begin(),
+                                              defaults.settings_text.end());
+  const Json settings = config.value("objective_settings", Json::object());
+  for (const auto& [key, value] : settings.items()) {
+    const std::string text = value.is_string() ? value.get<std::string>() : value.dump();
+    if (!standard.count(key) || standard[key] != text) f.settings.emplace_back(key, text);
+  }
+  std::string path = reference;
+  if (!results::NamesAPath(reference))
+    path = (fs::path(results::ShareDir()) / "data" / "reference" / (reference + ".json")).string();
+  std::error_code ec;
+  f.bytes = fs::file_size(path, ec);
+  return f;
 }
 
 CampaignOutcome RunReferenceCampaign(const std::string& reference, const CampaignSpec& spec,

@@ -32,6 +32,21 @@ CampaignSpec ReferenceCampaignSpec(const nlohmann::json& field, CampaignSpec spe
 CampaignSpec WithFieldShape(const nlohmann::json& field, CampaignSpec spec,
                             const std::vector<std::string>& keep = {});
 
+// What `gaitopt reference list` says of a field: its objective and the settings in which it
+// differs from the objective's defaults, budget, seeds, optimizers (those recorded from outside
+// counted apart), runs, the archive's size and the command that regenerates it.
+struct FieldSummary {
+  std::string name, objective, command;
+  objective::Settings settings;
+  long budget = 0;
+  int seeds = 0;
+  std::uint64_t first_seed = 1;
+  std::vector<std::string> optimizers;
+  size_t external = 0, runs = 0;
+  std::uintmax_t bytes = 0;
+};
+FieldSummary SummarizeField(const std::string& reference);
+
 // Runs spec's optimizers against the reference field `reference` (a shipped field's name or an
 // archive's path): materializes the field into spec.out when it holds no campaign yet (a folder
 // that already holds this field's campaign is resumed), then RunCampaign with

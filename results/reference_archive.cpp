@@ -119,8 +119,16 @@ std::string SessionCommands(const std::string& campaign) {
   std::string text;
   for (const auto& session : manifest.value("sessions", Json::array())) {
     std::string line;
-    for (const auto& word : session.value("command", Json::array()))
-      if (word.is_string()) line += (line.empty() ? "" : " ") + word.get<std::string>();
+    bool out_next = false;
+    for (const auto& word : session.value("command", Json::array())) {
+      if (!word.is_string()) continue;
+      // The folder the field was made in is the build machine's: the command names it DIR.
+      std::string text = word.get<std::string>();
+      if (out_next) text = "DIR";
+      if (text.rfind("--out=", 0) == 0) text = "--out=DIR";
+      out_next = text == "--out";
+      line += (line.empty() ? "" : " ") + text;
+    }
     if (!line.empty()) text += (text.empty() ? "" : " && ") + line;
   }
   std::string external;

@@ -31,7 +31,8 @@ void MaterializeArchive(const nlohmann::json& archive, const std::string& out);
 
 // The commands that made the campaign in `campaign`, as its manifest's sessions recorded them
 // (joined with " && "), and the optimizers recorded from outside ("; deap_ga recorded with
-// record_run"): what an archive names as the way to regenerate it.
+// record_run"): what an archive names as the way to regenerate it. The folder each wrote (--out's
+// value) is written DIR: it was the build machine's.
 std::string SessionCommands(const std::string& campaign);
 
 // The reference fields that ship (share/gaitopt/data/reference/*.json), by name, sorted.

@@ -7,6 +7,7 @@
 
 #include "cli_util.hpp"
 #include "experiments/reference_campaign.hpp"
+#include "experiments/suite.hpp"
 #include "results/reference_archive.hpp"
 
 namespace {
@@ -28,6 +29,25 @@ TEST(ShippedField, ASampleOfItsArchivedRunsRerunsBitForBit) {
                                                       FreshDir("shipped_field_check"));
   ASSERT_EQ(reruns.size(), 3u);
   for (const auto& r : reruns) EXPECT_TRUE(r.identical) << r.optimizer << ": " << r.difference;
+}
+
+// Every other field of the shipped suite: its leader's and random's first runs rerun bit for bit,
+// and the field is what the suite says it is (its objective and budget).
+TEST(ShippedSuite, EveryFieldReadsAndASampleOfItsRunsRerunsBitForBit) {
+  const experiments::SuiteDefinition suite = experiments::ReadSuite("gait");
+  ASSERT_GE(suite.problems.size(), 2u);
+  EXPECT_EQ(suite.problems[0].reference, "field");
+  for (const auto& problem : suite.problems) {
+    if (problem.reference == "field") continue;  // above
+    const nlohmann::json field = results::ReadReferenceField(problem.reference);
+    EXPECT_EQ(field["manifest"]["config"]["seeds"], 15) << problem.name;
+    EXPECT_FALSE(problem.reason.empty()) << problem.name;
+    const auto reruns = experiments::CheckReferenceRuns(
+        field, {"xnes", "random"}, 1, 2, FreshDir("shipped_suite_" + problem.name));
+    ASSERT_EQ(reruns.size(), 2u) << problem.name;
+    for (const auto& r : reruns)
+      EXPECT_TRUE(r.identical) << problem.name << ": " << r.optimizer << ": " << r.difference;
+  }
 }
 
 }  // namespace
