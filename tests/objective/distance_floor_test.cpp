@@ -78,6 +78,28 @@ TEST(DistanceFloor, StandingStillScoresOneSixthFeasibleAndIsInfeasibleUnderTheFl
       << e.infeasible_reason;
 }
 
+// The floor is on the signed distance: a gait that walks backwards (the manual gait's steps in
+// reverse order, every angle negated: 2.9 cm back at these settings) falls short by the floor
+// plus the distance it walked back.
+TEST(DistanceFloor, AGaitThatWalksBackwardsIsShortOfTheFloorByMoreThanTheFloor) {
+  GaitSettings s = Short();
+  s.fitness.min_distance = 0.01;
+  const GaitProblem floor(s);
+  sim::Gait back = objective::ManualGait();
+  std::reverse(back.angles.begin(), back.angles.end());
+  for (auto& step : back.angles)
+    for (auto& angle : step) angle = -angle;
+  const auto e = floor.EvaluateGait(back);
+  ASSERT_LT(e.walk.distance_m, -0.01) << "the reversed gait must walk backwards by more than 1 cm";
+  EXPECT_DOUBLE_EQ(e.shortfall, 0.01 - e.walk.distance_m);
+  EXPECT_GT(e.shortfall, 0.02);
+  EXPECT_FALSE(e.feasible);
+  // And forwards by as much clears it.
+  const auto ahead = floor.EvaluateGait(objective::ManualGait());
+  EXPECT_GT(ahead.walk.distance_m, 0.01);
+  EXPECT_LT(ahead.shortfall, 0);
+}
+
 TEST(DistanceFloor, ARobustObjectiveFoldsTheShortfallsInItsMode) {
   GaitSettings s = Short();
   s.suite.robust = objective::RobustMode::kWorst;

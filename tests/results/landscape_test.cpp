@@ -66,6 +66,35 @@ TEST(LandscapeFeatures, TheSpheresQuadraticFitIsExactAndItsLinearFitMatchesItsCl
   EXPECT_GT(far["fdc.cor_best"], 0.8);
 }
 
+// Adjusted R^2 at a size where its degrees of freedom show: 6 points in one dimension, fitted by
+// a line (p = 1): adj = 1 - (1 - r^2) (N - 1) / (N - p - 1) = 1 - (1 - r^2) 5 / 4, with r the
+// sample correlation, computed here independently. (N - 1) / (N - p) or N / (N - p - 1) would
+// be off by 0.03 or more.
+TEST(LandscapeFeatures, AdjustedRSquaredOfALineHasItsDegreesOfFreedomExactly) {
+  LandscapeSample s;
+  const std::vector<double> xs = {0.1, 0.2, 0.4, 0.5, 0.7, 0.9};
+  const std::vector<double> ys = {1.0, 1.4, 1.1, 2.0, 1.7, 2.6};
+  for (size_t i = 0; i < xs.size(); ++i) {
+    s.x.push_back({xs[i]});
+    s.y.push_back(ys[i]);
+  }
+  double mx = 0, my = 0;
+  for (size_t i = 0; i < xs.size(); ++i) {
+    mx += xs[i] / 6;
+    my += ys[i] / 6;
+  }
+  double sxy = 0, sxx = 0, syy = 0;
+  for (size_t i = 0; i < xs.size(); ++i) {
+    sxy += (xs[i] - mx) * (ys[i] - my);
+    sxx += (xs[i] - mx) * (xs[i] - mx);
+    syy += (ys[i] - my) * (ys[i] - my);
+  }
+  const double r2 = sxy * sxy / (sxx * syy);
+  const auto f = ByName(results::MetaModelFeatures(s));
+  EXPECT_NEAR(f["ela_meta.lin_simple.adj_r2"], 1.0 - (1.0 - r2) * 5.0 / 4.0, 1e-12);
+  EXPECT_NEAR(f["ela_meta.lin_simple.intercept"], my - sxy / sxx * mx, 1e-12);
+}
+
 TEST(LandscapeFeatures, ALinearFunctionsLinearFitIsExactWithItsCoefficients) {
   const auto f = ByName(results::MetaModelFeatures(Sample(300, 4, 3, Linear)));
   EXPECT_NEAR(f["ela_meta.lin_simple.adj_r2"], 1.0, 1e-12);
