@@ -50,6 +50,8 @@ find_package(Ceres REQUIRED)
 find_package(Boost 1.70 REQUIRED COMPONENTS program_options)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(Threads REQUIRED)
+# The shipped reference fields are gzip files (results/reference_archive).
+find_package(ZLIB REQUIRED)
 # MPI scale-out (mpi/): AUTO uses MPI when CMake's FindMPI finds it, ON requires it, OFF skips.
 set(GAITOPT_WITH_MPI AUTO CACHE STRING "Build the MPI evaluation pool: AUTO, ON or OFF")
 set_property(CACHE GAITOPT_WITH_MPI PROPERTY STRINGS AUTO ON OFF)
@@ -167,6 +169,6 @@ set(CPACK_DEBIAN_PACKAGE_DEPENDS
   "python3, python3-matplotlib, python3-numpy, libjs-three, libjs-chart.js")
 set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "chromium, ffmpeg, openmpi-bin")
 set(CPACK_DEBIAN_PACKAGE_SUGGESTS
-  "libode-dev, libeigen3-dev, libnlopt-cxx-dev, libceres-dev, libpagmo-dev, nlohmann-json3-dev, libboost-program-options-dev")
+  "libode-dev, libeigen3-dev, libnlopt-cxx-dev, libceres-dev, libpagmo-dev, nlohmann-json3-dev, libboost-program-options-dev, zlib1g-dev")
 include(CPack)
 

@@ -23,7 +23,8 @@ constexpr const char* kUsage =
     "       gaitopt reference check NAME --optimizers A,B [--seeds K] --out DIR\n"
     "list: the reference fields that ship (compare --reference NAME places new optimizers among\n"
     "them). archive: writes a finished campaign as a reference archive (its manifest, and every\n"
-    "run's run.json, best.json and best-so-far trace). check: reruns the archived runs of A,B on\n"
+    "run's run.json, best.json and best-so-far trace; gzip-compressed when FILE ends in .gz, as\n"
+    "the shipped fields are). check: reruns the archived runs of A,B on\n"
     "the field's first K seeds in a new campaign DIR and says whether each is identical, bit for\n"
     "bit (exit 1 when one is not).";
 
@@ -78,7 +79,7 @@ int RunReference(int argc, char** argv) {
       throw UsageError("--out '" + out + "' exists: expected a new file (nothing overwritten)");
     const nlohmann::json archive =
         results::ArchiveCampaign(campaign, name, results::SessionCommands(campaign));
-    results::WriteFileAtomically(out, archive.dump() + "\n");
+    results::WriteArchive(out, archive);  // compressed when FILE ends in .gz
     std::cout << "wrote " << out << ": " << archive["runs"].size() << " runs of " << name << "\n";
     return 0;
   }

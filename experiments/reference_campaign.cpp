@@ -179,18 +179,41 @@ FieldSummary SummarizeField(const std::string& reference) {
   const std::optional<int> dimension = entry && entry->dimension == 0
                                            ? std::optional<int>(config.value("dimension", 0))
                                            : std::nullopt;
+  // Against the defaults with the field's robot choice (a drawn robot or a robust objective
+  // records its distribution's spreads too: they are no difference unless they differ).
+  const Json recorded = config.value("objective_settings", Json::object());
+  objective::Settings choice;
+  for (const char* key : {"objective.instance", "objective.robust", "objective.instances"})
+    if (recorded.contains(key) && recorded[key].is_string())
+      choice.emplace_back(key, recorded[key].get<std::string>());
   const objective::ObjectiveSpec defaults =
-      objective::ResolveObjective(f.objective, dimension, {}, nullptr);
+      objective::ResolveObjective(f.objective, dimension, choice, nullptr);
+  // A choice is a difference when it picks a robot or robust mode (not 0 or none), and the number
+  // of robots with a robust mode.
+  const auto value_of = [&](const std::string& key) {
+    for (const auto& [k, v] : choice)
+      if (k == key) return v;
+    return std::string();
+  };
+  const std::string instance = value_of("objective.instance"),
+                    robust = value_of("objective.robust");
+  if (!instance.empty() && instance != "0") f.settings.emplace_back("objective.instance", instance);
+  if (!robust.empty() && robust != "none") {
+    f.settings.emplace_back("objective.robust", robust);
+    f.settings.emplace_back("objective.instances", value_of("objective.instances"));
+  }
   std::map<std::string, std::string> standard(defaults.settings_text.begin(),
                                               defaults.settings_text.end());
   const Json settings = config.value("objective_settings", Json::object());
   for (const auto& [key, value] : settings.items()) {
     const std::string text = value.is_string() ? value.get<std::string>() : value.dump();
-    if (!standard.count(key) || standard[key] != text) f.settings.emplace_back(key, text);
+    const bool chosen =
+        std::any_of(choice.begin(), choice.end(), [&](const auto& kv) { return kv.first == key; });
+    if (!chosen && (!standard.count(key) || standard[key] != text))
+      f.settings.emplace_back(key, text);
   }
-  std::string path = reference;
-  if (!results::NamesAPath(reference))
-    path = (fs::path(results::ShareDir()) / "data" / "reference" / (reference + ".json")).string();
+  const std::string path =
+      results::NamesAPath(reference) ? reference : results::ShippedFieldPath(reference);
   std::error_code ec;
   f.bytes = fs::file_size(path, ec);
   return f;

@@ -14,7 +14,7 @@ target_include_directories(gaitopt_results PUBLIC $<BUILD_INTERFACE:${PROJECT_SO
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/gaitopt>)
 target_link_libraries(gaitopt_results
   PUBLIC gaitopt::optimizers nlohmann_json::nlohmann_json
-  PRIVATE Boost::headers Eigen3::Eigen ${CMAKE_DL_LIBS} $<BUILD_INTERFACE:gaitopt_warnings>)
+  PRIVATE Boost::headers Eigen3::Eigen ZLIB::ZLIB ${CMAKE_DL_LIBS} $<BUILD_INTERFACE:gaitopt_warnings>)
 target_compile_definitions(gaitopt_results PRIVATE
   GAITOPT_VERSION="${PROJECT_VERSION}" GAITOPT_GIT_REVISION="${GAITOPT_GIT_REVISION}"
   GAITOPT_BUILD_TYPE="${CMAKE_BUILD_TYPE}"

@@ -1,6 +1,9 @@
 #include "results/reference_archive.hpp"
 
+#include <zlib.h>
+
 #include <filesystem>
+#include <stdexcept>
 
 #include "objective/input_error.hpp"
 #include "results/best_so_far.hpp"
@@ -140,10 +143,28 @@ std::string SessionCommands(const std::string& campaign) {
 
 std::vector<std::string> ReferenceFieldNames() { return ShippedJsonNames("reference"); }
 
+namespace {
+
+Json ParseArchiveText(const std::string& text, const std::string& path) {
+  try {
+    return Json::parse(text);
+  } catch (const Json::exception& e) {
+    throw RecordError(path + " is not valid JSON: " + e.what());
+  }
+}
+
+}  // namespace
+
+std::string ShippedFieldPath(const std::string& name) {
+  const fs::path dir = fs::path(ShareDir()) / "data" / "reference";
+  const fs::path compressed = dir / (name + ".json.gz");
+  return (fs::exists(compressed) ? compressed : dir / (name + ".json")).string();
+}
+
 Json ReadReferenceField(const std::string& name) {
   std::string path = name;
   if (!NamesAPath(name)) {
-    path = (fs::path(ShareDir()) / "data" / "reference" / (name + ".json")).string();
+    path = ShippedFieldPath(name);
     if (!fs::exists(path)) {
       std::string known;
       for (const auto& n : ReferenceFieldNames()) known += (known.empty() ? "" : ", ") + n;
@@ -155,13 +176,53 @@ Json ReadReferenceField(const std::string& name) {
   }
   Json archive;
   try {
-    archive = ReadRecordJson(path);
+    archive = IsGzip(path) ? ParseArchiveText(ReadGzip(path), path) : ReadRecordJson(path);
   } catch (const RecordError& e) {
     throw InputError("reference", name, "a reference archive",
                      std::string("reference ") + e.what());
   }
   CheckArchive(archive, path);
   return archive;
+}
+
+bool IsGzip(const std::string& path) {
+  return path.size() > 3 && path.compare(path.size() - 3, 3, ".gz") == 0;
+}
+
+std::string ReadGzip(const std::string& path) {
+  gzFile in = gzopen(path.c_str(), "rb");
+  if (!in) throw RecordError(path + " cannot be read");
+  std::string text;
+  char buffer[1 << 16];
+  int n = 0;
+  while ((n = gzread(in, buffer, sizeof buffer)) > 0) text.append(buffer, static_cast<size_t>(n));
+  int code = 0;
+  const std::string error = n < 0 ? gzerror(in, &code) : "";
+  gzclose(in);
+  if (n < 0) throw RecordError(path + " is not a readable gzip file: " + error);
+  return text;
+}
+
+std::string GzipText(const std::string& text) {
+  z_stream z{};
+  // windowBits 15 + 16: a gzip header and trailer; level 9.
+  if (deflateInit2(&z, 9, Z_DEFLATED, 15 + 16, 9, Z_DEFAULT_STRATEGY) != Z_OK)
+    throw std::runtime_error("zlib: deflateInit2 failed");
+  std::string out(deflateBound(&z, static_cast<uLong>(text.size())), '\0');
+  z.next_in = reinterpret_cast<Bytef*>(const_cast<char*>(text.data()));
+  z.avail_in = static_cast<uInt>(text.size());
+  z.next_out = reinterpret_cast<Bytef*>(out.data());
+  z.avail_out = static_cast<uInt>(out.size());
+  const int code = deflate(&z, Z_FINISH);
+  out.resize(z.total_out);
+  deflateEnd(&z);
+  if (code != Z_STREAM_END) throw std::runtime_error("zlib: deflate did not finish");
+  return out;
+}
+
+void WriteArchive(const std::string& path, const Json& archive) {
+  const std::string text = archive.dump() + "\n";
+  WriteFileAtomically(path, IsGzip(path) ? GzipText(text) : text);
 }
 
 }  // namespace gaitopt::results

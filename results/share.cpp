@@ -78,15 +78,24 @@ std::string SharePath(const std::string& relative) {
 std::vector<std::string> ShippedJsonNames(const std::string& folder) {
   std::vector<std::string> names;
   std::error_code ec;
-  for (const auto& entry : fs::directory_iterator(fs::path(ShareDir()) / "data" / folder, ec))
-    if (entry.path().extension() == ".json") names.push_back(entry.path().stem().string());
+  for (const auto& entry : fs::directory_iterator(fs::path(ShareDir()) / "data" / folder, ec)) {
+    const std::string file = entry.path().filename().string();
+    for (const std::string suffix : {".json", ".json.gz"})
+      if (file.size() > suffix.size() &&
+          file.compare(file.size() - suffix.size(), suffix.size(), suffix) == 0)
+        names.push_back(file.substr(0, file.size() - suffix.size()));
+  }
   std::sort(names.begin(), names.end());
+  names.erase(std::unique(names.begin(), names.end()), names.end());
   return names;
 }
 
 bool NamesAPath(const std::string& argument) {
-  return argument.find('/') != std::string::npos ||
-         (argument.size() > 5 && argument.compare(argument.size() - 5, 5, ".json") == 0);
+  const auto ends = [&](const std::string& suffix) {
+    return argument.size() > suffix.size() &&
+           argument.compare(argument.size() - suffix.size(), suffix.size(), suffix) == 0;
+  };
+  return argument.find('/') != std::string::npos || ends(".json") || ends(".json.gz");
 }
 
 }  // namespace gaitopt::results

@@ -25,12 +25,12 @@ std::string SharePath(const std::string& relative);
 /// The folders ShareDir() looks in, in order (for messages and tests).
 std::vector<std::string> ShareCandidates();
 
-/// The names (without ".json") of the JSON files in ShareDir()/data/`folder` ("reference",
-/// "presets"), sorted; none when the folder is missing.
+/// The names (without ".json" or ".json.gz") of the JSON files in ShareDir()/data/`folder`
+/// ("reference", "presets", "suite"), sorted, each once; none when the folder is missing.
 std::vector<std::string> ShippedJsonNames(const std::string& folder);
 
 /// Whether an argument that takes a shipped file's name or a path is a path: it holds a '/' or
-/// ends in ".json".
+/// ends in ".json" or ".json.gz".
 bool NamesAPath(const std::string& argument);
 
 }  // namespace gaitopt::results

@@ -11,7 +11,7 @@ cd "$(dirname "$0")/.."
 packages=(
   g++ make cmake pkg-config git clang-format python3 python3-matplotlib python3-numpy dpkg-dev
   libode-dev libeigen3-dev libnlopt-cxx-dev libceres-dev libboost-program-options-dev
-  nlohmann-json3-dev libgtest-dev libbenchmark-dev libopenmpi-dev openmpi-bin libpagmo-dev
+  nlohmann-json3-dev zlib1g-dev libgtest-dev libbenchmark-dev libopenmpi-dev openmpi-bin libpagmo-dev
   python3-dev pybind11-dev python3-pybind11 python3-scipy python3-deap python3-pytest
   clang libclang-rt-14-dev
   libjs-three libjs-chart.js ffmpeg chromium
