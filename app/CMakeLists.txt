@@ -18,3 +18,9 @@ add_custom_command(TARGET gaitopt POST_BUILD
           -P ${PROJECT_SOURCE_DIR}/cmake/help_text.cmake
   VERBATIM)
 install(FILES ${PROJECT_BINARY_DIR}/commands.txt DESTINATION ${CMAKE_INSTALL_DOCDIR})
+# The man pages, gaitopt(1) and gaitopt-COMMAND(1), from the same help text, after each link.
+add_custom_command(TARGET gaitopt POST_BUILD
+  COMMAND ${CMAKE_COMMAND} -DGAITOPT=$<TARGET_FILE:gaitopt> -DVERSION=${PROJECT_VERSION}
+          -DOUT=${PROJECT_BINARY_DIR}/man/man1 -P ${PROJECT_SOURCE_DIR}/cmake/man_pages.cmake
+  VERBATIM)
+install(DIRECTORY ${PROJECT_BINARY_DIR}/man/man1 DESTINATION ${CMAKE_INSTALL_MANDIR})

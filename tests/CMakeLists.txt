@@ -209,6 +209,11 @@ if(GAITOPT_TEST_PYTHON3)
     COMMAND ${GAITOPT_TEST_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/recipe_table_test.py
       $<TARGET_FILE:gaitopt> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/recipe_table_work)
 endif()
+# The man pages of the build: one per command, each rendering without a warning.
+add_test(NAME ManPagesRenderForEveryCommand
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/man_pages_test.sh $<TARGET_FILE:gaitopt>
+          ${PROJECT_BINARY_DIR}/man/man1)
+set_tests_properties(ManPagesRenderForEveryCommand PROPERTIES SKIP_RETURN_CODE 77)
 # The viewer, report page and videos in headless Chromium (skipped, exit 77, when it cannot start).
 if(GAITOPT_TEST_PYTHON3)
   foreach(case Viewer Report ReportSphere ReportGait2 ReportViews Videos)

@@ -57,6 +57,7 @@ FAST_GAIT = ['sim.step_time=0.1', 'sim.settle_time=0.1']
 # there (getting started: the README's opening and example campaign; analysis: sensitivity and
 # sweeps; viewer: replay, viewer, videos and report), then the pages it never held.
 DOCS_ORDER = ['getting-started.md', 'commands.md', 'objective.md', 'findings-optimizer-field.md',
+              'findings-suite.md',
               'analysis.md', 'viewer.md', 'calibration.md', 'findings-calibration.md',
               'instances.md', 'findings-robust-gait.md', 'two-objectives.md', 'records.md',
               'optimizers.md', 'library.md',

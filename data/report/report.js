@@ -109,8 +109,12 @@
       out.push({label: o.name + ' q75', optimizer: o.name, band: true, borderWidth: 0,
                 pointRadius: 0, fill: '-1', backgroundColor: s.band,
                 data: points(data.checkpoints, q.q75), stepped: stepped});
+      var offset = names.indexOf(o.name) % 6;
       out.push({label: o.name, optimizer: o.name, borderColor: s.color, backgroundColor: s.color,
-                borderDash: s.dash, borderWidth: 1.8, pointRadius: 0, pointHoverRadius: 3,
+                borderDash: s.dash, borderWidth: 1.8, pointStyle: s.marker,
+                // A marker on every sixth checkpoint, offset per series so markers do not pile.
+                pointRadius: function (ctx) { return ctx.dataIndex % 6 === offset ? 2.6 : 0; },
+                pointHoverRadius: 3,
                 data: points(data.checkpoints, q.median), stepped: stepped, quartiles: q});
     });
     return out;
@@ -151,8 +155,8 @@
   make('ert', optimizers.map(function (o, k) {
     var s = style[o.name];
     return {label: o.name, optimizer: o.name, index: k, borderColor: s.color,
-            backgroundColor: s.color, borderDash: s.dash, borderWidth: 1.6, pointRadius: 1.5,
-            data: points(targets, o.ert_curve.ert)};
+            backgroundColor: s.color, borderDash: s.dash, borderWidth: 1.6, pointRadius: 2,
+            pointStyle: s.marker, data: points(targets, o.ert_curve.ert)};
   }), ertOptions);
   scaleSwitch('ert', 'x', 'log targets', data.chart_targets.spacing === 'log');
 
@@ -309,6 +313,19 @@
     scaleSwitch('hypervolume', 'x', 'log evaluations', logEvaluations);
   }
 
+  // The series' marker in the legend, at the middle of its line.
+  function markerSvg(marker, color) {
+    var fill = ' fill="' + color + '" stroke="' + color + '"';
+    switch (marker) {
+      case 'rect': return '<rect x="10" y="2" width="6" height="6"' + fill + '/>';
+      case 'triangle': return '<polygon points="13,1 17,8 9,8"' + fill + '/>';
+      case 'rectRot': return '<polygon points="13,1 17,5 13,9 9,5"' + fill + '/>';
+      case 'crossRot': return '<path d="M10 2 L16 8 M16 2 L10 8" stroke-width="1.6"' + fill + '/>';
+      case 'cross': return '<path d="M13 1 L13 9 M9 5 L17 5" stroke-width="1.6"' + fill + '/>';
+      case 'star': return '<path d="M13 1 L13 9 M9 5 L17 5 M10 2 L16 8 M16 2 L10 8" stroke-width="1.2"' + fill + '/>';
+      default: return '<circle cx="13" cy="5" r="3"' + fill + '/>';
+    }
+  }
   // The shared legend: one switch per optimizer (all charts), all, none, the best five.
   var legend = document.getElementById('gr-legend');
   var count = document.createElement('span');
@@ -383,7 +400,7 @@
     boxes[name] = box;
     var svg = '<svg width="26" height="10"><line x1="1" y1="5" x2="25" y2="5" stroke="' +
               s.color + '" stroke-width="2.5" stroke-dasharray="' + s.dash.join(',') +
-              '"/></svg>';
+              '"/>' + markerSvg(s.marker, s.color) + '</svg>';
     label.appendChild(box);
     label.insertAdjacentHTML('beforeend', svg);
     var text = document.createElement('span');

@@ -23,21 +23,74 @@
     }
     return [f(0), f(8), f(4)];
   }
-  // A distinct (colour, dash) per optimizer for any count: tab10, tab20, then hues a golden
-  // angle apart in two lightnesses; the dash cycles every series, so neighbours differ in both.
+  // CIELAB of an sRGB colour (D65), for colour differences (CIE76 Delta E: the distance in Lab).
+  function lab(rgb) {
+    var c = rgb.map(function (v) {
+      v /= 255;
+      return v <= 0.04045 ? v / 12.92 : Math.pow((v + 0.055) / 1.055, 2.4);
+    });
+    var xyz = [(0.4124 * c[0] + 0.3576 * c[1] + 0.1805 * c[2]) / 0.95047,
+               0.2126 * c[0] + 0.7152 * c[1] + 0.0722 * c[2],
+               (0.0193 * c[0] + 0.1192 * c[1] + 0.9505 * c[2]) / 1.08883];
+    var f = xyz.map(function (t) { return t > 216 / 24389 ? Math.cbrt(t) : (24389 / 27 * t + 16) / 116; });
+    return [116 * f[1] - 16, 500 * (f[0] - f[1]), 200 * (f[1] - f[2])];
+  }
+  function deltaE(a, b) {
+    var p = lab(a), q = lab(b);
+    return Math.sqrt(Math.pow(p[0] - q[0], 2) + Math.pow(p[1] - q[1], 2) + Math.pow(p[2] - q[2], 2));
+  }
+  // More than 20 series: tab20, then colours chosen one by one from a grid of hues, saturations
+  // and lightnesses (none too light to read on white), each the candidate farthest in Lab from
+  // every colour chosen before it; deterministic.
+  function manyColours(n) {
+    var chosen = TAB20.map(hexRgb).slice(0, Math.min(n, 20)), candidates = [];
+    for (var h = 0; h < 360; h += 6)
+      [0.55, 0.8, 1.0].forEach(function (sat) {
+        [0.28, 0.38, 0.48, 0.58].forEach(function (l) { candidates.push(hslRgb(h, sat, l)); });
+      });
+    while (chosen.length < n) {
+      var best = null, bestDistance = -1;
+      candidates.forEach(function (c) {
+        var d = Infinity;
+        chosen.forEach(function (o) { d = Math.min(d, deltaE(c, o)); });
+        if (d > bestDistance) { bestDistance = d; best = c; }
+      });
+      chosen.push(best);
+    }
+    return chosen;
+  }
+  var MARKERS = ['circle', 'rect', 'triangle', 'rectRot', 'crossRot', 'star', 'cross'];
+  // A distinct (colour, dash, marker) per optimizer for any count: tab10, tab20, then colours as
+  // far apart as a greedy choice finds (manyColours); the dash cycles every 4 series and the
+  // marker every 7, so series of alike colours differ in their dash or marker too.
   function styles(names) {
     var style = {};
+    var many = names.length > 20 ? manyColours(names.length) : null;
     names.forEach(function (name, k) {
       var rgb = names.length <= 10 ? hexRgb(TAB10[k])
-          : names.length <= 20 ? hexRgb(TAB20[k])
-          : hslRgb((k * 137.508) % 360, 0.72, k % 2 ? 0.58 : 0.40);
+          : names.length <= 20 ? hexRgb(TAB20[k]) : many[k];
       style[name] = {
+        rgb: rgb,
         color: 'rgb(' + rgb.join(',') + ')',
         band: 'rgba(' + rgb.join(',') + ',0.13)',
-        dash: DASHES[k % DASHES.length]
+        dash: DASHES[k % DASHES.length],
+        marker: MARKERS[k % MARKERS.length]
       };
     });
     return style;
+  }
+  // The smallest colour difference (CIE76 Delta E) between two series of `names` with the same
+  // dash and marker, and over all pairs (for the docs and the tests).
+  function minimumDifference(names) {
+    var st = styles(names), list = names.map(function (n) { return st[n]; });
+    var same = Infinity, all = Infinity;
+    for (var i = 0; i < list.length; ++i)
+      for (var j = 0; j < i; ++j) {
+        var d = deltaE(list[i].rgb, list[j].rgb);
+        all = Math.min(all, d);
+        if (list[i].dash === list[j].dash && list[i].marker === list[j].marker) same = Math.min(same, d);
+      }
+    return {all: all, sameDashAndMarker: same};
   }
 
   // Numbers as the tables show them: 4 significant digits.
@@ -75,6 +128,7 @@
     return mantissa === 1 || (!wide && (mantissa === 2 || mantissa === 5)) ? fmt(value) : '';
   }
   window.gaitoptReportStyle = {
-    styles: styles, fmt: fmt, tick: tick, points: points, allPositive: allPositive
+    styles: styles, fmt: fmt, tick: tick, points: points, allPositive: allPositive,
+    deltaE: deltaE, minimumDifference: minimumDifference
   };
 })();

@@ -434,6 +434,12 @@ def report_views(gaitopt, scratch, browser):
     print("  p-value matrix: %d cells = stats.csv" % len(cells))
     check(len(cells) == 2 * (len(lines) - 1), "the matrix has %d cells for %d pairs" % (len(cells), len(lines) - 1))
 
+    # Series styles stay apart at 40 optimizers: two series with the same dash and marker differ in
+    # colour by a CIE76 Delta E of at least 25 (0.2.0's golden-angle hues: 7.1 at 34).
+    spread = browser.evaluate("gaitoptReportStyle.minimumDifference(Array.from({length: 40}, function (_, i) { return 'o' + i; }))")
+    print("  40 series: min Delta E %.1f, %.1f between the same dash and marker" % (spread["all"], spread["sameDashAndMarker"]))
+    check(spread["sameDashAndMarker"] >= 25 and spread["all"] >= 15, "series too alike: %s" % spread)
+
     # Against a reference field of 13 optimizers, the campaign's own (ranked low) is shown and marked.
     field = scratch + "/field"
     many = ["cmaes", "xnes", "snes", "corners", "pagmo.de", "pagmo.pso", "pagmo.sea", "pagmo.sga", "nlopt.LN_BOBYQA",

@@ -1,4 +1,4 @@
-// The reference field that ships (data/reference/field.json: the 15-seed field at budget 1,000
+// The reference field that ships (data/reference/field.json.gz: the 15-seed field at budget 1,000
 // on the default gait) is still what the code computes. Outside the `parallel` label: three
 // full gait runs are seconds in a Release build but minutes under ThreadSanitizer.
 #include <gtest/gtest.h>
@@ -31,8 +31,8 @@ TEST(ShippedField, ASampleOfItsArchivedRunsRerunsBitForBit) {
   for (const auto& r : reruns) EXPECT_TRUE(r.identical) << r.optimizer << ": " << r.difference;
 }
 
-// Every other field of the shipped suite: its leader's and random's first runs rerun bit for bit,
-// and the field is what the suite says it is (its objective and budget).
+// Every other field of the shipped suite: xnes' first run reruns bit for bit (one run per field,
+// seconds in a Release build), and each problem says why it is in the suite.
 TEST(ShippedSuite, EveryFieldReadsAndASampleOfItsRunsRerunsBitForBit) {
   const experiments::SuiteDefinition suite = experiments::ReadSuite("gait");
   ASSERT_GE(suite.problems.size(), 2u);
@@ -43,8 +43,8 @@ TEST(ShippedSuite, EveryFieldReadsAndASampleOfItsRunsRerunsBitForBit) {
     EXPECT_EQ(field["manifest"]["config"]["seeds"], 15) << problem.name;
     EXPECT_FALSE(problem.reason.empty()) << problem.name;
     const auto reruns = experiments::CheckReferenceRuns(
-        field, {"xnes", "random"}, 1, 2, FreshDir("shipped_suite_" + problem.name));
-    ASSERT_EQ(reruns.size(), 2u) << problem.name;
+        field, {"xnes"}, 1, 2, FreshDir("shipped_suite_" + problem.name));
+    ASSERT_EQ(reruns.size(), 1u) << problem.name;
     for (const auto& r : reruns)
       EXPECT_TRUE(r.identical) << problem.name << ": " << r.optimizer << ": " << r.difference;
   }

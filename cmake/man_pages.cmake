@@ -1,0 +1,47 @@
+# Writes the man pages, gaitopt(1) and gaitopt-COMMAND(1) for every command of the program's own
+# table (`gaitopt --commands`), from the help text the program prints (no second copy): NAME from
+# the help index's one-line summary, then the --help text verbatim. Run after each link.
+# Usage: cmake -DGAITOPT=path/to/gaitopt -DVERSION=x.y.z -DOUT=dir -P man_pages.cmake
+function(roff_escape text out)
+  string(REPLACE "\\" "\\e" text "${text}")
+  # A line that starts with '.' or '\'' would be a request: \& keeps it text.
+  string(REGEX REPLACE "(^|\n)([.'])" "\\1\\\\&\\2" text "${text}")
+  set(${out} "${text}" PARENT_SCOPE)
+endfunction()
+
+function(man_page name summary body file)
+  roff_escape("${body}" body)
+  roff_escape("${summary}" summary)
+  string(TOUPPER "${name}" upper)
+  file(WRITE "${file}" ".TH ${upper} 1 \"\" \"gaitopt ${VERSION}\" \"User Commands\"\n"
+    ".SH NAME\n${name} \\- ${summary}\n.SH DESCRIPTION\n.nf\n${body}\n.fi\n"
+    ".SH SEE ALSO\n${SEE_ALSO}\n")
+endfunction()
+
+execute_process(COMMAND ${GAITOPT} --help OUTPUT_VARIABLE index RESULT_VARIABLE rc)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "gaitopt --help failed (${rc})")
+endif()
+execute_process(COMMAND ${GAITOPT} --commands OUTPUT_VARIABLE commands RESULT_VARIABLE rc)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "gaitopt --commands failed (${rc})")
+endif()
+string(REPLACE "\n" ";" commands "${commands}")
+file(MAKE_DIRECTORY "${OUT}")
+set(SEE_ALSO "")
+foreach(command ${commands})
+  string(APPEND SEE_ALSO "\\fBgaitopt-${command}\\fR(1), ")
+endforeach()
+string(APPEND SEE_ALSO "and the HTML documentation in /usr/share/doc/gaitopt/html when it is installed.")
+man_page(gaitopt "compare optimizers on the simulated three-legged robot's gait" "${index}"
+  "${OUT}/gaitopt.1")
+foreach(command ${commands})
+  execute_process(COMMAND ${GAITOPT} ${command} --help OUTPUT_VARIABLE help RESULT_VARIABLE rc)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "gaitopt ${command} --help failed (${rc})")
+  endif()
+  # The command's one line in the help index: "  NAME  summary".
+  string(REGEX MATCH "\n  ${command}  +([^\n]*)" line "${index}")
+  set(summary "${CMAKE_MATCH_1}")
+  man_page("gaitopt-${command}" "${summary}" "${help}" "${OUT}/gaitopt-${command}.1")
+endforeach()
