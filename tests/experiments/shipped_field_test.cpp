@@ -42,8 +42,8 @@ TEST(ShippedSuite, EveryFieldReadsAndASampleOfItsRunsRerunsBitForBit) {
     const nlohmann::json field = results::ReadReferenceField(problem.reference);
     EXPECT_EQ(field["manifest"]["config"]["seeds"], 15) << problem.name;
     EXPECT_FALSE(problem.reason.empty()) << problem.name;
-    const auto reruns = experiments::CheckReferenceRuns(
-        field, {"xnes"}, 1, 2, FreshDir("shipped_suite_" + problem.name));
+    const auto reruns = experiments::CheckReferenceRuns(field, {"xnes"}, 1, 2,
+                                                        FreshDir("shipped_suite_" + problem.name));
     ASSERT_EQ(reruns.size(), 1u) << problem.name;
     for (const auto& r : reruns)
       EXPECT_TRUE(r.identical) << problem.name << ": " << r.optimizer << ": " << r.difference;
