@@ -20,7 +20,7 @@ using objective::TargetGait;
 using objective::TargetQuantity;
 using objective::Targets;
 
-// Parses a targets file's JSON (schema in the README's Calibration section); genome paths are
+// Parses a targets file's JSON (schema: docs/calibration.md); genome paths are
 // taken relative to `base_dir`. Throws objective::InputError naming `what` and the bad entry.
 Targets ParseTargets(const nlohmann::json& j, const std::string& what, const std::string& base_dir);
 // Reads and parses a targets file. Throws objective::InputError.

@@ -15,7 +15,7 @@ std::string LibraryVersion();
 
 // The MPI side of one process. Under mpirun/srun it initializes MPI, checks that every rank
 // runs the same binary with the same options, and on rank 0 owns the evaluation pool; started
-// alone (or built without MPI) it does nothing and Launched() is false.
+// alone (or built without MPI) it does nothing.
 class Session {
  public:
   Session(int argc, char** argv);
@@ -24,7 +24,6 @@ class Session {
   Session& operator=(const Session&) = delete;
 
   // True when started by mpirun/srun (also with one rank).
-  bool Launched() const { return launched_; }
   int Rank() const { return rank_; }
   int Size() const { return size_; }
   // Empty when every rank runs the same binary with the same options; otherwise the message

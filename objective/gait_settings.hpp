@@ -50,7 +50,7 @@ enum class RobustMode {
   kWorst,
 };
 
-// Which robot (or robots) the gait is evaluated on: the problem suite (README "Robot instances").
+// Which robot (or robots) the gait is evaluated on: robot instances (docs: instances.md).
 struct SuiteSettings {
   // Robot instance, [0, 2^31 - 1]: 0 the nominal robot, K >= 1 the robot sim::DrawInstance(K)
   // draws. Must be 0 with a robust mode.

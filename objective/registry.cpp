@@ -12,8 +12,8 @@ namespace gaitopt::objective {
 
 namespace {
 
-// Targets of the gait's fitness (the manual gait scores 0.1 on the nominal robot, the paper's
-// Table 2 gait about 0.3) and of the test functions' distance to the optimum.
+// Targets of the gait's fitness (the manual gait scores 0.2 on the nominal robot, the paper's
+// Table 2 gait 0.171) and of the test functions' distance to the optimum.
 const std::vector<double> kGaitTargets{0.25, 0.3, 0.35, 0.4};
 const std::vector<double> kTestTargets{1, 1e-2, 1e-4, 1e-8};
 

@@ -21,7 +21,8 @@ struct SnesOptions {
   std::optional<double> eta_sigma;
   // How a sample outside [0,1]^n is evaluated: "mirror" or "clamp" (BoxHandlings()). clamp by
   // default: on the gait at 1,000 evaluations it is worth +0.14 in median fitness to xnes
-  // (README, "Why the leader leads"), whose best gaits lie on the bounds in most coordinates.
+  // (docs: findings-optimizer-field.md, "Why the leader leads"), whose best gaits lie on the bounds
+  // in most coordinates.
   std::string bounds = "clamp";
   // Mirrored sampling (z, -z pairs); on by default (the same table: +0.01 to +0.04).
   bool mirrored = true;

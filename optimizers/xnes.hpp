@@ -21,7 +21,8 @@ struct XnesOptions {
   std::optional<double> eta_b;
   // How a sample outside [0,1]^n is evaluated: "mirror" or "clamp" (BoxHandlings()). clamp by
   // default: on the gait at 1,000 evaluations it is worth +0.14 in median fitness to xnes
-  // (README, "Why the leader leads"), whose best gaits lie on the bounds in most coordinates.
+  // (docs: findings-optimizer-field.md, "Why the leader leads"), whose best gaits lie on the bounds
+  // in most coordinates.
   std::string bounds = "clamp";
   // Mirrored sampling (z, -z pairs); on by default (the same table: +0.01 to +0.04).
   bool mirrored = true;
@@ -30,7 +31,8 @@ struct XnesOptions {
   bool negative_weights = true;
   // Budget-aware annealing: the sampled step size is sigma * (sigma_final / sigma0)^(t / T) for
   // a run that has spent t of its T evaluations (on top of sigma's own adaptation); unset: none.
-  // On the gait at 1,000 evaluations 0.1 and 0.05 lose 0.02 and 0.06 in median (README).
+  // On the gait at 1,000 evaluations 0.1 and 0.05 lose 0.02 and 0.06 in median
+  // (findings-optimizer-field.md).
   std::optional<double> sigma_final;
   // Restart from a uniform random point when sigma * max row norm of B falls below this.
   double tolx = 1e-11;

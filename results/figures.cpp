@@ -70,8 +70,6 @@ class PlotDataFile {
 
 }  // namespace
 
-void CheckPlotSpec(const PlotSpec& spec) { CheckedPlotData(spec); }
-
 void Plot(const PlotSpec& spec) {
   const nlohmann::json data = CheckedPlotData(spec);
   const std::string script = PlotScript();

@@ -20,19 +20,13 @@ struct PlotSpec {
   std::vector<std::string> only;
 };
 
-/// Checks the folder before anything is drawn by reading its plot data (PlotData): its kind
-/// (DetectFolderKind), every record the figures draw (a damaged run is refused with the file
-/// named, never drawn), `only` and `weighted`; a campaign without a finished run is refused.
-/// Throws objective::InputError.
-void CheckPlotSpec(const PlotSpec& spec);
-
-/// Draws the folder's figures into it: reads its plot data (as CheckPlotSpec), writes it to a
-/// temporary file in the folder (plot_data.N.json.tmp.PID, removed afterwards) and runs the plot
-/// script on that file alone: convergence.png, final.png, ecdf.png (+ transfer.png, fronts.png)
-/// for a campaign, sweep.png, the sensitivity and replay figures, calibration_fit.png and
-/// calibration_loss.png. Throws InputError on bad input (also when the script refuses it),
-/// WriteError when the folder is not writable and std::runtime_error naming the command when the
-/// script fails.
+/// Draws the folder's figures into it: reads and checks its plot data (the folder's kind, every
+/// record the figures draw, `only` and `weighted`), writes it to a temporary file in the folder
+/// (plot_data.N.json.tmp.PID, removed afterwards) and runs the plot script on that file alone:
+/// convergence.png, final.png, ecdf.png (+ transfer.png, fronts.png) for a campaign, sweep.png, the
+/// sensitivity and replay figures, calibration_fit.png and calibration_loss.png. Throws InputError
+/// on bad input (also when the script refuses it), WriteError when the folder is not writable and
+/// std::runtime_error naming the command when the script fails.
 void Plot(const PlotSpec& spec);
 
 }  // namespace gaitopt::results

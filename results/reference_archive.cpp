@@ -2,6 +2,7 @@
 
 #include <zlib.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <stdexcept>
 
@@ -110,9 +111,14 @@ void MaterializeArchive(const Json& archive, const std::string& out) {
   Json manifest = archive["manifest"];
   manifest["status"] = "complete";
   manifest["sessions"] = Json::array();
+  // The field's optimizers: its configuration's and those recorded from outside (record_run).
+  Json optimizers = manifest["config"].value("optimizers", Json::array());
+  for (const auto& external : manifest.value("external", Json::array()))
+    if (std::find(optimizers.begin(), optimizers.end(), external) == optimizers.end())
+      optimizers.push_back(external);
   manifest["reference"] = {{"name", name},
                            {"command", archive.value("command", "")},
-                           {"optimizers", manifest["config"].value("optimizers", Json::array())},
+                           {"optimizers", optimizers},
                            {"runs", archive["runs"].size()}};
   WriteFileAtomically(ManifestPath(out), manifest.dump(2) + "\n");
 }

@@ -85,7 +85,7 @@ std::string ControlCsv(const ReportSpec& spec, const std::vector<RunRecord>& run
 // The file ControlCsv is written to: stats_vs_<SafeOptimizerName(control)>.csv.
 std::string ControlCsvName(const std::string& control);
 
-// Per-optimizer summary table (CSV text); see README for the columns.
+// Per-optimizer summary table (CSV text); docs/records.md names the columns.
 std::string SummaryCsv(const ReportSpec& spec, const std::vector<RunRecord>& runs);
 // Pairwise two-sided Mann-Whitney U on the final best feasible values, Holm-corrected, A12.
 std::string StatsCsv(const ReportSpec& spec, const std::vector<RunRecord>& runs);
