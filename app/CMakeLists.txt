@@ -12,15 +12,12 @@ add_executable(gaitopt main.cpp)
 target_link_libraries(gaitopt PRIVATE gaitopt::cli gaitopt::mpi gaitopt_warnings)
 set_target_properties(gaitopt PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 add_dependencies(gaitopt gaitopt_share)
-# The command reference of the package (every command's --help), written after each link.
-add_custom_command(TARGET gaitopt POST_BUILD
-  COMMAND ${CMAKE_COMMAND} -DGAITOPT=$<TARGET_FILE:gaitopt> -DOUT=${PROJECT_BINARY_DIR}/commands.txt
-          -P ${PROJECT_SOURCE_DIR}/cmake/help_text.cmake
-  VERBATIM)
-install(FILES ${PROJECT_BINARY_DIR}/commands.txt DESTINATION ${CMAKE_INSTALL_DOCDIR})
-# The man pages, gaitopt(1) and gaitopt-COMMAND(1), from the same help text, after each link.
+# The command reference from the help text, after each link: the man pages gaitopt(1) and
+# gaitopt-COMMAND(1), and commands.txt (every command's --help) for share/doc/gaitopt.
 add_custom_command(TARGET gaitopt POST_BUILD
   COMMAND ${CMAKE_COMMAND} -DGAITOPT=$<TARGET_FILE:gaitopt> -DVERSION=${PROJECT_VERSION}
-          -DOUT=${PROJECT_BINARY_DIR}/man/man1 -P ${PROJECT_SOURCE_DIR}/cmake/man_pages.cmake
+          -DOUT=${PROJECT_BINARY_DIR}/man/man1 -DTEXT=${PROJECT_BINARY_DIR}/commands.txt
+          -P ${PROJECT_SOURCE_DIR}/cmake/man_pages.cmake
   VERBATIM)
+install(FILES ${PROJECT_BINARY_DIR}/commands.txt DESTINATION ${CMAKE_INSTALL_DOCDIR})
 install(DIRECTORY ${PROJECT_BINARY_DIR}/man/man1 DESTINATION ${CMAKE_INSTALL_MANDIR})

@@ -1,7 +1,8 @@
 // The one table of gaitopt's sub-commands: main() dispatches from it, `gaitopt --help` prints its
-// index from it, and the command reference (cmake/help_text.cmake, docs/commands.md's list) is
-// made or checked from it. A new command is its file (app/NAME.cpp defining its Run function in
-// gaitopt::app), one row of Commands() in app/commands.cpp, and its file in app/CMakeLists.txt.
+// index from it, and the command reference (cmake/man_pages.cmake: man pages and commands.txt;
+// docs/commands.md's list) is made or checked from it. A new command is its file (app/NAME.cpp
+// defining its Run function in gaitopt::app), one row of Commands() in app/commands.cpp, and its
+// file in app/CMakeLists.txt.
 #pragma once
 
 #include <string>

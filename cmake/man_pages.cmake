@@ -1,7 +1,9 @@
-# Writes the man pages, gaitopt(1) and gaitopt-COMMAND(1) for every command of the program's own
-# table (`gaitopt --commands`), from the help text the program prints (no second copy): NAME from
-# the help index's one-line summary, then the --help text verbatim. Run after each link.
-# Usage: cmake -DGAITOPT=path/to/gaitopt -DVERSION=x.y.z -DOUT=dir -P man_pages.cmake
+# Writes the command reference from the help text the program prints (no second copy), after each
+# link: the man pages gaitopt(1) and gaitopt-COMMAND(1) for every command of the program's own
+# table (`gaitopt --commands`; NAME from the help index's one-line summary, then the --help text
+# verbatim), and commands.txt (`gaitopt --help` and every command's --help, which the package
+# ships as share/doc/gaitopt/commands.txt).
+# Usage: cmake -DGAITOPT=path/to/gaitopt -DVERSION=x.y.z -DOUT=dir -DTEXT=file -P man_pages.cmake
 function(roff_escape text out)
   string(REPLACE "\\" "\\e" text "${text}")
   # A line that starts with '.' or '\'' would be a request: \& keeps it text.
@@ -35,13 +37,16 @@ endforeach()
 string(APPEND SEE_ALSO "and the HTML documentation in /usr/share/doc/gaitopt/html when it is installed.")
 man_page(gaitopt "compare optimizers on the simulated three-legged robot's gait" "${index}"
   "${OUT}/gaitopt.1")
+set(text "${index}")
 foreach(command ${commands})
   execute_process(COMMAND ${GAITOPT} ${command} --help OUTPUT_VARIABLE help RESULT_VARIABLE rc)
   if(NOT rc EQUAL 0)
     message(FATAL_ERROR "gaitopt ${command} --help failed (${rc})")
   endif()
+  string(APPEND text "\n\n========== gaitopt ${command} ==========\n\n${help}")
   # The command's one line in the help index: "  NAME  summary".
   string(REGEX MATCH "\n  ${command}  +([^\n]*)" line "${index}")
   set(summary "${CMAKE_MATCH_1}")
   man_page("gaitopt-${command}" "${summary}" "${help}" "${OUT}/gaitopt-${command}.1")
 endforeach()
+file(WRITE "${TEXT}" "${text}")

@@ -63,9 +63,7 @@ std::vector<ObjectiveEntry> MakeTable() {
   table.push_back(gait);
   ObjectiveEntry gait2 = gait;
   gait2.name = "gait2";
-  gait2.summary =
-      "distance (maximized) against sway (minimized), the height constraint (robust: each folded "
-      "over the instances)";
+  gait2.summary = "distance (maximized) against sway (minimized), with the height constraint";
   gait2.objectives = 2;
   gait2.make = MakeGait2;
   table.push_back(gait2);

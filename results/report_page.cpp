@@ -4,6 +4,7 @@
 #include <cmath>
 #include <filesystem>
 #include <sstream>
+#include <tuple>
 
 #include "objective/input_error.hpp"
 #include "objective/objective_factory.hpp"
@@ -205,8 +206,14 @@ std::string ReportPageHtml(const ReportPageSpec& spec) {
   const std::vector<RunRecord> runs = ReadRuns(spec.campaign, report);
   if (RankedOptimizers(report, runs).empty())
     throw InputError("'" + spec.campaign + "' has no finished run yet: nothing to report");
-  const auto [controls, chosen] = Controls(spec, report, runs);
-  const std::string control_tables = ControlTablesHtml(report, runs, controls, chosen);
+  // Two objectives: the ranking and the tests are on each run's final hypervolume (its
+  // feasible points against the reference point), not on the weighted-sum fitness.
+  const bool by_hypervolume = report.objectives.size() == 2;
+  ReportSpec ranked_spec = report;
+  std::vector<RunRecord> ranked_runs = runs;
+  if (by_hypervolume) std::tie(ranked_spec, ranked_runs) = HypervolumeView(report, runs);
+  const auto [controls, chosen] = Controls(spec, ranked_spec, ranked_runs);
+  const std::string control_tables = ControlTablesHtml(ranked_spec, ranked_runs, controls, chosen);
   const Json data = PlotData(spec.campaign);
   fs::path name = fs::path(spec.campaign).lexically_normal();
   if (!name.has_filename()) name = name.parent_path();
@@ -250,7 +257,12 @@ std::string ReportPageHtml(const ReportPageSpec& spec) {
   if (const auto warning = SignificanceWarning(static_cast<int>(data["optimizers"].size()),
                                                static_cast<int>(data["seeds"].get<long>())))
     page << "<p class=\"note warning\">Note: " << HtmlText(*warning) << ".</p>\n";
-  page << "<div class=\"wide\">" << RankingTableHtml(report, runs, controls) << "</div></section>\n"
+  if (by_hypervolume)
+    page << "<p class=\"note\">Two objectives: ranked by each run's final hypervolume (larger is "
+            "better), the tests on the hypervolumes (hypervolume_stats.csv's), not on the "
+            "weighted-sum fitness the charts draw.</p>\n";
+  page << "<div class=\"wide\">" << RankingTableHtml(ranked_spec, ranked_runs, controls)
+       << "</div></section>\n"
        << Charts(data);
   page << "<section id=\"control-section\"><h2>Against a control</h2>\n<p class=\"note\">One "
           "optimizer against each other one (Dem&scaron;ar 2006): two-sided Mann-Whitney U on the "

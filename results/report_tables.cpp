@@ -212,9 +212,23 @@ std::string ConfigurationHtml(const Json& manifest, const ReportSpec& spec) {
   std::string targets;
   for (const double t : spec.targets)
     targets += (targets.empty() ? "" : ", ") + ReadableNumber(t, kMaxTableDigits);
+  // What the campaign's objective actually is: the entry's summary, and robustness only when
+  // the campaign folds the objective over several robots, or the robot when it is a drawn one.
+  const Json settings_of = config.value("objective_settings", Json::object());
+  const std::string robust = settings_of.value("objective.robust", std::string("none"));
+  const std::string instance = settings_of.value("objective.instance", std::string("0"));
+  std::string robot;
+  if (robust != "none") {
+    robot = "; robust: " + robust + " over " +
+            settings_of.value("objective.instances", std::string("?")) +
+            " robots, each objective folded over them";
+  } else if (instance != "0") {
+    robot = "; on robot instance " + instance;
+  }
   out << "<dl id=\"configuration\">\n"
-      << Item("objective",
-              HtmlText(spec.objective) + (entry ? ": " + HtmlText(entry->summary) : std::string()))
+      << Item("objective", HtmlText(spec.objective) +
+                               (entry ? ": " + HtmlText(entry->summary) : std::string()) +
+                               HtmlText(robot))
       << Item("dimension", std::to_string(spec.dimension))
       << Item("sense", spec.sense == objective::Sense::kMaximize ? "maximized" : "minimized")
       << Item("budget", std::to_string(spec.budget) + " evaluations per run")

@@ -312,6 +312,15 @@ def report_gait2(gaitopt, scratch, browser):
     run(gaitopt, "report", camp)
     text = check_report_page(browser, camp + "/report/index.html", optimizers, two_objective=True)
     check("median hypervolume" in text, "the hypervolume table is missing")
+    # Ranked by the final hypervolume: the ranking's medians are hypervolume.csv's.
+    check("ranked by each run's final hypervolume" in text, "the ranking is not by hypervolume")
+    with open(camp + "/hypervolume.csv") as f:
+        rows = [line.split(",") for line in f.read().splitlines()]
+    head = rows[0]
+    medians = {r[head.index("optimizer")]: float(r[head.index("median")]) for r in rows[1:]}
+    for row in table_rows(browser, "ranking"):
+        name = row[1].split()[0]  # without the "control" badge
+        check(row[4] == fmt(browser, medians[name]), "%s: ranking median %s, hypervolume.csv %s" % (name, row[4], medians[name]))
 
 
 VIEWS_READY = "document.getElementById('gaitopt-report') && document.getElementById('gaitopt-report').getAttribute('data-views') === 'ready'"
