@@ -18,7 +18,7 @@
   // whatever their rank, and marked with a star wherever a name is written.
   var mine = {};
   optimizers.forEach(function (o) { if (o.mine) mine[o.name] = true; });
-  var shown = {};
+  var shown = {}, pinned = {};
   names.forEach(function (name, k) {
     shown[name] = names.length <= SHOWN_AT_FIRST || k < 10 || !!mine[name];
   });
@@ -373,7 +373,8 @@
     b.type = 'button';
     b.textContent = text;
     b.addEventListener('click', function () {
-      names.forEach(function (name, k) { shown[name] = choose(k); });
+      // A pinned optimizer stays shown whatever the buttons choose.
+      names.forEach(function (name, k) { shown[name] = choose(k) || !!pinned[name]; });
       apply();
     });
     buttons.appendChild(b);
@@ -402,6 +403,24 @@
               s.color + '" stroke-width="2.5" stroke-dasharray="' + s.dash.join(',') +
               '"/>' + markerSvg(s.marker, s.color) + '</svg>';
     label.appendChild(box);
+    // The pin: a pinned optimizer stays shown through all, none and best 5 (this campaign's are
+    // pinned at first against a reference field).
+    var pin = document.createElement('span');
+    pin.className = 'gr-pin';
+    pin.setAttribute('data-name', name);
+    pin.title = 'pin ' + name + ': keep it shown';
+    pin.textContent = '\u{1F4CC}';
+    pinned[name] = !!mine[name];
+    pin.classList.toggle('on', pinned[name]);
+    pin.addEventListener('click', function (event) {
+      event.preventDefault();
+      event.stopPropagation();
+      pinned[name] = !pinned[name];
+      pin.classList.toggle('on', pinned[name]);
+      if (pinned[name]) shown[name] = true;
+      apply();
+    });
+    label.appendChild(pin);
     label.insertAdjacentHTML('beforeend', svg);
     var text = document.createElement('span');
     text.textContent = (k + 1) + '. ' + name;
@@ -418,6 +437,7 @@
     charts: charts,
     style: style,
     shown: function () { return names.filter(function (n) { return shown[n]; }); },
+    pinned: function () { return names.filter(function (n) { return pinned[n]; }); },
     setShown: function (name, on) {
       shown[name] = !!on;
       apply();

@@ -468,6 +468,13 @@ def report_views(gaitopt, scratch, browser):
     check(ranked.index("late") >= 10 and "late" in shown and len(shown) == 11, "late is not shown at first: %s" % shown)
     check(browser.evaluate("Array.from(document.querySelectorAll('#ranking td.gr-mine')).map(function (c) { return c.innerText.trim(); })") == ["late"],
           "late is not the one marked optimizer of the ranking")
+    # It is pinned: 'none' leaves it shown; unpinned, 'none' hides it.
+    check(browser.evaluate("gaitoptReport.pinned()") == ["late"], "late is not pinned at first")
+    browser.evaluate("document.getElementById('gr-none').click()")
+    check(browser.evaluate("gaitoptReport.shown()") == ["late"], "'none' hid the pinned late")
+    browser.evaluate("document.querySelector('.gr-pin[data-name=\"late\"]').click()")
+    browser.evaluate("document.getElementById('gr-none').click()")
+    check(browser.evaluate("gaitoptReport.shown()") == [], "'none' left an unpinned optimizer shown")
     status = browser.evaluate("document.getElementById('status').textContent")
     check("against the reference field small (13 optimizers, 26 archived runs)" in status, status)
 
