@@ -54,7 +54,7 @@ add_dependencies(evaluation_stream_test gaitopt)
 # One executable per layer where the libraries are the same (each test executable is a long link
 # under the sanitizers).
 add_gaitopt_test(runners_test experiments/runners_test.cpp experiments/reference_test.cpp
-  experiments/suite_test.cpp
+  experiments/suite_test.cpp experiments/transfer_summary_test.cpp
   experiments/variant_test.cpp
   LIBS gaitopt::experiments LABELS parallel)
 add_gaitopt_test(records_test results/records_test.cpp results/plot_data_test.cpp

@@ -74,7 +74,7 @@ def sh(args, **kw):
 
 
 def main():
-    build = sys.argv[1]
+    build = os.path.abspath(sys.argv[1])
     chosen = sys.argv[2:]
     mutants = [m for m in MUTANTS if not chosen or any(c in m[0] for c in chosen)]
     killed, results = 0, []

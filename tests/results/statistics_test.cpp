@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <sstream>
 
 #include "objective/input_error.hpp"
@@ -41,6 +42,21 @@ TEST(MannWhitney, InfiniteValuesRankAtTheEnds) {
   const MannWhitney r = MannWhitneyU({inf, 5, 6}, {1, 2, -inf});
   EXPECT_DOUBLE_EQ(r.u, 9);
   EXPECT_NEAR(r.p, 0.1, 1e-12);  // 2 / C(6,3)
+}
+
+// COCO's ERT by a known answer: runs that hit the target at 10 and 30 and one that never did in
+// its 100 evaluations spent 10 + 100 + 30 = 140 evaluations for 2 successes: ERT 70; the median
+// first hit of the successful runs 20.
+TEST(TargetHits, ErtCountsAFailedRunsEvaluationsAndTheMedianOnlyTheSuccesses) {
+  const auto hits = gaitopt::results::SummarizeHits({10, 0, 30}, {100, 100, 60});
+  EXPECT_EQ(hits.runs, 3u);
+  EXPECT_EQ(hits.successes, 2u);
+  EXPECT_DOUBLE_EQ(hits.ert, 70.0);
+  EXPECT_DOUBLE_EQ(hits.median_evaluations, 20.0);
+  const auto none = gaitopt::results::SummarizeHits({0, 0}, {50, 50});
+  EXPECT_EQ(none.successes, 0u);
+  EXPECT_TRUE(std::isnan(none.ert));
+  EXPECT_TRUE(std::isnan(none.median_evaluations));
 }
 
 TEST(Holm, AdjustsInStepDownOrderAndKeepsInputOrder) {

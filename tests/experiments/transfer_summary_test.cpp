@@ -1,0 +1,43 @@
+// The transfer summary's statistics by known answers: a failed walk (NaN) counts as the worst
+// value of its run's held-out walks, never as the best.
+#include "experiments/transfer_summary.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+namespace {
+
+using gaitopt::results::TransferRow;
+
+TransferRow Row(int instance, double value, bool feasible = true) {
+  TransferRow r;
+  r.optimizer = "xnes";
+  r.seed = 1;
+  r.instance = instance;
+  r.value = value;
+  r.feasible = feasible;
+  r.distance_m = std::isnan(value) ? 0 : value / 10;
+  r.sway_m = 0.1;
+  return r;
+}
+
+TEST(TransferSummary, AFailedWalkIsTheWorstOfItsRunsWalksInTheMedianAndTheWorst) {
+  // Held-out values 0.3, 0.2 and a failed walk: the median is 0.2 (the failure is below both),
+  // the worst the failure (NaN), the feasible share 2 of 3; the nominal robot's row apart.
+  const std::vector<TransferRow> rows = {Row(0, 0.5), Row(1, 0.3), Row(2, 0.2),
+                                         Row(3, std::nan(""), false)};
+  const auto runs = gaitopt::experiments::TransferRuns(rows, 3);
+  ASSERT_EQ(runs.size(), 1u);
+  EXPECT_DOUBLE_EQ(runs[0].nominal, 0.5);
+  EXPECT_DOUBLE_EQ(runs[0].median, 0.2);
+  EXPECT_TRUE(std::isnan(runs[0].worst));
+  EXPECT_DOUBLE_EQ(runs[0].feasible_share, 2.0 / 3.0);
+  // Only held-out robots 1..2: no failure, median 0.25, worst 0.2.
+  const auto two = gaitopt::experiments::TransferRuns(rows, 2);
+  EXPECT_DOUBLE_EQ(two[0].median, 0.25);
+  EXPECT_DOUBLE_EQ(two[0].worst, 0.2);
+}
+
+}  // namespace
