@@ -80,6 +80,32 @@ std::string TargetsInWords(const Json& data) {
          ReadableNumber(values.back().get<double>()) + " (the best value found)";
 }
 
+// Runs the deferred viewer scripts once: when #walk comes within 800 px of the screen, or at once
+// when the address names the walk (#walk, or a time: #t=...).
+constexpr const char* kWalkOnDemand = R"((function () {
+  var done = false;
+  function load() {
+    if (done) return;
+    done = true;
+    document.querySelectorAll('script.gaitopt-deferred').forEach(function (s) {
+      var run = document.createElement('script');
+      run.text = s.textContent;
+      s.parentNode.insertBefore(run, s.nextSibling);
+    });
+  }
+  var walk = document.getElementById('walk');
+  if (/(^#|&)t=/.test(location.hash) || location.hash === '#walk' || !('IntersectionObserver' in window)) {
+    load();
+    return;
+  }
+  new IntersectionObserver(function (entries, observer) {
+    if (entries.some(function (e) { return e.isIntersecting; })) {
+      observer.disconnect();
+      load();
+    }
+  }, {rootMargin: '800px'}).observe(walk);
+})();)";
+
 // "; against the reference field NAME (K optimizers, R archived runs): the marked optimizers
 // (*) are this campaign's" for a campaign that started as a field; "" otherwise.
 std::string ReferenceInWords(const ReportSpec& report, const Json& data) {
@@ -286,8 +312,15 @@ std::string ReportPageHtml(const ReportPageSpec& spec) {
          << HypervolumeTableHtml(report, runs) << "</section>\n";
   }
   if (!spec.viewer.replays.empty()) {
+    // The walk on demand: three.js, the poses and the viewer are parsed and run only when the
+    // section comes near the screen (or the address names a time of the walk, #t=...), so the
+    // page's first render does not pay for them.
+    std::string deferred = viewer.scripts;
+    const std::string tag = "<script>";
+    for (size_t at = deferred.find(tag); at != std::string::npos; at = deferred.find(tag, at + 1))
+      deferred.replace(at, tag.size(), "<script type=\"text/plain\" class=\"gaitopt-deferred\">");
     page << "<section id=\"walk\"><h2>The best gait</h2>\n<div id=\"gaitopt-viewer\"></div>\n"
-         << viewer.scripts << "\n</section>\n";
+         << deferred << "\n<script>" << kWalkOnDemand << "</script>\n</section>\n";
   }
   page << "<section id=\"configuration-section\"><h2>Configuration</h2>\n"
        << ConfigurationHtml(manifest, report) << "</section>\n"

@@ -283,6 +283,17 @@ def report(gaitopt, scratch, browser):
     text = check_report_page(browser, camp + "/report/index.html", optimizers, walk=True)
     check("complete: 6 of 6 runs" in browser.evaluate("document.getElementById('status').textContent"), "status")
     check("ERT to 0.25" in text, "the ERT table lacks the campaign's targets")
+    # The walk on demand: without an address for it the viewer is not run at first, and runs
+    # when its section comes near the screen.
+    browser.open(url(camp + "/report/index.html"), REPORT_READY)
+    check(not browser.evaluate("!!document.getElementById('gaitopt-viewer').getAttribute('data-ready')"),
+          "the viewer ran before its section came near")
+    browser.evaluate("document.getElementById('walk').scrollIntoView()")
+    deadline = time.time() + 20
+    while not browser.evaluate(READY) and time.time() < deadline:
+        time.sleep(0.05)
+    check(browser.evaluate(READY), "the viewer did not run when its section came into view")
+    check(not browser.errors, "console errors: %s" % browser.errors)
     r = subprocess.run([gaitopt, "report", camp], capture_output=True, text=True)
     check(r.returncode == 2 and "report" in r.stderr, "a second report must be refused: " + r.stderr)
 
