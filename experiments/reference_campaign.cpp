@@ -205,7 +205,9 @@ FieldSummary SummarizeField(const std::string& reference) {
   std::map<std::string, std::string> standard(defaults.settings_text.begin(),
                                               defaults.settings_text.end());
   const Json settings = config.value("objective_settings", Json::object());
-  for (const auto& [key, value] : settings.items()) {
+  for (const auto& item : settings.items()) {
+    const std::string key = item.key();
+    const Json& value = item.value();
     const std::string text = value.is_string() ? value.get<std::string>() : value.dump();
     const bool chosen =
         std::any_of(choice.begin(), choice.end(), [&](const auto& kv) { return kv.first == key; });
