@@ -7,8 +7,8 @@ test executables of the layers the bug can reach, and reports which bugs the tes
 Each mutant replaces one exact piece of one source file (the script refuses a mutant whose piece
 is not there exactly once, so the list cannot rot silently), builds the listed test executables in
 BUILD_DIR, runs each (all their tests, not a filter) and counts the mutant killed when any fails;
-the source is restored whatever happens, and rebuilt at the end. Not run by ctest: about a minute
-of both cores per mutant. The closing notes quote its last line, "killed K of N".
+the source is restored whatever happens, and rebuilt at the end. Not run by ctest: 10 to 70 s of
+both cores per mutant (3 to 4 minutes for all). The closing notes quote its last line, "killed K of N".
 """
 import os
 import subprocess
