@@ -2,9 +2,11 @@
 // in campaigns, on resume and against a reference field; names and options refused in words.
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <thread>
 
 #include "cli_util.hpp"
 #include "experiments/campaign.hpp"
@@ -212,6 +214,37 @@ TEST(Variant, AgainstAReferenceFieldAVariantJoinsAndAFieldOptimizerIsSaidToBeThe
   EXPECT_NE(message.find("variant"), std::string::npos) << message;
   EXPECT_NE(message.find("NAME=cmaes"), std::string::npos) << message;
   EXPECT_FALSE(fs::exists(results::ManifestPath(other)));
+}
+
+// The registry under concurrent registration (run under ThreadSanitizer by the `parallel`
+// label): one thread registers 40 optimizers while another lists the registry, parses variants
+// and builds optimizers; every registration is then listed once and a listing taken before it
+// is unchanged by it.
+TEST(Registry, RegistrationOnAnotherThreadRacesWithNoLookup) {
+  std::atomic<bool> done{false};
+  std::atomic<long> lookups{0};
+  std::thread reader([&] {
+    while (!done) {
+      const std::vector<optimizers::OptimizerEntry> listed = optimizers::Registry();
+      const size_t before = listed.size();
+      optimizers::MakeOptimizer(optimizers::ParseOptimizerSpec("v=random"), {});
+      EXPECT_EQ(listed.size(), before);
+      ++lookups;
+    }
+  });
+  while (lookups == 0) std::this_thread::yield();  // the reader is running
+  for (int i = 0; i < 40; ++i) {
+    optimizers::RegisterOptimizer(
+        {"race_" + std::to_string(i), "a registration race", {}},
+        [](const optimizers::OptionValues&) { return optimizers::MakeOptimizer("random", {}); });
+  }
+  done = true;
+  reader.join();
+  EXPECT_GT(lookups.load(), 0);
+  int listed = 0;
+  for (const auto& entry : optimizers::Registry()) listed += entry.name.rfind("race_", 0) == 0;
+  EXPECT_EQ(listed, 40);
+  EXPECT_NE(optimizers::MakeOptimizer(optimizers::ParseOptimizerSpec("race_7"), {}), nullptr);
 }
 
 }  // namespace
