@@ -143,6 +143,16 @@ std::string ForCommandLine(const objective::InputError& error) {
   return out;
 }
 
+std::vector<double> ParseTargetList(const std::string& text) {
+  std::vector<double> targets;
+  for (const auto& item : objective::SplitList(text, "--targets")) {
+    const auto v = objective::ParseReal(item);
+    if (!v) throw UsageError("--targets item '" + item + "' is not a number");
+    targets.push_back(*v);
+  }
+  return targets;
+}
+
 std::string OptimizerNameHelp() {
   std::string own;
   for (const auto& entry : optimizers::Registry())

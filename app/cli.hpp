@@ -41,6 +41,8 @@ bool ParseCommandLine(int argc, char** argv, const po::options_description& opti
                       const po::positional_options_description* positional = nullptr,
                       const std::string& extra_help = "");
 
+// The numbers of a --targets list "a,b,..."; UsageError naming an item that is not a number.
+std::vector<double> ParseTargetList(const std::string& text);
 // Reads a whole file; UsageError naming the path when it cannot.
 std::string ReadFile(const std::string& path);
 // Parses JSON text; UsageError naming `what` on malformed JSON.

@@ -172,14 +172,7 @@ experiments::CampaignSpec CampaignSpecFrom(const po::variables_map& vm,
   spec.objective = vm["objective"].as<std::string>();
   if (vm.count("dim")) spec.dimension = vm["dim"].as<int>();
   spec.settings = CollectSettings(vm);
-  if (vm.count("targets")) {
-    spec.targets.emplace();
-    for (const auto& item : SplitList(vm["targets"].as<std::string>(), "--targets")) {
-      const auto v = objective::ParseReal(item);
-      if (!v) throw UsageError("--targets item '" + item + "' is not a number");
-      spec.targets->push_back(*v);
-    }
-  }
+  if (vm.count("targets")) spec.targets = ParseTargetList(vm["targets"].as<std::string>());
   spec.command = command;
   return spec;
 }

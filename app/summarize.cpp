@@ -7,7 +7,6 @@
 #include "app/cli.hpp"
 #include "app/commands.hpp"
 #include "experiments/external_run.hpp"
-#include "objective/parse.hpp"
 #include "results/campaign_report.hpp"
 #include "results/manifest.hpp"
 #include "results/ranked_table.hpp"
@@ -40,12 +39,7 @@ int RunSummarize(int argc, char** argv) {
   if (!std::filesystem::is_directory(dir))
     throw UsageError("'" + dir + "' is not a folder: expected a campaign folder");
   if (vm.count("targets")) {
-    std::vector<double> targets;
-    for (const auto& item : objective::SplitList(vm["targets"].as<std::string>(), "targets")) {
-      const auto v = objective::ParseReal(item);
-      if (!v) throw UsageError("--targets item '" + item + "' is not a number");
-      targets.push_back(*v);
-    }
+    const std::vector<double> targets = ParseTargetList(vm["targets"].as<std::string>());
     const results::ReportSpec report = results::ReadReportSpec(dir);
     std::cout << results::TargetTableCsv(report, results::ReadRuns(dir, report), targets);
     return 0;

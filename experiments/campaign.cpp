@@ -180,11 +180,9 @@ ResolvedCampaign ResolveCampaign(const CampaignSpec& spec) {
     config.targets = objective::ObjectiveNamed(config.objective).default_targets;
   }
   CheckNoRepeats(config.optimizers, "optimizers");
-  std::vector<std::string> items;
-  for (const auto& name : config.optimizers) items.push_back(config.Spec(name).Text());
   try {
     optimizers::CheckOptimizerSettings(
-        items, config.optimizer_settings, config.dimension,
+        spec.optimizers, config.optimizer_settings, config.dimension,
         std::make_pair(resolved.objective.name, resolved.objective.objectives));
     resolved.config_json = config.ToJson();
   } catch (const InputError&) {

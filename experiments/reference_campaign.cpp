@@ -30,6 +30,12 @@ std::string Shown(const Json& config, const std::string& key) {
   return v.is_string() ? v.get<std::string>() : v.dump();
 }
 
+// The optimizer list item of one of a field's optimizers: its name, or NAME=BASE for a variant.
+std::string FieldItem(const Json& config, const std::string& name) {
+  const Json base = config.value("variants", Json::object()).value(name, Json());
+  return base.is_string() ? name + "=" + base.get<std::string>() : name;
+}
+
 // The first difference between the field's configuration and the campaign's, in words.
 void CheckSameConfiguration(const std::string& name, const Json& field, const Json& mine) {
   Json a = CampaignIdentity(field), b = CampaignIdentity(mine);
@@ -98,8 +104,7 @@ CampaignSpec ReferenceCampaignSpec(const Json& field, CampaignSpec spec,
   std::vector<std::string> names, items;
   for (const auto& n : config["optimizers"]) {
     names.push_back(n.get<std::string>());
-    const Json base = field_variants.value(names.back(), Json());
-    items.push_back(base.is_string() ? names.back() + "=" + base.get<std::string>() : names.back());
+    items.push_back(FieldItem(config, names.back()));
   }
   if (in_field) in_field->clear();
   for (const auto& item : spec.optimizers) {
@@ -267,13 +272,9 @@ std::vector<ReferenceRerun> CheckReferenceRuns(const Json& field,
   for (const auto& run : field["runs"])
     archived[{run["optimizer"].get<std::string>(), run["seed"].get<std::uint64_t>()}] = &run;
   CampaignSpec spec;
-  spec.optimizers = optimizers;
+  spec.optimizers.clear();
+  for (const auto& name : optimizers) spec.optimizers.push_back(FieldItem(config, name));
   const Json optimizer_options = config.value("optimizer_options", Json::object());
-  const Json variants = config.value("variants", Json::object());
-  for (auto& item : spec.optimizers) {
-    const Json base = variants.value(item, Json());
-    if (base.is_string()) item += "=" + base.get<std::string>();
-  }
   for (const auto& [optimizer, options] : optimizer_options.items())
     if (std::find(optimizers.begin(), optimizers.end(), optimizer) != optimizers.end())
       for (const auto& [key, value] : options.items())

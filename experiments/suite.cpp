@@ -3,12 +3,11 @@
 #include <algorithm>
 #include <chrono>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 
 #include "experiments/reference_campaign.hpp"
 #include "objective/input_error.hpp"
 #include "results/files.hpp"
+#include "results/record_json.hpp"
 #include "results/reference_archive.hpp"
 #include "results/share.hpp"
 
@@ -42,16 +41,11 @@ SuiteDefinition ReadSuite(const std::string& name_or_path) {
                            Joined(ShippedSuites()) + " or a suite file's path");
     }
   }
-  std::ifstream in(path);
-  if (!in)
-    throw InputError("suite", path, "a readable suite file", "suite '" + path + "' cannot be read");
-  std::stringstream text;
-  text << in.rdbuf();
   Json j;
   try {
-    j = Json::parse(text.str());
-  } catch (const Json::exception& e) {
-    throw InputError("suite file " + path + " is not valid JSON: " + e.what());
+    j = results::ReadRecordJson(path);
+  } catch (const results::RecordError& e) {
+    throw InputError("suite", path, "a suite file", std::string("suite ") + e.what());
   }
   const auto bad = [&](const std::string& what) {
     return InputError("suite file " + path + " is not a gaitopt suite: " + what);
@@ -119,12 +113,7 @@ SuiteOutcome RunSuite(const SuiteSpec& spec, CampaignObserver* observer) {
                          "suite's (nothing written)");
   }
   if (fs::exists(record)) {
-    Json previous;
-    try {
-      std::ifstream in(record);
-      previous = Json::parse(in);
-    } catch (const Json::exception&) {
-    }
+    const Json previous = results::ReadRecordJson(record);  // a damaged one is named
     // The optimizers an earlier session placed stay the suite's own ("mine") in its reports.
     std::vector<std::string> mine;
     for (const auto& name : previous.value("optimizers", Json::array()))
@@ -171,15 +160,13 @@ SuiteOutcome RunSuite(const SuiteSpec& spec, CampaignObserver* observer) {
                         {"targets", config.value("targets", Json::array())},
                         {"folder", outcome.problems[i].name}});
   }
-  const Json context = results::ContextBlock(spec.command);
-  results::WriteFileAtomically(record.string(), Json{{"format", kSuiteFormat},
-                                                     {"suite", outcome.suite.name},
-                                                     {"optimizers", outcome.optimizers},
-                                                     {"problems", problems},
-                                                     {"status", "running"},
-                                                     {"context", context}}
-                                                        .dump(2) +
-                                                    "\n");
+  Json suite_record = {{"format", kSuiteFormat},
+                       {"suite", outcome.suite.name},
+                       {"optimizers", outcome.optimizers},
+                       {"problems", problems},
+                       {"status", "running"},
+                       {"context", results::ContextBlock(spec.command)}};
+  results::WriteFileAtomically(record.string(), suite_record.dump(2) + "\n");
   for (size_t i = 0; i < outcome.problems.size(); ++i) {
     outcome.campaigns.push_back(
         RunReferenceCampaign(outcome.problems[i].reference, campaigns[i], observer));
@@ -191,16 +178,10 @@ SuiteOutcome RunSuite(const SuiteSpec& spec, CampaignObserver* observer) {
   results::WriteSuiteFiles(spec.out, outcome.records, outcome.optimizers);
   outcome.wall_time_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  results::WriteFileAtomically(record.string(), Json{{"format", kSuiteFormat},
-                                                     {"suite", outcome.suite.name},
-                                                     {"optimizers", outcome.optimizers},
-                                                     {"problems", problems},
-                                                     {"status", "complete"},
-                                                     {"runs_executed", outcome.runs_executed},
-                                                     {"wall_time_s", outcome.wall_time_s},
-                                                     {"context", context}}
-                                                        .dump(2) +
-                                                    "\n");
+  suite_record["status"] = "complete";
+  suite_record["runs_executed"] = outcome.runs_executed;
+  suite_record["wall_time_s"] = outcome.wall_time_s;
+  results::WriteFileAtomically(record.string(), suite_record.dump(2) + "\n");
   return outcome;
 }
 

@@ -1,11 +1,28 @@
 #include "results/record_json.hpp"
 
+#include <zlib.h>
+
 #include <fstream>
 #include <sstream>
 
 namespace gaitopt::results {
 
+bool IsGzip(const std::filesystem::path& path) { return path.extension() == ".gz"; }
+
 std::string ReadRecordText(const std::filesystem::path& path) {
+  if (IsGzip(path)) {
+    gzFile in = gzopen(path.c_str(), "rb");
+    if (!in) throw RecordError(path.string() + " is missing or not readable");
+    std::string text;
+    char buffer[1 << 16];
+    int n = 0;
+    while ((n = gzread(in, buffer, sizeof buffer)) > 0) text.append(buffer, static_cast<size_t>(n));
+    int code = 0;
+    const std::string error = n < 0 ? gzerror(in, &code) : "";
+    gzclose(in);
+    if (n < 0) throw RecordError(path.string() + " is not a readable gzip file: " + error);
+    return text;
+  }
   std::ifstream in(path, std::ios::binary);
   if (!in) throw RecordError(path.string() + " is missing or not readable");
   std::ostringstream buf;

@@ -14,7 +14,10 @@ class RecordError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-// The whole file; RecordError naming it when it is missing or not readable.
+// Whether a record file is gzip-compressed: its name ends in ".gz" (the shipped fields).
+bool IsGzip(const std::filesystem::path& path);
+// The whole file, decompressed when IsGzip; RecordError naming it when it is missing, not
+// readable or a damaged gzip file.
 std::string ReadRecordText(const std::filesystem::path& path);
 // The file as JSON; RecordError naming it when it is missing, empty or not JSON.
 nlohmann::json ReadRecordJson(const std::filesystem::path& path);

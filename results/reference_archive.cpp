@@ -149,18 +149,6 @@ std::string SessionCommands(const std::string& campaign) {
 
 std::vector<std::string> ReferenceFieldNames() { return ShippedJsonNames("reference"); }
 
-namespace {
-
-Json ParseArchiveText(const std::string& text, const std::string& path) {
-  try {
-    return Json::parse(text);
-  } catch (const Json::exception& e) {
-    throw RecordError(path + " is not valid JSON: " + e.what());
-  }
-}
-
-}  // namespace
-
 std::string ShippedFieldPath(const std::string& name) {
   const fs::path dir = fs::path(ShareDir()) / "data" / "reference";
   const fs::path compressed = dir / (name + ".json.gz");
@@ -182,7 +170,7 @@ Json ReadReferenceField(const std::string& name) {
   }
   Json archive;
   try {
-    archive = IsGzip(path) ? ParseArchiveText(ReadGzip(path), path) : ReadRecordJson(path);
+    archive = ReadRecordJson(path);
   } catch (const RecordError& e) {
     throw InputError("reference", name, "a reference archive",
                      std::string("reference ") + e.what());
@@ -191,24 +179,9 @@ Json ReadReferenceField(const std::string& name) {
   return archive;
 }
 
-bool IsGzip(const std::string& path) {
-  return path.size() > 3 && path.compare(path.size() - 3, 3, ".gz") == 0;
-}
+namespace {
 
-std::string ReadGzip(const std::string& path) {
-  gzFile in = gzopen(path.c_str(), "rb");
-  if (!in) throw RecordError(path + " cannot be read");
-  std::string text;
-  char buffer[1 << 16];
-  int n = 0;
-  while ((n = gzread(in, buffer, sizeof buffer)) > 0) text.append(buffer, static_cast<size_t>(n));
-  int code = 0;
-  const std::string error = n < 0 ? gzerror(in, &code) : "";
-  gzclose(in);
-  if (n < 0) throw RecordError(path + " is not a readable gzip file: " + error);
-  return text;
-}
-
+// `text` as a gzip file's bytes (zlib, level 9).
 std::string GzipText(const std::string& text) {
   z_stream z{};
   // windowBits 15 + 16: a gzip header and trailer; level 9.
@@ -225,6 +198,8 @@ std::string GzipText(const std::string& text) {
   if (code != Z_STREAM_END) throw std::runtime_error("zlib: deflate did not finish");
   return out;
 }
+
+}  // namespace
 
 void WriteArchive(const std::string& path, const Json& archive) {
   const std::string text = archive.dump() + "\n";

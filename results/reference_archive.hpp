@@ -47,14 +47,8 @@ void CheckArchive(const nlohmann::json& archive, const std::string& what);
 // The file of the shipped field `name`: share/gaitopt/data/reference/NAME.json.gz, else NAME.json.
 std::string ShippedFieldPath(const std::string& name);
 
-// Whether a path names a gzip file (it ends in ".gz"): archives are read and written compressed
-// then (the shipped fields are, at a tenth of their size).
-bool IsGzip(const std::string& path);
-// The text of a gzip file; RecordError naming the file when it cannot be read or is damaged.
-std::string ReadGzip(const std::string& path);
-// `text` as a gzip file's bytes (zlib, level 9).
-std::string GzipText(const std::string& text);
-// Writes an archive (ArchiveCampaign's) atomically, compressed when `path` ends in ".gz".
+// Writes an archive (ArchiveCampaign's) atomically, gzip-compressed when `path` ends in ".gz"
+// (IsGzip; ReadRecordJson reads it back either way).
 void WriteArchive(const std::string& path, const nlohmann::json& archive);
 
 }  // namespace gaitopt::results
