@@ -209,6 +209,12 @@ if(GAITOPT_TEST_PYTHON3)
     COMMAND ${GAITOPT_TEST_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/recipe_table_test.py
       $<TARGET_FILE:gaitopt> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/recipe_table_work)
 endif()
+# The suite's aggregated ECDF against an independent recomputation from the written traces.
+if(GAITOPT_TEST_PYTHON3)
+  add_test(NAME SuiteEcdfEqualsARecomputationFromTheTraces
+    COMMAND ${GAITOPT_TEST_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/suite_ecdf_test.py
+      $<TARGET_FILE:gaitopt> ${CMAKE_CURRENT_BINARY_DIR}/suite_ecdf_work)
+endif()
 # The man pages of the build: one per command, each rendering without a warning.
 add_test(NAME ManPagesRenderForEveryCommand
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/man_pages_test.sh $<TARGET_FILE:gaitopt>
