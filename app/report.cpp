@@ -18,7 +18,8 @@ namespace fs = std::filesystem;
 
 int RunReport(int argc, char** argv) {
   po::options_description options("gaitopt report options");
-  options.add_options()("dir", po::value<std::string>()->required(), "DIR: a campaign folder")(
+  options.add_options()("dir", po::value<std::string>()->required(),
+                        "DIR: a campaign folder, or a suite folder (gaitopt suite --out)")(
       "out", po::value<std::string>(), "DIR: new folder for the report (default DIR/report)")(
       "control", po::value<std::vector<std::string>>()->composing(),
       "NAME: compare this optimizer with every other one (Holm over those pairs, as summarize "
@@ -36,7 +37,9 @@ int RunReport(int argc, char** argv) {
           "interactive charts (convergence,\nERT against target, fixed budget, ECDF, final "
           "values; fronts and hypervolume for two\nobjectives), the configuration and "
           "identity, and for the gait the best gait's walk viewer\n(replayed into OUT/best, "
-          "the manual gait into OUT/manual). One file that works offline.",
+          "the manual gait into OUT/manual). One file that works offline.\nFor a suite folder "
+          "(gaitopt suite --out) the suite's page: its score in words, the table\nof problems "
+          "x optimizers and the runtime ECDF aggregated over every (problem, target) pair.",
           &vm, &positional)) {
     return 0;
   }
@@ -47,7 +50,9 @@ int RunReport(int argc, char** argv) {
   spec.manual = !vm.count("no-manual");
   spec.command = CommandLine(argc, argv, "report");
   const experiments::CampaignReportOutcome o = experiments::RunReport(spec);
-  if (o.best) {
+  if (o.suite) {
+    std::cout << "the suite's page: score, problems x optimizers, aggregated ECDF\n";
+  } else if (o.best) {
     std::cout << "best run: " << o.best->optimizer << " seed " << o.best->seed << ", "
               << o.best->value << (o.walk ? " (its gait in the viewer)" : "") << "\n";
   } else {

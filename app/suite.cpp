@@ -74,7 +74,8 @@ int RunSuite(int argc, char** argv) {
     std::cout << results::SuiteTableText(outcome.records, outcome.optimizers) << "wrote "
               << outcome.out << "/{suite.json,suite.csv,suite_ecdf.csv,suite_score.csv} and "
               << outcome.problems.size() << " campaigns: " << outcome.runs_executed << " runs in "
-              << outcome.wall_time_s << " s\n";
+              << outcome.wall_time_s << " s; gaitopt report " << outcome.out
+              << " draws the suite's page\n";
   }
   return 0;
 }

@@ -8,12 +8,46 @@
 #include "results/campaign_report.hpp"
 #include "results/files.hpp"
 #include "results/plot_data.hpp"
+#include "results/suite_page.hpp"
 
 namespace gaitopt::experiments {
 
 namespace fs = std::filesystem;
 
+namespace {
+
+// A suite folder's page: its score, table and aggregated ECDF (results::WriteSuitePage).
+CampaignReportOutcome RunSuiteReport(const CampaignReportSpec& spec) {
+  const std::string out = spec.out.empty() ? spec.campaign + "/report" : spec.out;
+  results::CheckFreshOutput(out);
+  results::SuitePageSpec page;
+  page.suite = spec.campaign;
+  page.page_dir = out;
+  if (!spec.controls.empty())
+    throw objective::InputError("controls", spec.controls.front(), "no control for a suite",
+                                "a suite's page has no control (it ranks by problem): '" +
+                                    spec.controls.front() + "' given");
+  const std::string html = results::SuitePageHtml(page);  // checks everything before writing
+  const bool existed = fs::exists(out);
+  CampaignReportOutcome outcome;
+  outcome.suite = true;
+  outcome.page = out + "/index.html";
+  try {
+    fs::create_directories(out);
+    results::WriteFileAtomically(outcome.page, html);
+  } catch (...) {
+    std::error_code ec;
+    if (!existed) fs::remove_all(out, ec);
+    throw;
+  }
+  outcome.bytes = html.size();
+  return outcome;
+}
+
+}  // namespace
+
 CampaignReportOutcome RunReport(const CampaignReportSpec& spec) {
+  if (results::IsSuiteFolder(spec.campaign)) return RunSuiteReport(spec);
   const std::string& dir = spec.campaign;
   if (!fs::exists(fs::path(dir) / "manifest.json"))
     throw objective::InputError("'" + dir + "' is not a campaign folder (no manifest.json)");

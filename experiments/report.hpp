@@ -33,12 +33,16 @@ struct CampaignReportOutcome {
   std::optional<results::BestRun> best;
   /// True when the page shows the best gait's walk (a campaign that walks, with a feasible run).
   bool walk = false;
+  /// True for a suite folder's page (results::SuitePageHtml: no best run, no walk).
+  bool suite = false;
   /// out + "/index.html" and its size.
   std::string page;
   size_t bytes = 0;
 };
 
-/// Writes OUT/index.html (results::WriteReportPage) and, for a campaign that walks
+/// Writes OUT/index.html: for a suite folder (results::IsSuiteFolder, gaitopt suite --out) the
+/// suite's page (results::SuitePageHtml; a control is refused), else the campaign's
+/// (results::WriteReportPage) and, for a campaign that walks
 /// (results::CampaignWalks), first replays its best gait (and the manual gait) into OUT/best and
 /// OUT/manual. Checks first (a campaign folder with finished runs, a new `out`, the page's parts,
 /// controls with runs), and removes OUT again when a later step fails, so a refusal leaves

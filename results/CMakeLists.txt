@@ -7,7 +7,7 @@ add_library(gaitopt_results STATIC
   analysis_plot_data.cpp campaign_plot_data.cpp config_file.cpp figures.cpp files.cpp folder_identity.cpp hypervolume.cpp
   ioh_export.cpp landscape_features.cpp landscape_levelset.cpp manifest.cpp plot_data.cpp ranked_table.cpp record_json.cpp record_table.cpp report_page.cpp report_plot_data.cpp report_tables.cpp reference_archive.cpp reporter.cpp best_so_far.cpp
   run_files.cpp run_folder.cpp share.cpp statistics.cpp tools.cpp transfer_records.cpp walk_media.cpp
-  summary_statistics.cpp suite_report.cpp
+  summary_statistics.cpp suite_page.cpp suite_report.cpp
   walk_page.cpp)
 add_library(gaitopt::results ALIAS gaitopt_results)
 target_include_directories(gaitopt_results PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>

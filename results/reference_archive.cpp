@@ -132,11 +132,11 @@ std::string SessionCommands(const std::string& campaign) {
     for (const auto& word : session.value("command", Json::array())) {
       if (!word.is_string()) continue;
       // The folder the field was made in is the build machine's: the command names it DIR.
-      std::string text = word.get<std::string>();
-      if (out_next) text = "DIR";
-      if (text.rfind("--out=", 0) == 0) text = "--out=DIR";
-      out_next = text == "--out";
-      line += (line.empty() ? "" : " ") + text;
+      std::string arg = word.get<std::string>();
+      if (out_next) arg = "DIR";
+      if (arg.rfind("--out=", 0) == 0) arg = "--out=DIR";
+      out_next = arg == "--out";
+      line += (line.empty() ? "" : " ") + arg;
     }
     if (!line.empty()) text += (text.empty() ? "" : " && ") + line;
   }

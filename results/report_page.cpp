@@ -24,21 +24,6 @@ using Json = nlohmann::json;
 
 namespace {
 
-// Inlined text must not close its <script> early.
-std::string ScriptSafe(std::string text) {
-  for (size_t at = text.find("</"); at != std::string::npos; at = text.find("</", at + 3))
-    text.replace(at, 2, "<\\/");
-  return text;
-}
-
-// JSON inside <script type="application/json">: every '<' escaped (it occurs only in strings).
-std::string JsonScriptSafe(const std::string& json) {
-  std::string out;
-  out.reserve(json.size());
-  for (char c : json) out += c == '<' ? std::string("\\u003c") : std::string(1, c);
-  return out;
-}
-
 std::string ChartScript(const ReportPageSpec& spec) { return spec.chart_dir + "/chart.min.js"; }
 
 std::string ReportDir(const ReportPageSpec& spec) {

@@ -68,6 +68,19 @@ std::string Joined(const std::vector<std::string>& names) {
 
 }  // namespace
 
+std::string ScriptSafe(std::string text) {
+  for (size_t at = text.find("</"); at != std::string::npos; at = text.find("</", at + 3))
+    text.replace(at, 2, "<\\/");
+  return text;
+}
+
+std::string JsonScriptSafe(const std::string& json) {
+  std::string out;
+  out.reserve(json.size());
+  for (char c : json) out += c == '<' ? std::string("\\u003c") : std::string(1, c);
+  return out;
+}
+
 std::string HtmlText(const std::string& text) {
   std::string out;
   for (char c : text) {

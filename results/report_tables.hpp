@@ -19,6 +19,14 @@ inline constexpr int kMaxTableDigits = 6;
 /// Text with <, >, & and " escaped for HTML.
 std::string HtmlText(const std::string& text);
 
+/// Text inlined in a <script> element: every "</" written "<\/", so the text cannot close the
+/// element early (a JavaScript string or comment reads the same).
+std::string ScriptSafe(std::string text);
+
+/// JSON inlined in <script type="application/json">: every '<' written \u003c (in JSON it
+/// occurs only inside strings, where the escape reads the same).
+std::string JsonScriptSafe(const std::string& json);
+
 /// A number for reading: `digits` (1 to kMaxTableDigits, else clamped) significant digits,
 /// trailing zeros dropped, an exponent without '+' or leading zeros ("1.235e4", "1e-8"); "-" when
 /// not finite.

@@ -11,6 +11,7 @@
 #include "objective/input_error.hpp"
 #include "objective/parse.hpp"
 #include "results/record_table.hpp"
+#include "results/report_tables.hpp"
 #include "results/run_files.hpp"
 #include "results/share.hpp"
 
@@ -40,13 +41,6 @@ std::string Replace(std::string text, const std::string& key, const std::string&
   const size_t at = text.find(key);
   if (at == std::string::npos) throw InputError("viewer template lacks " + key);
   return text.replace(at, key.size(), value);
-}
-
-// Inlined text must not close its <script> early.
-std::string ScriptSafe(std::string text) {
-  for (size_t at = text.find("</"); at != std::string::npos; at = text.find("</", at + 3))
-    text.replace(at, 2, "<\\/");
-  return text;
 }
 
 // The viewer draws the paper's three-legged robot: three feet, a contact column each.

@@ -222,7 +222,7 @@ add_test(NAME ManPagesRenderForEveryCommand
 set_tests_properties(ManPagesRenderForEveryCommand PROPERTIES SKIP_RETURN_CODE 77)
 # The viewer, report page and videos in headless Chromium (skipped, exit 77, when it cannot start).
 if(GAITOPT_TEST_PYTHON3)
-  foreach(case Viewer Report ReportSphere ReportGait2 ReportViews Videos)
+  foreach(case Viewer Report ReportSphere ReportGait2 ReportViews Suite Videos)
     add_test(NAME Browser${case}
       COMMAND ${GAITOPT_TEST_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/browser/browser_test.py
         ${case} $<TARGET_FILE:gaitopt> ${CMAKE_CURRENT_BINARY_DIR}/browser_scratch/${case})

@@ -19,6 +19,7 @@ viewer shows the robot.
 Videos: ffprobe counts the expected frames and duration of --video and --gif.
 Exit 77 (skipped, with the reason) when Chromium cannot start.
 """
+import csv
 import json
 import math
 import os
@@ -490,6 +491,55 @@ def report_views(gaitopt, scratch, browser):
     check("against the reference field small (13 optimizers, 26 archived runs)" in status, status)
 
 
+def suite(gaitopt, scratch, browser):
+    """A suite of two small fields (sphere, rastrigin) with two optimizers placed: the suite page
+    draws the aggregated ECDF as suite_ecdf.csv holds it and the table as suite.csv."""
+    problems = []
+    for objective, budget, targets in [("sphere", 40, "1,0.1"), ("rastrigin", 60, "8,4")]:
+        field = scratch + "/" + objective
+        run(gaitopt, "compare", "--objective", objective, "--dim", "4", "--optimizers", "cmaes,random",
+            "--budget", str(budget), "--seeds", "3", "--targets", targets, "--threads", "2", "--quiet",
+            "--out", field)
+        run(gaitopt, "reference", "archive", field, "--name", objective, "--out", field + ".json")
+        problems.append({"name": objective, "reference": objective + ".json", "reason": "a test"})
+    with open(scratch + "/tiny.json", "w") as f:
+        json.dump({"format": "gaitopt-suite-1", "name": "tiny", "problems": problems}, f)
+    out = scratch + "/suite"
+    run(gaitopt, "suite", "--suite", scratch + "/tiny.json", "--optimizers", "xnes,pagmo.de",
+        "--threads", "2", "--quiet", "--out", out)
+    run(gaitopt, "report", out)
+    browser.open(url(out + "/report/index.html"), "document.body.getAttribute('data-suite-ready') !== null")
+    check(not browser.errors, "console errors: %s" % browser.errors)
+    check(browser.evaluate("document.body.getAttribute('data-suite-ready')") == "4", "not 4 ECDF lines")
+    written = {}
+    with open(out + "/suite_ecdf.csv") as f:
+        for row in csv.DictReader(f):
+            written.setdefault(row["optimizer"], []).append(float(row["ecdf"]))
+    drawn = browser.evaluate("gaitoptSuiteChart.data.datasets.map(function (d) {"
+                             " return [d.label, d.data.map(function (p) { return p.y; })]; })")
+    check(len(drawn) == 4, "datasets: %s" % [d[0] for d in drawn])
+    for label, ys in drawn:
+        name = label.replace("\u2605 ", "")
+        check(ys == written[name], "%s: drawn ECDF differs from suite_ecdf.csv" % name)
+        check(label.startswith("\u2605") == (name in ("xnes", "pagmo.de")), "mine not starred: " + label)
+    width, height, painted = browser.evaluate(
+        "(function () { var c = document.getElementById('suite-ecdf'), g = c.getContext('2d');"
+        " var d = g.getImageData(0, 0, c.width, c.height).data, n = 0;"
+        " for (var i = 3; i < d.length; i += 4) n += d[i] > 0 ? 1 : 0; return [c.width, c.height, n]; })()")
+    check(width > 200 and height > 200 and painted > 2000, "the ECDF canvas is blank: %dx%d, %d" % (width, height, painted))
+    with open(out + "/suite.csv") as f:
+        ranks = {(r["problem"], r["optimizer"]): r["rank"] + "/" + r["of"] for r in csv.DictReader(f)}
+    rows = table_rows(browser, "suite-table")
+    check(len(rows) == 4, "table rows: %s" % rows)
+    for row in rows:
+        name = row[0]
+        for k, problem in enumerate(["sphere", "rastrigin"]):
+            check(row[1 + k].split()[0] == ranks[(problem, name)], "%s on %s: %s, suite.csv %s"
+                  % (name, problem, row[1 + k], ranks[(problem, name)]))
+    verdict = browser.evaluate("document.getElementById('suite-verdict').innerText")
+    check("Friedman test over the 2 problems" in verdict and "p = " in verdict, verdict)
+
+
 def videos(gaitopt, scratch, browser):
     browser.close()
     for tool in ("ffmpeg", "ffprobe"):
@@ -527,7 +577,7 @@ def main():
         return 77
     try:
         {"Viewer": viewer, "Report": report, "ReportSphere": report_sphere, "ReportGait2": report_gait2,
-         "ReportViews": report_views, "Videos": videos}[case](gaitopt, scratch, browser)
+         "ReportViews": report_views, "Suite": suite, "Videos": videos}[case](gaitopt, scratch, browser)
     finally:
         browser.close()
     print("%s: ok" % case)

@@ -13,9 +13,12 @@
 
 #include "cli_util.hpp"
 #include "experiments/campaign.hpp"
+#include "experiments/report.hpp"
 #include "objective/input_error.hpp"
 #include "results/reference_archive.hpp"
+#include "results/report_tables.hpp"
 #include "results/run_folder.hpp"
+#include "results/suite_page.hpp"
 #include "results/suite_report.hpp"
 
 namespace {
@@ -146,6 +149,54 @@ std::vector<results::SuiteProblemRecords> Handmade(const std::vector<std::vector
     problems.push_back(r);
   }
   return problems;
+}
+
+TEST(SuitePage, ShowsTheScoreTheTableAndTheAggregatedEcdfAndRefusesWhatItCannotShow) {
+  const std::string out = FreshDir("suite_page");
+  const auto outcome = experiments::RunSuite(Suite(out, {"xnes"}));
+  experiments::CampaignReportSpec spec;
+  spec.campaign = out;
+  const auto report = experiments::RunReport(spec);
+  EXPECT_TRUE(report.suite);
+  EXPECT_FALSE(report.best.has_value());
+  const std::string page = Slurp(out + "/report/index.html");
+  EXPECT_EQ(report.bytes, page.size());
+  // The score in words is the library's, the table has a row per optimizer of the fields.
+  EXPECT_NE(page.find(gaitopt::results::HtmlText(results::SuiteScoreInWords(outcome.records))),
+            std::string::npos);
+  EXPECT_NE(page.find("Friedman test over the 2 problems"), std::string::npos);
+  EXPECT_NE(page.find("id=\"suite-table\""), std::string::npos);
+  EXPECT_NE(page.find("<td class=\"optimizer gr-mine\">xnes</td>"), std::string::npos);
+  EXPECT_NE(page.find("<td class=\"optimizer\">random</td>"), std::string::npos);
+  // The embedded ECDF is AggregatedEcdf's, for the optimizers on every problem.
+  const std::string open = "<script type=\"application/json\" id=\"gaitopt-suite-data\">";
+  const size_t at = page.find(open) + open.size();
+  const json data = json::parse(page.substr(at, page.find("</script>", at) - at));
+  const auto ecdf = results::AggregatedEcdf(outcome.records, {"cmaes", "random", "xnes"});
+  ASSERT_EQ(data["ecdf"].size(), 3u);
+  for (const auto& e : ecdf) {
+    const auto drawn = std::find_if(data["ecdf"].begin(), data["ecdf"].end(),
+                                    [&](const json& d) { return d["optimizer"] == e.optimizer; });
+    ASSERT_NE(drawn, data["ecdf"].end()) << e.optimizer;
+    EXPECT_EQ((*drawn)["values"].get<std::vector<double>>(), e.values) << e.optimizer;
+    EXPECT_EQ((*drawn)["mine"], e.optimizer == "xnes");
+  }
+  // A second report into the same folder, a control, a problem without its campaign: refused,
+  // nothing written.
+  EXPECT_THROW(experiments::RunReport(spec), InputError);
+  spec.out = FreshDir("suite_page_control");
+  spec.controls = {"random"};
+  EXPECT_THROW(experiments::RunReport(spec), InputError);
+  EXPECT_FALSE(fs::exists(spec.out));
+  spec.controls.clear();
+  fs::remove_all(out + "/rastrigin");
+  try {
+    experiments::RunReport(spec);
+    FAIL() << "a suite folder without a problem's campaign was reported";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("rastrigin"), std::string::npos) << e.what();
+  }
+  EXPECT_FALSE(fs::exists(spec.out));
 }
 
 TEST(SuiteScores, FriedmanAndItsPostHocMatchTheirKnownAnswers) {
