@@ -210,6 +210,16 @@ def plot_data(dir: str, *, weighted: Optional[str] = None,
     "Plot data"): {'kind', 'version', 'dir', ...}; a campaign's optimizers in rank order."""
     ...
 
+def objectives() -> List[Dict[str, Any]]:
+    """Every objective a campaign can name (the registry's), as dicts: name, summary, dimension,
+    objectives, walks, instances, robust."""
+    ...
+
+def make_problem(name: str, dim: Optional[int] = None, **settings: Any) -> Problem:
+    """Any registered objective's problem by name, as a campaign builds it; settings as
+    GaitProblem's (instance, robust, instances, sim.*, objective.*)."""
+    ...
+
 def presets() -> List[str]:
     """The shipped presets' names (share/gaitopt/data/presets), sorted."""
     ...

@@ -3,6 +3,7 @@
 #include <pybind11/stl.h>
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -14,6 +15,7 @@
 #include "objective/gait_settings.hpp"
 #include "objective/input_error.hpp"
 #include "objective/objective_factory.hpp"
+#include "objective/registry.hpp"
 #include "objective/robust_gait2_problem.hpp"
 #include "objective/test_functions.hpp"
 #include "objective/thread_pool.hpp"
@@ -262,6 +264,63 @@ void BindProblems(py::module_& m) {
            }),
            "function"_a, "dim"_a = 10);
 
+  m.def(
+      "objectives",
+      [] {
+        py::list out;
+        for (const auto& e : objective::Objectives()) {
+          if (!e.listed) continue;
+          py::dict d;
+          d["name"] = e.name;
+          d["summary"] = e.summary;
+          d["dimension"] = e.dimension;
+          d["objectives"] = e.objectives;
+          d["walks"] = e.walks;
+          d["instances"] = e.instances;
+          d["robust"] = e.robust;
+          out.append(d);
+        }
+        return out;
+      },
+      "Every objective of the registry that a campaign can name, in its order, as dicts:\n"
+      "name, summary, dimension (0: chosen by the caller), objectives (2 for gait2), walks\n"
+      "(its points are gaits), instances and robust (objective.instance / .robust apply).\n\n"
+      ">>> [o['name'] for o in gaitopt.objectives()][:2]\n"
+      "['gait', 'gait2']");
+  m.def(
+      "make_problem",
+      [](const std::string& name, std::optional<int> dim, const py::kwargs& kwargs) {
+        objective::Settings kv;
+        for (const auto& [key, value] : kwargs) {
+          std::string k = SettingKey(py::str(key));
+          if (k == "instance" || k == "robust" || k == "instances") k = "objective." + k;
+          kv.emplace_back(k, SettingText(value));
+        }
+        try {
+          objective::Settings rest;
+          const objective::ObjectiveSpec spec = objective::ResolveObjective(name, dim, kv, &rest);
+          if (!rest.empty())
+            throw objective::InputError(rest.front().first, rest.front().second,
+                                        "a setting of objective " + name,
+                                        "'" + rest.front().first +
+                                            "' is not a setting of "
+                                            "objective " +
+                                            name);
+          py::gil_scoped_release release;  // the gait simulates the manual gait once
+          return std::shared_ptr<Problem>(objective::MakeProblem(spec));
+        } catch (const objective::InputError& e) {
+          throw py::value_error(e.what());
+        }
+      },
+      "name"_a, "dim"_a = py::none(),
+      "The problem of any registered objective by name, as a campaign builds it (the same\n"
+      "registry: an objective added there is here too): make_problem('gait', instance=3),\n"
+      "make_problem('rastrigin', dim=4), make_problem('gait2', **gaitopt.preset(...)).\n"
+      "Settings as GaitProblem's; raises ValueError naming an unknown objective or a bad\n"
+      "setting.\n\n"
+      ">>> p = gaitopt.make_problem('sphere', dim=2)\n"
+      ">>> p.name, p.dimension, p.evaluate([0.75, 0.75])['fitness']\n"
+      "('sphere', 2, 0.0)");
   m.def(
       "presets", [] { return results::PresetNames(); },
       "The presets that ship (share/gaitopt/data/presets/NAME.json), sorted: named settings, as\n"

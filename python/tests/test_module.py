@@ -312,3 +312,27 @@ def test_a_shipped_preset_builds_the_problem_the_cli_config_builds():
     assert answer["fitness"] != gaitopt.GaitProblem().evaluate(x)["fitness"]
     with pytest.raises(ValueError, match="one of the presets robust-gait"):
         gaitopt.preset("robust-gai")
+
+
+def test_make_problem_builds_every_registered_objective_as_its_own_class_builds_it():
+    names = [o["name"] for o in gaitopt.objectives()]
+    assert names[:2] == ["gait", "gait2"] and "rastrigin" in names and "calibration" not in names
+    gait = next(o for o in gaitopt.objectives() if o["name"] == "gait")
+    assert gait["dimension"] == 65 and gait["walks"] and gait["instances"] and gait["robust"]
+    manual = gaitopt.GaitProblem(instance=3).manual_genome
+    by_name = gaitopt.make_problem("gait", instance=3)
+    assert isinstance(by_name, gaitopt.GaitProblem)
+    assert same_bits(by_name.evaluate(manual), gaitopt.GaitProblem(instance=3).evaluate(manual))
+    rastrigin = gaitopt.make_problem("rastrigin", dim=4)
+    assert (rastrigin.name, rastrigin.dimension) == ("rastrigin", 4)
+    assert rastrigin.evaluate([0.3] * 4) == gaitopt.TestProblem("rastrigin", dim=4).evaluate([0.3] * 4)
+    assert len(gaitopt.make_problem("gait2").objective_names) == 2
+
+
+def test_make_problem_refuses_an_unknown_objective_or_setting_naming_it():
+    with pytest.raises(ValueError, match="'nosuch' is unknown: expected gait, gait2"):
+        gaitopt.make_problem("nosuch")
+    with pytest.raises(ValueError, match="sim.nosuch"):
+        gaitopt.make_problem("gait", **{"sim.nosuch": 1})
+    with pytest.raises(ValueError, match="sim.friction"):
+        gaitopt.make_problem("sphere", dim=2, **{"sim.friction": 0.4})
