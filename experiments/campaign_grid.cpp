@@ -130,21 +130,21 @@ void RunCampaignGrid(const CampaignConfig& config, const objective::Problem& pro
       }
       try {
         const Job& job = jobs[k];
-        const optimizers::OptimizerSpec spec = config.Spec(job.optimizer);
-        const auto optimizer = optimizers::MakeOptimizer(spec, config.optimizer_settings);
+        const optimizers::OptimizerSpec item = config.Spec(job.optimizer);
+        const auto optimizer = optimizers::MakeOptimizer(item, config.optimizer_settings);
         TraceRecorder trace(problem);
         ProgressSink sink(trace, progress, job.optimizer, problem.GetSense(), stop);
         objective::BudgetedProblem budgeted(problem, config.budget, evaluator, &sink);
         const optimizers::RunResult result = optimizer->Run(budgeted, {job.seed, std::nullopt});
-        const RunDescription run{spec.IsVariant() ? spec.name : optimizer->Name(),
-                                 optimizers::RecordedOptions(spec, optimizer->Options()),
+        const RunDescription run{item.IsVariant() ? item.name : optimizer->Name(),
+                                 optimizers::RecordedOptions(item, optimizer->Options()),
                                  config.objective,
                                  config.dimension,
                                  config.objective_settings,
                                  job.seed,
                                  config.budget,
                                  threads,
-                                 spec.base};
+                                 item.base};
         RecordRun(RunFolder(out, job.optimizer, job.seed), problem, run, trace, result, context);
         if (progress) ++progress->runs_done;
         if (observer) {

@@ -273,7 +273,7 @@ std::vector<ReferenceRerun> CheckReferenceRuns(const Json& field,
     archived[{run["optimizer"].get<std::string>(), run["seed"].get<std::uint64_t>()}] = &run;
   CampaignSpec spec;
   spec.optimizers.clear();
-  for (const auto& name : optimizers) spec.optimizers.push_back(FieldItem(config, name));
+  for (const auto& optimizer : optimizers) spec.optimizers.push_back(FieldItem(config, optimizer));
   const Json optimizer_options = config.value("optimizer_options", Json::object());
   for (const auto& [optimizer, options] : optimizer_options.items())
     if (std::find(optimizers.begin(), optimizers.end(), optimizer) != optimizers.end())

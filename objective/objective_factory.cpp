@@ -26,6 +26,17 @@ GaitSettings GaitSettingsFrom(const Settings& kv, Settings* rest) {
   return settings;
 }
 
+std::vector<ReferenceLine> ReferenceLines(const std::string& objective, const Settings& recorded) {
+  const ObjectiveEntry* entry = FindObjective(objective);
+  if (!entry || !entry->walks || entry->objectives != 1) return {};
+  const GaitSettings settings = GaitSettingsFrom(recorded, nullptr);
+  if (settings.suite.Active()) return {};
+  const FitnessSettings& f = settings.fitness;
+  // The manual walk is the normalizer: d_a = d_m and s_a = s_m (any positive scale).
+  const double manual = Fitness(DistanceFitness(1.0, 1.0, f), SwayFitness(1.0, 1.0, f), f);
+  return {{"manual gait (Table 1)", manual}};
+}
+
 ObjectiveSpec ResolveObjective(const std::string& name, std::optional<int> dimension,
                                const Settings& kv, Settings* rest) {
   const ObjectiveEntry& entry = ObjectiveNamed(name);

@@ -32,6 +32,19 @@ ObjectiveSpec ResolveObjective(const std::string& name, std::optional<int> dimen
 // CalibrationProblem for "calibration"). Throws InputError when the gait settings leave no d_m,
 // s_m to normalize by.
 std::unique_ptr<Problem> MakeProblem(const ObjectiveSpec& spec);
+// A value a figure draws as a horizontal line beside the runs' curves.
+struct ReferenceLine {
+  std::string label;
+  double value = 0;
+};
+// The reference lines of a campaign on `objective` with its recorded settings: for the
+// single-objective gait on the robot the manual gait normalizes (objective.instance 0, no robust
+// mode), the manual gait's eq. (2) value (d = d_m, s = s_m: 0.2 at the paper's weights and
+// scales, another value when objective.distance_weight or the k's differ); none otherwise (another
+// robot, a robust fold, two objectives, a test function), since no record holds its value there.
+// Throws InputError for settings that do not parse.
+std::vector<ReferenceLine> ReferenceLines(const std::string& objective, const Settings& recorded);
+
 // "maximize" or "minimize" (as recorded in the files).
 const char* SenseName(Sense sense);
 // The inverse of SenseName; nullopt for any other text.

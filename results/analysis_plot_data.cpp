@@ -7,6 +7,7 @@
 
 #include "objective/input_error.hpp"
 #include "objective/parse.hpp"
+#include "objective/registry.hpp"
 #include "results/campaign_plot_data.hpp"
 #include "results/files.hpp"
 #include "results/record_json.hpp"
@@ -68,6 +69,11 @@ Json SensitivityPlotData(const std::string& dir) {
                  {"method", method},
                  {"objective", RecordField(meta, "objective", V::string, path)},
                  {"base_source", RecordField(meta, "base_source", V::string, path)}};
+    // What the value is called: eq. (2)'s fitness for the gait, "value" for anything else (the
+    // registry says which objective walks the robot with one objective).
+    const objective::ObjectiveEntry* entry =
+        objective::FindObjective(data["objective"].get<std::string>());
+    data["value_label"] = entry && entry->walks && entry->objectives == 1 ? "fitness" : "value";
     if (method == "oat") {
       const long long points =
           RecordField(meta, "points", V::number_integer, path).get<long long>();

@@ -8,6 +8,7 @@
 #include <utility>
 
 #include "objective/input_error.hpp"
+#include "objective/objective_factory.hpp"
 #include "objective/parse.hpp"
 #include "objective/problem.hpp"
 #include "results/files.hpp"
@@ -307,6 +308,15 @@ Json CampaignPlotData(const std::string& dir, const PlotDataOptions& options) {
     Damaged(dir, e);
   }
   if (Json t = TransferData(transfer, transfer_references); !t.is_null()) data["transfer"] = t;
+  // Lines the figures draw beside the curves: only those the objective's settings determine.
+  Json lines = Json::array();
+  try {
+    for (const auto& line : objective::ReferenceLines(spec.objective, spec.objective_settings))
+      lines.push_back({{"label", line.label}, {"value", JsonNumber(line.value)}});
+  } catch (const InputError& e) {
+    Damaged(dir, RecordError(path.string() + ": config.objective_settings: " + e.what()));
+  }
+  data["reference_lines"] = lines;
   AddReportCurves(spec, runs, data);
   return data;
 }

@@ -133,6 +133,14 @@ ReportSpec ReadReportSpec(const std::string& out) {
   if (dimension < 1 || dimension > 100000)
     throw RecordError(path.string() + ": config.dimension is not in 1..100000");
   spec.dimension = static_cast<int>(dimension);
+  if (c.contains("objective_settings")) {
+    for (const auto& [key, value] : RecordField(c, "objective_settings", V::object, path).items()) {
+      if (!value.is_string())
+        throw RecordError(path.string() + ": config.objective_settings." + key + " holds " +
+                          value.dump() + ", not text");
+      spec.objective_settings.emplace_back(key, value.get<std::string>());
+    }
+  }
   const auto sense = manifest.contains("sense") && manifest["sense"].is_string()
                          ? objective::ParseSense(manifest["sense"].get<std::string>())
                          : std::nullopt;

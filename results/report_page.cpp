@@ -183,16 +183,11 @@ bool CampaignWalks(const std::string& campaign) {
 }
 
 objective::GaitSettings CampaignGaitSettings(const std::string& campaign) {
-  const nlohmann::json manifest = ReadManifest(campaign);
-  const nlohmann::json& config = manifest["config"];
+  const ReportSpec spec = ReadReportSpec(campaign);
   if (!CampaignWalks(campaign))
-    throw InputError(campaign + " is a campaign on " + config.value("objective", "?") +
+    throw InputError(campaign + " is a campaign on " + spec.objective +
                      ", not on the gait: it has no walk to show");
-  objective::Settings kv;
-  const nlohmann::json settings = config.value("objective_settings", nlohmann::json::object());
-  for (const auto& [key, value] : settings.items())
-    kv.emplace_back(key, value.is_string() ? value.get<std::string>() : value.dump());
-  return objective::GaitSettingsFrom(kv, nullptr);
+  return objective::GaitSettingsFrom(spec.objective_settings, nullptr);
 }
 
 void CheckReportPageParts(const ReportPageSpec& spec) {

@@ -57,6 +57,9 @@ struct ReportSpec {
   objective::Sense sense = objective::Sense::kMaximize;
   std::string objective;
   int dimension = 0;
+  // The objective's settings as recorded (manifest config "objective_settings": KEY -> text, in
+  // the record's key order); empty for a test function.
+  std::vector<std::pair<std::string, std::string>> objective_settings;
   std::vector<double> targets;
   // Names of the objectives of a multi-objective campaign (manifest "objectives"); empty for a
   // single-objective one. With them, their senses and the hypervolume's reference point in the

@@ -9,11 +9,13 @@ Usage: plot.py PLOT_DATA.json (or - for stdin)
 A campaign:
 
 convergence.png  median best-so-far feasible value against evaluations, IQR band per optimizer
-                 (the gait: the manual gait's fitness 0.2 as a reference line)
+                 (the plot data's reference_lines: the gait on the robot its manual gait
+                 normalizes draws the manual gait's eq. (2) value, 0.2 at the paper's weights)
 final.png        final best feasible value per optimizer: box plot and every run as a point
 ecdf.png         COCO-style ECDF: fraction of (run, target) pairs reached against evaluations,
-                 over 51 targets (gait: evenly spaced from the manual gait's 0.2 to the best value
-                 of the campaign; test functions: log-spaced from 1e2 down to 1e-8)
+                 over 51 targets (maximized: evenly spaced from the reference line, or without one
+                 the worst first feasible value, to the best value of the campaign; minimized:
+                 log-spaced from 1e2 down to 1e-8)
 fronts.png       a two-objective campaign (gait2): each run's feasible non-dominated front (distance
                  against sway), the hypervolume's reference point, the manual and Table 2 gaits, the
                  eq. (2) weighted sum's optimum on the fronts with its iso-fitness line, and with
@@ -98,9 +100,13 @@ def plot_campaign(data):
                 label="%s (%d runs)" % (name, len(runs[name])))
         ax.fill_between(x, np.where(np.isfinite(q25), q25, np.nan), np.where(np.isfinite(q75), q75, np.nan),
                         color=c, alpha=0.2, linewidth=0)
+    lines = data.get("reference_lines", [])
+    for line in lines:
+        ax.axhline(line["value"], color="black", linestyle="--", linewidth=1,
+                   label="%s, f = %.3g" % (line["label"], line["value"]))
     if maximize:
-        ax.axhline(0.2, color="black", linestyle="--", linewidth=1, label="manual gait (Table 1), f = 0.2")
-        ax.set_ylabel("best feasible fitness so far (eq. 2, maximized)")
+        ax.set_ylabel("best feasible value so far (maximized)" if not lines else
+                      "best feasible fitness so far (eq. 2, maximized)")
     else:
         ax.set_yscale("log")
         ax.set_ylabel("best value so far (minimized)")
@@ -124,10 +130,13 @@ def plot_campaign(data):
     for k, values in enumerate(finals):
         ax.scatter(k + 1 + rng.uniform(-0.12, 0.12, len(values)), values, s=18, color=style[names[k]][0],
                    zorder=3)
-    if maximize:
-        ax.axhline(0.2, color="black", linestyle="--", linewidth=1, label="manual gait, f = 0.2")
+    for line in lines:
+        ax.axhline(line["value"], color="black", linestyle="--", linewidth=1,
+                   label="%s, f = %.3g" % (line["label"], line["value"]))
+    if lines:
         ax.legend()
-        ax.set_ylabel("final best feasible fitness")
+    if maximize:
+        ax.set_ylabel("final best feasible value")
     else:
         ax.set_yscale("log")
         ax.set_ylabel("final best value")
@@ -137,10 +146,17 @@ def plot_campaign(data):
 
     # ECDF over 51 targets.
     if maximize:
-        best = np.nanmax([np.nanmax(c) for n in names for c in runs[n] if np.any(np.isfinite(c))] + [0.2])
-        targets = np.linspace(0.2, best, 51)
+        finite = [c[np.isfinite(c)] for n in names for c in runs[n] if np.any(np.isfinite(c))]
+        best = max([np.max(c) for c in finite], default=np.nan)
+        if lines:  # from the reference (the manual gait) to the best found
+            low, low_what = lines[0]["value"], "%.3g (%s)" % (lines[0]["value"], lines[0]["label"])
+        else:  # from the worst first feasible value of a run to the best found
+            low = min([c[0] for c in finite], default=np.nan)
+            low_what = "%.3g (the worst first feasible value)" % low
+        best = max(best, low)
+        targets = np.linspace(low, best, 51)
         reached = lambda curve, t: curve >= t  # noqa: E731
-        what = "51 targets evenly spaced in [0.2 (manual), %.3f (best found)]" % best
+        what = "51 targets evenly spaced in [%s, %.3f (best found)]" % (low_what, best)
     else:
         targets = np.logspace(2, -8, 51)
         reached = lambda curve, t: curve <= t  # noqa: E731
@@ -199,9 +215,15 @@ def plot_sweep(data):
     if not numeric:
         ax.set_xticks(xs)
         ax.set_xticklabels(values)
+    # The reference lines every swept campaign shares (a swept weight moves the manual gait's).
+    shared = None
+    for campaign in data["campaigns"]:
+        these = [(line["label"], line["value"]) for line in campaign.get("reference_lines", [])]
+        shared = these if shared is None or shared == these else []
+    for label, value in shared or []:
+        ax.axhline(value, color="black", linestyle="--", linewidth=1, label="%s, f = %.3g" % (label, value))
     if data["maximize"]:
-        ax.axhline(0.2, color="black", linestyle="--", linewidth=1, label="manual gait, f = 0.2")
-        ax.set_ylabel("final best feasible fitness (median, IQR bars)")
+        ax.set_ylabel("final best feasible value (median, IQR bars)")
     else:
         ax.set_yscale("log")
         ax.set_ylabel("final best value (median, IQR bars)")

@@ -18,7 +18,7 @@ def plot_sensitivity(meta):
         ax.set_yticks(range(len(names)))
         ax.set_yticklabels(names, fontsize=6 if len(names) > 20 else 9)
         ax.set_xlabel("parameter value x (others at the base point; blank = infeasible)")
-        fig.colorbar(image, ax=ax, label="fitness" if meta["objective"] == "gait" else "value")
+        fig.colorbar(image, ax=ax, label=meta["value_label"])
         ax.set_title("One-at-a-time sensitivity, " + what, fontsize=10)
         save(fig, folder, "sensitivity_heatmap.png", 110)
         with np.errstate(all="ignore"):

@@ -75,4 +75,23 @@ TEST(ObjectiveRegistry, CapabilitiesDecideWhatASettingMayAskFor) {
 }
 
 }  // namespace
+TEST(ReferenceLines, TheManualGaitsValueWhereItNormalizesAndNoLineElsewhere) {
+  // The manual walk is eq. (2)'s normalizer: f_d = (1 - k_dl) / (k_du - k_dl) = 0 and
+  // f_s = 1 - (1 - k_sl) / (k_su - k_sl) = 2/3 at the paper's scales, so f = 0.3 * 2/3 = 0.2.
+  const auto paper = ReferenceLines("gait", kShortWalk);
+  ASSERT_EQ(paper.size(), 1u);
+  EXPECT_EQ(paper[0].label, "manual gait (Table 1)");
+  EXPECT_NEAR(paper[0].value, 0.2, 1e-15);
+  // Another weight moves it: w = 0.5 gives 0.5 * 2/3.
+  const auto weighted = ReferenceLines("gait", {{"objective.distance_weight", "0.5"}});
+  ASSERT_EQ(weighted.size(), 1u);
+  EXPECT_NEAR(weighted[0].value, 1.0 / 3.0, 1e-15);
+  // Another robot, a robust fold, two objectives, a test function: no record holds the value.
+  EXPECT_TRUE(ReferenceLines("gait", {{"objective.instance", "3"}}).empty());
+  EXPECT_TRUE(ReferenceLines("gait", {{"objective.robust", "mean"}}).empty());
+  EXPECT_TRUE(ReferenceLines("gait2", {}).empty());
+  EXPECT_TRUE(ReferenceLines("sphere", {}).empty());
+  EXPECT_THROW(ReferenceLines("gait", {{"objective.distance_weight", "2"}}), InputError);
+}
+
 }  // namespace gaitopt::objective
