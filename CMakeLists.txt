@@ -101,10 +101,15 @@ add_custom_target(gaitopt_share ALL
   COMMAND ${CMAKE_COMMAND} -E make_directory ${PROJECT_BINARY_DIR}/share/gaitopt/scripts
   COMMAND ${CMAKE_COMMAND} -E copy ${gaitopt_script_paths} ${PROJECT_BINARY_DIR}/share/gaitopt/scripts
   COMMENT "Laying out build/share/gaitopt" VERBATIM)
-install(DIRECTORY data/ DESTINATION ${GAITOPT_SHARE_DIR}/data)
-install(DIRECTORY examples/ DESTINATION ${GAITOPT_SHARE_DIR}/examples)
-install(PROGRAMS ${gaitopt_script_paths} DESTINATION ${GAITOPT_SHARE_DIR}/scripts)
-install(FILES LICENSE CHANGELOG.md CITATION.cff DESTINATION ${CMAKE_INSTALL_DOCDIR})
+install(DIRECTORY data/ DESTINATION ${GAITOPT_SHARE_DIR}/data COMPONENT runtime)
+install(DIRECTORY examples/ DESTINATION ${GAITOPT_SHARE_DIR}/examples COMPONENT runtime
+  USE_SOURCE_PERMISSIONS)
+# The scripts the program runs are executable; the modules they import are not.
+install(PROGRAMS scripts/plot.py scripts/video.py DESTINATION ${GAITOPT_SHARE_DIR}/scripts
+  COMPONENT runtime)
+install(FILES scripts/plot_analysis.py scripts/plot_common.py scripts/cdp.py
+  DESTINATION ${GAITOPT_SHARE_DIR}/scripts COMPONENT runtime)
+install(FILES CHANGELOG.md CITATION.cff DESTINATION ${CMAKE_INSTALL_DOCDIR} COMPONENT runtime)
 
 add_subdirectory(sim)
 add_subdirectory(objective)
@@ -122,16 +127,16 @@ foreach(layer sim objective pagmo optimizers results experiments)
 endforeach()
 install(TARGETS gaitopt_sim gaitopt_objective gaitopt_pagmo gaitopt_optimizers gaitopt_results
   gaitopt_experiments
-  EXPORT gaitoptTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
-install(TARGETS gaitopt RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+  EXPORT gaitoptTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT dev)
+install(TARGETS gaitopt RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT runtime)
 set(GAITOPT_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/gaitopt)
-install(EXPORT gaitoptTargets NAMESPACE gaitopt:: DESTINATION ${GAITOPT_CMAKE_DIR})
+install(EXPORT gaitoptTargets NAMESPACE gaitopt:: DESTINATION ${GAITOPT_CMAKE_DIR} COMPONENT dev)
 configure_package_config_file(cmake/gaitoptConfig.cmake.in ${PROJECT_BINARY_DIR}/gaitoptConfig.cmake
   INSTALL_DESTINATION ${GAITOPT_CMAKE_DIR})
 write_basic_package_version_file(${PROJECT_BINARY_DIR}/gaitoptConfigVersion.cmake
   COMPATIBILITY SameMinorVersion)
 install(FILES ${PROJECT_BINARY_DIR}/gaitoptConfig.cmake ${PROJECT_BINARY_DIR}/gaitoptConfigVersion.cmake
-  DESTINATION ${GAITOPT_CMAKE_DIR})
+  DESTINATION ${GAITOPT_CMAKE_DIR} COMPONENT dev)
 
 if(GAITOPT_BUILD_TESTS)
   enable_testing()
@@ -148,27 +153,6 @@ if(GAITOPT_BUILD_FUZZERS OR (GAITOPT_BUILD_TESTS AND GAITOPT_FUZZ_REPLAY))
   add_subdirectory(tests/fuzz)
 endif()
 
-# The Debian package: cpack -G DEB in the build folder gives gaitopt_VERSION_ARCH.deb with the
-# CLI, the libraries, headers and CMake package, the Python module in Debian's dist-packages, the
-# shipped files under /usr/share/gaitopt and the command reference. Run-time libraries come from
-# dpkg-shlibdeps; the programs the commands call and the -dev packages the CMake package links
-# are declared below.
-set(CPACK_GENERATOR DEB)
-set(CPACK_PACKAGE_NAME gaitopt)
-set(CPACK_PACKAGE_VENDOR "gaitopt developers")
-set(CPACK_PACKAGE_CONTACT "gaitopt developers <gaitopt-dev@localhost>")
-set(CPACK_PACKAGE_DESCRIPTION_SUMMARY
-  "fair, reproducible optimizer comparisons on a simulated three-legged robot's gait")
-set(CPACK_RESOURCE_FILE_LICENSE ${PROJECT_SOURCE_DIR}/LICENSE)
-set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
-set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
-set(CPACK_DEBIAN_PACKAGE_SECTION science)
-set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
-# libjs-three and libjs-chart.js are inlined into the viewer and report pages as they are written.
-set(CPACK_DEBIAN_PACKAGE_DEPENDS
-  "python3, python3-matplotlib, python3-numpy, libjs-three, libjs-chart.js")
-set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "chromium, ffmpeg, openmpi-bin")
-set(CPACK_DEBIAN_PACKAGE_SUGGESTS
-  "libode-dev, libeigen3-dev, libnlopt-cxx-dev, libceres-dev, libpagmo-dev, nlohmann-json3-dev, libboost-program-options-dev, zlib1g-dev")
-include(CPack)
+# The Debian packages (cpack -G DEB): gaitopt, libgaitopt-dev, python3-gaitopt, gaitopt-doc.
+include(cmake/packaging.cmake)
 

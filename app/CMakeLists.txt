@@ -19,5 +19,7 @@ add_custom_command(TARGET gaitopt POST_BUILD
           -DOUT=${PROJECT_BINARY_DIR}/man/man1 -DTEXT=${PROJECT_BINARY_DIR}/commands.txt
           -P ${PROJECT_SOURCE_DIR}/cmake/man_pages.cmake
   VERBATIM)
-install(FILES ${PROJECT_BINARY_DIR}/commands.txt DESTINATION ${CMAKE_INSTALL_DOCDIR})
-install(DIRECTORY ${PROJECT_BINARY_DIR}/man/man1 DESTINATION ${CMAKE_INSTALL_MANDIR})
+install(FILES ${PROJECT_BINARY_DIR}/commands.txt DESTINATION ${CMAKE_INSTALL_DOCDIR} COMPONENT runtime)
+# The pages as Debian ships them, gzipped (man_pages.cmake writes both).
+install(DIRECTORY ${PROJECT_BINARY_DIR}/man/man1 DESTINATION ${CMAKE_INSTALL_MANDIR} COMPONENT runtime
+  FILES_MATCHING PATTERN "*.1.gz")

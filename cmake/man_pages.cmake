@@ -50,3 +50,12 @@ foreach(command ${commands})
   man_page("gaitopt-${command}" "${summary}" "${help}" "${OUT}/gaitopt-${command}.1")
 endforeach()
 file(WRITE "${TEXT}" "${text}")
+# The pages as Debian installs them: gzip -9n (no name or time stamp, so the bytes depend on the
+# text alone).
+file(GLOB pages "${OUT}/*.1")
+foreach(page ${pages})
+  execute_process(COMMAND gzip -9nkf "${page}" RESULT_VARIABLE rc)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "gzip -9n ${page} failed (${rc})")
+  endif()
+endforeach()

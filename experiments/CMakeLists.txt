@@ -11,5 +11,5 @@ target_link_libraries(gaitopt_experiments
   PUBLIC gaitopt::results gaitopt::optimizers nlohmann_json::nlohmann_json
   PRIVATE Boost::headers $<BUILD_INTERFACE:gaitopt_warnings>)
 # Public headers: every .hpp of the folder.
-install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/gaitopt/experiments
+install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/gaitopt/experiments COMPONENT dev
   FILES_MATCHING PATTERN "*.hpp")

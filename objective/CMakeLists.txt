@@ -12,5 +12,5 @@ add_library(gaitopt_pagmo STATIC pagmo/udp.cpp)
 add_library(gaitopt::pagmo ALIAS gaitopt_pagmo)
 target_link_libraries(gaitopt_pagmo PUBLIC gaitopt::objective Pagmo::pagmo PRIVATE $<BUILD_INTERFACE:gaitopt_warnings>)
 # Public headers: every .hpp of the folder.
-install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/gaitopt/objective
+install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/gaitopt/objective COMPONENT dev
   FILES_MATCHING PATTERN "*.hpp")

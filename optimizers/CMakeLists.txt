@@ -9,5 +9,5 @@ target_link_libraries(gaitopt_optimizers
   PRIVATE gaitopt::pagmo Eigen3::Eigen NLopt::nlopt Ceres::ceres $<BUILD_INTERFACE:gaitopt_warnings>)
 # Public headers: every .hpp of the folder but nlopt_runner.hpp and pagmo/table.hpp (private: they
 # need NLopt's and pagmo's headers).
-install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/gaitopt/optimizers
+install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/gaitopt/optimizers COMPONENT dev
   FILES_MATCHING PATTERN "*.hpp" PATTERN "nlopt_runner.hpp" EXCLUDE PATTERN "table.hpp" EXCLUDE)

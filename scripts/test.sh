@@ -28,7 +28,7 @@ done
 
 source scripts/stage.sh
 
-stage setup+build scripts/setup.sh
+stage setup+build scripts/setup.sh --tests
 stage test ctest --test-dir build -j2 --output-on-failure "${ctest_args[@]}"
 if [ "$sanitizers" = 1 ]; then
   scripts/hardening.sh ${fuzz_seconds:+--fuzz "$fuzz_seconds"} "${ctest_args[@]}"

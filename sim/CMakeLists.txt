@@ -12,5 +12,5 @@ target_link_options(gaitopt_sim INTERFACE
   "LINKER:--export-dynamic-symbol=dRandSetSeed")
 target_compile_definitions(gaitopt_sim PRIVATE GAITOPT_ODE_VERSION="${ODE_VERSION}")
 # Public headers: every .hpp of the folder but world.hpp (private: it needs ODE's headers).
-install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/gaitopt/sim
+install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/gaitopt/sim COMPONENT dev
   FILES_MATCHING PATTERN "*.hpp" PATTERN "world.hpp" EXCLUDE)

@@ -100,12 +100,14 @@ add_test(NAME InstalledTreeAndDebianPackageWorkWithoutTheSourceTree
 # It, the consumer example and the README's commands each read the whole build tree while they
 # run (cmake --install, cpack, the shipped files); once it failed beside the README's commands and
 # passed alone, so the three never run at the same time.
+# gaitopt-doc packages the site the docs test builds (build/docs/html).
 set_tests_properties(InstalledTreeAndDebianPackageWorkWithoutTheSourceTree PROPERTIES TIMEOUT 600
-  COST 1000 RESOURCE_LOCK build_tree)
+  COST 1000 RESOURCE_LOCK build_tree FIXTURES_REQUIRED gaitopt_docs)
 # The documentation site builds from the sources with warnings as errors (about 20 s).
 add_test(NAME DocsBuildWithZeroWarnings
   COMMAND ${PROJECT_SOURCE_DIR}/scripts/docs.sh ${PROJECT_BINARY_DIR}/docs)
-set_tests_properties(DocsBuildWithZeroWarnings PROPERTIES TIMEOUT 600 COST 1000)
+set_tests_properties(DocsBuildWithZeroWarnings PROPERTIES TIMEOUT 600 COST 1000
+  FIXTURES_SETUP gaitopt_docs)
 add_test(NAME LayerCheckFailsOnCycleUpwardArrowAndLongFile
   COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/check_layers_test.py)
 

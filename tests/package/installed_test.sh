@@ -5,7 +5,9 @@
 # and runs there, from the installed files alone: --version, a small compare, plot, replay
 # --manual --html, report, view, a video, calibrate on the shipped paper targets and the Python
 # module, and a shipped preset (--config robust-gait, gaitopt.presets()). Checks the package's
-# metadata (name, version, dependencies) and contents.
+# packages (scripts/package.sh: the four of them, each checked by lintian), their metadata (name,
+# version, a runtime that depends on no -dev package) and contents (man pages, the HTML site, a
+# copyright file in each).
 #
 #   tests/package/installed_test.sh SOURCE_DIR BUILD_DIR [--no-video]
 set -euo pipefail
@@ -21,25 +23,39 @@ unshare -m true 2>/dev/null || fail "unshare -m is not permitted here (needs roo
 
 echo "installed_test: cmake --install into $work/prefix" >&2
 cmake --install "$build_dir" --prefix "$work/prefix" >/dev/null
-echo "installed_test: cpack -G DEB" >&2
-(cd "$work" && cpack -G DEB --config "$build_dir/CPackConfig.cmake" -B "$work/deb" >/dev/null)
+echo "installed_test: scripts/package.sh (cpack, lintian)" >&2
+"$source_dir/scripts/package.sh" "$build_dir" "$work/deb" >&2 || fail "scripts/package.sh failed"
 deb="$(ls "$work"/deb/gaitopt_"$version"_*.deb 2>/dev/null | head -1)"
-[ -f "$deb" ] || fail "cpack wrote no gaitopt_${version}_*.deb"
-info="$(dpkg-deb -f "$deb" Package Version Depends)"
+[ -f "$deb" ] || fail "no gaitopt_${version}_*.deb"
+info="$(dpkg-deb -f "$deb" Package Version Depends Recommends)"
 grep -q "^Package: gaitopt$" <<<"$info" || fail "package name: $info"
 grep -q "^Version: $version$" <<<"$info" || fail "package version: $info"
-for dep in python3-matplotlib libjs-three libjs-chart.js libode; do
-  grep -q "$dep" <<<"$info" || fail "Depends lacks $dep: $info"
+for dep in libjs-three libjs-chart.js libode; do
+  grep -q "^Depends:.*$dep" <<<"$info" || fail "Depends lacks $dep: $info"
 done
-dpkg-deb -x "$deb" "$work/root"
+# The light runtime: plotting and videos are recommended, no -dev package or compiler is needed.
+grep -q "^Recommends:.*python3-matplotlib" <<<"$info" || fail "Recommends lacks python3-matplotlib: $info"
+heavy="$(sed -n 's/^Depends: //p' <<<"$info" | tr ',|' '\n\n' | sed 's/^ *//; s/ .*//' |
+         grep -E '^(python3-matplotlib|g\+\+(-[0-9]+)?|gcc(-[0-9]+)?|.*-dev)$' || true)"
+[ -z "$heavy" ] || fail "the runtime depends on more than it runs: $heavy"
+dev="$(dpkg-deb -f "$work"/deb/libgaitopt-dev_"$version"_*.deb Depends)"
+for dep in "gaitopt (= $version)" pkg-config libode-dev libpagmo-dev libceres-dev; do
+  grep -qF "$dep" <<<"$dev" || fail "libgaitopt-dev's Depends lacks $dep: $dev"
+done
+for d in "$work"/deb/*.deb; do dpkg-deb -x "$d" "$work/root"; done
 for f in usr/bin/gaitopt usr/share/gaitopt/data/viewer/walk.html usr/share/gaitopt/data/report/report.js \
-         usr/share/gaitopt/scripts/plot.py \
+         usr/share/gaitopt/data/report/suite.js usr/share/gaitopt/scripts/plot.py \
          usr/share/gaitopt/data/paper_targets.json usr/share/doc/gaitopt/commands.txt \
+         usr/share/man/man1/gaitopt.1.gz usr/share/man/man1/gaitopt-compare.1.gz \
+         usr/share/doc/gaitopt/html/index.html usr/share/doc/gaitopt/copyright \
+         usr/share/doc/libgaitopt-dev/copyright usr/share/doc/python3-gaitopt/changelog.gz \
          usr/lib/cmake/gaitopt/gaitoptConfig.cmake usr/include/gaitopt/experiments/campaign.hpp; do
-  [ -e "$work/root/$f" ] || fail "the package lacks /$f"
+  [ -e "$work/root/$f" ] || fail "the packages lack /$f"
 done
 ls "$work"/root/usr/lib/python3/dist-packages/gaitopt*.so >/dev/null 2>&1 ||
-  fail "the package lacks the Python module in /usr/lib/python3/dist-packages"
+  fail "the packages lack the Python module in /usr/lib/python3/dist-packages"
+MANPATH="$work/root/usr/share/man" man -P cat gaitopt-compare 2>/dev/null | grep -q "gaitopt compare" ||
+  fail "man gaitopt-compare does not render from the package"
 
 # One tree's checks, run with the source and build folders hidden.
 cat > "$work/checks.sh" <<'CHECKS'
