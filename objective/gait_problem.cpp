@@ -60,7 +60,8 @@ GaitProblem::GaitProblem(const GaitSettings& settings, RobustBase) : settings_(s
 
 void GaitProblem::Build(const sim::WalkResult* nominal_manual) {
   const SuiteSettings& suite = settings_.suite;
-  model_ = sim::BuildRobotModel(sim::DrawInstance(suite.instance, settings_.robot, suite.ranges),
+  model_ = sim::BuildRobotModel(sim::DrawInstance(suite.instance, settings_.robot, suite.ranges,
+                                                  settings_.sim.control_period),
                                 settings_.sim);
   if (nominal_manual) {
     manual_ = *nominal_manual;

@@ -1,5 +1,6 @@
 #include "objective/gait_settings.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -142,6 +143,12 @@ std::vector<SettingKey> BuildKeys() {
   GAITOPT_ROBOT(servo_max_torque, "servo stall torque (motor FMax)");
   GAITOPT_ROBOT(servo_max_speed, "servo no-load speed (velocity clamp)");
   GAITOPT_ROBOT(velocity_filter_time_constant, "low-pass on the velocity of eq. (1)'s D term");
+  // The servo's delay and its gears' backlash are off on the nominal robot and recorded only when
+  // on, so the records of the settings without them stay as they were.
+  GAITOPT_ROBOT(servo_delay_s, "servo command delay, whole control periods (0: none)");
+  keys.back().recorded = [](const GaitSettings& s) { return s.robot.servo_delay_s != 0; };
+  GAITOPT_ROBOT(servo_backlash_rad, "gear backlash: play between command and joint (0: none)");
+  keys.back().recorded = [](const GaitSettings& s) { return s.robot.servo_backlash_rad != 0; };
   GAITOPT_ROBOT(joint_limit, "hinge stops +-limit");
   GAITOPT_ROBOT(friction, "Coulomb friction foot/ground");
   GAITOPT_ROBOT(contact_slip, "force-dependent contact slip");
@@ -250,6 +257,15 @@ std::vector<SettingKey> BuildKeys() {
   GAITOPT_RANGE(filter_spread, "instances: relative spread of the servo velocity filter");
   GAITOPT_RANGE(max_slope, "instances: largest ground slope");
   GAITOPT_RANGE(max_joint_offset, "instances: largest servo zero offset");
+  // Recorded only when on: the records of instances without them stay as they were.
+  GAITOPT_RANGE(max_servo_delay_s, "instances: largest added servo delay (whole periods)");
+  keys.back().recorded = [](const GaitSettings& s) {
+    return s.suite.Active() && s.suite.ranges.max_servo_delay_s != 0;
+  };
+  GAITOPT_RANGE(max_backlash_rad, "instances: largest added gear backlash");
+  keys.back().recorded = [](const GaitSettings& s) {
+    return s.suite.Active() && s.suite.ranges.max_backlash_rad != 0;
+  };
 #undef GAITOPT_RANGE
 #undef GAITOPT_ACCESS
   return keys;
@@ -297,6 +313,15 @@ std::optional<InputError> GaitSettings::Validate() const {
     out << "objective.k_su = " << fitness.k_su << ", objective.k_sl = " << fitness.k_sl
         << " are invalid: expected finite k_su > k_sl";
     return Relation("objective.k_su", *this, "k_su > k_sl", out.str());
+  }
+  {
+    const double periods = robot.servo_delay_s / sim.control_period;
+    if (std::abs(periods - std::round(periods)) > 1e-6 * std::max(1.0, periods)) {
+      out << "sim.servo_delay_s = " << robot.servo_delay_s
+          << " s is not a whole number of control periods (sim.control_period = "
+          << sim.control_period << " s): expected servo_delay_s = n * control_period, n >= 0";
+      return Relation("sim.servo_delay_s", *this, "a whole number of control periods", out.str());
+    }
   }
   if (suite.instance != 0 && suite.robust != RobustMode::kNone) {
     out << "objective.instance = " << suite.instance

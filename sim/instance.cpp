@@ -1,5 +1,6 @@
 #include "sim/instance.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 #include <sstream>
@@ -39,6 +40,8 @@ const std::vector<RealRange<InstanceRanges>>& InstanceRangeLimits() {
       {"filter_spread", &I::filter_spread, 0, 0.9, true, true, ""},
       {"max_slope", &I::max_slope, 0, 0.26, true, true, "rad"},
       {"max_joint_offset", &I::max_joint_offset, 0, 0.1, true, true, "rad"},
+      {"max_servo_delay_s", &I::max_servo_delay_s, 0, 0.1, true, true, "s"},
+      {"max_backlash_rad", &I::max_backlash_rad, 0, 0.1, true, true, "rad"},
   };
   return limits;
 }
@@ -55,7 +58,7 @@ std::optional<std::string> InstanceRanges::Validate() const {
 }
 
 RobotSpec DrawInstance(std::int64_t instance, const RobotSpec& nominal,
-                       const InstanceRanges& ranges) {
+                       const InstanceRanges& ranges, double control_period) {
   if (instance == 0) return nominal;
   std::mt19937_64 rng(SplitMix64(kSuiteSeed ^ static_cast<std::uint64_t>(instance)));
   RobotSpec r = nominal;
@@ -75,6 +78,16 @@ RobotSpec DrawInstance(std::int64_t instance, const RobotSpec& nominal,
   r.ground_slope_direction = 2 * M_PI * Uniform01(rng);
   for (double& offset : r.joint_zero_offset)
     offset = ranges.max_joint_offset * (2.0 * Uniform01(rng) - 1.0);
+  if (ranges.max_servo_delay_s > 0) {
+    // Whole periods, within the key's own bound of 0.1 s.
+    const double room = std::min(ranges.max_servo_delay_s, 0.1 - nominal.servo_delay_s);
+    const int most = std::max(0, static_cast<int>(std::floor(room / control_period + 1e-9)));
+    const int periods = std::min(most, static_cast<int>(Uniform01(rng) * (most + 1)));
+    r.servo_delay_s = nominal.servo_delay_s + periods * control_period;
+  }
+  if (ranges.max_backlash_rad > 0)
+    r.servo_backlash_rad =
+        std::min(0.1, nominal.servo_backlash_rad + ranges.max_backlash_rad * Uniform01(rng));
   return r;
 }
 

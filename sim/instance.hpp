@@ -37,6 +37,12 @@ struct InstanceRanges {
   double max_slope = 0.05235987755982988;  // 3 degrees
   // Largest servo zero offset, rad, [0, 0.1]; each of the 9 servos independently.
   double max_joint_offset = 0.03490658503988659;  // 2 degrees
+  // Largest added servo command delay, s, [0, 0.1]: each instance adds a whole number of control
+  // periods, uniform in 0..floor(max / period) (sim.servo_delay_s). 0: no draw, none added.
+  double max_servo_delay_s = 0;
+  // Largest added gear backlash, rad, [0, 0.1]: uniform in [0, max] (sim.servo_backlash_rad).
+  // 0: no draw, none added.
+  double max_backlash_rad = 0;
 
   // First problem in words (naming the field), or nullopt when valid: the ranges of
   // InstanceRangeLimits().
@@ -50,9 +56,11 @@ const std::vector<RealRange<InstanceRanges>>& InstanceRangeLimits();
 // A pure function: the draws come from std::mt19937_64 (fully specified by the C++ standard)
 // seeded with splitmix64(kSuiteSeed ^ instance), mapped to [0, 1) by hand (the top 53 bits),
 // in a fixed order (friction, slip, body, mount, link1, link2, link3, foot masses, servo torque,
-// servo speed, filter, slope magnitude, slope direction, 9 offsets). Precondition:
+// servo speed, filter, slope magnitude, slope direction, 9 offsets, then the servo delay and the
+// backlash only when their ranges are not 0, so that every instance of the ranges without them is
+// the robot it always was). The delay is a whole number of `control_period`s. Precondition:
 // ranges.Validate() returned nullopt; the result is valid whenever `nominal` is.
 RobotSpec DrawInstance(std::int64_t instance, const RobotSpec& nominal,
-                       const InstanceRanges& ranges = {});
+                       const InstanceRanges& ranges = {}, double control_period = 0.00625);
 
 }  // namespace gaitopt::sim

@@ -173,6 +173,7 @@ RobotModel BuildRobotModel(const RobotSpec& spec, const SimSettings& settings) {
         1.0 - std::exp(-settings.control_period / spec.velocity_filter_time_constant);
   }
   for (double offset : spec.joint_zero_offset) model.has_joint_offsets |= offset != 0;
+  model.delay_updates = static_cast<int>(std::lround(spec.servo_delay_s / settings.control_period));
   model.steps_per_gait_step = settings.PhysicsStepsPerGaitStep();
   model.settle_steps = settings.SettleSteps();
   model.steps_per_control = settings.PhysicsStepsPerControl();

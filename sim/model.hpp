@@ -91,6 +91,8 @@ struct RobotModel {
   // Per-update gain of the joint-velocity low-pass filter,
   // 1 - exp(-control_period / velocity_filter_time_constant) (1 without a filter).
   double filter_gain = 1.0;
+  // Servo updates of command delay (spec.servo_delay_s / settings.control_period, rounded).
+  int delay_updates = 0;
   // True when a servo has a zero offset (spec.joint_zero_offset not all zero).
   bool has_joint_offsets = false;
   // Physics steps per gait step, settling steps and physics steps per servo update.

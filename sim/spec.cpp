@@ -56,6 +56,8 @@ const std::vector<RealRange<RobotSpec>>& RobotSpecRanges() {
       {"servo_max_speed", &R::servo_max_speed, 0.0, kInf, false, true, "rad/s"},
       {"velocity_filter_time_constant", &R::velocity_filter_time_constant, 0.0, 1.0, true, true,
        "s"},
+      {"servo_delay_s", &R::servo_delay_s, 0.0, 0.1, true, true, "s"},
+      {"servo_backlash_rad", &R::servo_backlash_rad, 0.0, 0.1, true, true, "rad"},
       {"joint_limit", &R::joint_limit, 0.0, M_PI, false, true, "rad"},
       {"friction", &R::friction, 0.0, kInf, true, true, ""},
       {"contact_slip", &R::contact_slip, 0.0, kInf, true, true, "m/(N*s)"},

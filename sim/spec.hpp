@@ -81,6 +81,19 @@ struct RobotSpec {
   // follows its command, and V_k = ks e - kd w_k diverges for kd > 1: the joints buzz at full
   // speed and the robot vibrates forward. 10 ms keeps eq. (1) stable for kd < 3.3.
   double velocity_filter_time_constant = 0.01;
+  // Servo command delay, s, [0, 0.1], a whole number of control periods (sim.control_period):
+  // each servo acts on the target of that many updates ago (a bus and firmware latency; an
+  // AX-12A answers a command within a few milliseconds, a hobby PWM servo a 20 ms frame later,
+  // and 0.1 s, 16 default periods, bounds a badly configured bus). 0: acts on this update's.
+  double servo_delay_s = 0;
+  // Gear backlash, rad, [0, 0.1]: the play of the gear train between the servo's command and its
+  // joint, as the backlash (play) operator: the joint's effective target follows the command only
+  // once it has moved more than half the play away, so after a reversal the joint does not answer
+  // until the command has come back by the play's width, and a settled joint sits half the play
+  // behind the command on the side it came from. AX-12A class gears have about 0.5 degree (0.009
+  // rad), worn hobby gears 1 to 3 degrees (0.017 to 0.05 rad); 0.1 rad (5.7 degrees) bounds a gear
+  // train that still drives a leg. 0: no play.
+  double servo_backlash_rad = 0;
   // Hinge stops, symmetric, rad, (0, pi]. The paper: about pi/3.
   double joint_limit = 1.0471975511965976;
   // Coulomb friction coefficient foot/ground (hard rubber tip on a smooth floor), >= 0.

@@ -176,9 +176,43 @@ void World::Collide() {
   }
 }
 
+const std::array<double, kJoints>& World::Transmitted(const std::array<double, kJoints>& targets) {
+  if (!servos_started_) {
+    servos_started_ = true;
+    if (model_.delay_updates > 0)
+      delayed_.assign(static_cast<size_t>(model_.delay_updates) + 1, targets);
+    engaged_ = targets;
+  }
+  const std::array<double, kJoints>* command = &targets;
+  if (!delayed_.empty()) {
+    // The ring's oldest entry is the target of delay_updates updates ago; this one replaces it
+    // after it is read.
+    delayed_[next_] = targets;
+    next_ = (next_ + 1) % delayed_.size();
+    command = &delayed_[next_];
+  }
+  const double half = model_.spec.servo_backlash_rad / 2;
+  if (half <= 0) {
+    engaged_ = *command;
+    return engaged_;
+  }
+  for (int j = 0; j < kJoints; ++j) {
+    const double c = (*command)[j];
+    if (c - engaged_[j] > half)
+      engaged_[j] = c - half;
+    else if (c - engaged_[j] < -half)
+      engaged_[j] = c + half;
+  }
+  return engaged_;
+}
+
 bool World::Step(const std::array<double, kJoints>& targets, double ks, double kd,
                  bool update_servos) {
   const double vmax = model_.spec.servo_max_speed;
+  const std::array<double, kJoints>* command = &targets;
+  if (update_servos && (model_.delay_updates > 0 || model_.spec.servo_backlash_rad > 0)) {
+    command = &Transmitted(targets);
+  }
   for (int j = 0; update_servos && j < kJoints; ++j) {
     // A servo's zero offset shifts the angle it holds (the nominal robot has none: untouched).
     const double angle = model_.has_joint_offsets
@@ -188,7 +222,7 @@ bool World::Step(const std::array<double, kJoints>& targets, double ks, double k
     // Eq. (1): V = ks (theta_d - theta) - kd dtheta/dt, limited by the servo's speed; the
     // servo's torque limit is the motor's FMax.
     filtered_rate_[j] += model_.filter_gain * (rate - filtered_rate_[j]);
-    const double v = ks * (targets[j] - angle) - kd * filtered_rate_[j];
+    const double v = ks * ((*command)[j] - angle) - kd * filtered_rate_[j];
     dJointSetHingeParam(hinges_[j], dParamVel, std::clamp(v, -vmax, vmax));
   }
   Collide();

@@ -52,6 +52,10 @@ class World {
   std::array<double, 7> PartPose(int part) const;
 
  private:
+  // The targets the servos act on this update: `targets` delayed by the model's delay_updates
+  // (the ring delayed_) and passed through the gear's backlash operator (engaged_). Only called
+  // when the robot has a delay or backlash.
+  const std::array<double, kJoints>& Transmitted(const std::array<double, kJoints>& targets);
   // Position of part `part`'s origin, world frame, m.
   std::array<double, 3> PositionOf(int part) const;
   void Collide();
@@ -68,6 +72,14 @@ class World {
   std::array<bool, kLegs> foot_contact_{};
   // Filtered joint velocity seen by the derivative term of eq. (1).
   std::array<double, kJoints> filtered_rate_{};
+  // The targets of the last delay_updates + 1 servo updates (a ring, `next_` the oldest), filled
+  // with the first update's targets; empty without a delay.
+  std::vector<std::array<double, kJoints>> delayed_;
+  size_t next_ = 0;
+  // The gear's output side of the backlash operator: each joint's effective target, from the
+  // first update's targets; unused without backlash.
+  std::array<double, kJoints> engaged_{};
+  bool servos_started_ = false;
 };
 
 }  // namespace gaitopt::sim

@@ -44,6 +44,14 @@ TEST(Determinism, SameGenomeTwiceAndOnTwoThreadsIsBitIdenticalExactSolver) {
   CheckSerialEqualsParallel(GaitSettings{});
 }
 
+TEST(Determinism, SameGenomeTwiceAndOnTwoThreadsIsBitIdenticalWithServoDelayAndBacklash) {
+  // Each walk's delay ring and backlash state are its own world's.
+  GaitSettings settings;
+  settings.robot.servo_delay_s = 2 * settings.sim.control_period;
+  settings.robot.servo_backlash_rad = 0.03;
+  CheckSerialEqualsParallel(settings);
+}
+
 TEST(Determinism, SameGenomeTwiceAndOnTwoThreadsIsBitIdenticalJointedModel) {
   GaitSettings settings;
   settings.sim.model = sim::Model::kJointed;
