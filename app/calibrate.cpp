@@ -13,8 +13,9 @@ namespace gaitopt::app {
 
 int RunCalibrate(int argc, char** argv) {
   po::options_description options("gaitopt calibrate options");
-  options.add_options()("targets", po::value<std::string>()->required(),
-                        "FILE: measured walks and robot constraints (JSON; see README)")(
+  options.add_options()(
+      "targets", po::value<std::string>()->required(),
+      "FILE: measured walks and robot constraints (JSON; calibration.html of the HTML docs)")(
       "fit", po::value<std::vector<std::string>>()->required(),
       "KEY:lo:hi[:log]: a real sim.* setting to fit over [lo, hi] (repeatable)")(
       "optimizer", po::value<std::string>()->default_value("cmaes"), OptimizerNameHelp().c_str())(

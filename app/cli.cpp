@@ -68,6 +68,23 @@ std::set<std::string>& CommandFlags() {
 
 }  // namespace
 
+namespace {
+
+// Where a command's documentation is installed: its man page (the command's name from its usage
+// line, "Usage: gaitopt NAME ...") and the HTML site.
+std::string DocumentationLine(const std::string& usage) {
+  const std::string lead = "Usage: gaitopt ";
+  std::string name;
+  if (usage.rfind(lead, 0) == 0) {
+    for (size_t i = lead.size(); i < usage.size() && usage[i] != ' ' && usage[i] != '\n'; ++i)
+      name += usage[i];
+  }
+  return "\nDocumentation: man gaitopt" + (name.empty() ? "" : "-" + name) +
+         "; the HTML site in /usr/share/doc/gaitopt/html/ (Debian package gaitopt-doc).\n";
+}
+
+}  // namespace
+
 bool ParseCommandLine(int argc, char** argv, const po::options_description& options,
                       const std::string& usage, po::variables_map* vm,
                       const po::positional_options_description* positional,
@@ -83,7 +100,7 @@ bool ParseCommandLine(int argc, char** argv, const po::options_description& opti
     if (positional) parser.positional(*positional);
     po::store(parser.run(), *vm);
     if (vm->count("help")) {
-      std::cout << usage << "\n\n" << all << "\n" << extra_help;
+      std::cout << usage << "\n\n" << all << "\n" << extra_help << DocumentationLine(usage);
       return false;
     }
     po::notify(*vm);

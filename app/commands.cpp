@@ -92,7 +92,10 @@ std::string UsageText() {
       "contributes its --threads workers to one evaluation pool in " +
       mpi +
       ".\n\n"
-      "Exit codes: 0 success, 2 bad input (nothing written), 1 internal error.\n";
+      "Exit codes: 0 success, 2 bad input (nothing written), 1 internal error.\n\n"
+      "Documentation: man gaitopt-<command> (its --help as a man page); the HTML site whose\n"
+      "pages the help texts name (instances.html, records.html, ...) is\n"
+      "/usr/share/doc/gaitopt/html/ (Debian package gaitopt-doc).\n";
   return text;
 }
 

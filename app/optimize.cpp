@@ -80,7 +80,9 @@ int RunList(int argc, char** argv) {
               << "; " << o.range << "\n";
   }
   const auto presets = results::PresetNames();
-  if (!presets.empty()) std::cout << "Presets (--config NAME; docs: the recipe page):\n";
+  if (!presets.empty())
+    std::cout
+        << "Presets (--config NAME; the recipe: findings-robust-gait.html of the HTML docs):\n";
   for (const auto& name : presets) {
     std::cout << "  " << name << " ";
     for (const auto& [key, value] : results::ReadConfig(name))

@@ -204,11 +204,12 @@ std::vector<SettingKey> BuildKeys() {
 #undef GAITOPT_REAL
   // The suite's keys: recorded only when the suite is active.
   const auto suite_active = [](const GaitSettings& s) { return s.suite.Active(); };
-  keys.push_back(Key(IntField<GaitSettings, long long>(
-                         "objective.instance",
-                         "robot instance: 0 nominal, K >= 1 a drawn robot (docs: robot instances)",
-                         Slot(GAITOPT_ACCESS(suite, instance)), 0, std::numeric_limits<int>::max()),
-                     ""));
+  keys.push_back(
+      Key(IntField<GaitSettings, long long>(
+              "objective.instance",
+              "robot instance: 0 nominal, K >= 1 a drawn robot (instances.html of the HTML docs)",
+              Slot(GAITOPT_ACCESS(suite, instance)), 0, std::numeric_limits<int>::max()),
+          ""));
   keys.back().recorded = suite_active;
   {
     SettingKey k;

@@ -206,7 +206,7 @@ def plot(dir: str, *, weighted: Optional[str] = None,
 
 def plot_data(dir: str, *, weighted: Optional[str] = None,
               optimizers: Sequence[str] = ...) -> Dict[str, Any]:
-    """What the figures of a gaitopt folder draw, as the plot script's JSON (docs/records.md,
+    """What the figures of a gaitopt folder draw, as the plot script's JSON (records.html of the HTML docs,
     "Plot data"): {'kind', 'version', 'dir', ...}; a campaign's optimizers in rank order."""
     ...
 

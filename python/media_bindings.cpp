@@ -54,7 +54,8 @@ void BindMedia(py::module_& m) {
       "dir"_a, py::kw_only(), "weighted"_a = py::none(),
       "optimizers"_a = std::vector<std::string>(),
       "What the figures of a gaitopt folder draw, as the dict the plot script is given (the\n"
-      "JSON of docs/records.md, 'Plot data'): 'kind' ('campaign', 'sweep', 'sensitivity',\n"
+      "JSON of records.html, 'Plot data', in the HTML docs): 'kind' ('campaign', 'sweep', "
+      "'sensitivity',\n"
       "'replay' or 'calibration'), 'version', 'dir' and the kind's fields; a campaign's\n"
       "'optimizers' in rank order, each with its 'runs' and their best-so-far 'trace' as\n"
       "[evaluation, value] pairs (None: no feasible point yet). optimizers and weighted as for\n"

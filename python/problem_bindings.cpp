@@ -177,7 +177,7 @@ void BindProblems(py::module_& m) {
       "(GaitProblem(sim_friction=0.8)). Constructing it simulates the manual gait once.\n"
       "GaitProblem(instance=K) walks robot instance K (0: the nominal robot); robust='mean' |\n"
       "'cvar:ALPHA' | 'worst' with instances=K makes one evaluation walk instances 1..K and fold\n"
-      "them (README Robot instances).\n"
+      "them (instances.html of the HTML docs).\n"
       "Raises ValueError for an unknown key or an invalid value.\n\n"
       ">>> gait = gaitopt.GaitProblem(sim_friction=0.8)\n"
       ">>> gait.dimension, gait.sense, gait.settings['sim.friction']\n"

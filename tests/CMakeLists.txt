@@ -217,6 +217,14 @@ if(GAITOPT_TEST_PYTHON3)
     COMMAND ${GAITOPT_TEST_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/suite_ecdf_test.py
       $<TARGET_FILE:gaitopt> ${CMAKE_CURRENT_BINARY_DIR}/suite_ecdf_work)
 endif()
+# The help texts, gaitopt list, the docstrings and the stub name only pages the install has
+# (after the docs test, which builds the HTML site they are checked against).
+if(GAITOPT_TEST_PYTHON3)
+  add_test(NAME HelpTextsNameOnlyInstalledPages
+    COMMAND ${GAITOPT_TEST_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/help_references_test.py
+      $<TARGET_FILE:gaitopt> ${PROJECT_BINARY_DIR})
+  set_tests_properties(HelpTextsNameOnlyInstalledPages PROPERTIES FIXTURES_REQUIRED gaitopt_docs)
+endif()
 # The man pages of the build: one per command, each rendering without a warning.
 add_test(NAME ManPagesRenderForEveryCommand
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/man_pages_test.sh $<TARGET_FILE:gaitopt>
