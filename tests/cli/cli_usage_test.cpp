@@ -73,8 +73,10 @@ TEST(CliInterrupt, SigtermDuringCompareMarksTheCampaignInterruptedAndTheSameComm
   const std::string dir = FreshDir("sigterm");
   const std::string err = dir + ".err";
   const std::string args =
-      std::string("compare --optimizers random,cmaes --budget 120 --seeds 3 --threads 2 --quiet") +
-      kFastGait + " --out " + dir;
+      // The sleep objective: 20 ms per evaluation, 0.5 s per run. The signal follows the first
+      // recorded run within milliseconds, and at least four runs (1 s on two threads) remain.
+      std::string("compare --objective sleep --dim 2 --optimizers random,cmaes --budget 25 ") +
+      "--seeds 3 --threads 2 --quiet --out " + dir;
   const pid_t child = Spawn(args + " 2>" + err);
   ASSERT_GT(child, 0);
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
@@ -86,7 +88,7 @@ TEST(CliInterrupt, SigtermDuringCompareMarksTheCampaignInterruptedAndTheSameComm
   waitpid(child, &status, 0);
   ASSERT_TRUE(WIFEXITED(status));
   const auto manifest = nlohmann::json::parse(Slurp(dir + "/manifest.json"));
-  if (WEXITSTATUS(status) == 0) GTEST_SKIP() << "the campaign finished before the signal";
+  ASSERT_NE(WEXITSTATUS(status), 0) << "the campaign finished before the signal";
   EXPECT_EQ(WEXITSTATUS(status), 143);
   EXPECT_EQ(manifest["status"], "interrupted");
   const long recorded = manifest["runs_recorded"].get<long>();
@@ -119,8 +121,9 @@ TEST(CliInterrupt, SigtermDuringCompareMarksTheCampaignInterruptedAndTheSameComm
 TEST(CliInterrupt, AStopSignalRepeatedByAWrapperCountsOnce) {
   const std::string dir = FreshDir("sigint_twice");
   const std::string args =
-      std::string("compare --optimizers random,cmaes --budget 400 --seeds 3 --threads 2 --quiet") +
-      kFastGait + " --out " + dir;
+      // As above: the sleep objective leaves at least four runs (1 s) after the first one.
+      std::string("compare --objective sleep --dim 2 --optimizers random,cmaes --budget 25 ") +
+      "--seeds 3 --threads 2 --quiet --out " + dir;
   const pid_t child = Spawn(args + " 2>/dev/null");
   ASSERT_GT(child, 0);
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
@@ -132,7 +135,7 @@ TEST(CliInterrupt, AStopSignalRepeatedByAWrapperCountsOnce) {
   int status = 0;
   waitpid(child, &status, 0);
   ASSERT_TRUE(WIFEXITED(status)) << "killed by signal " << WTERMSIG(status);
-  if (WEXITSTATUS(status) == 0) GTEST_SKIP() << "the campaign finished before the signal";
+  ASSERT_NE(WEXITSTATUS(status), 0) << "the campaign finished before the signal";
   EXPECT_EQ(WEXITSTATUS(status), 130);
   EXPECT_EQ(nlohmann::json::parse(Slurp(dir + "/manifest.json"))["status"], "interrupted");
 }
