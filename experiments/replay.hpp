@@ -53,7 +53,7 @@ struct ReplayOutcome {
 ReplayOutcome RunReplay(const ReplaySpec& spec);
 
 // Replays `best` (results::FindBestRun) and, with `manual`, the manual gait under the campaign's
-// gait settings (results::CampaignGaitSettings) into OUT/best (and OUT/manual), and returns the
+// gait settings (experiments::CampaignGaitSettings) into OUT/best (and OUT/manual), and returns the
 // spec of a page whose viewer shows them, the manual gait as a ghost. `command` is recorded in the
 // replays' context blocks.
 results::ReportPageSpec ReplayReportGaits(const std::string& campaign, const results::BestRun& best,

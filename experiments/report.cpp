@@ -5,6 +5,7 @@
 
 #include "experiments/replay.hpp"
 #include "objective/input_error.hpp"
+#include "objective/objective_factory.hpp"
 #include "results/campaign_report.hpp"
 #include "results/files.hpp"
 #include "results/plot_data.hpp"
@@ -13,6 +14,14 @@
 namespace gaitopt::experiments {
 
 namespace fs = std::filesystem;
+
+objective::GaitSettings CampaignGaitSettings(const std::string& campaign) {
+  const results::ReportSpec spec = results::ReadReportSpec(campaign);
+  if (!results::CampaignWalks(campaign))
+    throw objective::InputError(campaign + " is a campaign on " + spec.objective +
+                                ", not on the gait: it has no walk to show");
+  return objective::GaitSettingsFrom(spec.objective_settings, nullptr);
+}
 
 namespace {
 
@@ -75,7 +84,7 @@ CampaignReportOutcome RunReport(const CampaignReportSpec& spec) {
   try {
     if (outcome.best && results::CampaignWalks(dir)) {
       const results::ReportPageSpec replays = ReplayReportGaits(
-          dir, *outcome.best, results::CampaignGaitSettings(dir), out, spec.manual, spec.command);
+          dir, *outcome.best, CampaignGaitSettings(dir), out, spec.manual, spec.command);
       page.viewer = replays.viewer;
       outcome.walk = true;
     } else {

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "objective/gait_settings.hpp"
 #include "results/report_page.hpp"
 
 namespace gaitopt::experiments {
@@ -39,6 +40,10 @@ struct CampaignReportOutcome {
   std::string page;
   size_t bytes = 0;
 };
+
+/// The gait settings the campaign ran with (its manifest's objective_settings, read typed by
+/// results::ReadReportSpec); InputError when the campaign does not walk (results::CampaignWalks).
+objective::GaitSettings CampaignGaitSettings(const std::string& campaign);
 
 /// Writes OUT/index.html: for a suite folder (results::IsSuiteFolder, gaitopt suite --out) the
 /// suite's page (results::SuitePageHtml; a control is refused), else the campaign's

@@ -182,14 +182,6 @@ bool CampaignWalks(const std::string& campaign) {
   return entry && entry->walks && entry->objectives == 1;
 }
 
-objective::GaitSettings CampaignGaitSettings(const std::string& campaign) {
-  const ReportSpec spec = ReadReportSpec(campaign);
-  if (!CampaignWalks(campaign))
-    throw InputError(campaign + " is a campaign on " + spec.objective +
-                     ", not on the gait: it has no walk to show");
-  return objective::GaitSettingsFrom(spec.objective_settings, nullptr);
-}
-
 void CheckReportPageParts(const ReportPageSpec& spec) {
   if (!fs::is_regular_file(ChartScript(spec))) {
     throw InputError("Chart.js not found at " + ChartScript(spec) +

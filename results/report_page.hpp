@@ -11,7 +11,6 @@
 #include <string>
 #include <vector>
 
-#include "objective/gait_settings.hpp"
 #include "objective/input_error.hpp"
 #include "results/walk_page.hpp"
 
@@ -50,10 +49,6 @@ BestRun FindBestRun(const std::string& campaign);
 /// True when the campaign's objective walks the robot with one objective (the gait): its best
 /// point can be replayed and shown in the walk viewer. InputError for an unreadable manifest.
 bool CampaignWalks(const std::string& campaign);
-
-/// The gait settings the campaign ran with (its manifest's objective_settings); InputError when
-/// the campaign does not walk (CampaignWalks).
-objective::GaitSettings CampaignGaitSettings(const std::string& campaign);
 
 /// Checks that the page's shipped parts can be read: chart.min.js in spec.chart_dir (InputError
 /// naming the path and the Debian package) and report.js, report_style.js and report.css.
