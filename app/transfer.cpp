@@ -15,14 +15,17 @@ int RunTransfer(int argc, char** argv) {
   options.add_options()("dir", po::value<std::string>()->required(), "DIR: a gait campaign")(
       "instances", po::value<int>()->default_value(50),
       "N: held-out robots, 1..10000 (instance numbers 1000000001 ..., never trained on)")(
-      "threads", po::value<int>()->default_value(1), "T: threads");
+      "family", po::value<std::string>()->default_value("ordinary"),
+      "ordinary|shifted: held-out robots from the campaign's instance ranges, or from 1.5 times "
+      "wider ones with servo delay (up to 25 ms) and backlash (up to 0.03 rad) on, into "
+      "DIR/transfer_shifted.*")("threads", po::value<int>()->default_value(1), "T: threads");
   po::positional_options_description positional;
   positional.add("dir", 1);
   po::variables_map vm;
   if (argc < 2) throw UsageError("transfer needs a campaign: gaitopt transfer DIR (see --help)");
   if (!ParseCommandLine(
           argc, argv, options,
-          "Usage: gaitopt transfer DIR [--instances N] [--threads T]\n"
+          "Usage: gaitopt transfer DIR [--instances N] [--family ordinary|shifted] [--threads T]\n"
           "Walks every finished run's best gait on the campaign's robot and on N held-out robot\n"
           "instances; writes DIR/transfer.csv (run x instance; a rerun skips its rows), the\n"
           "reference gaits' walks on the same robots (transfer_references.csv: the manual gait\n"
@@ -37,16 +40,26 @@ int RunTransfer(int argc, char** argv) {
   spec.campaign = vm["dir"].as<std::string>();
   spec.instances = vm["instances"].as<int>();
   spec.threads = vm["threads"].as<int>();
+  const std::string family = vm["family"].as<std::string>();
+  if (const auto parsed = experiments::ParseFamily(family)) {
+    spec.family = *parsed;
+  } else {
+    throw UsageError("--family '" + family + "' is unknown: expected ordinary or shifted");
+  }
   spec.stop = InterruptFlag();
   // Under mpirun/srun: the pool over every rank (alone: nullptr, a pool of its own).
   if (auto* session = mpi::Session::Current(); session && !spec.Validate())
     spec.evaluator = session->ProcessEvaluator(spec.threads);
   const experiments::TransferOutcome outcome = experiments::RunTransfer(spec);
+  const std::string stem = experiments::FamilyStem(spec.family);
   std::cout << outcome.table << "simulated " << outcome.simulated << " walks (" << outcome.skipped
-            << " already in transfer.csv) and " << outcome.reference_simulated
-            << " walks of the reference gaits (manual, paper_table2); wrote " << spec.campaign
-            << "/{transfer.csv,transfer_references.csv,transfer_summary.csv,transfer_runs.csv,"
-               "transfer_stats.csv}\n";
+            << " already in " << stem << ".csv) and " << outcome.reference_simulated
+            << " walks of the reference gaits (manual, paper_table2) on the "
+            << experiments::FamilyName(spec.family) << " held-out robots; wrote " << spec.campaign
+            << "/{" << stem << ".csv," << stem << "_references.csv," << stem << "_summary.csv,"
+            << stem << "_runs.csv," << stem << "_stats.csv"
+            << (spec.family == experiments::HeldOutFamily::kShifted ? "," + stem + ".json" : "")
+            << "}\n";
   return 0;
 }
 

@@ -96,6 +96,30 @@ long WalkReferences(const objective::GaitSettings& settings,
 
 }  // namespace
 
+const char* FamilyName(HeldOutFamily family) {
+  return family == HeldOutFamily::kShifted ? "shifted" : "ordinary";
+}
+
+std::optional<HeldOutFamily> ParseFamily(const std::string& text) {
+  if (text == "ordinary") return HeldOutFamily::kOrdinary;
+  if (text == "shifted") return HeldOutFamily::kShifted;
+  return std::nullopt;
+}
+
+sim::InstanceRanges HeldOutRanges(HeldOutFamily family, const sim::InstanceRanges& training) {
+  if (family == HeldOutFamily::kOrdinary) return training;
+  sim::InstanceRanges wide = training;
+  for (const auto& limit : sim::InstanceRangeLimits())
+    wide.*limit.member = std::min(limit.hi, 1.5 * (training.*limit.member));
+  wide.max_servo_delay_s = std::max(training.max_servo_delay_s, 0.025);
+  wide.max_backlash_rad = std::max(training.max_backlash_rad, 0.03);
+  return wide;
+}
+
+std::string FamilyStem(HeldOutFamily family) {
+  return family == HeldOutFamily::kShifted ? "transfer_shifted" : "transfer";
+}
+
 std::optional<objective::InputError> TransferSpec::Validate() const {
   if (campaign.empty()) {
     return objective::FieldError("campaign", "", "a campaign folder",
@@ -148,6 +172,7 @@ TransferOutcome RunTransfer(const TransferSpec& spec) {
   for (int j = 1; j <= spec.instances; ++j) {
     objective::GaitSettings held_out = own;
     held_out.suite.instance = sim::kFirstHeldOutInstance + j - 1;
+    held_out.suite.ranges = HeldOutRanges(spec.family, own.suite.ranges);
     robots.push_back(
         std::make_unique<objective::GaitProblem>(held_out, robots.front()->ManualWalk()));
   }
@@ -167,7 +192,23 @@ TransferOutcome RunTransfer(const TransferSpec& spec) {
   }
 
   TransferOutcome outcome;
-  std::vector<TransferRow> rows = ReadTransferCsv(dir);
+  // The family's files: transfer.csv and its companions, or transfer_shifted.* (with the family's
+  // ranges in transfer_shifted.json, so its records say which robots they walked on).
+  const std::string stem = dir + "/" + FamilyStem(spec.family);
+  const std::string rows_path = stem + ".csv", references_path = stem + "_references.csv";
+  if (spec.family != HeldOutFamily::kOrdinary) {
+    const sim::InstanceRanges wide = HeldOutRanges(spec.family, own.suite.ranges);
+    nlohmann::json definition = {{"family", FamilyName(spec.family)},
+                                 {"first_instance", sim::kFirstHeldOutInstance},
+                                 {"rule",
+                                  "the campaign's instance ranges, each spread and bound 1.5 "
+                                  "times (clamped to its limit), servo delay up to 25 ms and "
+                                  "backlash up to 0.03 rad"}};
+    for (const auto& limit : sim::InstanceRangeLimits())
+      definition["ranges"]["objective.instance_" + std::string(limit.name)] = wide.*limit.member;
+    WriteFileAtomically(stem + ".json", definition.dump(2) + "\n");
+  }
+  std::vector<TransferRow> rows = results::ReadTransferRows(rows_path);
   std::map<Walk, bool> have;
   for (const auto& r : rows) have[{r.optimizer, r.seed, r.instance}] = true;
   std::map<std::string, std::size_t> rank;
@@ -192,10 +233,10 @@ TransferOutcome RunTransfer(const TransferSpec& spec) {
       }
       if (missing.empty()) continue;
       if (problems.empty() && spec.stop && spec.stop->load()) {
-        throw Interrupted(
-            "interrupted: transfer.csv holds every finished run's rows; rerun the "
-            "same command to resume",
-            0, 0);
+        throw Interrupted("interrupted: " + FamilyStem(spec.family) +
+                              ".csv holds every finished run's rows; rerun the "
+                              "same command to resume",
+                          0, 0);
       }
       const std::vector<double> x = ReadRunBest(RunFolder(dir, run.optimizer, run.seed));
       for (int j : missing) {
@@ -226,16 +267,15 @@ TransferOutcome RunTransfer(const TransferSpec& spec) {
       return std::tie(ra, a.optimizer, a.seed, a.instance) <
              std::tie(rb, b.optimizer, b.seed, b.instance);
     });
-    WriteFileAtomically(results::TransferPath(dir), results::TransferCsv(rows));
+    WriteFileAtomically(rows_path, results::TransferCsv(rows));
   }
   outcome.rows = rows;
   // The reference gaits on the same robots (a held-out robot that even the manual gait cannot
   // walk says as much about the robot as about the optimizers).
-  outcome.reference_rows = results::ReadTransferRows(results::TransferReferencesPath(dir));
+  outcome.reference_rows = results::ReadTransferRows(references_path);
   outcome.reference_simulated = WalkReferences(own, robots, *evaluator, outcome.reference_rows);
   if (outcome.reference_simulated > 0) {
-    WriteFileAtomically(results::TransferReferencesPath(dir),
-                        results::TransferCsv(outcome.reference_rows));
+    WriteFileAtomically(references_path, results::TransferCsv(outcome.reference_rows));
   }
   outcome.stats = SummarizeTransfer(report.optimizers, rows, spec.instances);
   for (auto& s :
@@ -246,10 +286,9 @@ TransferOutcome RunTransfer(const TransferSpec& spec) {
     outcome.runs.push_back(std::move(r));
   const std::vector<RunRecord> records = TransferRecords(rows, spec.instances);
   outcome.table = TransferTable(report, outcome.stats, records);
-  WriteFileAtomically(dir + "/transfer_summary.csv",
-                      TransferSummaryCsv(outcome.stats, spec.instances));
-  WriteFileAtomically(dir + "/transfer_runs.csv", TransferRunsCsv(outcome.runs));
-  WriteFileAtomically(dir + "/transfer_stats.csv", StatsCsv(report, records));
+  WriteFileAtomically(stem + "_summary.csv", TransferSummaryCsv(outcome.stats, spec.instances));
+  WriteFileAtomically(stem + "_runs.csv", TransferRunsCsv(outcome.runs));
+  WriteFileAtomically(stem + "_stats.csv", StatsCsv(report, records));
   return outcome;
 }
 

@@ -13,15 +13,42 @@
 #include "objective/input_error.hpp"
 #include "results/run_folder.hpp"
 #include "results/transfer_records.hpp"
+#include "sim/instance.hpp"
 
 namespace gaitopt::experiments {
 
 // A transfer of a campaign's best gaits: what `gaitopt transfer` says, as values.
+// Which held-out robots a transfer walks on.
+enum class HeldOutFamily {
+  // Drawn from the campaign's own instance ranges (objective.instance_*): robots like the
+  // training ones.
+  kOrdinary,
+  // Drawn from wider ranges than training's, with the servo effects on (HeldOutRanges): robots
+  // outside what the training saw.
+  kShifted,
+};
+// "ordinary" or "shifted".
+const char* FamilyName(HeldOutFamily family);
+// The inverse of FamilyName; nullopt for any other text.
+std::optional<HeldOutFamily> ParseFamily(const std::string& text);
+// The ranges a family's held-out robots are drawn from. Ordinary: `training` itself. Shifted:
+// every spread and bound of `training` 1.5 times (friction, slip, masses, servo torque and speed,
+// the velocity filter, the slope, the zero offsets), each clamped to its key's limit, plus a servo
+// command delay of up to 25 ms (4 default control periods) and a gear backlash of up to 0.03 rad
+// (or training's own, when larger).
+sim::InstanceRanges HeldOutRanges(HeldOutFamily family, const sim::InstanceRanges& training);
+// The stem of a family's files: "transfer" (transfer.csv, transfer_references.csv, ...) or
+// "transfer_shifted" (transfer_shifted.csv, ..., and transfer_shifted.json, the family's ranges).
+std::string FamilyStem(HeldOutFamily family);
+
 struct TransferSpec {
   // A finished or partial gait campaign folder (its finished runs are transferred).
   std::string campaign;
   // Held-out robots N, [1, 10000]: instances sim::kFirstHeldOutInstance + 0 .. N - 1.
   int instances = 50;
+  // The held-out family: the campaign's own instance ranges, or wider ones with the servo effects
+  // on (HeldOutRanges); each family has its own files (FamilyStem).
+  HeldOutFamily family = HeldOutFamily::kOrdinary;
   // Threads, 1..256 (the rows do not depend on it).
   int threads = 1;
   // When set (a signal), the work stops after the run in progress is written; RunTransfer then

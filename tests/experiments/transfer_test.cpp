@@ -117,6 +117,49 @@ TEST(Transfer, WritesARowPerRunAndInstanceAndATableAndResumesWithoutRepeating) {
   EXPECT_EQ(Slurp(dir + "/transfer.png").substr(1, 3), "PNG");
 }
 
+TEST(Transfer, TheShiftedFamilyWalksWiderRobotsWithServoEffectsIntoItsOwnFiles) {
+  const std::string dir = FreshDir("transfer_shifted");
+  SmallCampaign(dir);
+  ASSERT_EQ(RunGaitopt("transfer " + dir + " --instances 3 --threads 2").exit_code, 0);
+  const std::string ordinary = Slurp(dir + "/transfer.csv");
+  const Outcome o = RunGaitopt("transfer " + dir + " --instances 3 --family shifted --threads 2");
+  ASSERT_EQ(o.exit_code, 0) << o.err;
+  EXPECT_NE(o.out.find("on the shifted held-out robots"), std::string::npos) << o.out;
+  // Its own files; the ordinary family's are untouched.
+  EXPECT_EQ(Slurp(dir + "/transfer.csv"), ordinary);
+  for (const char* f :
+       {"transfer_shifted.csv", "transfer_shifted_references.csv", "transfer_shifted_summary.csv",
+        "transfer_shifted_runs.csv", "transfer_shifted_stats.csv", "transfer_shifted.json"})
+    EXPECT_TRUE(fs::exists(dir + "/" + f)) << f;
+  // The family's definition: the nominal campaign's ranges 1.5 times, the servo effects on.
+  const auto definition = nlohmann::json::parse(Slurp(dir + "/transfer_shifted.json"));
+  EXPECT_EQ(definition["family"], "shifted");
+  const auto& ranges = definition["ranges"];
+  EXPECT_NEAR(ranges["objective.instance_friction_spread"].get<double>(), 0.45, 1e-12);
+  EXPECT_NEAR(ranges["objective.instance_servo_spread"].get<double>(), 0.3, 1e-12);
+  EXPECT_NEAR(ranges["objective.instance_max_servo_delay_s"].get<double>(), 0.025, 1e-12);
+  EXPECT_NEAR(ranges["objective.instance_max_backlash_rad"].get<double>(), 0.03, 1e-12);
+  // The same held-out numbers are other robots: the walks differ (instance 0, the campaign's
+  // own robot, is the same in both).
+  const auto a = Lines(ordinary), b = Lines(Slurp(dir + "/transfer_shifted.csv"));
+  ASSERT_EQ(a.size(), b.size());
+  int same = 0, differ = 0;
+  for (size_t i = 1; i < a.size(); ++i) (a[i] == b[i] ? same : differ) += 1;
+  EXPECT_EQ(same, 4);  // 4 runs x instance 0
+  EXPECT_EQ(differ, 12);
+  // Resumes: nothing to walk again.
+  const Outcome again = RunGaitopt("transfer " + dir + " --instances 3 --family shifted");
+  ASSERT_EQ(again.exit_code, 0) << again.err;
+  EXPECT_NE(again.out.find("simulated 0 walks (16 already in transfer_shifted.csv)"),
+            std::string::npos)
+      << again.out;
+  const Outcome bad = RunGaitopt("transfer " + dir + " --family wide");
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.err.find("--family 'wide' is unknown: expected ordinary or shifted"),
+            std::string::npos)
+      << bad.err;
+}
+
 TEST(Transfer, ADamagedRowIsRefusedNamingTheFile) {
   const std::string dir = FreshDir("transfer_damaged");
   SmallCampaign(dir);
