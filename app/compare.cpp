@@ -198,6 +198,13 @@ int RunCompare(int argc, char** argv) {
   }
   experiments::CampaignSpec spec = CampaignSpecFrom(vm, CommandLine(argc, argv, "compare"));
   spec.extend = vm.count("extend") > 0;
+  if (vm.count("config")) {
+    // A preset is a recipe: its optimizers, budget and seeds where the command line gives none.
+    std::vector<std::string> given;
+    for (const char* key : {"optimizers", "budget", "seeds"})
+      if (!vm[key].defaulted()) given.push_back(key);
+    spec = experiments::WithRecipe(vm["config"].as<std::string>(), spec, given);
+  }
   const std::string reference = vm.count("reference") ? vm["reference"].as<std::string>() : "";
   if (!reference.empty()) {
     // The field's run shape where the command line gives none.

@@ -87,6 +87,13 @@ int RunList(int argc, char** argv) {
     std::cout << "  " << name << " ";
     for (const auto& [key, value] : results::ReadConfig(name))
       std::cout << " " << key << "=" << value;
+    const results::Recipe recipe = results::ReadRecipe(name);
+    if (!recipe.Empty()) {
+      std::cout << "; recipe:";
+      if (!recipe.optimizers.empty()) std::cout << " --optimizers " << recipe.optimizers;
+      if (recipe.budget > 0) std::cout << " --budget " << recipe.budget;
+      if (recipe.seeds > 0) std::cout << " --seeds " << recipe.seeds;
+    }
     std::cout << "\n";
   }
   return 0;

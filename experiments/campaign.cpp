@@ -17,6 +17,7 @@
 #include "objective/registry.hpp"
 #include "optimizers/registry.hpp"
 #include "results/campaign_report.hpp"
+#include "results/config_file.hpp"
 #include "results/folder_identity.hpp"
 #include "results/reporter.hpp"
 #include "results/run_files.hpp"
@@ -65,6 +66,7 @@ nlohmann::json CampaignConfig::ToJson() const {
                       {"optimizer_options", resolved},
                       {"targets", target_text}};
   if (!variants.empty()) j["variants"] = variants;
+  if (!from_preset.empty()) j["preset"] = {{"name", preset}, {"from_preset", from_preset}};
   return j;
 }
 
@@ -156,6 +158,8 @@ ResolvedCampaign ResolveCampaign(const CampaignSpec& spec) {
     throw FieldError("seeds", seeds, ">= 1", " " + seeds + " is invalid: expected >= 1");
   config.seeds = spec.seeds;
   config.first_seed = spec.first_seed;
+  config.preset = spec.preset;
+  config.from_preset = spec.from_preset;
   CheckThreads(spec.threads);
   if (spec.out.empty())
     throw FieldError("out", "", "a campaign folder", " is empty: expected a campaign folder");
@@ -365,6 +369,32 @@ CampaignOutcome RunCampaign(const ResolvedCampaign& campaign, const objective::P
         run_time > 0 ? 1.0 - evaluation_time / run_time : 0.0;
   });
   return outcome;
+}
+
+CampaignSpec WithRecipe(const std::string& config, CampaignSpec spec,
+                        const std::vector<std::string>& given) {
+  const results::Recipe recipe = results::ReadRecipe(config);
+  const auto free = [&](const char* field) {
+    return std::find(given.begin(), given.end(), field) == given.end();
+  };
+  std::vector<std::string> taken;
+  if (!recipe.optimizers.empty() && free("optimizers")) {
+    spec.optimizers = objective::SplitList(recipe.optimizers, "optimizers");
+    taken.push_back("optimizers");
+  }
+  if (recipe.budget > 0 && free("budget")) {
+    spec.budget = recipe.budget;
+    taken.push_back("budget");
+  }
+  if (recipe.seeds > 0 && free("seeds")) {
+    spec.seeds = recipe.seeds;
+    taken.push_back("seeds");
+  }
+  if (!taken.empty()) {
+    spec.preset = config;
+    spec.from_preset = taken;
+  }
+  return spec;
 }
 
 }  // namespace gaitopt::experiments

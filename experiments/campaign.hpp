@@ -51,10 +51,14 @@ struct CampaignConfig {
   optimizers::OptionValues optimizer_settings;
   // Fitness targets for success rates / ECDFs (in the problem's sense).
   std::vector<double> targets;
+  // The preset or config file whose recipe gave some of the above (WithRecipe), and which of
+  // "optimizers", "budget", "seeds" it gave; empty when the command line gave them all.
+  std::string preset;
+  std::vector<std::string> from_preset;
 
   // The canonical JSON of the configuration, with every optimizer's options resolved (a
   // variant's under its own keys, optimizers::RecordedOptions), and "variants" (NAME -> BASE)
-  // when it has any.
+  // when it has any, and "preset" ({"name", "from_preset"}) when a recipe gave a field.
   nlohmann::json ToJson() const;
   // The optimizer list item of one of its optimizers (a variant with its base).
   optimizers::OptimizerSpec Spec(const std::string& name) const;
@@ -133,6 +137,9 @@ struct CampaignSpec {
   objective::Settings settings;
   // Fitness targets (nullopt: gait 0.25,0.3,0.35,0.4; test functions 1,1e-2,1e-4,1e-8).
   std::optional<std::vector<double>> targets;
+  // What a preset's recipe gave (WithRecipe; recorded as CampaignConfig::preset, from_preset).
+  std::string preset;
+  std::vector<std::string> from_preset;
   // Campaign folder: created, or resumed when it holds the same configuration.
   std::string out;
   // Threads shared by the runs, 1..256 (records do not depend on it).
@@ -219,5 +226,12 @@ void RunCampaignGrid(const CampaignConfig& config, const objective::Problem& pro
                      CampaignProgress* progress, CampaignObserver* observer = nullptr,
                      const std::atomic<bool>* stop = nullptr,
                      objective::Evaluator* evaluator = nullptr);
+
+// `spec` with the recipe of the preset or config file `config` (results::ReadRecipe: its
+// optimizers, budget and seeds) in every one of those fields that `given` does not name (the
+// command line's own win); the fields it took are recorded (CampaignConfig::preset,
+// from_preset). A config without a recipe returns `spec` unchanged. InputError for a bad recipe.
+CampaignSpec WithRecipe(const std::string& config, CampaignSpec spec,
+                        const std::vector<std::string>& given);
 
 }  // namespace gaitopt::experiments

@@ -26,6 +26,7 @@ std::vector<std::pair<std::string, std::string>> ParseConfigText(const std::stri
     throw InputError("config file " + path + " must hold a JSON object of KEY: value");
   std::vector<std::pair<std::string, std::string>> out;
   for (const auto& [key, value] : j.items()) {
+    if (key == "recipe") continue;  // ParseRecipeText's
     if (value.is_string()) {
       out.emplace_back(key, value.get<std::string>());
     } else if (value.is_number()) {
@@ -38,6 +39,45 @@ std::vector<std::pair<std::string, std::string>> ParseConfigText(const std::stri
     }
   }
   return out;
+}
+
+Recipe ParseRecipeText(const std::string& text, const std::string& path) {
+  ParseConfigText(text, path);  // the same checks of the file as a whole
+  const nlohmann::json j = nlohmann::json::parse(text);
+  Recipe recipe;
+  if (!j.contains("recipe")) return recipe;
+  const nlohmann::json& r = j["recipe"];
+  const auto bad = [&](const std::string& field, const std::string& expected) {
+    return InputError("config file " + path + ": recipe." + field + " = " +
+                      (r.contains(field) ? r[field].dump() : r.dump()) + " is invalid: expected " +
+                      expected);
+  };
+  if (!r.is_object()) throw bad("", "an object of optimizers, budget and seeds");
+  for (const auto& [key, value] : r.items()) {
+    if (key == "optimizers") {
+      if (!value.is_string() || value.get<std::string>().empty())
+        throw bad(key, "the optimizers as text, A,B,...");
+      recipe.optimizers = value.get<std::string>();
+    } else if (key == "budget") {
+      if (!value.is_number_integer() || value.get<long long>() < 1)
+        throw bad(key, "an integer >= 1");
+      recipe.budget = static_cast<long>(value.get<long long>());
+    } else if (key == "seeds") {
+      if (!value.is_number_integer() || value.get<long long>() < 1 ||
+          value.get<long long>() > 100000)
+        throw bad(key, "an integer in 1..100000");
+      recipe.seeds = static_cast<int>(value.get<long long>());
+    } else {
+      throw InputError("config file " + path + ": recipe." + key +
+                       " is unknown: expected optimizers, budget or seeds");
+    }
+  }
+  return recipe;
+}
+
+Recipe ReadRecipe(const std::string& config) {
+  const std::string path = ConfigFilePath(config);
+  return ParseRecipeText(ReadTextFile(path, "config file"), path);
 }
 
 std::vector<std::string> PresetNames() { return ShippedJsonNames("presets"); }

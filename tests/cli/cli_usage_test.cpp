@@ -6,6 +6,7 @@
 
 #include <chrono>
 #include <filesystem>
+#include <fstream>
 #include <nlohmann/json.hpp>
 #include <thread>
 #include <vector>
@@ -311,3 +312,39 @@ TEST(CliOptimizerWarnings, ABudgetWithinTheInitialPopulationWarnsOncePerOptimize
 }
 
 }  // namespace
+
+// A preset is a recipe: `--config robust-gait` runs its optimizer, budget and seeds where the
+// command line names none, and the manifest says which came from the preset.
+TEST(CliPreset, ARecipeGivesWhatTheCommandLineDoesNotAndTheRecordsSaySo) {
+  const std::string dir = FreshDir("preset_recipe");
+  // The budget and seeds given, the optimizer from the recipe (pagmo.xnes); 3 robots, short walks.
+  const Outcome o = RunGaitopt(
+      std::string("compare --config robust-gait --set objective.instances=3 --budget 4 --seeds 1 "
+                  "--threads 2 --quiet") +
+      kFastGait + " --out " + dir);
+  ASSERT_EQ(o.exit_code, 0) << o.err;
+  const auto config = nlohmann::json::parse(Slurp(dir + "/manifest.json"))["config"];
+  EXPECT_EQ(config["optimizers"], nlohmann::json({"pagmo.xnes"}));
+  EXPECT_EQ(config["budget"], 4);
+  EXPECT_EQ(config["preset"]["name"], "robust-gait");
+  EXPECT_EQ(config["preset"]["from_preset"], nlohmann::json({"optimizers"}));
+  EXPECT_EQ(config["objective_settings"]["objective.robust"], "cvar:0.25");
+  // Everything given: the recipe gives nothing and the records carry no preset.
+  const std::string all = FreshDir("preset_all_given");
+  ASSERT_EQ(RunGaitopt(std::string("compare --config robust-gait --optimizers random --budget 4 "
+                                   "--seeds 1 --set objective.instances=3 --quiet") +
+                       kFastGait + " --out " + all)
+                .exit_code,
+            0);
+  EXPECT_FALSE(nlohmann::json::parse(Slurp(all + "/manifest.json"))["config"].contains("preset"));
+  // A bad recipe is refused naming its field, nothing written.
+  const std::string file = FreshDir("bad_recipe") + ".json";
+  std::ofstream(file) << R"({"recipe": {"budget": 0}})";
+  const std::string none = FreshDir("preset_refused");
+  const Outcome bad = RunGaitopt("compare --config " + file + " --out " + none);
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.err.find("recipe.budget = 0 is invalid: expected an integer >= 1"),
+            std::string::npos)
+      << bad.err;
+  EXPECT_FALSE(fs::exists(none));
+}
