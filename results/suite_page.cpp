@@ -288,15 +288,4 @@ std::string SuitePageHtml(const SuitePageSpec& spec) {
   return page.str();
 }
 
-size_t WriteSuitePage(const SuitePageSpec& spec, const std::string& out) {
-  if (fs::exists(out))
-    throw InputError("'" + out + "' exists: results are never overwritten (choose a new file)");
-  const fs::path parent = fs::path(out).parent_path();
-  if (!parent.empty() && !fs::is_directory(parent))
-    throw InputError("the folder of '" + out + "' does not exist");
-  const std::string page = SuitePageHtml(spec);
-  WriteFileAtomically(out, page);
-  return page.size();
-}
-
 }  // namespace gaitopt::results

@@ -31,7 +31,7 @@ bool IsSuiteFolder(const std::string& dir);
 /// decides, or why there is no score (fewer than two optimizers on every problem).
 std::string SuiteScoreInWords(const std::vector<SuiteProblemRecords>& problems);
 
-/// The page as text. Throws objective::InputError for a folder without suite.json, a problem
+/// The page as text (experiments::RunReport writes it for a suite folder). Throws objective::InputError for a folder without suite.json, a problem
 /// campaign that is missing or has no finished run, or a missing part of the page
 /// (CheckSuitePageParts); RecordError for a damaged record.
 std::string SuitePageHtml(const SuitePageSpec& spec);
@@ -39,8 +39,5 @@ std::string SuitePageHtml(const SuitePageSpec& spec);
 /// Checks that chart.min.js, suite.js, report_style.js and report.css can be read (InputError
 /// naming the path, and for Chart.js the Debian package).
 void CheckSuitePageParts(const SuitePageSpec& spec);
-
-/// Writes SuitePageHtml to `out` atomically; an existing `out` is refused (InputError).
-size_t WriteSuitePage(const SuitePageSpec& spec, const std::string& out);
 
 }  // namespace gaitopt::results
