@@ -25,7 +25,7 @@ objective::GaitSettings CampaignGaitSettings(const std::string& campaign) {
 
 namespace {
 
-// A suite folder's page: its score, table and aggregated ECDF (results::WriteSuitePage).
+// A suite folder's page: its score, table and aggregated ECDF (results::SuitePageHtml).
 CampaignReportOutcome RunSuiteReport(const CampaignReportSpec& spec) {
   const std::string out = spec.out.empty() ? spec.campaign + "/report" : spec.out;
   results::CheckFreshOutput(out);
