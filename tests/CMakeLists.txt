@@ -218,8 +218,9 @@ if(GAITOPT_TEST_PYTHON3)
       $<TARGET_FILE:gaitopt> ${CMAKE_CURRENT_BINARY_DIR}/suite_ecdf_work)
 endif()
 # The help texts, gaitopt list, the docstrings and the stub name only pages the install has
-# (after the docs test, which builds the HTML site they are checked against).
-if(GAITOPT_TEST_PYTHON3)
+# (after the docs test, which builds the HTML site they are checked against; it imports the
+# module, so only where the module is built: not in the sanitizer builds).
+if(GAITOPT_TEST_PYTHON3 AND GAITOPT_BUILD_PYTHON)
   add_test(NAME HelpTextsNameOnlyInstalledPages
     COMMAND ${GAITOPT_TEST_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/help_references_test.py
       $<TARGET_FILE:gaitopt> ${PROJECT_BINARY_DIR})
