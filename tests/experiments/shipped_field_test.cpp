@@ -42,6 +42,13 @@ TEST(ShippedSuite, EveryFieldReadsAndASampleOfItsRunsRerunsBitForBit) {
     const nlohmann::json field = results::ReadReferenceField(problem.reference);
     EXPECT_EQ(field["manifest"]["config"]["seeds"], 15) << problem.name;
     EXPECT_FALSE(problem.reason.empty()) << problem.name;
+    const long budget = field["manifest"]["config"]["budget"].get<long>();
+#if defined(__SANITIZE_ADDRESS__)
+    // A longer field's run takes about 45 s here and ten times that under AddressSanitizer: the
+    // release suite reruns it, the sanitizer stage checks the 1,000-evaluation fields.
+    if (budget > 1000) continue;
+#endif
+    EXPECT_GE(budget, 1000) << problem.name;
     const auto reruns = experiments::CheckReferenceRuns(field, {"xnes"}, 1, 2,
                                                         FreshDir("shipped_suite_" + problem.name));
     ASSERT_EQ(reruns.size(), 1u) << problem.name;
