@@ -14,6 +14,7 @@
 #include "app/interrupt.hpp"
 #include "app/run_setup.hpp"
 #include "experiments/campaign.hpp"
+#include "experiments/recipe.hpp"
 #include "experiments/reference_campaign.hpp"
 #include "mpi/mpi_session.hpp"
 #include "objective/checks.hpp"

@@ -3,7 +3,7 @@
 # validated spec and an observer; they write records through results/.
 add_library(gaitopt_experiments STATIC
   calibrate.cpp calibration_input.cpp campaign.cpp campaign_folder.cpp campaign_grid.cpp evaluation_stream.cpp
-  external_run.cpp landscape.cpp optimize.cpp reference_campaign.cpp replay.cpp report.cpp sensitivity.cpp suite.cpp sweep.cpp sweep_values.cpp transfer.cpp transfer_summary.cpp)
+  external_run.cpp landscape.cpp optimize.cpp recipe.cpp reference_campaign.cpp replay.cpp report.cpp sensitivity.cpp suite.cpp sweep.cpp sweep_values.cpp transfer.cpp transfer_summary.cpp)
 add_library(gaitopt::experiments ALIAS gaitopt_experiments)
 target_include_directories(gaitopt_experiments PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/gaitopt>)

@@ -17,7 +17,6 @@
 #include "objective/registry.hpp"
 #include "optimizers/registry.hpp"
 #include "results/campaign_report.hpp"
-#include "results/config_file.hpp"
 #include "results/folder_identity.hpp"
 #include "results/reporter.hpp"
 #include "results/run_files.hpp"
@@ -115,10 +114,6 @@ nlohmann::json LibraryVersions() {
   for (const auto& [name, version] : optimizers::NumericLibraryVersions()) j[name] = version;
   return j;
 }
-
-}  // namespace
-
-namespace {
 
 // Calls OnRunsEnded when it goes out of scope, also when an error stops the runs.
 class RunsEndedGuard {
@@ -369,32 +364,6 @@ CampaignOutcome RunCampaign(const ResolvedCampaign& campaign, const objective::P
         run_time > 0 ? 1.0 - evaluation_time / run_time : 0.0;
   });
   return outcome;
-}
-
-CampaignSpec WithRecipe(const std::string& config, CampaignSpec spec,
-                        const std::vector<std::string>& given) {
-  const results::Recipe recipe = results::ReadRecipe(config);
-  const auto free = [&](const char* field) {
-    return std::find(given.begin(), given.end(), field) == given.end();
-  };
-  std::vector<std::string> taken;
-  if (!recipe.optimizers.empty() && free("optimizers")) {
-    spec.optimizers = objective::SplitList(recipe.optimizers, "optimizers");
-    taken.push_back("optimizers");
-  }
-  if (recipe.budget > 0 && free("budget")) {
-    spec.budget = recipe.budget;
-    taken.push_back("budget");
-  }
-  if (recipe.seeds > 0 && free("seeds")) {
-    spec.seeds = recipe.seeds;
-    taken.push_back("seeds");
-  }
-  if (!taken.empty()) {
-    spec.preset = config;
-    spec.from_preset = taken;
-  }
-  return spec;
 }
 
 }  // namespace gaitopt::experiments

@@ -31,9 +31,10 @@ bool IsSuiteFolder(const std::string& dir);
 /// decides, or why there is no score (fewer than two optimizers on every problem).
 std::string SuiteScoreInWords(const std::vector<SuiteProblemRecords>& problems);
 
-/// The page as text (experiments::RunReport writes it for a suite folder). Throws objective::InputError for a folder without suite.json, a problem
-/// campaign that is missing or has no finished run, or a missing part of the page
-/// (CheckSuitePageParts); RecordError for a damaged record.
+/// The page as text (experiments::RunReport writes it for a suite folder). Throws
+/// objective::InputError for a folder without suite.json, a problem campaign that is missing or has
+/// no finished run, or a missing part of the page (CheckSuitePageParts); RecordError for a damaged
+/// record.
 std::string SuitePageHtml(const SuitePageSpec& spec);
 
 /// Checks that chart.min.js, suite.js, report_style.js and report.css can be read (InputError
