@@ -167,12 +167,13 @@ TransferOutcome RunTransfer(const TransferSpec& spec) {
   // normalized by the nominal robot's manual gait.
   objective::GaitSettings own = settings;
   own.suite.robust = objective::RobustMode::kNone;
+  const sim::InstanceRanges held_out_ranges = HeldOutRanges(spec.family, own.suite.ranges);
   std::vector<std::unique_ptr<objective::GaitProblem>> robots;
   robots.push_back(std::make_unique<objective::GaitProblem>(objective::MakeGaitProblem(own)));
   for (int j = 1; j <= spec.instances; ++j) {
     objective::GaitSettings held_out = own;
     held_out.suite.instance = sim::kFirstHeldOutInstance + j - 1;
-    held_out.suite.ranges = HeldOutRanges(spec.family, own.suite.ranges);
+    held_out.suite.ranges = held_out_ranges;
     robots.push_back(
         std::make_unique<objective::GaitProblem>(held_out, robots.front()->ManualWalk()));
   }
@@ -197,7 +198,6 @@ TransferOutcome RunTransfer(const TransferSpec& spec) {
   const std::string stem = dir + "/" + FamilyStem(spec.family);
   const std::string rows_path = stem + ".csv", references_path = stem + "_references.csv";
   if (spec.family != HeldOutFamily::kOrdinary) {
-    const sim::InstanceRanges wide = HeldOutRanges(spec.family, own.suite.ranges);
     nlohmann::json definition = {{"family", FamilyName(spec.family)},
                                  {"first_instance", sim::kFirstHeldOutInstance},
                                  {"rule",
@@ -205,7 +205,8 @@ TransferOutcome RunTransfer(const TransferSpec& spec) {
                                   "times (clamped to its limit), servo delay up to 25 ms and "
                                   "backlash up to 0.03 rad"}};
     for (const auto& limit : sim::InstanceRangeLimits())
-      definition["ranges"]["objective.instance_" + std::string(limit.name)] = wide.*limit.member;
+      definition["ranges"]["objective.instance_" + std::string(limit.name)] =
+          held_out_ranges.*limit.member;
     WriteFileAtomically(stem + ".json", definition.dump(2) + "\n");
   }
   std::vector<TransferRow> rows = results::ReadTransferRows(rows_path);

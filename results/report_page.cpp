@@ -183,15 +183,8 @@ bool CampaignWalks(const std::string& campaign) {
 }
 
 void CheckReportPageParts(const ReportPageSpec& spec) {
-  if (!fs::is_regular_file(ChartScript(spec))) {
-    throw InputError("Chart.js not found at " + ChartScript(spec) +
-                     ": install Debian's libjs-chart.js (apt-get install libjs-chart.js; "
-                     "scripts/setup.sh does)");
-  }
-  const std::string dir = ReportDir(spec);
-  for (const char* name : {"/report_style.js", "/report.js", "/report_views.js", "/report.css"})
-    if (!fs::is_regular_file(dir + name))
-      throw InputError("the report page's " + std::string(name + 1) + " is missing from " + dir);
+  CheckPageParts(spec.chart_dir, ReportDir(spec),
+                 {"report_style.js", "report.js", "report_views.js", "report.css"}, "report page");
 }
 
 std::string ReportPageHtml(const ReportPageSpec& spec) {

@@ -4,9 +4,11 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <map>
 #include <sstream>
 
+#include "objective/input_error.hpp"
 #include "objective/problem.hpp"
 #include "objective/registry.hpp"
 #include "results/ranked_table.hpp"
@@ -67,6 +69,19 @@ std::string Joined(const std::vector<std::string>& names) {
 }
 
 }  // namespace
+
+void CheckPageParts(const std::string& chart_dir, const std::string& parts_dir,
+                    const std::vector<std::string>& names, const std::string& page) {
+  const std::string chart = chart_dir + "/chart.min.js";
+  if (!std::filesystem::is_regular_file(chart)) {
+    throw objective::InputError("Chart.js not found at " + chart +
+                                ": install Debian's libjs-chart.js (apt-get install "
+                                "libjs-chart.js; scripts/setup.sh does)");
+  }
+  for (const auto& name : names)
+    if (!std::filesystem::is_regular_file(parts_dir + "/" + name))
+      throw objective::InputError("the " + page + "'s " + name + " is missing from " + parts_dir);
+}
 
 std::string ScriptSafe(std::string text) {
   for (size_t at = text.find("</"); at != std::string::npos; at = text.find("</", at + 3))

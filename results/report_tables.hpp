@@ -27,6 +27,12 @@ std::string ScriptSafe(std::string text);
 /// occurs only inside strings, where the escape reads the same).
 std::string JsonScriptSafe(const std::string& json);
 
+/// Checks that a page's shipped parts can be read: `chart_dir`/chart.min.js (InputError naming the
+/// path and the Debian package) and each of `names` in `parts_dir` ("the <page>'s NAME is missing
+/// from DIR").
+void CheckPageParts(const std::string& chart_dir, const std::string& parts_dir,
+                    const std::vector<std::string>& names, const std::string& page);
+
 /// A number for reading: `digits` (1 to kMaxTableDigits, else clamped) significant digits,
 /// trailing zeros dropped, an exponent without '+' or leading zeros ("1.235e4", "1e-8"); "-" when
 /// not finite.

@@ -179,15 +179,8 @@ std::string SuiteScoreInWords(const std::vector<SuiteProblemRecords>& problems) 
 }
 
 void CheckSuitePageParts(const SuitePageSpec& spec) {
-  if (!fs::is_regular_file(ChartScript(spec))) {
-    throw InputError("Chart.js not found at " + ChartScript(spec) +
-                     ": install Debian's libjs-chart.js (apt-get install libjs-chart.js; "
-                     "scripts/setup.sh does)");
-  }
-  const std::string dir = PartsDir(spec);
-  for (const char* name : {"/report_style.js", "/suite.js", "/report.css"})
-    if (!fs::is_regular_file(dir + name))
-      throw InputError("the suite page's " + std::string(name + 1) + " is missing from " + dir);
+  CheckPageParts(spec.chart_dir, PartsDir(spec), {"report_style.js", "suite.js", "report.css"},
+                 "suite page");
 }
 
 std::string SuitePageHtml(const SuitePageSpec& spec) {
